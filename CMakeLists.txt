@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.16)
+project(walkopt VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Optimal motion planning of walking with contact prediction")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WALKOPT_ASSERTIONS "Keep assert() and Eigen's checks in optimized builds" OFF)
+option(WALKOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WALKOPT_BUILD_TESTS "Build the unit tests" ON)
+option(WALKOPT_BUILD_EXAMPLES "Build the example programs" ON)
+option(WALKOPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(WALKOPT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+# One set of flags for every target: mixing -march settings across objects
+# breaks Eigen's alignment assumptions, so none is added here.
+if(WALKOPT_ASSERTIONS)
+  foreach(cfg RELEASE RELWITHDEBINFO MINSIZEREL)
+    string(REGEX REPLACE "(^| )[-/]DNDEBUG( |$)" " " CMAKE_CXX_FLAGS_${cfg}
+           "${CMAKE_CXX_FLAGS_${cfg}}")
+  endforeach()
+endif()
+if(WALKOPT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+include(GNUInstallDirs)
+include(WalkoptDependencies)
+
+add_subdirectory(src)
+if(WALKOPT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(WALKOPT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(WalkoptInstall)

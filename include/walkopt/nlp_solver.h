@@ -1,0 +1,74 @@
+// walkopt: one entry point for every NLP backend.
+//
+// A study picks its backend with the config key `solver.backend: sqp | ipopt`;
+// code does the same with NlpSolverOptions:
+//
+//   walkopt::NlpSolverOptions options;        // backend sqp by default
+//   options.backend = walkopt::SolverBackend::kIpopt;
+//   walkopt::SolverSummary summary;
+//   walkopt::SolveNlp(&nlp, options, &summary);
+//
+// The common options below are mapped onto each backend's own Options
+// (SqpSolver::Options, IpoptSolver::Options) with equivalent meaning, so that
+// a comparison runs both on the same footing.
+#ifndef WALKOPT_NLP_SOLVER_H_
+#define WALKOPT_NLP_SOLVER_H_
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "walkopt/nlp.h"
+#include "walkopt/solver_summary.h"
+
+namespace walkopt {
+
+enum class SolverBackend { kSqp, kIpopt };
+const char* SolverBackendToString(SolverBackend backend);  // "sqp", "ipopt"
+bool StringToSolverBackend(const std::string& name, SolverBackend* backend);
+// False when walkopt was built without the backend (IPOPT is optional).
+bool IsBackendAvailable(SolverBackend backend);
+
+enum class HessianApproximation {
+  kExact,        // the NLP's Hessian of the Lagrangian (default when it has one)
+  kQuasiNewton,  // damped BFGS (SQP) / limited-memory BFGS (IPOPT)
+};
+const char* HessianApproximationToString(HessianApproximation h);  // "exact", "quasi_newton"
+bool StringToHessianApproximation(const std::string& name,
+                                  HessianApproximation* h);
+
+struct NlpSolverOptions {
+  SolverBackend backend = SolverBackend::kSqp;
+  HessianApproximation hessian = HessianApproximation::kExact;
+  // Convergence: scaled KKT error and unscaled constraint violation.
+  double tolerance = 1e-8;
+  double constraint_tolerance = 1e-8;
+  // "acceptable" termination: looser tolerances held for a few iterations.
+  double acceptable_tolerance = 1e-6;
+  int max_iterations = 3000;
+  double max_seconds = 3600.0;
+  // The per-iteration log goes to `log` when it is set (a case's
+  // solver.log), and also to stdout when `verbose`. Off by default.
+  bool verbose = false;
+  std::ostream* log = nullptr;  // not owned
+
+  bool IsValid(std::string* error) const;
+};
+
+// Starting point and multipliers; empty vectors mean "the NLP's own starting
+// point" and "zero multipliers".
+struct WarmStart {
+  std::vector<double> x;
+  std::vector<double> constraint_multipliers;
+  std::vector<double> bound_multipliers;
+};
+
+// Solves `nlp` with the chosen backend. Never throws for a failed
+// optimization: the outcome and its reason are in `summary`. Returns
+// IsSuccess(summary->termination_type).
+bool SolveNlp(Nlp* nlp, const NlpSolverOptions& options,
+              const WarmStart& start, SolverSummary* summary);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_NLP_SOLVER_H_

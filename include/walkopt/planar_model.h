@@ -1,0 +1,85 @@
+// walkopt: a planar kinematic tree of rigid links, described by data.
+//
+// The root is the stance ankle P0, carried by three fictitious joints of zero
+// length and mass: x translation, y translation, rotation (q[0], q[1], q[2]).
+// Each link then adds one revolute joint at its proximal end, which sits at
+// the distal end of its parent link (or at P0 for parent -1). Joint angles
+// are relative: the absolute angle of link i, measured counter-clockwise from
+// the +x axis, is phi_i = phi_parent + q[3 + i], with phi_root = q[2]. So a
+// model with n links has q in R^(3+n). See docs/model.md for the figure.
+//
+// The seed's 4-link biped (SeedBiped) is the chain
+//   P0 right ankle -> right shank -> P1 knee -> right thigh -> P2 hip ->
+//   left thigh -> P3 knee -> left shank -> P4 left ankle (the tip),
+// so q = (x0, y0, rot0, q1 ankle, q2 knee, q3 hip, q4 knee) in R^7.
+//
+// A model is immutable once built; algorithms take it by const reference
+// and keep their scratch values elsewhere (kinematics.h).
+#ifndef WALKOPT_PLANAR_MODEL_H_
+#define WALKOPT_PLANAR_MODEL_H_
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace walkopt {
+
+struct Link {
+  std::string name;
+  int parent = -1;             // index of the parent link; -1: the root P0
+  double length = 0.0;         // m, proximal joint to distal joint
+  double mass = 0.0;           // kg, one point mass on the link axis
+  double mass_position = 0.0;  // m, from the proximal joint along the link
+  double inertia = 0.0;        // kg m^2, about the point mass (0: none)
+  // Limits of the relative joint angle q[3 + i], rad.
+  double joint_min = -std::numeric_limits<double>::infinity();
+  double joint_max = std::numeric_limits<double>::infinity();
+  // Left/right symmetry of a gait: at t = T this link plays the role that
+  // link `mirror` played at t = 0 (phi_i(0) = phi_mirror(T) + pi when
+  // `mirror_reversed`, the link then being traversed the other way).
+  int mirror = -1;             // -1: the link maps to itself
+  bool mirror_reversed = false;
+};
+
+class PlanarModel {
+ public:
+  static constexpr int kNumRootCoordinates = 3;
+  static constexpr int kMaxLinks = 8;
+
+  PlanarModel() = default;
+  PlanarModel(std::string name, std::vector<Link> links, int tip_link,
+              double gravity = 9.81);
+
+  // The seed's 4-link biped with RABBIT's leg parameters (cited in
+  // docs/model.md).
+  static PlanarModel SeedBiped();
+  // SeedBiped plus a trunk attached at the hip.
+  static PlanarModel FiveLinkBiped();
+  // Two links hanging from P0; used by tests and examples.
+  static PlanarModel DoublePendulum();
+
+  // False, with a message naming the offending link and field, for a model
+  // that algorithms cannot use (no links, > kMaxLinks, a parent that does not
+  // precede its child, negative length or mass, mass off the link, ...).
+  bool IsValid(std::string* error) const;
+
+  const std::string& name() const { return name_; }
+  const std::vector<Link>& links() const { return links_; }
+  int num_links() const { return static_cast<int>(links_.size()); }
+  int num_coordinates() const { return kNumRootCoordinates + num_links(); }
+  // The link whose distal end carries the external force lambda (the swing
+  // ankle P4 of a biped).
+  int tip_link() const { return tip_link_; }
+  double gravity() const { return gravity_; }  // m/s^2, acting along -y
+  double total_mass() const;
+
+ private:
+  std::string name_;
+  std::vector<Link> links_;
+  int tip_link_ = -1;
+  double gravity_ = 9.81;
+};
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_PLANAR_MODEL_H_

@@ -1,0 +1,84 @@
+// walkopt: one walking step with the contact time predicted (the seed's NLP).
+//
+//   walkopt::WalkingStepOptions options;       // configs/table1.yaml, case B
+//   options.task.period = 0.5;
+//   options.task.sl_guess = 0.4;
+//   walkopt::WalkingStepResult result;
+//   walkopt::SolveWalkingStep(options, nullptr, &result);
+//   std::cout << result.sl << " m, t_c = " << result.contact_time_percent
+//             << " % of T\n";
+//
+// SolveWalkingStep builds the transcription (docs/formulation.md), the
+// automatic initial guess, runs the continuation on the smoothing parameters
+// and evaluates every result figure. It never throws for a failed
+// optimization: the outcome is in result.termination_type and message.
+#ifndef WALKOPT_WALKING_STEP_H_
+#define WALKOPT_WALKING_STEP_H_
+
+#include <string>
+#include <vector>
+
+#include "walkopt/solver_summary.h"
+#include "walkopt/walking_step_options.h"
+
+namespace walkopt {
+
+// The state of the biped at one time; vectors have model.num_coordinates()
+// entries, ordered as q (planar_model.h). SI units: m, rad, s, N, N m.
+struct TrajectorySample {
+  double t = 0.0;
+  std::vector<double> q, qd, qdd, tau;
+  double lambda_x = 0.0, lambda_y = 0.0;  // swing-foot GRF, N
+  double foot_x = 0.0, foot_y = 0.0;      // swing ankle (tip) position, m
+  double foot_xd = 0.0, foot_yd = 0.0;    // and velocity, m/s
+  double clearance = 0.0;                 // eps(t), m
+  double com_x = 0.0, com_y = 0.0;        // centre of mass, m
+};
+
+// The worst violation of one constraint family over all nodes.
+struct ConstraintFamilyViolation {
+  std::string family;  // "dynamics", "friction_cone", ...
+  double max_violation = 0.0;
+};
+
+// One solve of the continuation on (a, b).
+struct ContinuationStage {
+  double contact_sharpness = 0.0;  // a
+  double sliding_sharpness = 0.0;  // b
+  SolverSummary summary;
+};
+
+struct WalkingStepResult {
+  TerminationType termination_type = TerminationType::kInvalidInput;
+  std::string message;
+
+  double total_mass = 0.0;        // kg
+  double sl = 0.0;                // optimal half step, m
+  double sl_lower = 0.0;          // v_min T, m
+  double speed = 0.0;             // sl / T, m/s
+  // First node with lambda_y > contact.contact_threshold; NaN without one.
+  double contact_time = 0.0;      // s
+  double contact_time_percent = 0.0;  // % of T
+  double f0 = 0.0;                // normalized torque cost (dimensionless)
+  double cot = 0.0;               // cost of transport (dimensionless)
+  double max_violation = 0.0;     // over every constraint family
+  std::vector<ConstraintFamilyViolation> violations;
+
+  std::vector<ContinuationStage> stages;  // the last one is the answer
+  std::vector<TrajectorySample> nodes;       // at the N optimization nodes
+  std::vector<TrajectorySample> trajectory;  // on the fine uniform grid
+  std::vector<double> x;  // the final decision vector, for warm starts
+  double solve_seconds = 0.0;
+
+  bool converged() const { return IsSuccess(termination_type); }
+};
+
+// Solves one step. `warm_start` (may be null) must come from a problem of
+// the same size (nodes, control points, model); otherwise it is ignored and
+// the automatic initial guess is used. Returns result->converged().
+bool SolveWalkingStep(const WalkingStepOptions& options,
+                      const WarmStart* warm_start, WalkingStepResult* result);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_WALKING_STEP_H_
