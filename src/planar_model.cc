@@ -7,20 +7,36 @@
 namespace walkopt {
 namespace {
 
-// RABBIT's legs (Chevallereau et al., "RABBIT: a testbed for advanced
-// control theory", IEEE Control Systems Magazine 23(5), 2003): tibia 0.4 m,
-// 3.2 kg, centre of mass 0.128 m below the knee; femur 0.4 m, 6.8 kg, centre
-// of mass 0.163 m below the hip. The seed models point masses only.
+// RABBIT's legs as tabulated by Westervelt, Grizzle and Koditschek, "Hybrid
+// zero dynamics of planar biped walkers", IEEE TAC 48(1), 2003 (the robot is
+// described in Chevallereau et al., "RABBIT: a testbed for advanced control
+// theory", IEEE Control Systems Magazine 23(5), 2003): tibia 0.4 m, 3.2 kg,
+// centre of mass 0.128 m below the knee; femur 0.4 m, 6.8 kg, centre of mass
+// 0.163 m below the hip. The seed models point masses only, so the tabulated
+// link inertias are not used. docs/model.md records how this was checked.
 constexpr double kShankLength = 0.4;
 constexpr double kShankMass = 3.2;
 constexpr double kShankMassBelowKnee = 0.128;
 constexpr double kThighLength = 0.4;
 constexpr double kThighMass = 6.8;
 constexpr double kThighMassBelowHip = 0.163;
-// RABBIT's torso: 0.625 m, 12 kg, centre of mass 0.2 m above the hip.
+// RABBIT's torso (Chevallereau et al. 2003): 0.625 m, 12 kg (the robot's
+// 32 kg total), centre of mass 0.2 m above the hip.
 constexpr double kTrunkLength = 0.625;
 constexpr double kTrunkMass = 12.0;
 constexpr double kTrunkMassAboveHip = 0.2;
+
+// Joint limits from the adult ranges of motion of the American Academy of
+// Orthopaedic Surgeons ("Joint Motion: Method of Measuring and Recording",
+// 1965): knee flexion 0..135 deg with no hyperextension, hip flexion 120 deg
+// and extension 30 deg. RABBIT's own mechanical stops are not tabulated in
+// the sources above. The signs follow from the chain's direction (see
+// docs/model.md): a flexed stance knee has q > 0, a flexed swing knee q < 0.
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegree = kPi / 180.0;
+constexpr double kKneeFlexion = 135.0 * kDegree;
+constexpr double kHipFlexion = 120.0 * kDegree;
+constexpr double kHipExtension = 30.0 * kDegree;
 
 Link MakeLink(std::string name, int parent, double length, double mass,
               double mass_position, int mirror, bool mirror_reversed) {
@@ -35,17 +51,31 @@ Link MakeLink(std::string name, int parent, double length, double mass,
   return link;
 }
 
+Link WithLimits(Link link, double joint_min, double joint_max) {
+  link.joint_min = joint_min;
+  link.joint_max = joint_max;
+  return link;
+}
+
 // The four leg links of the seed's chain, stance ankle to swing ankle.
+// Limits: the stance shank stays above the ground line through P0 (with
+// rot0 = 0); the knees do not hyperextend; the angle between the thighs is
+// at most one hip's flexion plus the other's extension, either way round.
 std::vector<Link> LegChain() {
+  const double kHipSpread = kHipFlexion + kHipExtension;
   return {
-      MakeLink("right_shank", -1, kShankLength, kShankMass,
-               kShankLength - kShankMassBelowKnee, 3, true),
-      MakeLink("right_thigh", 0, kThighLength, kThighMass,
-               kThighLength - kThighMassBelowHip, 2, true),
-      MakeLink("left_thigh", 1, kThighLength, kThighMass, kThighMassBelowHip,
-               1, true),
-      MakeLink("left_shank", 2, kShankLength, kShankMass, kShankMassBelowKnee,
-               0, true),
+      WithLimits(MakeLink("right_shank", -1, kShankLength, kShankMass,
+                          kShankLength - kShankMassBelowKnee, 3, true),
+                 0.0, kPi),
+      WithLimits(MakeLink("right_thigh", 0, kThighLength, kThighMass,
+                          kThighLength - kThighMassBelowHip, 2, true),
+                 0.0, kKneeFlexion),
+      WithLimits(MakeLink("left_thigh", 1, kThighLength, kThighMass,
+                          kThighMassBelowHip, 1, true),
+                 -kPi - kHipSpread, -kPi + kHipSpread),
+      WithLimits(MakeLink("left_shank", 2, kShankLength, kShankMass,
+                          kShankMassBelowKnee, 0, true),
+                 -kKneeFlexion, 0.0),
   };
 }
 
@@ -61,7 +91,9 @@ PlanarModel::PlanarModel(std::string name, std::vector<Link> links,
     : name_(std::move(name)),
       links_(std::move(links)),
       tip_link_(tip_link),
-      gravity_(gravity) {}
+      gravity_(gravity) {
+  valid_ = IsValid(nullptr);
+}
 
 PlanarModel PlanarModel::SeedBiped() {
   return PlanarModel("seed_biped", LegChain(), 3);
@@ -69,14 +101,21 @@ PlanarModel PlanarModel::SeedBiped() {
 
 PlanarModel PlanarModel::FiveLinkBiped() {
   std::vector<Link> links = LegChain();
-  // The trunk hangs off the hip (the distal end of the right thigh) and is
-  // inserted before the swing leg so that parents precede children.
-  Link trunk = MakeLink("trunk", 1, kTrunkLength, kTrunkMass,
-                        kTrunkMassAboveHip, -1, false);
+  // The trunk stands on the hip (the distal end of the right thigh); its
+  // angle relative to the stance thigh is minus that hip's flexion. The
+  // swing thigh hangs from the trunk's proximal joint, the hip, so its
+  // relative angle is pi less than the swing hip's flexion. Links are
+  // ordered so that parents precede children.
+  Link trunk = WithLimits(MakeLink("trunk", 1, kTrunkLength, kTrunkMass,
+                                   kTrunkMassAboveHip, -1, false),
+                          -kHipFlexion, kHipExtension);
   links.insert(links.begin() + 2, trunk);
   links[0].mirror = 4;  // right shank <-> left shank
   links[1].mirror = 3;  // right thigh <-> left thigh
-  links[3].parent = 1;  // left thigh also starts at the hip
+  links[3].parent = 2;  // left thigh, from the hip
+  links[3].attach_to_parent_proximal = true;
+  links[3].joint_min = -kPi - kHipExtension;
+  links[3].joint_max = -kPi + kHipFlexion;
   links[3].mirror = 1;
   links[4].parent = 3;
   links[4].mirror = 0;
@@ -88,6 +127,20 @@ PlanarModel PlanarModel::DoublePendulum() {
                      {MakeLink("upper", -1, 1.0, 1.0, 1.0, -1, false),
                       MakeLink("lower", 0, 1.0, 1.0, 1.0, -1, false)},
                      1);
+}
+
+int PlanarModel::proximal_point(int i) const {
+  const Link& link = links_[i];
+  if (link.parent < 0) return 0;
+  if (link.attach_to_parent_proximal) return proximal_point(link.parent);
+  return link.parent + 1;
+}
+
+bool PlanarModel::InSubtree(int link, int ancestor) const {
+  for (int i = link; i >= 0; i = links_[i].parent) {
+    if (i == ancestor) return true;
+  }
+  return false;
 }
 
 double PlanarModel::total_mass() const {
@@ -113,8 +166,8 @@ bool PlanarModel::IsValid(std::string* error) const {
   }
   for (int i = 0; i < num_links(); ++i) {
     const Link& link = links_[i];
-    const std::string where = "link " + std::to_string(i) + " ('" +
-                              link.name + "'): ";
+    const std::string where =
+        "link " + std::to_string(i) + " ('" + link.name + "'): ";
     if (link.parent < -1 || link.parent >= i) {
       return Fail(error, where + "parent must be -1 or an earlier link");
     }

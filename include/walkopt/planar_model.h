@@ -3,7 +3,9 @@
 // The root is the stance ankle P0, carried by three fictitious joints of zero
 // length and mass: x translation, y translation, rotation (q[0], q[1], q[2]).
 // Each link then adds one revolute joint at its proximal end, which sits at
-// the distal end of its parent link (or at P0 for parent -1). Joint angles
+// the distal end of its parent link (or at P0 for parent -1; or at the
+// parent's own proximal joint when `attach_to_parent_proximal`, which is how
+// a trunk and a swing thigh both start at the hip). Joint angles
 // are relative: the absolute angle of link i, measured counter-clockwise from
 // the +x axis, is phi_i = phi_parent + q[3 + i], with phi_root = q[2]. So a
 // model with n links has q in R^(3+n). See docs/model.md for the figure.
@@ -13,8 +15,16 @@
 //   left thigh -> P3 knee -> left shank -> P4 left ankle (the tip),
 // so q = (x0, y0, rot0, q1 ankle, q2 knee, q3 hip, q4 knee) in R^7.
 //
+// Joints are numbered like points: P0 is the root, P(i+1) the distal end of
+// link i. So the seed's P0..P4 are exactly its ankle, knee, hip, knee, ankle.
+//
 // A model is immutable once built; algorithms take it by const reference
-// and keep their scratch values elsewhere (kinematics.h).
+// and keep their scratch values elsewhere (kinematics.h). Pitfalls:
+//  - rot0 and the first link's angle are redundant whenever nothing lies
+//    between them (the seed's case): M(q) is then only positive
+//    semi-definite, with null vector e_rot0 - e_q1. Hold rot0 at 0.
+//  - Joint limits bound the relative angle q[3 + i], not phi_i; the presets'
+//    limits assume rot0 = 0 and are documented in docs/model.md.
 #ifndef WALKOPT_PLANAR_MODEL_H_
 #define WALKOPT_PLANAR_MODEL_H_
 
@@ -31,13 +41,16 @@ struct Link {
   double mass = 0.0;           // kg, one point mass on the link axis
   double mass_position = 0.0;  // m, from the proximal joint along the link
   double inertia = 0.0;        // kg m^2, about the point mass (0: none)
+  // The proximal joint sits at the parent's proximal joint rather than at
+  // its distal end (ignored for parent -1).
+  bool attach_to_parent_proximal = false;
   // Limits of the relative joint angle q[3 + i], rad.
   double joint_min = -std::numeric_limits<double>::infinity();
   double joint_max = std::numeric_limits<double>::infinity();
   // Left/right symmetry of a gait: at t = T this link plays the role that
   // link `mirror` played at t = 0 (phi_i(0) = phi_mirror(T) + pi when
   // `mirror_reversed`, the link then being traversed the other way).
-  int mirror = -1;             // -1: the link maps to itself
+  int mirror = -1;  // -1: the link maps to itself
   bool mirror_reversed = false;
 };
 
@@ -50,18 +63,23 @@ class PlanarModel {
   PlanarModel(std::string name, std::vector<Link> links, int tip_link,
               double gravity = 9.81);
 
-  // The seed's 4-link biped with RABBIT's leg parameters (cited in
-  // docs/model.md).
+  // The seed's 4-link biped with RABBIT's leg parameters and anatomical
+  // joint limits (both cited in docs/model.md).
   static PlanarModel SeedBiped();
-  // SeedBiped plus a trunk attached at the hip.
+  // SeedBiped plus RABBIT's trunk at the hip; the swing thigh hangs from
+  // the trunk, so every joint coordinate is one of RABBIT's actuated joints
+  // and its generalized force is that motor's torque.
   static PlanarModel FiveLinkBiped();
-  // Two links hanging from P0; used by tests and examples.
+  // Two 1 m links with 1 kg at each distal end, hanging from P0; no limits.
   static PlanarModel DoublePendulum();
 
   // False, with a message naming the offending link and field, for a model
   // that algorithms cannot use (no links, > kMaxLinks, a parent that does not
   // precede its child, negative length or mass, mass off the link, ...).
   bool IsValid(std::string* error) const;
+  // IsValid(nullptr), evaluated once at construction (a model is immutable):
+  // the cheap check that the templated algorithms make on every call.
+  bool is_valid() const { return valid_; }
 
   const std::string& name() const { return name_; }
   const std::vector<Link>& links() const { return links_; }
@@ -73,11 +91,19 @@ class PlanarModel {
   double gravity() const { return gravity_; }  // m/s^2, acting along -y
   double total_mass() const;
 
+  // Index of the point (0: P0, j + 1: distal end of link j) where link i's
+  // proximal joint sits. Requires a valid model.
+  int proximal_point(int i) const;
+  // True when link `link` is `ancestor` or lies in its subtree, i.e. when the
+  // joint of `ancestor` moves `link`. Requires a valid model.
+  bool InSubtree(int link, int ancestor) const;
+
  private:
   std::string name_;
   std::vector<Link> links_;
   int tip_link_ = -1;
   double gravity_ = 9.81;
+  bool valid_ = false;
 };
 
 }  // namespace walkopt
