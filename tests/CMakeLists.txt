@@ -26,8 +26,13 @@ endforeach()
 # A user's view of the installed package: install into a scratch prefix,
 # then configure, build and run a tiny project that does
 # find_package(walkopt REQUIRED) and links walkopt::walkopt.
+if(WALKOPT_SANITIZE)
+  # A sanitized libwalkopt needs the sanitizer runtime in the executable.
+  set(WALKOPT_DOWNSTREAM_FLAGS "-fsanitize=address,undefined")
+endif()
 add_test(NAME downstream_find_package
   COMMAND ${CMAKE_COMMAND}
+    "-DDOWNSTREAM_CXX_FLAGS=${WALKOPT_DOWNSTREAM_FLAGS}"
     -DWALKOPT_BINARY_DIR=${PROJECT_BINARY_DIR}
     -DDOWNSTREAM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream

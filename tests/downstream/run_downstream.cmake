@@ -16,6 +16,7 @@ run_step(${CMAKE_COMMAND} --install "${WALKOPT_BINARY_DIR}" --prefix "${prefix}"
 run_step(${CMAKE_COMMAND} -S "${DOWNSTREAM_SOURCE_DIR}" -B "${build}"
          -DCMAKE_BUILD_TYPE=Release
          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+         "-DCMAKE_CXX_FLAGS=${DOWNSTREAM_CXX_FLAGS}"
          -DCMAKE_PREFIX_PATH=${prefix})
 run_step(${CMAKE_COMMAND} --build "${build}")
 run_step("${build}/downstream")
