@@ -1,0 +1,380 @@
+#include "report_data.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+namespace walkopt {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool Fail(std::string* error, const std::string& message) {
+  if (error != nullptr) *error = message;
+  return false;
+}
+
+// Locale-independent: a results folder reads the same everywhere.
+bool ParseNumber(std::string text, double* value) {
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\r')) {
+    text.pop_back();
+  }
+  size_t start = 0;
+  while (start < text.size() && text[start] == ' ') ++start;
+  text = text.substr(start);
+  if (text.empty() || text == "nan" || text == "-nan") {
+    *value = kNaN;
+    return true;
+  }
+  if (text == "inf" || text == "+inf") {
+    *value = std::numeric_limits<double>::infinity();
+    return true;
+  }
+  if (text == "-inf") {
+    *value = -std::numeric_limits<double>::infinity();
+    return true;
+  }
+  const char* begin = text.data() + (text[0] == '+' ? 1 : 0);
+  const char* end = text.data() + text.size();
+  const auto result = std::from_chars(begin, end, *value);
+  return result.ec == std::errc() && result.ptr == end;
+}
+
+std::vector<std::string> SplitLine(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  for (char c : line) {
+    if (c == ',') {
+      fields.push_back(field);
+      field.clear();
+    } else {
+      field += c;
+    }
+  }
+  fields.push_back(field);
+  return fields;
+}
+
+bool ReadFile(const std::string& path, std::string* text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream out;
+  out << in.rdbuf();
+  *text = out.str();
+  return !in.bad();
+}
+
+// --- JSON through yaml-cpp (JSON is YAML).
+
+double Number(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull() || !node.IsScalar()) return kNaN;
+  double value = kNaN;
+  return ParseNumber(node.Scalar(), &value) ? value : kNaN;
+}
+
+std::string Text(const YAML::Node& node) {
+  return node.IsDefined() && node.IsScalar() ? node.Scalar() : std::string();
+}
+
+bool Bool(const YAML::Node& node) { return Text(node) == "true"; }
+
+int Integer(const YAML::Node& node) {
+  const double value = Number(node);
+  return std::isfinite(value) ? static_cast<int>(value) : 0;
+}
+
+std::vector<std::pair<std::string, double>> NumberMap(const YAML::Node& node) {
+  std::vector<std::pair<std::string, double>> values;
+  if (!node.IsMap()) return values;
+  for (const auto& item : node) {
+    values.emplace_back(item.first.Scalar(), Number(item.second));
+  }
+  return values;
+}
+
+std::vector<ReportStage> ReadStages(const YAML::Node& node) {
+  std::vector<ReportStage> stages;
+  if (!node.IsSequence()) return stages;
+  for (const YAML::Node& item : node) {
+    ReportStage stage;
+    stage.contact_sharpness = Number(item["contact_sharpness"]);
+    stage.sliding_sharpness = Number(item["sliding_sharpness"]);
+    const YAML::Node summary = item["summary"];
+    stage.termination_type = Text(summary["termination_type"]);
+    stage.num_iterations = Integer(summary["num_iterations"]);
+    const YAML::Node iterations = summary["iterations"];
+    if (iterations.IsSequence()) {
+      for (const YAML::Node& it : iterations) {
+        ReportIteration row;
+        row.iteration = Integer(it["iteration"]);
+        row.objective = Number(it["objective"]);
+        row.primal_infeasibility = Number(it["primal_infeasibility"]);
+        row.dual_infeasibility = Number(it["dual_infeasibility"]);
+        stage.iterations.push_back(row);
+      }
+    }
+    stages.push_back(stage);
+  }
+  return stages;
+}
+
+bool ReadModel(const YAML::Node& model, CaseReportData* data,
+               std::string* error) {
+  if (!model.IsMap() || !model["links"].IsSequence()) {
+    return Fail(error, "solution.json: no config.model.links");
+  }
+  data->model_name = Text(model["name"]);
+  data->gravity = Number(model["gravity"]);
+  const std::string tip = Text(model["tip_link"]);
+  for (const YAML::Node& item : model["links"]) {
+    ReportLink link;
+    link.name = Text(item["name"]);
+    const std::string parent = Text(item["parent"]);
+    link.parent = -2;
+    if (parent == "root") link.parent = -1;
+    for (size_t j = 0; j < data->links.size(); ++j) {
+      if (data->links[j].name == parent) link.parent = static_cast<int>(j);
+    }
+    if (link.parent == -2) {
+      return Fail(error, "solution.json: link '" + link.name + "': parent '" +
+                             parent + "' is neither root nor an earlier link");
+    }
+    link.length = Number(item["length"]);
+    link.mass = Number(item["mass"]);
+    link.mass_position = Number(item["mass_position"]);
+    link.attach_to_parent_proximal = Bool(item["attach_to_parent_proximal"]);
+    if (!std::isfinite(link.length) || link.length < 0.0) {
+      return Fail(error, "solution.json: link '" + link.name +
+                             "': length is not a number >= 0");
+    }
+    if (link.name == tip) data->tip_link = static_cast<int>(data->links.size());
+    data->links.push_back(link);
+  }
+  if (data->links.empty())
+    return Fail(error, "solution.json: model has no links");
+  if (data->tip_link < 0) {
+    return Fail(error, "solution.json: tip_link '" + tip + "' is not a link");
+  }
+  return true;
+}
+
+bool ReadSolution(const std::string& path, CaseReportData* data,
+                  std::string* error) {
+  std::string text;
+  if (!ReadFile(path, &text)) return Fail(error, "cannot read " + path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return Fail(error, "solution.json: not valid JSON (" + e.msg + ")");
+  }
+  if (!root.IsMap()) return Fail(error, "solution.json: not a JSON object");
+  const YAML::Node summary = root["summary"];
+  if (!summary.IsMap()) return Fail(error, "solution.json: no summary");
+  data->status = Text(root["termination_type"]);
+  if (data->status.empty()) data->status = Text(summary["status"]);
+  data->message = Text(root["message"]);
+  data->converged = Bool(root["converged"]);
+  data->period = Number(summary["period"]);
+  data->sl_guess = Number(summary["sl_guess"]);
+  data->sl_lower = Number(summary["sl_lower"]);
+  data->sl = Number(summary["sl"]);
+  data->speed = Number(summary["speed"]);
+  data->tc = Number(summary["tc"]);
+  data->tc_percent = Number(summary["tc_percent"]);
+  data->f0 = Number(summary["f0"]);
+  data->cot = Number(summary["cot"]);
+  data->iterations = Integer(summary["iterations"]);
+  data->solve_seconds = Number(summary["solve_seconds"]);
+  data->max_violation = Number(summary["max_violation"]);
+  data->total_mass = Number(root["total_mass"]);
+  data->violations = NumberMap(root["violations"]);
+  data->swept = NumberMap(summary["swept"]);
+  data->stages = ReadStages(root["stages"]);
+  const YAML::Node config = root["config"];
+  if (!config.IsMap()) return Fail(error, "solution.json: no config");
+  data->clearance_height = Number(config["task"]["clearance_height"]);
+  data->contact_threshold = Number(config["contact"]["contact_threshold"]);
+  if (!(data->period > 0.0)) {
+    return Fail(error, "solution.json: summary.period is not a number > 0");
+  }
+  return ReadModel(config["model"], data, error);
+}
+
+bool ReadTable(const std::string& dir, const std::string& name,
+               const std::vector<std::string>& required, CsvTable* table,
+               std::string* error) {
+  std::string text;
+  const std::string path = (fs::path(dir) / name).string();
+  if (!ReadFile(path, &text)) return Fail(error, "cannot read " + path);
+  if (!ParseCsv(text, name, table, error)) return false;
+  for (const std::string& column : required) {
+    if (table->Find(column) < 0) {
+      return Fail(error, name + ": no column '" + column + "'");
+    }
+  }
+  if (table->rows.size() < 2) {
+    return Fail(error, name + ": fewer than two time samples");
+  }
+  return true;
+}
+
+std::vector<std::string> RequiredColumns(const CaseReportData& data) {
+  std::vector<std::string> names = {"x0", "y0", "rot0"};
+  for (const ReportLink& link : data.links) names.push_back(link.name);
+  std::vector<std::string> columns = {"t"};
+  for (const char* prefix : {"q_", "tau_"}) {
+    for (const std::string& name : names) columns.push_back(prefix + name);
+  }
+  for (const char* name :
+       {"lambda_x", "lambda_y", "foot_x", "foot_y", "clearance"}) {
+    columns.push_back(name);
+  }
+  return columns;
+}
+
+}  // namespace
+
+int CsvTable::Find(const std::string& name) const {
+  for (size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::vector<double> CsvTable::Column(const std::string& name) const {
+  const int index = Find(name);
+  std::vector<double> values;
+  if (index < 0) return values;
+  values.reserve(rows.size());
+  for (const std::vector<double>& row : rows) values.push_back(row[index]);
+  return values;
+}
+
+bool ParseCsv(const std::string& text, const std::string& name, CsvTable* table,
+              std::string* error) {
+  *table = CsvTable();
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::vector<std::string> fields = SplitLine(line);
+    const std::string where = name + ":" + std::to_string(number) + ": ";
+    if (table->columns.empty()) {
+      std::set<std::string> seen;
+      for (const std::string& field : fields) {
+        if (field.empty()) return Fail(error, where + "empty column name");
+        if (!seen.insert(field).second) {
+          return Fail(error, where + "duplicate column '" + field + "'");
+        }
+      }
+      table->columns = fields;
+      continue;
+    }
+    if (fields.size() != table->columns.size()) {
+      return Fail(error, where + std::to_string(fields.size()) +
+                             " fields, the header has " +
+                             std::to_string(table->columns.size()));
+    }
+    std::vector<double> row(fields.size());
+    for (size_t i = 0; i < fields.size(); ++i) {
+      if (!ParseNumber(fields[i], &row[i])) {
+        return Fail(error, where + "column '" + table->columns[i] +
+                               "': not a number: '" + fields[i].substr(0, 40) +
+                               "'");
+      }
+    }
+    table->rows.push_back(std::move(row));
+  }
+  if (table->columns.empty()) return Fail(error, name + ": no header line");
+  return true;
+}
+
+bool ReadCaseReportData(const std::string& case_dir, const std::string& id,
+                        CaseReportData* data) {
+  *data = CaseReportData();
+  data->id = id;
+  std::error_code code;
+  if (!fs::exists(fs::path(case_dir) / "solution.json", code)) {
+    data->problem = "not finished (no solution.json)";
+    return false;
+  }
+  std::string error;
+  if (!ReadSolution((fs::path(case_dir) / "solution.json").string(), data,
+                    &error)) {
+    data->problem = error;
+    return false;
+  }
+  const std::vector<std::string> required = RequiredColumns(*data);
+  if (!ReadTable(case_dir, "trajectory.csv", required, &data->trajectory,
+                 &error) ||
+      !ReadTable(case_dir, "nodes.csv", required, &data->nodes, &error)) {
+    data->problem = error;
+    return false;
+  }
+  data->available = true;
+  return true;
+}
+
+bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
+                         std::string* error) {
+  *study = StudyReportData();
+  const std::string path = (fs::path(run_dir) / "study.json").string();
+  std::error_code code;
+  if (!fs::is_directory(run_dir, code)) {
+    return Fail(error, "'" + run_dir + "' is not a folder");
+  }
+  std::string text;
+  if (!ReadFile(path, &text)) {
+    return Fail(error, "'" + run_dir +
+                           "' is not a results folder: cannot read study.json");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return Fail(error, path + ": not valid JSON (" + e.msg + ")");
+  }
+  if (!root.IsMap() || !root["cases"].IsSequence()) {
+    return Fail(error, path + ": no list of cases");
+  }
+  study->name = Text(root["study"]);
+  study->source = Text(root["source"]);
+  std::set<std::string> in_shard;
+  const YAML::Node shard = root["shard_cases"];
+  if (shard.IsSequence()) {
+    for (const YAML::Node& id : shard) in_shard.insert(Text(id));
+  }
+  std::set<std::string> seen;
+  for (const YAML::Node& node : root["cases"]) {
+    const std::string id = Text(node);
+    // Ids become folder names and HTML ids: refuse anything that could
+    // leave the results folder.
+    if (id.empty() || id.find('/') != std::string::npos || id == "." ||
+        id == ".." || !seen.insert(id).second) {
+      return Fail(error, path + ": bad or duplicate case id '" + id + "'");
+    }
+    CaseReportData data;
+    const std::string dir = (fs::path(run_dir) / "cases" / id).string();
+    if (!ReadCaseReportData(dir, id, &data) && shard.IsSequence() &&
+        in_shard.count(id) == 0 && !fs::exists(dir, code)) {
+      data.problem = "in another shard of the study (walkopt merge)";
+    }
+    study->cases.push_back(std::move(data));
+  }
+  return true;
+}
+
+}  // namespace walkopt

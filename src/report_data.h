@@ -1,0 +1,112 @@
+// Reading a results folder (docs/results.md) for the report: only the files
+// `walkopt run` wrote, never a solver object, so `walkopt report DIR`
+// redraws a report without solving again.
+//
+//   StudyReportData study;
+//   std::string error;
+//   if (!ReadStudyReportData("results/table1", &study, &error)) ...
+//   for (const CaseReportData& c : study.cases)
+//     if (c.available) ... c.trajectory.Column("lambda_y") ...
+//
+// A case that is missing or unreadable does not fail the study: it is kept
+// with available = false and the reason in `problem`, so the report can say
+// so. Only a folder without a readable study.json is an error.
+#ifndef WALKOPT_REPORT_DATA_H_
+#define WALKOPT_REPORT_DATA_H_
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace walkopt {
+
+// A numeric CSV table with a header line; "nan", "inf", "-inf" and empty
+// fields read as NaN/Inf/NaN.
+struct CsvTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+
+  // Index of a column, -1 when absent.
+  int Find(const std::string& name) const;
+  // The values of a column; empty when absent.
+  std::vector<double> Column(const std::string& name) const;
+};
+
+// False with "<name>:<line>: reason" for a file that is not such a table
+// (no header, a duplicate column, a row of the wrong length, a field that
+// is not a number).
+bool ParseCsv(const std::string& text, const std::string& name, CsvTable* table,
+              std::string* error);
+
+// A link of the resolved model, as far as drawing needs it.
+struct ReportLink {
+  std::string name;
+  int parent = -1;  // index of the parent link, -1: the stance ankle P0
+  double length = 0.0;
+  double mass = 0.0;
+  double mass_position = 0.0;
+  // Not yet written by results_writer.cc (see docs/report.md); read when
+  // present so that a trunk model's swing thigh starts at the hip.
+  bool attach_to_parent_proximal = false;
+};
+
+struct ReportIteration {
+  int iteration = 0;
+  double objective = 0.0;
+  double primal_infeasibility = 0.0;
+  double dual_infeasibility = 0.0;
+};
+
+struct ReportStage {
+  double contact_sharpness = 0.0;  // a
+  double sliding_sharpness = 0.0;  // b
+  std::string termination_type;
+  int num_iterations = 0;
+  std::vector<ReportIteration> iterations;
+};
+
+struct CaseReportData {
+  std::string id;
+  bool available = false;
+  std::string problem;  // why not available
+
+  // solution.json
+  std::string status;  // termination type
+  std::string message;
+  bool converged = false;
+  double period = 0.0, sl_guess = 0.0, sl_lower = 0.0, sl = 0.0, speed = 0.0;
+  double tc = 0.0, tc_percent = 0.0, f0 = 0.0, cot = 0.0;
+  double max_violation = 0.0, total_mass = 0.0, solve_seconds = 0.0;
+  int iterations = 0;
+  std::vector<std::pair<std::string, double>> violations;
+  std::vector<std::pair<std::string, double>> swept;
+  std::vector<ReportStage> stages;
+
+  // config: the model and the figures' parameters
+  std::string model_name;
+  double gravity = 9.81;
+  std::vector<ReportLink> links;
+  int tip_link = -1;
+  double clearance_height = 0.0;
+  double contact_threshold = 0.1;
+
+  // trajectory.csv (fine grid) and nodes.csv (optimization nodes)
+  CsvTable trajectory, nodes;
+};
+
+struct StudyReportData {
+  std::string name;
+  std::string source;
+  std::vector<CaseReportData> cases;  // in study order
+};
+
+bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
+                         std::string* error);
+
+// Reads one case folder (cases/<id>); false with the reason in `problem`.
+bool ReadCaseReportData(const std::string& case_dir, const std::string& id,
+                        CaseReportData* data);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_REPORT_DATA_H_

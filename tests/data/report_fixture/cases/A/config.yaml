@@ -1,0 +1,4 @@
+# fixture case A
+name: table1
+cases:
+  - id: A

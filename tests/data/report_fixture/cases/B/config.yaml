@@ -1,0 +1,4 @@
+# fixture case B
+name: table1
+cases:
+  - id: B
