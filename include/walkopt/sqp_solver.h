@@ -6,6 +6,23 @@
 //   walkopt::SolverSummary summary;
 //   solver.Solve(&nlp, walkopt::WarmStart(), &summary);
 //   std::cout << summary.FullReport();
+//
+// Each major iteration solves one convex QP subproblem on a regularized,
+// quasi-definite KKT system factorized by sparse LDL' (CHOLMOD), globalized
+// by an l1 merit function with backtracking and a second-order correction.
+// The QP is elastic (l1 penalty on the linearized constraints), so it is
+// always feasible: rank-deficient or inconsistent linearizations do not stop
+// the solver, and a stationary point of the infeasibility is reported as
+// kLocallyInfeasible.
+//
+// Pitfalls:
+// - Options are in the scaled problem's units except the tolerances on
+//   constraint violation, which are unscaled (as IPOPT's constr_viol_tol).
+// - The quasi-Newton Hessian is a dense damped BFGS matrix only up to
+//   dense_bfgs_max_variables; above that it is a diagonal damped BFGS, much
+//   weaker: provide exact second derivatives for large problems.
+// - The solver is deterministic: the same NLP, options and start give
+//   bitwise the same iterates. It is not thread-safe on one Nlp object.
 #ifndef WALKOPT_SQP_SOLVER_H_
 #define WALKOPT_SQP_SOLVER_H_
 
@@ -30,12 +47,60 @@ class SqpSolver {
     double max_seconds = 3600.0;
     bool verbose = false;
     std::ostream* log = nullptr;
-    // SQP-specific options follow (documented defaults).
+
+    // --- Termination -----------------------------------------------------
+    // "Acceptable" needs acceptable_tolerance (stationarity, complementarity)
+    // and acceptable_constraint_tolerance (violation) to hold for this many
+    // consecutive iterations, or at a point where the line search fails.
+    int acceptable_iterations = 15;
+    double acceptable_constraint_tolerance = 1e-6;
+    // kDiverging when max|x| exceeds diverging_threshold (IPOPT's
+    // diverging_iterates_tol), or when the objective goes below
+    // -unbounded_objective at a point feasible to the acceptable
+    // constraint tolerance (SNOPT's "unbounded objective value").
+    double diverging_threshold = 1e20;
+    double unbounded_objective = 1e15;
+
+    // --- Scaling (as IPOPT's gradient-based default) -----------------------
+    // Objective and each constraint are scaled at the starting point so
+    // that their gradients have max-norm at most scaling_max_gradient.
+    bool scaling = true;
+    double scaling_max_gradient = 100.0;
+
+    // --- QP subproblem (primal-dual interior point, Mehrotra) -------------
+    int qp_max_iterations = 200;
+    double qp_tolerance = 1e-11;  // relative KKT residual of the QP
+    // Solve an equality-constrained QP on the previous active set first and
+    // keep it when it is optimal for the full QP (one factorization).
+    bool qp_active_set_shortcut = true;
+
+    // --- Elastic l1 penalty and merit function ----------------------------
+    double initial_penalty = 10.0;  // rho, scaled units
+    double max_penalty = 1e8;       // beyond it: locally infeasible
+    double armijo = 1e-4;           // sufficient decrease of the merit
+    double min_step_length = 1e-12;
+    // The first trial step moves x by at most this times (1 + max|x|) in
+    // the max-norm (SNOPT's "major step limit"): guards against the huge
+    // steps of a nearly singular model far from a solution.
+    double max_relative_step = 2.0;
+    bool second_order_correction = true;
+
+    // --- Regularization of the KKT matrix (IPOPT's scheme) ----------------
+    double first_hessian_regularization = 1e-4;
+    double min_hessian_regularization = 1e-20;
+    double max_hessian_regularization = 1e20;
+    // delta_c on the constraint block; its effect vanishes at convergence
+    // because the KKT systems are solved for the multiplier step.
+    double constraint_regularization = 1e-8;
+
+    // --- Quasi-Newton ------------------------------------------------------
+    int dense_bfgs_max_variables = 500;
 
     bool IsValid(std::string* error) const;
   };
 
-  explicit SqpSolver(Options options = Options());
+  SqpSolver();
+  explicit SqpSolver(Options options);
 
   // Returns IsSuccess(summary->termination_type); never throws for a failed
   // optimization.

@@ -1,0 +1,389 @@
+// walkopt: an Nlp built from templated functors, with exact first and second
+// derivatives by automatic differentiation (ceres::Jet).
+//
+// A problem is a list of variables, objective terms and constraint blocks.
+// Each term or block is a functor over a short, fixed list of variables; its
+// derivatives are taken with Jets over those inputs only, so a large sparse
+// NLP (a trajectory with thousands of nodes) is many small dense blocks.
+// HS071 in full:
+//
+//   struct Hs071Objective {
+//     template <class T>
+//     bool operator()(const T* x, T* f) const {
+//       f[0] = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
+//       return true;
+//     }
+//   };
+//   struct Hs071Constraints {
+//     template <class T>
+//     bool operator()(const T* x, T* c) const {
+//       c[0] = x[0] * x[1] * x[2] * x[3];
+//       c[1] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3];
+//       return true;
+//     }
+//   };
+//
+//   const double inf = std::numeric_limits<double>::infinity();
+//   walkopt::AutoDiffNlp nlp;
+//   // lower, upper, start; returns the index of the first variable (0).
+//   const int x = nlp.AddVariables({1, 1, 1, 1}, {5, 5, 5, 5}, {1, 5, 5, 1});
+//   nlp.AddObjectiveTerm<4>(Hs071Objective(), {x, x + 1, x + 2, x + 3});
+//   nlp.AddConstraintBlock<4, 2>("hs071", Hs071Constraints(),
+//                                {x, x + 1, x + 2, x + 3},
+//                                {25, 40}, {inf, 40});
+//   walkopt::SolveNlp(&nlp, options, walkopt::WarmStart(), &summary);
+//
+// Functors.
+// - A constraint block's functor has
+//     template <class T> bool operator()(const T* inputs, T* outputs) const;
+//   inputs[k] is variable input_indices[k]; it writes kNumOutputs outputs.
+//   An objective term has the same form with one output, summed into f.
+//   Return false when the functor cannot evaluate (outside its domain); the
+//   NLP's Eval* then return false and solvers backtrack. Outputs that are not
+//   finite are treated the same way.
+// - T is double, ceres::Jet<double, kNumInputs> and
+//   ceres::Jet<ceres::Jet<double, kNumInputs>, kNumInputs> (for the Hessian),
+//   so write the functor entirely in T, with every double constant or model
+//   parameter converted by Constant<T>: `Constant<T>(2.0) * x[0]`. Neither
+//   `2.0 * x[0]` nor `T(2.0)` compiles for the nested Jet in Ceres 2.1 (its
+//   constructor takes the inner Jet, and its operators do not mix in
+//   doubles). Call math functions unqualified after `using std::sin;` (and
+//   abs, sqrt, ...), so that argument-dependent lookup finds Ceres' Jet
+//   overloads; never std::fabs. A generic lambda
+//   `[](const auto* x, auto* y) {...}` works as a functor too.
+// - Functors are copied into the NLP and must be const-callable and
+//   side-effect free: they are evaluated many times, in any order.
+//
+// Structure. Each block contributes a dense kNumOutputs x kNumInputs
+// Jacobian block and a dense lower triangle over its inputs to the Hessian
+// of the Lagrangian. Finalize() builds both triplet patterns once (Hessian
+// entries shared by several blocks merged into one slot); evaluations then
+// only write values into those fixed slots. An input index may appear more
+// than once in a block (its columns are merged). Finalize() is called
+// automatically by the first Nlp query, and no variable or block can be
+// added after it.
+//
+// Cost. Values cost one double evaluation of every functor; the Jacobian one
+// evaluation with Jet<double, kNumInputs>; the Hessian one evaluation with
+// nested Jets, for every block with a nonzero multiplier. The nested Jet
+// costs about kNumInputs times the Jacobian (measured: a block of 19 inputs
+// and 15 outputs with ~300 operations takes ~2 us for values, ~10 us for
+// its Jacobian, ~360 us for its Hessian). Evaluations do not allocate: scratch
+// is sized at Finalize() (nested-Jet scratch once per thread and block size).
+// f, the gradient, c and the Jacobian are cached at the last point, so asking
+// for f after the gradient at the same x (or c after the Jacobian) is free.
+//
+// Errors. Building with bad arguments (an index out of range, sizes that do
+// not match the template arguments, lower > upper, a NaN bound) throws
+// std::invalid_argument with a message naming the block; adding after
+// Finalize() throws std::logic_error. Evaluation itself never throws; an
+// exception thrown by a functor passes through (SolveNlp and the solvers
+// report it as kEvaluationError).
+//
+// Pitfalls.
+// - sqrt(x) at x = 0 has an infinite derivative (a non-finite Jacobian, so
+//   the evaluation fails); smooth it (sqrt(x*x + eps)) in functors.
+// - A nested Jet over 40 inputs is 41*41 doubles (13 kB): keep functors'
+//   temporaries few and avoid deep recursion when kNumInputs is large.
+// - The NLP is not thread-safe: one solver at a time.
+// - Model parameters used inside functors (lengths, masses) must be
+//   converted with Constant<T> too, so templated model code called from a
+//   functor must do the same.
+#ifndef WALKOPT_AUTODIFF_NLP_H_
+#define WALKOPT_AUTODIFF_NLP_H_
+
+#include <ceres/jet.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "walkopt/nlp.h"
+#include "walkopt/scalar.h"
+
+namespace walkopt {
+
+namespace internal {
+
+// A functor over its gathered inputs, type-erased so that AutoDiffNlp's
+// assembly (in autodiff_nlp.cc) is ordinary, non-template code.
+class AutoDiffBlock {
+ public:
+  virtual ~AutoDiffBlock() = default;
+  virtual int num_inputs() const = 0;
+  virtual int num_outputs() const = 0;
+  // All three return false when the functor fails or a result is not
+  // finite. `inputs` has num_inputs() values.
+  virtual bool Evaluate(const double* inputs, double* outputs) const = 0;
+  // jacobian: row-major num_outputs() x num_inputs().
+  virtual bool EvaluateJacobian(const double* inputs, double* outputs,
+                                double* jacobian) const = 0;
+  // hessian: the lower triangle (i >= j) of sum_r weights[r] * d2 y_r / du2,
+  // packed row by row: entry (i, j) at i * (i + 1) / 2 + j. Outputs with a
+  // zero weight are skipped, even if they are not finite.
+  virtual bool EvaluateHessian(const double* inputs, const double* weights,
+                               double* hessian) const = 0;
+};
+
+// Per-thread nested-Jet inputs and outputs, shared by every block of the
+// same size: they are large (kNumInputs^2 doubles each) and would otherwise
+// sit on the stack or be allocated per evaluation.
+template <int kNumInputs, int kNumOutputs>
+struct NestedJetScratch {
+  using Inner = ceres::Jet<double, kNumInputs>;
+  using Outer = ceres::Jet<Inner, kNumInputs>;
+  std::vector<Outer> inputs = std::vector<Outer>(kNumInputs);
+  std::vector<Outer> outputs = std::vector<Outer>(kNumOutputs);
+
+  static NestedJetScratch& ForThisThread() {
+    static thread_local NestedJetScratch scratch;
+    return scratch;
+  }
+};
+
+inline bool AllFinite(const double* values, int count) {
+  for (int i = 0; i < count; ++i) {
+    if (!std::isfinite(values[i])) return false;
+  }
+  return true;
+}
+
+template <int kNumInputs, int kNumOutputs, class Functor>
+class AutoDiffBlockImpl final : public AutoDiffBlock {
+  static_assert(kNumInputs > 0, "a block needs at least one input");
+  static_assert(kNumOutputs > 0, "a block needs at least one output");
+
+ public:
+  explicit AutoDiffBlockImpl(Functor functor) : functor_(std::move(functor)) {}
+
+  int num_inputs() const override { return kNumInputs; }
+  int num_outputs() const override { return kNumOutputs; }
+
+  bool Evaluate(const double* inputs, double* outputs) const override {
+    return functor_(inputs, outputs) && AllFinite(outputs, kNumOutputs);
+  }
+
+  bool EvaluateJacobian(const double* inputs, double* outputs,
+                        double* jacobian) const override {
+    using Jet = ceres::Jet<double, kNumInputs>;
+    std::array<Jet, kNumInputs> u;
+    std::array<Jet, kNumOutputs> y;
+    for (int k = 0; k < kNumInputs; ++k) u[k] = Jet(inputs[k], k);
+    if (!functor_(u.data(), y.data())) return false;
+    for (int r = 0; r < kNumOutputs; ++r) {
+      outputs[r] = y[r].a;
+      for (int k = 0; k < kNumInputs; ++k) {
+        jacobian[r * kNumInputs + k] = y[r].v[k];
+      }
+    }
+    return AllFinite(outputs, kNumOutputs) &&
+           AllFinite(jacobian, kNumOutputs * kNumInputs);
+  }
+
+  bool EvaluateHessian(const double* inputs, const double* weights,
+                       double* hessian) const override {
+    using Scratch = NestedJetScratch<kNumInputs, kNumOutputs>;
+    using Inner = typename Scratch::Inner;
+    using Outer = typename Scratch::Outer;
+    Scratch& s = Scratch::ForThisThread();
+    // Outer derivative k of the inner derivative k' is d2/du_k du_k'.
+    for (int k = 0; k < kNumInputs; ++k) {
+      s.inputs[k] = Outer(Inner(inputs[k], k), k);
+    }
+    if (!functor_(s.inputs.data(), s.outputs.data())) return false;
+    // A non-finite value makes the point unusable even where its second
+    // derivatives happen to be finite (a NaN constant has none).
+    for (int r = 0; r < kNumOutputs; ++r) {
+      if (weights[r] != 0.0 && !std::isfinite(s.outputs[r].a.a)) return false;
+    }
+    int p = 0;
+    for (int i = 0; i < kNumInputs; ++i) {
+      for (int j = 0; j <= i; ++j, ++p) {
+        double h = 0.0;
+        for (int r = 0; r < kNumOutputs; ++r) {
+          if (weights[r] != 0.0) h += weights[r] * s.outputs[r].v[i].v[j];
+        }
+        hessian[p] = h;
+      }
+    }
+    return AllFinite(hessian, kNumInputs * (kNumInputs + 1) / 2);
+  }
+
+ private:
+  Functor functor_;
+};
+
+}  // namespace internal
+
+class AutoDiffNlp : public Nlp {
+ public:
+  AutoDiffNlp();
+  ~AutoDiffNlp() override;
+  AutoDiffNlp(const AutoDiffNlp&) = delete;
+  AutoDiffNlp& operator=(const AutoDiffNlp&) = delete;
+
+  // ---- Building -----------------------------------------------------------
+
+  // Appends `count` variables with the same bounds and starting value and
+  // returns the index of the first; the others follow contiguously. `name`
+  // is reported as "name[k]" (or "name" for a single variable). Bounds may
+  // be +-infinity; the start may lie outside them (solvers project it).
+  int AddVariables(int count, double lower, double upper, double start,
+                   const std::string& name = "x");
+  // The same with one bound and start per variable (equal sizes).
+  int AddVariables(const std::vector<double>& lower,
+                   const std::vector<double>& upper,
+                   const std::vector<double>& start,
+                   const std::string& name = "x");
+  // Changes one variable after it was added (also after Finalize()).
+  void SetStartingPoint(int index, double value);
+  void SetVariableBounds(int index, double lower, double upper);
+
+  // Appends kNumOutputs constraints lower[r] <= y_r(u) <= upper[r], where
+  // u_k = x[input_indices[k]] and y = functor(u) (see the header comment),
+  // and returns the index of the first constraint row; the block's rows
+  // follow contiguously. `family` names the rows in reports ("dynamics").
+  template <int kNumInputs, int kNumOutputs, class Functor>
+  int AddConstraintBlock(const std::string& family, Functor functor,
+                         std::vector<int> input_indices,
+                         std::vector<double> lower, std::vector<double> upper) {
+    return AddBlock(
+        family,
+        std::make_unique<
+            internal::AutoDiffBlockImpl<kNumInputs, kNumOutputs, Functor>>(
+            std::move(functor)),
+        std::move(input_indices), std::move(lower), std::move(upper));
+  }
+
+  // Adds functor(u) to the objective, u_k = x[input_indices[k]]; the
+  // functor writes one value. Terms are summed; with none, f = 0.
+  template <int kNumInputs, class Functor>
+  void AddObjectiveTerm(Functor functor, std::vector<int> input_indices) {
+    AddTerm(
+        std::make_unique<internal::AutoDiffBlockImpl<kNumInputs, 1, Functor>>(
+            std::move(functor)),
+        std::move(input_indices));
+  }
+
+  // Builds the Jacobian and Hessian patterns and the scratch space.
+  // Idempotent; called by the first Nlp query if not called before.
+  void Finalize() { EnsureFinalized(); }
+  bool is_finalized() const { return finalized_; }
+
+  int num_constraint_blocks() const { return static_cast<int>(blocks_.size()); }
+  int num_objective_terms() const { return static_cast<int>(terms_.size()); }
+
+  // ---- Nlp ----------------------------------------------------------------
+
+  int num_variables() const override {
+    return static_cast<int>(x_lower_.size());
+  }
+  int num_constraints() const override {
+    return static_cast<int>(c_lower_.size());
+  }
+  void GetBounds(double* x_lower, double* x_upper, double* c_lower,
+                 double* c_upper) const override;
+  void GetStartingPoint(double* x) const override;
+
+  bool EvalObjective(const double* x, double* f) override;
+  bool EvalGradient(const double* x, double* gradient) override;
+  bool EvalConstraints(const double* x, double* c) override;
+
+  int num_jacobian_nonzeros() const override;
+  void GetJacobianStructure(int* rows, int* cols) const override;
+  bool EvalJacobian(const double* x, double* values) override;
+
+  bool has_hessian() const override { return true; }
+  int num_hessian_nonzeros() const override;
+  void GetHessianStructure(int* rows, int* cols) const override;
+  bool EvalHessian(const double* x, double objective_factor,
+                   const double* multipliers, double* values) override;
+
+  std::string constraint_family(int i) const override;
+  std::string variable_name(int j) const override;
+
+ private:
+  // A constraint block or objective term with its place in the NLP.
+  struct Block {
+    std::unique_ptr<internal::AutoDiffBlock> function;
+    std::vector<int> inputs;
+    int first_row = 0;  // constraint blocks only
+  };
+
+  // Where a block's derivatives go, filled by Finalize(). The Jacobian block
+  // occupies the block's rows times num_unique_inputs columns from
+  // jacobian_offset on, row-major; unique_position[k] is input k's column
+  // among them (inputs may repeat).
+  struct BlockLayout {
+    std::vector<int> unique_position;
+    int num_unique_inputs = 0;
+    int jacobian_offset = 0;
+    // Slot of local Hessian entry (i, j), i >= j, in packed order.
+    std::vector<int> hessian_slots;
+  };
+
+  // One contiguous range of variables added together.
+  struct VariableSet {
+    int first = 0;
+    int count = 0;
+    std::string name;
+  };
+
+  // A cached evaluation: `values` hold at point `x` when `valid`.
+  struct Cache {
+    std::vector<double> x;
+    std::vector<double> values;
+    bool valid = false;
+  };
+
+  int AddBlock(const std::string& family,
+               std::unique_ptr<internal::AutoDiffBlock> function,
+               std::vector<int> inputs, std::vector<double> lower,
+               std::vector<double> upper);
+  void AddTerm(std::unique_ptr<internal::AutoDiffBlock> function,
+               std::vector<int> inputs);
+  void CheckInputs(const std::string& what, const internal::AutoDiffBlock& f,
+                   const std::vector<int>& inputs) const;
+  void CheckNotFinalized(const char* what) const;
+  void EnsureFinalized() const;
+  void BuildJacobianPattern() const;
+  void BuildHessianPattern() const;
+  void SizeScratch() const;
+
+  const double* Gather(const Block& block, const double* x);
+  bool ComputeObjective(const double* x, double* f);
+  bool ComputeObjectiveAndGradient(const double* x, double* f,
+                                   double* gradient);
+  bool ComputeConstraints(const double* x, double* c);
+  bool ComputeConstraintsAndJacobian(const double* x, double* c,
+                                     double* values);
+  bool Cached(const Cache& cache, const double* x) const;
+  void Store(Cache* cache, const double* x, const double* values, int count);
+
+  std::vector<double> x_lower_, x_upper_, x_start_;
+  std::vector<VariableSet> variable_sets_;
+  std::vector<double> c_lower_, c_upper_;
+  std::vector<int> row_family_;  // index into families_, per constraint row
+  std::vector<std::string> families_;
+  std::vector<Block> blocks_;  // constraint blocks, in row order
+  std::vector<Block> terms_;   // objective terms
+
+  // Patterns, layouts and scratch, built once by Finalize(). They are
+  // mutable because the const Nlp queries finalize lazily.
+  mutable bool finalized_ = false;
+  mutable std::vector<int> jacobian_rows_, jacobian_cols_;
+  mutable std::vector<int> hessian_rows_, hessian_cols_;
+  mutable std::vector<BlockLayout> block_layouts_, term_layouts_;
+  mutable std::vector<double> local_inputs_, local_outputs_, local_jacobian_,
+      local_hessian_;
+
+  Cache objective_cache_, gradient_cache_, constraint_cache_, jacobian_cache_;
+};
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_AUTODIFF_NLP_H_

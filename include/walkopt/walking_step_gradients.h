@@ -1,0 +1,54 @@
+// walkopt: checks the exact derivatives of a walking-step problem against
+// central finite differences, family by family (`walkopt check-gradients`).
+//
+//   walkopt::GradientCheckReport report;
+//   walkopt::CheckWalkingStepGradients(options, {}, &report);
+//   for (const auto& f : report.families)
+//     std::cout << f.family << " " << f.max_relative_error << "\n";
+//
+// The points are the automatic initial guess and `num_random_points`
+// perturbations of it (control points +-0.05 rad, forces up to the body
+// weight, sl within 10 %). The error of a row is the largest difference
+// between its Jet derivative and the central difference, relative to the
+// row's largest entry (at least 1); expect about 1e-7 for the sharp default
+// contact terms with the default step. The problem is built with the
+// configured final smoothing (contact.contact_sharpness and
+// sliding_sharpness), the stiffest the solver sees.
+#ifndef WALKOPT_WALKING_STEP_GRADIENTS_H_
+#define WALKOPT_WALKING_STEP_GRADIENTS_H_
+
+#include <string>
+#include <vector>
+
+#include "walkopt/walking_step_options.h"
+
+namespace walkopt {
+
+struct GradientCheckOptions {
+  int num_random_points = 3;   // besides the initial guess (>= 0)
+  unsigned int seed = 1;       // of the random points
+  double relative_step = 1e-6; // h_j = relative_step * max(1, |x_j|)
+};
+
+struct GradientFamilyError {
+  std::string family;  // a constraint family, or "objective"
+  double max_relative_error = 0.0;
+  int worst_point = 0;      // 0: the initial guess, k: random point k
+  std::string worst_entry;  // "row 12, x[3] (control_point[3])"
+};
+
+struct GradientCheckReport {
+  int num_points = 0;
+  std::string message;  // why the check could not run
+  std::vector<GradientFamilyError> families;
+};
+
+// False, with report->message set, when the problem cannot be built
+// (invalid options) or evaluated.
+bool CheckWalkingStepGradients(const WalkingStepOptions& options,
+                               const GradientCheckOptions& check,
+                               GradientCheckReport* report);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_WALKING_STEP_GRADIENTS_H_

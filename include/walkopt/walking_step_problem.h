@@ -1,0 +1,111 @@
+// walkopt: the seed's walking-step NLP, transcribed onto AutoDiffNlp.
+//
+// Most users call SolveWalkingStep (walking_step.h), which builds this
+// problem once per continuation stage. Use the class directly to hand the
+// very same NLP object to several solvers (benchmarks), to check its
+// derivatives, or to evaluate a decision vector:
+//
+//   walkopt::WalkingStepOptions options;
+//   std::string error;
+//   if (!options.IsValid(&error)) ...
+//   walkopt::WalkingStepProblem problem(options,
+//                                       options.contact.contact_sharpness,
+//                                       options.contact.sliding_sharpness);
+//   std::vector<double> x = problem.InitialGuess();
+//   walkopt::SolverSummary summary;
+//   walkopt::SolveNlp(&problem.nlp(), options.solver, {x, {}, {}}, &summary);
+//   walkopt::TrajectorySample s = problem.Sample(summary.x, 0.25);
+//
+// Decision vector (docs/formulation.md): the B-spline control points of the
+// biped's n joint angles q[3..3+n) (joint-major: joint j's K control points
+// are contiguous), then lambda_x and lambda_y at nodes 1..N-1 in units of the
+// body weight M g (lambda is 0 at node 0 by (3) and is not a variable
+// there), then the half step sl in m. The
+// three root coordinates (x0, y0, rot0) are held at 0: the stance foot is
+// fixed and flat.
+//
+// The constructor requires options.IsValid() and a biped model (a path of
+// four links from P0 to the tip, see InitialGuess); it throws
+// std::invalid_argument otherwise.
+#ifndef WALKOPT_WALKING_STEP_PROBLEM_H_
+#define WALKOPT_WALKING_STEP_PROBLEM_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "walkopt/autodiff_nlp.h"
+#include "walkopt/cubic_bspline.h"
+#include "walkopt/walking_step.h"
+#include "walkopt/walking_step_options.h"
+
+namespace walkopt {
+
+class WalkingStepProblem {
+ public:
+  // a, b: the smoothing parameters of f1 and f2 for this problem (the
+  // continuation builds one problem per (a, b)).
+  WalkingStepProblem(const WalkingStepOptions& options, double a, double b);
+
+  AutoDiffNlp& nlp() { return *nlp_; }
+  const WalkingStepOptions& options() const { return options_; }
+  int num_joints() const { return num_joints_; }
+  int num_nodes() const { return options_.task.num_nodes; }
+  double node_time(int h) const;
+
+  // Indices into the decision vector.
+  int control_point_index(int joint, int k) const;
+  // -1 at node 0, where lambda is fixed at 0.
+  int lambda_x_index(int node) const;
+  int lambda_y_index(int node) const;
+  int sl_index() const { return sl_index_; }
+  double sl_lower() const { return sl_lower_; }
+
+  // The automatic initial guess (docs/formulation.md): symmetric start and
+  // end postures by inverse kinematics for a step of options.task.sl_guess,
+  // a smooth interpolation with swing-leg flexion, and a lambda profile that
+  // loads the swing foot over the last quarter of the step.
+  std::vector<double> InitialGuess() const;
+
+  // The biped at time t in [0, T] for decision vector x: q, qd, qdd from the
+  // splines, lambda interpolated linearly between nodes, tau from inverse
+  // dynamics with that lambda.
+  TrajectorySample Sample(const std::vector<double>& x, double t) const;
+
+  // f0 and COT of decision vector x (trapezoidal rule over the nodes, the
+  // quadrature the cost is optimized with).
+  double TorqueCost(const std::vector<double>& x) const;
+  double CostOfTransport(const std::vector<double>& x) const;
+
+  // The family of constraint row i ("normal_force", "symmetry_posture", ...;
+  // docs/formulation.md).
+  const std::string& row_family(int i) const { return row_families_[i]; }
+
+  // The worst violation of each constraint family (and "bounds") at x.
+  std::vector<ConstraintFamilyViolation> Violations(
+      const std::vector<double>& x);
+
+ private:
+  void AddVariables();
+  void AddNodeBlocks();
+  void AddBoundaryBlocks();
+  void AddJointLimitBlocks();
+  std::vector<int> NodeInputs(int node) const;
+  void AppendRows(const std::vector<std::string>& families);
+
+  WalkingStepOptions options_;
+  double contact_sharpness_;
+  double sliding_sharpness_;
+  CubicBSpline spline_;
+  int num_joints_;
+  int num_control_points_;
+  int lambda_offset_ = 0;
+  int sl_index_ = 0;
+  double sl_lower_ = 0.0;  // max(v_min T, 1 mm)
+  std::unique_ptr<AutoDiffNlp> nlp_;
+  std::vector<std::string> row_families_;  // the family of every row
+};
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_WALKING_STEP_PROBLEM_H_

@@ -1,0 +1,59 @@
+// The `walkopt` command line: one function per subcommand, each returning
+// the process exit code (docs/cli.md).
+#ifndef WALKOPT_SRC_CLI_CLI_H_
+#define WALKOPT_SRC_CLI_CLI_H_
+
+#include <string>
+#include <vector>
+
+namespace walkopt {
+namespace cli {
+
+enum ExitCode {
+  kExitSuccess = 0,       // every case converged
+  kExitNotConverged = 1,  // some case did not converge; results written
+  kExitUsage = 2,         // bad usage or bad config
+  kExitIo = 3,            // an I/O failure
+};
+
+// The "Exit codes" paragraph of every --help.
+const char* ExitCodeHelp();
+
+struct RunArguments {
+  std::string config;
+  std::string output_dir;  // empty: the study's output.dir
+  int threads = 0;         // 0: every core
+  std::string shard;       // "K/N"; empty: Slurm variables or 1/1
+  bool resume = false;
+  std::vector<std::string> overrides;
+  bool verbose = false;
+  bool quiet = false;
+};
+int RunCommand(const RunArguments& arguments);
+
+int ValidateCommand(const std::string& config,
+                    const std::vector<std::string>& overrides,
+                    bool print_config);
+
+// `walkopt report DIR`: regenerates DIR/report.html from the written files.
+int ReportCommand(const std::string& folder);
+int MergeCommand(const std::vector<std::string>& inputs,
+                 const std::string& output_dir, bool quiet);
+
+struct GradientArguments {
+  std::string config;
+  std::vector<std::string> overrides;
+  std::string case_id;  // empty: every case
+  int random_points = 3;
+  unsigned int seed = 1;
+  double tolerance = 1e-5;
+};
+int CheckGradientsCommand(const GradientArguments& arguments);
+
+// "walkopt: error: ..." on stderr.
+void PrintError(const std::string& message);
+
+}  // namespace cli
+}  // namespace walkopt
+
+#endif  // WALKOPT_SRC_CLI_CLI_H_

@@ -1,0 +1,169 @@
+// walkopt: optimal walking steps with contact prediction, from YAML studies.
+// See docs/cli.md, or `walkopt --help` and `walkopt <command> --help`.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/cli.h"
+#include "walkopt/version.h"
+
+namespace {
+
+using walkopt::cli::ExitCodeHelp;
+
+void AddOverrides(CLI::App* command, std::vector<std::string>* overrides) {
+  command
+      ->add_option("--set", *overrides,
+                   "Override a config key for every case, e.g. "
+                   "--set task.num_nodes=40 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace cli = walkopt::cli;
+  CLI::App app{
+      "walkopt " WALKOPT_VERSION_STRING
+      ": optimal motion planning of one walking step with the contact time "
+      "predicted.\nStudies are YAML files (docs/config.md); results are "
+      "folders of CSV and JSON files (docs/results.md).",
+      "walkopt"};
+  app.set_version_flag("--version", "walkopt " WALKOPT_VERSION_STRING);
+  app.footer(ExitCodeHelp());
+  app.require_subcommand(1);
+
+  cli::RunArguments run;
+  CLI::App* run_command = app.add_subcommand(
+      "run", "Run every case of a study (or of one shard of it)");
+  run_command->add_option("config", run.config, "Study config (YAML)")
+      ->required()
+      ->type_name("CONFIG");
+  run_command
+      ->add_option("--out,-o", run.output_dir,
+                   "Results folder (default: the config's output.dir, "
+                   "else results/<study name>)")
+      ->type_name("DIR");
+  run_command
+      ->add_option("--threads,-j", run.threads,
+                   "Cases solved in parallel, one per thread (default: "
+                   "every core)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("N");
+  run_command
+      ->add_option("--shard", run.shard,
+                   "Run only the K-th of N disjoint parts (1 <= K <= N); "
+                   "default: from SLURM_ARRAY_TASK_ID and "
+                   "SLURM_ARRAY_TASK_COUNT when set")
+      ->type_name("K/N");
+  run_command->add_flag("--resume", run.resume,
+                        "Keep finished cases of a previous run in the "
+                        "folder; solve only the others");
+  AddOverrides(run_command, &run.overrides);
+  CLI::Option* verbose = run_command->add_flag(
+      "--verbose,-v", run.verbose,
+      "Print every case's per-iteration solver log on stdout");
+  run_command
+      ->add_flag("--quiet,-q", run.quiet,
+                 "Print errors only (no progress, no summary)")
+      ->excludes(verbose);
+  run_command->footer(ExitCodeHelp());
+
+  std::string validate_config;
+  std::vector<std::string> validate_overrides;
+  bool print_config = false;
+  CLI::App* validate_command = app.add_subcommand(
+      "validate",
+      "Check a config and print the resolved cases, without solving");
+  validate_command->add_option("config", validate_config, "Study config (YAML)")
+      ->required()
+      ->type_name("CONFIG");
+  AddOverrides(validate_command, &validate_overrides);
+  validate_command->add_flag("--print-config", print_config,
+                             "Also print every case's resolved config");
+  validate_command->footer(
+      "Exit codes:\n  0  the config is valid\n  2  bad usage or bad config\n");
+
+  std::vector<std::string> merge_inputs;
+  std::string merge_output;
+  bool merge_quiet = false;
+  CLI::App* merge_command = app.add_subcommand(
+      "merge",
+      "Merge the results folders of a sharded run into one, as if "
+      "the study had run at once");
+  merge_command
+      ->add_option("dirs", merge_inputs, "Results folders of the shards")
+      ->required()
+      ->type_name("DIR...");
+  merge_command->add_option("--out,-o", merge_output, "Merged results folder")
+      ->required()
+      ->type_name("DIR");
+  merge_command->add_flag("--quiet,-q", merge_quiet, "Print errors only");
+  merge_command->footer(ExitCodeHelp());
+
+  std::string report_folder;
+  CLI::App* report_command = app.add_subcommand(
+      "report",
+      "Regenerate DIR/report.html (and every figure's SVG) from a results "
+      "folder, without solving again");
+  report_command->add_option("dir", report_folder, "Results folder")
+      ->required()
+      ->type_name("DIR");
+  report_command->footer(
+      "Exit codes:\n  0  report written\n  2  bad usage\n"
+      "  3  not a results folder, or a file could not be read or written\n");
+
+  cli::GradientArguments gradients;
+  CLI::App* gradients_command = app.add_subcommand(
+      "check-gradients",
+      "Compare the problem's derivatives with central finite differences at "
+      "the initial guess and at random points; print the worst relative "
+      "error per constraint family");
+  gradients_command
+      ->add_option("config", gradients.config, "Study config (YAML)")
+      ->required()
+      ->type_name("CONFIG");
+  AddOverrides(gradients_command, &gradients.overrides);
+  gradients_command->add_option("--case", gradients.case_id,
+                                "Check only this case (default: every case)");
+  gradients_command
+      ->add_option("--points", gradients.random_points,
+                   "Random points besides the initial guess")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  gradients_command->add_option("--seed", gradients.seed, "Random seed")
+      ->capture_default_str();
+  gradients_command
+      ->add_option("--tolerance", gradients.tolerance,
+                   "Largest relative error that passes")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  gradients_command->footer(
+      "Exit codes:\n  0  every family within the tolerance\n"
+      "  1  some family above it, or a problem could not be checked\n"
+      "  2  bad usage or bad config\n");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return cli::kExitUsage;
+  }
+
+  if (run_command->parsed()) return cli::RunCommand(run);
+  if (validate_command->parsed()) {
+    return cli::ValidateCommand(validate_config, validate_overrides,
+                                print_config);
+  }
+  if (report_command->parsed()) return cli::ReportCommand(report_folder);
+  if (merge_command->parsed()) {
+    return cli::MergeCommand(merge_inputs, merge_output, merge_quiet);
+  }
+  return cli::CheckGradientsCommand(gradients);
+}

@@ -1,0 +1,122 @@
+#include "cli/progress.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace walkopt {
+namespace cli {
+
+std::string FormatDuration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--";
+  const long total = std::lround(seconds);
+  char buffer[32];
+  if (total >= 3600) {
+    std::snprintf(buffer, sizeof(buffer), "%ld:%02ld:%02ld", total / 3600,
+                  (total / 60) % 60, total % 60);
+  } else {
+    std::snprintf(buffer, sizeof(buffer), "%02ld:%02ld", total / 60,
+                  total % 60);
+  }
+  return buffer;
+}
+
+ProgressDisplay::ProgressDisplay(bool terminal) : terminal_(terminal) {
+  start_ = std::chrono::steady_clock::now();
+}
+
+ProgressDisplay::~ProgressDisplay() { Finish(); }
+
+void ProgressDisplay::OnStart(int total, int resumed) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  total_ = total;
+  resumed_ = resumed;
+  start_ = std::chrono::steady_clock::now();
+  if (!terminal_) {
+    std::cerr << "walkopt: " << total << " cases to run";
+    if (resumed > 0) std::cerr << " (" << resumed << " already done)";
+    std::cerr << "\n";
+  } else {
+    Redraw();
+    ticker_ = std::thread([this] { Tick(); });
+  }
+}
+
+void ProgressDisplay::OnCaseStarted(const std::string& case_id) {
+  (void)case_id;
+}
+
+void ProgressDisplay::OnCaseFinished(const SummaryRow& row, bool resumed) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++done_;
+  failed_ += !row.success;
+  solved_ += !resumed;
+  if (terminal_) {
+    if (!row.success) {
+      std::cerr << "\r\033[K"
+                << "walkopt: case " << row.case_id << ": " << row.status
+                << "\n";
+    }
+    Redraw();
+    return;
+  }
+  if (resumed) return;  // announced in OnStart
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "walkopt: [%d/%d] %s %s, sl = %.4g m, %d iterations, %.3g s",
+                done_, total_, row.case_id.c_str(), row.status.c_str(), row.sl,
+                row.iterations, row.solve_seconds);
+  std::cerr << line << " (" << StatusText() << ")\n";
+}
+
+void ProgressDisplay::OnLog(const std::string& case_id,
+                            const std::string& log) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (terminal_ && drawn_) std::cerr << "\r\033[K";
+  std::cout << "==== case " << case_id << " ====\n" << log << std::flush;
+  if (terminal_) Redraw();
+}
+
+std::string ProgressDisplay::StatusText() const {
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
+          .count();
+  const int remaining = total_ - done_;
+  const double eta = solved_ > 0 ? elapsed / solved_ * remaining : std::nan("");
+  std::string text = std::to_string(done_) + "/" + std::to_string(total_) +
+                     " done, " + std::to_string(failed_) + " failed, " +
+                     FormatDuration(elapsed) + " elapsed";
+  if (remaining > 0) text += ", ETA " + FormatDuration(eta);
+  return text;
+}
+
+void ProgressDisplay::Redraw() {
+  constexpr int kWidth = 30;
+  const int filled = total_ > 0 ? kWidth * done_ / total_ : kWidth;
+  std::cerr << "\r\033[K[" << std::string(filled, '#')
+            << std::string(kWidth - filled, '.') << "] " << StatusText()
+            << std::flush;
+  drawn_ = true;
+}
+
+void ProgressDisplay::Tick() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stopping_) {
+    stop_.wait_for(lock, std::chrono::seconds(1));
+    if (!stopping_) Redraw();
+  }
+}
+
+void ProgressDisplay::Finish() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stopping_) return;
+    stopping_ = true;
+  }
+  stop_.notify_all();
+  if (ticker_.joinable()) ticker_.join();
+  if (terminal_ && drawn_) std::cerr << "\n";
+}
+
+}  // namespace cli
+}  // namespace walkopt

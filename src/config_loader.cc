@@ -1,0 +1,1294 @@
+// LoadStudy: YAML text -> validated Study. Every check reports the first
+// problem as one ConfigError; nothing is guessed.
+//
+// yaml-cpp 0.7 accepts duplicate keys silently and converts quoted strings
+// to numbers, so the loader walks the node tree itself: it checks
+// duplicates, known keys, tags (a quoted "0.5" is a string), finiteness and
+// ranges, and keeps each value's mark for the message.
+#include "config_loader.h"
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include "number_format.h"
+#include "option_keys.h"
+#include "walkopt/config_error.h"
+
+namespace walkopt {
+
+// ---------------------------------------------------------------------------
+// ConfigError.
+
+std::string ConfigLocation::ToString() const {
+  std::string text = source;
+  if (line > 0) {
+    text += ":" + std::to_string(line);
+    if (column > 0) text += ":" + std::to_string(column);
+  }
+  return text;
+}
+
+namespace {
+
+std::string ComposeMessage(const ConfigLocation& location,
+                           const std::string& key_path,
+                           const std::string& problem, const std::string& found,
+                           const std::string& allowed,
+                           const std::string& hint) {
+  std::string message = location.ToString() + ": ";
+  if (!key_path.empty()) message += key_path + ": ";
+  message += problem;
+  if (!found.empty()) message += ": found " + found;
+  if (!allowed.empty()) message += "; allowed: " + allowed;
+  if (!hint.empty()) message += " (" + hint + ")";
+  return message;
+}
+
+}  // namespace
+
+ConfigError::ConfigError(ConfigLocation location, std::string key_path,
+                         std::string problem, std::string found,
+                         std::string allowed, std::string hint)
+    : std::runtime_error(
+          ComposeMessage(location, key_path, problem, found, allowed, hint)),
+      location_(std::move(location)),
+      key_path_(std::move(key_path)),
+      problem_(std::move(problem)),
+      found_(std::move(found)),
+      allowed_(std::move(allowed)),
+      hint_(std::move(hint)) {}
+
+// ---------------------------------------------------------------------------
+// Small helpers shared with the writers.
+
+std::string QuoteString(const std::string& text) {
+  std::string out = "\"";
+  for (unsigned char c : text) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (c < 0x20) {
+          char buffer[8];
+          std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
+          out += buffer;
+        } else {
+          out += static_cast<char>(c);
+        }
+    }
+  }
+  return out + "\"";
+}
+
+bool IsValidCaseId(const std::string& id) {
+  if (id.empty() || id.size() > 64 || id == "." || id == "..") return false;
+  for (char c : id) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ||
+          c == '.')) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string DefaultStudyName(const std::string& path) {
+  std::string stem = path;
+  const size_t slash = stem.find_last_of('/');
+  if (slash != std::string::npos) stem = stem.substr(slash + 1);
+  const size_t dot = stem.find_last_of('.');
+  if (dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
+  for (char& c : stem) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ||
+          c == '.')) {
+      c = '_';
+    }
+  }
+  if (stem.empty() || stem == "." || stem == "..") stem = "study";
+  return stem.substr(0, 64);
+}
+
+std::string ReadConfigFile(const std::string& path) {
+  const ConfigLocation where{path, 0, 0};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int code = errno;
+    throw ConfigError(where, "", "cannot read file",
+                      code != 0 ? std::strerror(code) : "cannot open",
+                      "a readable YAML file");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    throw ConfigError(where, "", "cannot read file", "a read error",
+                      "a readable YAML file");
+  }
+  return text.str();
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------
+// Node inspection.
+
+constexpr int kMaxDepth = 64;
+constexpr size_t kMaxCases = 100000;
+
+const char kAllowedLinkName[] = "letters, digits, '_' and '-'";
+
+struct Context {
+  std::string source;
+  bool has_lines = true;  // false for --set values, parsed on their own
+
+  ConfigLocation At(const YAML::Node& node) const {
+    const YAML::Mark mark = node.Mark();
+    if (!has_lines || mark.is_null() || mark.line < 0) return {source, 0, 0};
+    return {source, mark.line + 1, mark.column + 1};
+  }
+};
+
+// A value together with the mark to report: for a null value yaml-cpp's mark
+// points past the key, so the key's mark is used instead.
+struct Entry {
+  std::string key;
+  YAML::Node key_node;
+  YAML::Node value;
+};
+
+bool IsPlainScalar(const YAML::Node& node) {
+  return node.IsScalar() && node.Tag() == "?";
+}
+
+std::string Describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing (null)";
+  if (node.IsMap()) return "a map";
+  if (node.IsSequence()) return "a list";
+  std::string text = node.Scalar();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  if (IsPlainScalar(node)) return "'" + text + "'";
+  return "a string " + QuoteString(text);
+}
+
+std::string Join(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& word : words)
+    text += (text.empty() ? "" : ", ") + word;
+  return text;
+}
+
+// Duplicate keys, non-scalar keys and excessive nesting, over the whole tree.
+void CheckTree(const Context& context, const YAML::Node& node,
+               const std::string& path, int depth) {
+  if (depth > kMaxDepth) {
+    throw ConfigError(context.At(node), path, "nested too deeply",
+                      "more than " + std::to_string(kMaxDepth) + " levels",
+                      "the structure of docs/config.md");
+  }
+  if (node.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& item : node) {
+      const YAML::Node& key = item.first;
+      if (!key.IsScalar()) {
+        throw ConfigError(context.At(key), path, "wrong type",
+                          Describe(key) + " as a key", "a plain key name");
+      }
+      const std::string child =
+          path.empty() ? key.Scalar() : path + "." + key.Scalar();
+      const auto inserted = seen.emplace(key.Scalar(), key.Mark());
+      if (!inserted.second) {
+        const YAML::Mark first = inserted.first->second;
+        throw ConfigError(context.At(key), child, "duplicate key",
+                          "'" + key.Scalar() + "' again (first at line " +
+                              std::to_string(first.line + 1) + ", column " +
+                              std::to_string(first.column + 1) + ")",
+                          "each key once per map");
+      }
+      CheckTree(context, item.second, child, depth + 1);
+    }
+  } else if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) {
+      CheckTree(context, node[i], path + "[" + std::to_string(i) + "]",
+                depth + 1);
+    }
+  }
+}
+
+// The entries of a map, each key checked against `allowed`.
+std::vector<Entry> Entries(const Context& context, const YAML::Node& map,
+                           const YAML::Node& map_key, const std::string& path,
+                           const std::vector<std::string>& allowed) {
+  if (!map.IsMap()) {
+    const YAML::Node& where = map.IsNull() ? map_key : map;
+    throw ConfigError(context.At(where), path, "wrong type", Describe(map),
+                      "a map of " + Join(allowed));
+  }
+  std::vector<Entry> entries;
+  for (const auto& item : map) {
+    const std::string key = item.first.Scalar();
+    const std::string child = path.empty() ? key : path + "." + key;
+    bool known = false;
+    for (const std::string& name : allowed) known = known || name == key;
+    if (!known) {
+      std::string hint;
+      const std::string match = ClosestMatch(key, allowed);
+      if (!match.empty()) {
+        hint = "did you mean '" + match + "'?";
+      } else {
+        // A key put in the wrong section: task.mu_static -> contact.mu_static.
+        for (const OptionKey& option : OptionKeys()) {
+          if (option.name == key) {
+            hint = "did you mean '" + option.path() + "'?";
+            break;
+          }
+        }
+      }
+      throw ConfigError(context.At(item.first), child, "unknown key",
+                        "'" + key + "'", Join(allowed), hint);
+    }
+    entries.push_back({key, item.first, item.second});
+  }
+  return entries;
+}
+
+const YAML::Node& WhereOf(const Entry& entry) {
+  return entry.value.IsNull() ? entry.key_node : entry.value;
+}
+
+// ---------------------------------------------------------------------------
+// Typed scalars.
+
+double ReadNumber(const Context& context, const YAML::Node& value,
+                  const YAML::Node& where, const std::string& path,
+                  const OptionRange& range, const std::string& allowed,
+                  bool allow_infinite = false) {
+  double number = 0.0;
+  if (!IsPlainScalar(value) || !ParseDouble(value.Scalar(), &number)) {
+    throw ConfigError(context.At(where), path, "wrong type", Describe(value),
+                      allowed);
+  }
+  if (std::isnan(number) || (std::isinf(number) && !allow_infinite)) {
+    throw ConfigError(context.At(where), path, "not a finite number",
+                      Describe(value), allowed);
+  }
+  if (!std::isinf(number) && !range.Contains(number)) {
+    throw ConfigError(context.At(where), path, "value out of range",
+                      value.Scalar(), allowed);
+  }
+  return number;
+}
+
+int ReadInteger(const Context& context, const YAML::Node& value,
+                const YAML::Node& where, const std::string& path,
+                const OptionRange& range, const std::string& allowed) {
+  int number = 0;
+  double real = 0.0;
+  if (IsPlainScalar(value) && ParseInt(value.Scalar(), &number)) {
+    if (!range.Contains(number)) {
+      throw ConfigError(context.At(where), path, "value out of range",
+                        value.Scalar(), allowed);
+    }
+    return number;
+  }
+  if (IsPlainScalar(value) && ParseDouble(value.Scalar(), &real)) {
+    const bool integral = std::isfinite(real) && std::floor(real) == real;
+    throw ConfigError(context.At(where), path,
+                      integral ? "value out of range" : "wrong type",
+                      value.Scalar(), allowed);
+  }
+  throw ConfigError(context.At(where), path, "wrong type", Describe(value),
+                    allowed);
+}
+
+bool ReadBool(const Context& context, const YAML::Node& value,
+              const YAML::Node& where, const std::string& path) {
+  if (IsPlainScalar(value)) {
+    const std::string& text = value.Scalar();
+    if (text == "true" || text == "True" || text == "TRUE") return true;
+    if (text == "false" || text == "False" || text == "FALSE") return false;
+  }
+  throw ConfigError(context.At(where), path, "wrong type", Describe(value),
+                    "true or false");
+}
+
+std::string ReadString(const Context& context, const YAML::Node& value,
+                       const YAML::Node& where, const std::string& path,
+                       const std::string& allowed) {
+  if (!value.IsScalar()) {
+    throw ConfigError(context.At(where), path, "wrong type", Describe(value),
+                      allowed);
+  }
+  return value.Scalar();
+}
+
+std::string ReadChoice(const Context& context, const YAML::Node& value,
+                       const YAML::Node& where, const std::string& path,
+                       const std::vector<std::string>& choices) {
+  std::string allowed;
+  for (const std::string& c : choices)
+    allowed += (allowed.empty() ? "" : " | ") + c;
+  const std::string text = ReadString(context, value, where, path, allowed);
+  for (const std::string& choice : choices) {
+    if (choice == text) return text;
+  }
+  const std::string match = ClosestMatch(text, choices);
+  throw ConfigError(context.At(where), path, "value not allowed",
+                    Describe(value), allowed,
+                    match.empty() ? "" : "did you mean '" + match + "'?");
+}
+
+// ---------------------------------------------------------------------------
+// One case under construction.
+
+struct CaseBuild {
+  std::string id;
+  ConfigLocation id_location;
+  std::string id_path = "cases[].id";
+  WalkingStepOptions options;
+  std::map<std::string, ConfigLocation> origins;  // key path -> last setter
+  std::vector<SweptValue> swept;
+  int warm_start_source = -1;
+};
+
+void SetOption(const Context& context, const OptionKey& key,
+               const YAML::Node& value, const YAML::Node& where,
+               const std::string& error_path, CaseBuild* build) {
+  const std::string allowed = key.AllowedText();
+  switch (key.type) {
+    case OptionType::kDouble:
+      key.number(build->options) =
+          ReadNumber(context, value, where, error_path, key.range, allowed);
+      break;
+    case OptionType::kInt:
+      key.integer(build->options) =
+          ReadInteger(context, value, where, error_path, key.range, allowed);
+      break;
+    case OptionType::kBool:
+      key.boolean(build->options) = ReadBool(context, value, where, error_path);
+      break;
+    case OptionType::kEnum:
+      key.set_choice(build->options, ReadChoice(context, value, where,
+                                                error_path, key.choices));
+      break;
+  }
+  build->origins[key.path()] = context.At(where);
+}
+
+double NumericValue(const OptionKey& key, const WalkingStepOptions& options) {
+  WalkingStepOptions& o = const_cast<WalkingStepOptions&>(options);
+  return key.type == OptionType::kInt ? key.integer(o) : key.number(o);
+}
+
+std::vector<std::string> SectionKeyNames(const std::string& section) {
+  std::vector<std::string> names;
+  for (const OptionKey& key : OptionKeys()) {
+    if (key.section == section) names.push_back(key.name);
+  }
+  return names;
+}
+
+// ---------------------------------------------------------------------------
+// The model section.
+
+std::vector<std::string> LinkNames(const std::vector<Link>& links) {
+  std::vector<std::string> names;
+  for (const Link& link : links) names.push_back(link.name);
+  return names;
+}
+
+int FindLink(const std::vector<Link>& links, const std::string& name) {
+  for (size_t i = 0; i < links.size(); ++i) {
+    if (links[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+// A link name given as a reference (parent, mirror, tip_link).
+int ReadLinkReference(const Context& context, const Entry& entry,
+                      const std::string& path,
+                      const std::vector<std::string>& names, int limit,
+                      const std::string& none_word) {
+  std::vector<std::string> candidates(names.begin(), names.begin() + limit);
+  std::string allowed = none_word.empty() ? std::string() : none_word + " or ";
+  allowed += candidates.empty() ? std::string("(no link)")
+                                : "a link name: " + Join(candidates);
+  const std::string text =
+      ReadString(context, entry.value, WhereOf(entry), path, allowed);
+  if (!none_word.empty() && text == none_word) return -1;
+  for (int i = 0; i < limit; ++i) {
+    if (names[i] == text) return i;
+  }
+  const std::string match = ClosestMatch(text, candidates);
+  throw ConfigError(context.At(WhereOf(entry)), path, "unknown link",
+                    Describe(entry.value), allowed,
+                    match.empty() ? "" : "did you mean '" + match + "'?");
+}
+
+const std::vector<std::string>& LinkKeys() {
+  static const std::vector<std::string>* keys = new std::vector<std::string>{
+      "name",    "parent",    "length",    "mass",   "mass_position",
+      "inertia", "joint_min", "joint_max", "mirror", "mirror_reversed"};
+  return *keys;
+}
+
+struct ModelBuild {
+  std::string name;
+  std::vector<Link> links;
+  int tip_link = -1;
+  double gravity = 9.81;
+
+  static ModelBuild From(const PlanarModel& model) {
+    return {model.name(), model.links(), model.tip_link(), model.gravity()};
+  }
+  PlanarModel Build() const {
+    return PlanarModel(name, links, tip_link, gravity);
+  }
+};
+
+std::string LinkFieldAllowed(const std::string& field) {
+  if (field == "joint_min" || field == "joint_max") {
+    return "a number or .inf/-.inf (rad)";
+  }
+  if (field == "inertia") return "a number >= 0 (kg m^2)";
+  if (field == "mass") return "a number >= 0 (kg)";
+  return "a number >= 0 (m)";
+}
+
+OptionRange LinkFieldRange(const std::string& field) {
+  if (field == "joint_min" || field == "joint_max") return OptionRange();
+  return {0.0, 1e308, true, true};
+}
+
+void SetLinkNumber(const Context& context, const YAML::Node& value,
+                   const YAML::Node& where, const std::string& error_path,
+                   const std::string& field, Link* link) {
+  const bool limit = field == "joint_min" || field == "joint_max";
+  LinkNumericField(*link, field) =
+      ReadNumber(context, value, where, error_path, LinkFieldRange(field),
+                 LinkFieldAllowed(field), limit);
+}
+
+// One entry of model.links. `define` = a full definition (no preset).
+void ReadLink(const Context& context, const YAML::Node& item,
+              const std::string& path, bool define, ModelBuild* model,
+              CaseBuild* build, std::vector<std::pair<int, Entry>>* refs) {
+  const std::vector<Entry> entries =
+      Entries(context, item, item, path, LinkKeys());
+  const Entry* name_entry = nullptr;
+  for (const Entry& entry : entries) {
+    if (entry.key == "name") name_entry = &entry;
+  }
+  if (name_entry == nullptr) {
+    throw ConfigError(context.At(item), path + ".name", "missing required key",
+                      "a link without a name",
+                      "name: " + std::string(kAllowedLinkName));
+  }
+  const std::string name =
+      ReadString(context, name_entry->value, WhereOf(*name_entry),
+                 path + ".name", kAllowedLinkName);
+  bool name_ok = !name.empty() && name.size() <= 64;
+  for (char c : name) {
+    name_ok = name_ok && (std::isalnum(static_cast<unsigned char>(c)) ||
+                          c == '_' || c == '-');
+  }
+  if (!name_ok || name == "root" || name == "none") {
+    throw ConfigError(
+        context.At(WhereOf(*name_entry)), path + ".name", "value not allowed",
+        Describe(name_entry->value),
+        std::string(kAllowedLinkName) + ", other than 'root' and 'none'");
+  }
+  int index = FindLink(model->links, name);
+  if (define) {
+    if (index >= 0) {
+      throw ConfigError(context.At(WhereOf(*name_entry)), path + ".name",
+                        "duplicate link name", "'" + name + "'",
+                        "a name not used by another link");
+    }
+    for (const char* required : {"parent", "length", "mass", "mass_position"}) {
+      bool present = false;
+      for (const Entry& entry : entries)
+        present = present || entry.key == required;
+      if (!present) {
+        throw ConfigError(context.At(item), path + "." + required,
+                          "missing required key", "nothing",
+                          std::string(required) == "parent"
+                              ? "root or the name of an earlier link"
+                              : LinkFieldAllowed(required));
+      }
+    }
+    Link link;
+    link.name = name;
+    model->links.push_back(link);
+    index = static_cast<int>(model->links.size()) - 1;
+  } else if (index < 0) {
+    const std::vector<std::string> names = LinkNames(model->links);
+    const std::string match = ClosestMatch(name, names);
+    throw ConfigError(context.At(WhereOf(*name_entry)), path + ".name",
+                      "unknown link", "'" + name + "'",
+                      "a link of the model: " + Join(names),
+                      match.empty() ? "" : "did you mean '" + match + "'?");
+  }
+  Link& link = model->links[index];
+  for (const Entry& entry : entries) {
+    const std::string field_path = path + "." + entry.key;
+    const std::string origin = "model.links." + name + "." + entry.key;
+    if (entry.key == "name") continue;
+    if (entry.key == "parent" || entry.key == "mirror") {
+      refs->push_back({index, entry});
+    } else if (entry.key == "mirror_reversed") {
+      link.mirror_reversed =
+          ReadBool(context, entry.value, WhereOf(entry), field_path);
+    } else {
+      SetLinkNumber(context, entry.value, WhereOf(entry), field_path, entry.key,
+                    &link);
+    }
+    build->origins[origin] = context.At(WhereOf(entry));
+  }
+}
+
+PlanarModel Preset(const std::string& name) {
+  return name == "five_link_biped" ? PlanarModel::FiveLinkBiped()
+                                   : PlanarModel::SeedBiped();
+}
+
+void ReadModel(const Context& context, const Entry& section, bool top_level,
+               CaseBuild* build) {
+  const std::vector<Entry> entries =
+      Entries(context, section.value, section.key_node, "model",
+              {"preset", "name", "tip_link", "gravity", "links"});
+  ModelBuild model = ModelBuild::From(build->options.model);
+  const Entry* links = nullptr;
+  const Entry* tip = nullptr;
+  bool has_preset = false;
+  for (const Entry& entry : entries) {
+    if (entry.key == "preset") {
+      const std::string preset =
+          ReadChoice(context, entry.value, WhereOf(entry), "model.preset",
+                     {"seed_biped", "five_link_biped"});
+      model = ModelBuild::From(Preset(preset));
+      has_preset = true;
+      build->origins["model.preset"] = context.At(WhereOf(entry));
+    } else if (entry.key == "links") {
+      links = &entry;
+    } else if (entry.key == "tip_link") {
+      tip = &entry;
+    }
+  }
+  const bool define = top_level && !has_preset && links != nullptr;
+  if (define) {
+    model.links.clear();
+    model.name = "custom";
+    model.tip_link = -1;
+    if (tip == nullptr) {
+      throw ConfigError(context.At(section.key_node), "model.tip_link",
+                        "missing required key", "nothing",
+                        "the name of the link that carries the swing foot "
+                        "(required when model.links defines the model)",
+                        "to change links of the default model instead, add "
+                        "'preset: seed_biped'");
+    }
+  }
+  for (const Entry& entry : entries) {
+    if (entry.key == "name") {
+      model.name = ReadString(context, entry.value, WhereOf(entry),
+                              "model.name", "a string");
+    } else if (entry.key == "gravity") {
+      model.gravity =
+          ReadNumber(context, entry.value, WhereOf(entry), "model.gravity",
+                     {0.0, 1e308, true, true}, "a number >= 0 (m/s^2)");
+      build->origins["model.gravity"] = context.At(WhereOf(entry));
+    }
+  }
+  if (links != nullptr) {
+    if (!links->value.IsSequence() || links->value.size() == 0) {
+      throw ConfigError(context.At(WhereOf(*links)), "model.links",
+                        "wrong type", Describe(links->value),
+                        "a non-empty list of links");
+    }
+    std::vector<std::pair<int, Entry>> refs;
+    for (size_t i = 0; i < links->value.size(); ++i) {
+      ReadLink(context, links->value[i],
+               "model.links[" + std::to_string(i) + "]", define, &model, build,
+               &refs);
+    }
+    if (model.links.size() > static_cast<size_t>(PlanarModel::kMaxLinks)) {
+      throw ConfigError(context.At(WhereOf(*links)), "model.links",
+                        "too many links", std::to_string(model.links.size()),
+                        "at most " + std::to_string(PlanarModel::kMaxLinks));
+    }
+    const std::vector<std::string> names = LinkNames(model.links);
+    for (const auto& ref : refs) {
+      Link& link = model.links[ref.first];
+      const std::string path =
+          "model.links." + link.name + "." + ref.second.key;
+      if (ref.second.key == "parent") {
+        link.parent = ReadLinkReference(context, ref.second, path, names,
+                                        ref.first, "root");
+      } else {
+        link.mirror = ReadLinkReference(context, ref.second, path, names,
+                                        static_cast<int>(names.size()), "none");
+      }
+    }
+  }
+  if (tip != nullptr) {
+    model.tip_link = ReadLinkReference(
+        context, *tip, "model.tip_link", LinkNames(model.links),
+        static_cast<int>(model.links.size()), "");
+    build->origins["model.tip_link"] = context.At(WhereOf(*tip));
+  }
+  build->options.model = model.Build();
+  build->origins["model"] = context.At(section.key_node);
+}
+
+// ---------------------------------------------------------------------------
+// Option sections (top level and case entries).
+
+void ReadSection(const Context& context, const Entry& section,
+                 const std::string& prefix, bool top_level, CaseBuild* build,
+                 std::string* output_dir) {
+  std::vector<std::string> allowed = SectionKeyNames(section.key);
+  if (section.key == "output" && top_level) allowed.push_back("dir");
+  const std::vector<Entry> entries = Entries(
+      context, section.value, section.key_node, prefix + section.key, allowed);
+  for (const Entry& entry : entries) {
+    const std::string path = section.key + "." + entry.key;
+    if (path == "output.dir") {
+      *output_dir = ReadString(context, entry.value, WhereOf(entry), path,
+                               "a folder path");
+      if (output_dir->empty()) {
+        throw ConfigError(context.At(WhereOf(entry)), path, "value not allowed",
+                          "an empty path", "a folder path");
+      }
+      continue;
+    }
+    SetOption(context, *FindOptionKey(path), entry.value, WhereOf(entry),
+              prefix + path, build);
+  }
+}
+
+// Assignable paths for sweeps and --set.
+std::vector<std::string> AssignablePaths(const WalkingStepOptions& options,
+                                         bool numeric_only) {
+  std::vector<std::string> paths;
+  for (const OptionKey& key : OptionKeys()) {
+    if (!numeric_only || key.numeric()) paths.push_back(key.path());
+  }
+  paths.push_back("model.gravity");
+  for (const Link& link : options.model.links()) {
+    for (const std::string& field : LinkNumericFields()) {
+      paths.push_back("model.links." + link.name + "." + field);
+    }
+  }
+  return paths;
+}
+
+// Sets one dotted path from a scalar node: used by the sweep and by --set.
+// Returns the numeric value set (NaN for non-numeric keys).
+double AssignPath(const Context& context, const std::string& path,
+                  const YAML::Node& value, const YAML::Node& where,
+                  const std::string& error_path, bool numeric_only,
+                  CaseBuild* build) {
+  const OptionKey* key = FindOptionKey(path);
+  if (key != nullptr && (key->numeric() || !numeric_only)) {
+    SetOption(context, *key, value, where, error_path, build);
+    return key->numeric() ? NumericValue(*key, build->options) : std::nan("");
+  }
+  ModelBuild model = ModelBuild::From(build->options.model);
+  double number = std::nan("");
+  if (path == "model.gravity") {
+    number = ReadNumber(context, value, where, error_path,
+                        {0.0, 1e308, true, true}, "a number >= 0 (m/s^2)");
+    model.gravity = number;
+  } else if (path.rfind("model.links.", 0) == 0 &&
+             path.find('.', 12) != std::string::npos) {
+    const size_t dot = path.find('.', 12);
+    const std::string link_name = path.substr(12, dot - 12);
+    const std::string field = path.substr(dot + 1);
+    const int index = FindLink(model.links, link_name);
+    bool known_field = false;
+    for (const std::string& f : LinkNumericFields()) known_field |= f == field;
+    if (index >= 0 && known_field) {
+      SetLinkNumber(context, value, where, error_path, field,
+                    &model.links[index]);
+      number = LinkNumericField(model.links[index], field);
+    } else {
+      key = nullptr;
+    }
+  }
+  if (std::isnan(number)) {
+    const std::vector<std::string> candidates =
+        AssignablePaths(build->options, numeric_only);
+    const std::string match = ClosestMatch(path, candidates);
+    const bool non_numeric = key != nullptr || FindOptionKey(path) != nullptr;
+    throw ConfigError(
+        context.At(where), error_path,
+        non_numeric ? "not a numeric key" : "unknown key", "'" + path + "'",
+        numeric_only ? "a numeric key of docs/config.md (task.period, "
+                       "contact.mu_static, model.links.<link>.mass, ...)"
+                     : "a key of docs/config.md",
+        match.empty() ? "" : "did you mean '" + match + "'?");
+  }
+  build->options.model = model.Build();
+  build->origins[path] = context.At(where);
+  return number;
+}
+
+// ---------------------------------------------------------------------------
+// Sweeps.
+
+struct SweepAxis {
+  std::vector<std::string> keys;                // one, or several for the zip
+  std::vector<std::vector<YAML::Node>> values;  // [key][point]
+  std::vector<std::string> paths;               // for error messages
+  size_t size() const { return values.empty() ? 0 : values[0].size(); }
+};
+
+std::vector<SweepAxis> ReadSweep(const Context& context, const Entry& sweep) {
+  std::vector<SweepAxis> axes;
+  std::map<std::string, std::string> seen;
+  const std::vector<Entry> parts =
+      Entries(context, sweep.value, sweep.key_node, "sweep", {"grid", "zip"});
+  SweepAxis zip;
+  for (const Entry& part : parts) {
+    if (!part.value.IsMap() || part.value.size() == 0) {
+      throw ConfigError(context.At(WhereOf(part)), "sweep." + part.key,
+                        "wrong type", Describe(part.value),
+                        "a map of numeric key paths to non-empty lists");
+    }
+    for (const auto& item : part.value) {
+      const std::string key = item.first.Scalar();
+      const std::string path = "sweep." + part.key + "." + key;
+      if (seen.count(key) != 0) {
+        throw ConfigError(context.At(item.first), path, "duplicate key",
+                          "'" + key + "' again (also in " + seen[key] + ")",
+                          "each key swept once");
+      }
+      seen[key] = "sweep." + part.key;
+      const YAML::Node& list = item.second;
+      if (!list.IsSequence() || list.size() == 0) {
+        throw ConfigError(context.At(list.IsNull() ? item.first : list), path,
+                          "wrong type", Describe(list),
+                          "a non-empty list of numbers");
+      }
+      std::vector<YAML::Node> values;
+      for (size_t i = 0; i < list.size(); ++i) values.push_back(list[i]);
+      if (part.key == "grid") {
+        SweepAxis axis;
+        axis.keys.push_back(key);
+        axis.values.push_back(values);
+        axis.paths.push_back(path);
+        axes.push_back(axis);
+      } else {
+        if (!zip.keys.empty() && values.size() != zip.size()) {
+          throw ConfigError(context.At(list), path, "list length mismatch",
+                            std::to_string(values.size()) + " values",
+                            "as many values as " + zip.paths[0] + " (" +
+                                std::to_string(zip.size()) + ")");
+        }
+        zip.keys.push_back(key);
+        zip.values.push_back(values);
+        zip.paths.push_back(path);
+      }
+    }
+  }
+  if (!zip.keys.empty()) axes.push_back(zip);
+  return axes;
+}
+
+// ---------------------------------------------------------------------------
+// --set overrides.
+
+struct Override {
+  std::string path;
+  YAML::Node value;
+  Context context;  // source "--set key=value"
+};
+
+std::vector<Override> ParseOverrides(const std::vector<std::string>& texts) {
+  std::vector<Override> overrides;
+  for (const std::string& text : texts) {
+    Override override;
+    override.context.source = "--set " + text;
+    override.context.has_lines = false;
+    const size_t equals = text.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      throw ConfigError({override.context.source, 0, 0}, "",
+                        "malformed override", QuoteString(text),
+                        "key.path=value");
+    }
+    override.path = text.substr(0, equals);
+    try {
+      override.value = YAML::Load(text.substr(equals + 1));
+    } catch (const YAML::Exception& e) {
+      throw ConfigError({override.context.source, 0, 0}, override.path,
+                        "YAML syntax error", e.msg, "a YAML scalar");
+    }
+    overrides.push_back(override);
+  }
+  return overrides;
+}
+
+// ---------------------------------------------------------------------------
+// Cross checks on a finished case.
+
+const ConfigLocation& OriginOf(const CaseBuild& build,
+                               const std::vector<std::string>& paths,
+                               const ConfigLocation& fallback) {
+  for (const std::string& path : paths) {
+    const auto it = build.origins.find(path);
+    if (it != build.origins.end()) return it->second;
+  }
+  return fallback;
+}
+
+void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
+                  bool many_cases) {
+  const WalkingStepOptions& o = build.options;
+  const std::string in_case =
+      many_cases ? " in case '" + build.id + "'" : std::string();
+  if (o.contact.mu_dynamic > o.contact.mu_static) {
+    throw ConfigError(
+        OriginOf(build, {"contact.mu_dynamic", "contact.mu_static"}, file),
+        "contact.mu_dynamic", "value out of range" + in_case,
+        FormatDouble(o.contact.mu_dynamic) +
+            " > contact.mu_static = " + FormatDouble(o.contact.mu_static),
+        "0 <= mu_dynamic <= mu_static");
+  }
+  if (o.solver.acceptable_tolerance < o.solver.tolerance) {
+    throw ConfigError(
+        OriginOf(build, {"solver.acceptable_tolerance", "solver.tolerance"},
+                 file),
+        "solver.acceptable_tolerance", "value out of range" + in_case,
+        FormatDouble(o.solver.acceptable_tolerance) +
+            " < solver.tolerance = " + FormatDouble(o.solver.tolerance),
+        "a number >= solver.tolerance");
+  }
+  if (!IsBackendAvailable(o.solver.backend)) {
+    throw ConfigError(OriginOf(build, {"solver.backend"}, file),
+                      "solver.backend", "backend not available" + in_case,
+                      "'" + FindOptionKey("solver.backend")->ValueText(o) +
+                          "' (this walkopt was built without it)",
+                      "sqp");
+  }
+  for (const Link& link : o.model.links()) {
+    const std::string base = "model.links." + link.name + ".";
+    if (link.mass_position > link.length) {
+      throw ConfigError(
+          OriginOf(build, {base + "mass_position", base + "length"},
+                   OriginOf(build, {"model"}, file)),
+          base + "mass_position", "value out of range" + in_case,
+          FormatDouble(link.mass_position) +
+              " > length = " + FormatDouble(link.length),
+          "a number in [0, length] (m)");
+    }
+    if (link.joint_min > link.joint_max) {
+      throw ConfigError(
+          OriginOf(build, {base + "joint_min", base + "joint_max"},
+                   OriginOf(build, {"model"}, file)),
+          base + "joint_min", "value out of range" + in_case,
+          FormatDouble(link.joint_min) +
+              " > joint_max = " + FormatDouble(link.joint_max),
+          "joint_min <= joint_max");
+    }
+  }
+  std::string error;
+  if (!o.model.IsValid(&error)) {
+    throw ConfigError(OriginOf(build, {"model"}, file), "model",
+                      "invalid model" + in_case, error,
+                      "a model as described in docs/config.md");
+  }
+  if (!o.IsValid(&error)) {
+    throw ConfigError(file, "", "invalid options" + in_case, error,
+                      "options as described in docs/config.md");
+  }
+}
+
+// ---------------------------------------------------------------------------
+// The study.
+
+std::string CaseIndexText(size_t index, size_t count) {
+  size_t width = 3;
+  for (size_t n = count > 0 ? count - 1 : 0; n >= 1000; n /= 10) ++width;
+  std::string text = std::to_string(index);
+  return std::string(width > text.size() ? width - text.size() : 0, '0') + text;
+}
+
+class StudyLoader {
+ public:
+  StudyLoader(const std::string& text, const std::string& source,
+              const std::vector<std::string>& overrides)
+      : text_(text), overrides_(ParseOverrides(overrides)) {
+    context_.source = source;
+  }
+
+  Study Load() {
+    const YAML::Node root = Parse();
+    CheckTree(context_, root, "", 0);
+    const ConfigLocation file{context_.source, 0, 0};
+    const std::vector<Entry> entries = Entries(
+        context_, root, root, "",
+        {"name", "description", "warm_start", "model", "task", "contact",
+         "continuation", "solver", "output", "sweep", "cases"});
+    Study study;
+    study.source = context_.source;
+    study.name = DefaultStudyName(context_.source);
+    CaseBuild base;
+    const Entry* cases = nullptr;
+    const Entry* sweep = nullptr;
+    for (const Entry& entry : entries) {
+      if (entry.key == "name") {
+        study.name = ReadName(entry.value, WhereOf(entry), "name", context_);
+      } else if (entry.key == "description") {
+        study.description = ReadString(context_, entry.value, WhereOf(entry),
+                                       "description", "a string");
+      } else if (entry.key == "warm_start") {
+        study.warm_start =
+            ReadBool(context_, entry.value, WhereOf(entry), "warm_start");
+      } else if (entry.key == "model") {
+        ReadModel(context_, entry, true, &base);
+      } else if (entry.key == "cases") {
+        cases = &entry;
+      } else if (entry.key == "sweep") {
+        sweep = &entry;
+      } else {
+        ReadSection(context_, entry, "", true, &base, &study.output_dir);
+      }
+    }
+    ApplyStudyOverrides(&study);
+    std::vector<CaseBuild> items = ReadCases(cases, base);
+    const std::vector<SweepAxis> axes = sweep != nullptr
+                                            ? ReadSweep(context_, *sweep)
+                                            : std::vector<SweepAxis>();
+    CheckOverridesDoNotCollide(items, axes);
+    std::vector<CaseBuild> builds = Expand(items, axes, cases != nullptr);
+    for (CaseBuild& build : builds) ApplyOverrides(&build);
+    AssignIds(&builds);
+    if (!study.warm_start) {
+      for (CaseBuild& build : builds) build.warm_start_source = -1;
+    }
+    for (const CaseBuild& build : builds) {
+      ValidateCase(build, file, builds.size() > 1);
+    }
+    for (CaseBuild& build : builds) {
+      study.cases.push_back(
+          {build.id, build.options, build.swept, build.warm_start_source});
+    }
+    if (study.output_dir.empty()) study.output_dir = "results/" + study.name;
+    return study;
+  }
+
+ private:
+  YAML::Node Parse() {
+    std::vector<YAML::Node> documents;
+    try {
+      CheckDocumentCount();
+      documents.push_back(YAML::Load(text_));
+    } catch (const YAML::Exception& e) {
+      ConfigLocation where{context_.source, 0, 0};
+      if (!e.mark.is_null()) {
+        where.line = e.mark.line + 1;
+        where.column = e.mark.column + 1;
+      }
+      throw ConfigError(where, "", "YAML syntax error: " + e.msg, "",
+                        "well-formed YAML (https://yaml.org/spec/1.2/)");
+    }
+    if (documents[0].IsNull()) {
+      throw ConfigError({context_.source, 0, 0}, "", "empty file",
+                        "no YAML content", "a study config (docs/config.md)");
+    }
+    if (!documents[0].IsMap()) {
+      throw ConfigError(context_.At(documents[0]), "", "wrong type",
+                        Describe(documents[0]),
+                        "a map of study keys (docs/config.md)");
+    }
+    return documents[0];
+  }
+
+  // yaml-cpp 0.7's LoadAll loops forever on a stray ',' at block level (it
+  // yields empty documents without consuming it), so documents are counted
+  // with the event parser, a few at most, and a start that does not move is
+  // reported as the syntax error it is.
+  void CheckDocumentCount() const {
+    struct Starts : YAML::EventHandler {
+      std::vector<YAML::Mark> marks;
+      void OnDocumentStart(const YAML::Mark& mark) override {
+        marks.push_back(mark);
+      }
+      void OnDocumentEnd() override {}
+      void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+      void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+      void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    const std::string&) override {}
+      void OnSequenceStart(const YAML::Mark&, const std::string&,
+                           YAML::anchor_t, YAML::EmitterStyle::value) override {
+      }
+      void OnSequenceEnd() override {}
+      void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                      YAML::EmitterStyle::value) override {}
+      void OnMapEnd() override {}
+    } starts;
+    std::istringstream in(text_);
+    YAML::Parser parser(in);
+    while (starts.marks.size() < 3 && parser.HandleNextDocument(starts)) {
+    }
+    const std::vector<YAML::Mark>& marks = starts.marks;
+    for (size_t i = 1; i < marks.size(); ++i) {
+      if (marks[i].pos == marks[i - 1].pos) {
+        const size_t pos = static_cast<size_t>(std::max(0, marks[i].pos));
+        const std::string character =
+            pos < text_.size() ? text_.substr(pos, 1) : std::string("end");
+        throw ConfigError(
+            {context_.source, marks[i].line + 1, marks[i].column + 1}, "",
+            "YAML syntax error: unexpected '" + character + "'", "",
+            "well-formed YAML (https://yaml.org/spec/1.2/)");
+      }
+    }
+    if (marks.size() > 1) {
+      throw ConfigError(
+          {context_.source, marks[1].line + 1, marks[1].column + 1}, "",
+          "several YAML documents", "more than one document",
+          "one document per config file");
+    }
+  }
+
+  static std::string ReadName(const YAML::Node& value, const YAML::Node& where,
+                              const std::string& path, const Context& context) {
+    const char allowed[] = "1 to 64 of letters, digits, '_', '-', '.'";
+    const std::string name = ReadString(context, value, where, path, allowed);
+    if (!IsValidCaseId(name)) {
+      throw ConfigError(context.At(where), path, "value not allowed",
+                        Describe(value), allowed);
+    }
+    return name;
+  }
+
+  std::vector<CaseBuild> ReadCases(const Entry* cases, const CaseBuild& base) {
+    if (cases == nullptr) return {base};
+    if (!cases->value.IsSequence() || cases->value.size() == 0) {
+      throw ConfigError(context_.At(WhereOf(*cases)), "cases", "wrong type",
+                        Describe(cases->value),
+                        "a non-empty list of case overrides");
+    }
+    std::vector<CaseBuild> items;
+    for (size_t i = 0; i < cases->value.size(); ++i) {
+      const YAML::Node& item = cases->value[i];
+      const std::string prefix = "cases[" + std::to_string(i) + "].";
+      CaseBuild build = base;
+      build.origins.clear();  // only the case's own keys count as "set by it"
+      const std::vector<Entry> entries =
+          Entries(context_, item, item, prefix.substr(0, prefix.size() - 1),
+                  {"id", "model", "task", "contact", "continuation", "solver",
+                   "output"});
+      for (const Entry& entry : entries) {
+        if (entry.key == "id") {
+          build.id =
+              ReadName(entry.value, WhereOf(entry), prefix + "id", context_);
+          build.id_location = context_.At(WhereOf(entry));
+          build.id_path = prefix + "id";
+        } else if (entry.key == "model") {
+          ReadModel(context_, entry, false, &build);
+        } else {
+          std::string unused;
+          ReadSection(context_, entry, prefix, false, &build, &unused);
+        }
+      }
+      for (const OptionKey& key : OptionKeys()) {
+        if (key.numeric() && build.origins.count(key.path()) != 0) {
+          build.swept.push_back({key.path(), NumericValue(key, build.options)});
+        }
+      }
+      for (const Link& link : build.options.model.links()) {
+        for (const std::string& field : LinkNumericFields()) {
+          const std::string path = "model.links." + link.name + "." + field;
+          if (build.origins.count(path) != 0) {
+            build.swept.push_back(
+                {path, LinkNumericField(const_cast<Link&>(link), field)});
+          }
+        }
+      }
+      items.push_back(build);
+    }
+    // Keep the base's origins for cross checks of keys the case left alone.
+    for (CaseBuild& item : items) {
+      for (const auto& origin : base.origins) item.origins.insert(origin);
+    }
+    case_origins_.clear();
+    for (size_t i = 0; i < items.size(); ++i) {
+      for (const SweptValue& value : items[i].swept) {
+        case_origins_[value.key] = "cases[" + std::to_string(i) + "]";
+      }
+    }
+    return items;
+  }
+
+  void CheckOverridesDoNotCollide(const std::vector<CaseBuild>& items,
+                                  const std::vector<SweepAxis>& axes) {
+    (void)items;
+    for (const SweepAxis& axis : axes) {
+      for (size_t k = 0; k < axis.keys.size(); ++k) {
+        const auto it = case_origins_.find(axis.keys[k]);
+        if (it != case_origins_.end()) {
+          throw ConfigError(context_.At(axis.values[k][0]), axis.paths[k],
+                            "key both swept and set by a case",
+                            "'" + axis.keys[k] + "' also set in " + it->second,
+                            "a key either in the sweep or in the cases list");
+        }
+      }
+    }
+    for (const Override& override : overrides_) {
+      std::string setter;
+      const auto it = case_origins_.find(override.path);
+      if (it != case_origins_.end()) setter = it->second;
+      for (const SweepAxis& axis : axes) {
+        for (size_t k = 0; k < axis.keys.size(); ++k) {
+          if (axis.keys[k] == override.path) setter = axis.paths[k];
+        }
+      }
+      if (!setter.empty()) {
+        throw ConfigError({override.context.source, 0, 0}, override.path,
+                          "cannot override a key that varies between cases",
+                          "'" + override.path + "' set by " + setter,
+                          "a key that the cases list and the sweep leave "
+                          "alone (edit the config instead)");
+      }
+    }
+  }
+
+  std::vector<CaseBuild> Expand(const std::vector<CaseBuild>& items,
+                                const std::vector<SweepAxis>& axes,
+                                bool explicit_cases) {
+    size_t points = 1;
+    for (const SweepAxis& axis : axes) {
+      points *= axis.size();
+      if (points * items.size() > kMaxCases) {
+        throw ConfigError(context_.At(axis.values[0][0]), axis.paths[0],
+                          "too many cases",
+                          "more than " + std::to_string(kMaxCases),
+                          "at most " + std::to_string(kMaxCases) +
+                              " cases per study (shard larger studies into "
+                              "several configs)");
+      }
+    }
+    std::vector<CaseBuild> builds;
+    for (size_t c = 0; c < items.size(); ++c) {
+      const size_t first_of_item = builds.size();
+      for (size_t p = 0; p < points; ++p) {
+        CaseBuild build = items[c];
+        std::vector<size_t> index(axes.size());
+        size_t rest = p;
+        for (size_t a = axes.size(); a-- > 0;) {
+          index[a] = rest % axes[a].size();
+          rest /= axes[a].size();
+        }
+        for (size_t a = 0; a < axes.size(); ++a) {
+          for (size_t k = 0; k < axes[a].keys.size(); ++k) {
+            const YAML::Node& value = axes[a].values[k][index[a]];
+            const double number = AssignPath(
+                context_, axes[a].keys[k], value, value,
+                axes[a].paths[k] + "[" + std::to_string(index[a]) + "]", true,
+                &build);
+            build.swept.push_back({axes[a].keys[k], number});
+          }
+        }
+        // Warm start: the previous point along the last axis, or the
+        // previous entry of a cases list without a sweep.
+        if (!axes.empty() && index.back() > 0) {
+          build.warm_start_source = static_cast<int>(builds.size()) - 1;
+        } else if (axes.empty() && explicit_cases && c > 0) {
+          build.warm_start_source = static_cast<int>(first_of_item) - 1;
+        }
+        if (!build.id.empty() && !axes.empty()) {
+          build.id += "-" + CaseIndexText(p, points);
+        }
+        builds.push_back(build);
+      }
+    }
+    return builds;
+  }
+
+  void ApplyStudyOverrides(Study* study) {
+    std::vector<Override> remaining;
+    for (const Override& override : overrides_) {
+      const YAML::Node& v = override.value;
+      if (override.path == "name") {
+        study->name = ReadName(v, v, "name", override.context);
+      } else if (override.path == "description") {
+        study->description =
+            ReadString(override.context, v, v, "description", "a string");
+      } else if (override.path == "warm_start") {
+        study->warm_start = ReadBool(override.context, v, v, "warm_start");
+      } else if (override.path == "output.dir") {
+        study->output_dir =
+            ReadString(override.context, v, v, "output.dir", "a folder path");
+      } else {
+        remaining.push_back(override);
+      }
+    }
+    overrides_ = remaining;
+  }
+
+  void ApplyOverrides(CaseBuild* build) {
+    for (const Override& override : overrides_) {
+      AssignPath(override.context, override.path, override.value,
+                 override.value, override.path, false, build);
+    }
+  }
+
+  void AssignIds(std::vector<CaseBuild>* builds) {
+    std::map<std::string, size_t> seen;
+    for (size_t i = 0; i < builds->size(); ++i) {
+      CaseBuild& build = (*builds)[i];
+      if (build.id.empty()) {
+        build.id = "case-" + CaseIndexText(i, builds->size());
+        build.id_location = {context_.source, 0, 0};
+      }
+      const auto inserted = seen.emplace(build.id, i);
+      if (!inserted.second) {
+        throw ConfigError(build.id_location, build.id_path, "duplicate case id",
+                          "'" + build.id + "' again", "a unique id per case");
+      }
+    }
+  }
+
+  const std::string& text_;
+  Context context_;
+  std::vector<Override> overrides_;
+  std::map<std::string, std::string> case_origins_;
+};
+
+}  // namespace
+
+Study LoadStudyFromString(const std::string& yaml_text,
+                          const std::string& source,
+                          const std::vector<std::string>& overrides) {
+  return StudyLoader(yaml_text, source, overrides).Load();
+}
+
+Study LoadStudy(const std::string& path,
+                const std::vector<std::string>& overrides) {
+  const std::string text = ReadConfigFile(path);
+  return LoadStudyFromString(text, path, overrides);
+}
+
+}  // namespace walkopt

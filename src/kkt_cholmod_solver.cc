@@ -1,0 +1,226 @@
+// The CHOLMOD backend: simplicial LDL' (supernodal is LL' only), AMD
+// ordering fixed for determinism, symbolic analysis once, numeric
+// refactorization per system, inertia from the signs of D, iterative
+// refinement with a residual check.
+#include <cholmod.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "kkt_solver.h"
+
+namespace walkopt {
+namespace {
+
+// A pivot D_j counts as zero when |D_j| is below this fraction of the
+// 1-norm of row j of A: relative to its own row, because interior-point
+// matrices mix entries of 1e-10 and 1e+10 legitimately.
+constexpr double kZeroPivotTolerance = 1e-14;
+constexpr int kMaxRefinementSteps = 5;
+constexpr double kRefinementTolerance = 1e-14;
+
+class CholmodKktSolver : public KktSolver {
+ public:
+  CholmodKktSolver() {
+    cholmod_start(&common_);
+    common_.print = 0;
+    common_.supernodal = CHOLMOD_SIMPLICIAL;
+    common_.final_ll = 0;
+    common_.final_asis = 1;
+    common_.nmethods = 1;
+    common_.method[0].ordering = CHOLMOD_AMD;
+    common_.postorder = 1;
+    common_.quick_return_if_not_posdef = 0;
+    common_.error_handler = nullptr;
+  }
+  ~CholmodKktSolver() override {
+    Release();
+    cholmod_finish(&common_);
+  }
+  CholmodKktSolver(const CholmodKktSolver&) = delete;
+  CholmodKktSolver& operator=(const CholmodKktSolver&) = delete;
+
+  bool Analyze(int dimension, const std::vector<int>& rows,
+               const std::vector<int>& cols) override {
+    Release();
+    if (!pattern_.Build(dimension, rows, cols, &error_)) return false;
+    const int n = dimension;
+    matrix_ = cholmod_allocate_sparse(n, n, std::max(1, pattern_.num_slots()),
+                                      /*sorted=*/1, /*packed=*/1,
+                                      /*stype=*/-1, CHOLMOD_REAL, &common_);
+    if (matrix_ == nullptr) return Fail("cholmod_allocate_sparse failed");
+    std::copy(pattern_.col_start.begin(), pattern_.col_start.end(),
+              static_cast<int*>(matrix_->p));
+    std::copy(pattern_.row_index.begin(), pattern_.row_index.end(),
+              static_cast<int*>(matrix_->i));
+    std::fill_n(static_cast<double*>(matrix_->x), pattern_.num_slots(), 0.0);
+    factor_ = cholmod_analyze(matrix_, &common_);
+    if (factor_ == nullptr || common_.status < CHOLMOD_OK) {
+      return Fail("cholmod_analyze failed");
+    }
+    rhs_ = cholmod_zeros(n, 1, CHOLMOD_REAL, &common_);
+    if (rhs_ == nullptr) return Fail("cholmod_zeros failed");
+    residual_.resize(n);
+    correction_.resize(n);
+    product_.resize(n);
+    return true;
+  }
+
+  bool Factorize(const double* values) override {
+    factorized_ = false;
+    if (factor_ == nullptr) return Fail("Factorize before Analyze");
+    double* slots = static_cast<double*>(matrix_->x);
+    pattern_.Gather(values, slots);
+    norm_a_ = RowSumNorm(slots);
+    if (!std::isfinite(norm_a_)) return Fail("non-finite matrix entry");
+    cholmod_factorize(matrix_, factor_, &common_);
+    // CHOLMOD_NOT_POSDEF is a warning in LDL' mode: a zero pivot, counted
+    // in the inertia below.
+    if (common_.status < CHOLMOD_OK) return Fail("cholmod_factorize failed");
+    if (factor_->is_super || factor_->is_ll) {
+      return Fail("CHOLMOD returned a factor other than simplicial LDL'");
+    }
+    CountInertia();
+    factorized_ = true;
+    return true;
+  }
+
+  Inertia inertia() const override { return inertia_; }
+
+  bool Solve(const double* rhs, double* x, double* relative_residual) override {
+    if (!factorized_ || inertia_.zero > 0) {
+      error_ = "Solve with a singular or missing factorization";
+      return false;
+    }
+    const int n = pattern_.dimension;
+    const double* slots = static_cast<const double*>(matrix_->x);
+    std::fill_n(x, n, 0.0);
+    std::copy_n(rhs, n, residual_.begin());
+    double norm_b = 0.0;
+    for (int i = 0; i < n; ++i) norm_b = std::max(norm_b, std::abs(rhs[i]));
+    double ratio = norm_b > 0.0 ? 1.0 : 0.0;
+    for (int step = 0; step <= kMaxRefinementSteps && ratio > 0.0; ++step) {
+      if (!SolveOnce(residual_.data(), correction_.data())) return false;
+      for (int i = 0; i < n; ++i) x[i] += correction_[i];
+      pattern_.Multiply(slots, x, product_.data());
+      double norm_r = 0.0, norm_x = 0.0;
+      for (int i = 0; i < n; ++i) {
+        residual_[i] = rhs[i] - product_[i];
+        norm_r = std::max(norm_r, std::abs(residual_[i]));
+        norm_x = std::max(norm_x, std::abs(x[i]));
+      }
+      const double new_ratio = norm_r / (norm_a_ * norm_x + norm_b);
+      if (!std::isfinite(new_ratio)) {
+        error_ = "non-finite solution";
+        return false;
+      }
+      if (step > 0 && new_ratio > 0.5 * ratio) {
+        // Refinement stagnates: undo the last correction if it hurt.
+        if (new_ratio > ratio) {
+          for (int i = 0; i < n; ++i) x[i] -= correction_[i];
+          pattern_.Multiply(slots, x, product_.data());
+          for (int i = 0; i < n; ++i) residual_[i] = rhs[i] - product_[i];
+          break;
+        }
+        ratio = new_ratio;
+        break;
+      }
+      ratio = new_ratio;
+      if (ratio <= kRefinementTolerance) break;
+    }
+    if (relative_residual != nullptr) *relative_residual = ratio;
+    return true;
+  }
+
+  int dimension() const override { return pattern_.dimension; }
+  const std::string& error() const override { return error_; }
+
+ private:
+  bool Fail(const std::string& message) {
+    error_ = message;
+    return false;
+  }
+
+  void Release() {
+    if (rhs_ != nullptr) cholmod_free_dense(&rhs_, &common_);
+    if (solution_ != nullptr) cholmod_free_dense(&solution_, &common_);
+    if (work_y_ != nullptr) cholmod_free_dense(&work_y_, &common_);
+    if (work_e_ != nullptr) cholmod_free_dense(&work_e_, &common_);
+    if (factor_ != nullptr) cholmod_free_factor(&factor_, &common_);
+    if (matrix_ != nullptr) cholmod_free_sparse(&matrix_, &common_);
+    factorized_ = false;
+  }
+
+  double RowSumNorm(const double* slots) {
+    std::vector<double>& sums = product_;
+    std::fill(sums.begin(), sums.end(), 0.0);
+    for (int j = 0; j < pattern_.dimension; ++j) {
+      for (int s = pattern_.col_start[j]; s < pattern_.col_start[j + 1]; ++s) {
+        const int i = pattern_.row_index[s];
+        sums[i] += std::abs(slots[s]);
+        if (i != j) sums[j] += std::abs(slots[s]);
+      }
+    }
+    row_norm_ = sums;
+    double norm = 0.0;
+    for (double v : sums) {
+      if (!std::isfinite(v)) return v;
+      norm = std::max(norm, v);
+    }
+    return norm;
+  }
+
+  void CountInertia() {
+    inertia_ = Inertia();
+    const int* lp = static_cast<const int*>(factor_->p);
+    const double* lx = static_cast<const double*>(factor_->x);
+    const int* perm = static_cast<const int*>(factor_->Perm);
+    for (int j = 0; j < pattern_.dimension; ++j) {
+      const double d = lx[lp[j]];
+      const int row = perm != nullptr ? perm[j] : j;
+      const double zero =
+          kZeroPivotTolerance * std::max(row_norm_[row], 1e-300);
+      if (!(std::abs(d) > zero)) {
+        ++inertia_.zero;
+      } else if (d > 0.0) {
+        ++inertia_.positive;
+      } else {
+        ++inertia_.negative;
+      }
+    }
+  }
+
+  bool SolveOnce(const double* b, double* x) {
+    std::copy_n(b, pattern_.dimension, static_cast<double*>(rhs_->x));
+    if (!cholmod_solve2(CHOLMOD_A, factor_, rhs_, nullptr, &solution_, nullptr,
+                        &work_y_, &work_e_, &common_)) {
+      error_ = "cholmod_solve2 failed";
+      return false;
+    }
+    std::copy_n(static_cast<const double*>(solution_->x), pattern_.dimension,
+                x);
+    return true;
+  }
+
+  cholmod_common common_;
+  cholmod_sparse* matrix_ = nullptr;
+  cholmod_factor* factor_ = nullptr;
+  cholmod_dense* rhs_ = nullptr;
+  cholmod_dense* solution_ = nullptr;
+  cholmod_dense* work_y_ = nullptr;
+  cholmod_dense* work_e_ = nullptr;
+  SymmetricPattern pattern_;
+  Inertia inertia_;
+  double norm_a_ = 0.0;
+  bool factorized_ = false;
+  std::vector<double> residual_, correction_, product_, row_norm_;
+  std::string error_;
+};
+
+}  // namespace
+
+std::unique_ptr<KktSolver> CreateCholmodKktSolver() {
+  return std::make_unique<CholmodKktSolver>();
+}
+
+}  // namespace walkopt

@@ -1,0 +1,81 @@
+#include "kkt_solver.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace walkopt {
+
+std::unique_ptr<KktSolver> CreateCholmodKktSolver();
+std::unique_ptr<KktSolver> CreateDenseKktSolver();
+
+std::unique_ptr<KktSolver> CreateKktSolver(KktBackend backend) {
+  switch (backend) {
+    case KktBackend::kCholmod:
+      return CreateCholmodKktSolver();
+    case KktBackend::kDense:
+      return CreateDenseKktSolver();
+  }
+  return nullptr;
+}
+
+bool SymmetricPattern::Build(int n, const std::vector<int>& rows,
+                             const std::vector<int>& cols, std::string* error) {
+  if (n < 0 || rows.size() != cols.size()) {
+    *error = "KKT pattern: negative dimension or row/column counts differ";
+    return false;
+  }
+  const int num_triplets = static_cast<int>(rows.size());
+  for (int k = 0; k < num_triplets; ++k) {
+    if (rows[k] < 0 || rows[k] >= n || cols[k] < 0 || cols[k] >= n ||
+        rows[k] < cols[k]) {
+      *error = "KKT pattern: triplet " + std::to_string(k) + " (" +
+               std::to_string(rows[k]) + ", " + std::to_string(cols[k]) +
+               ") is out of range or above the diagonal";
+      return false;
+    }
+  }
+  // Sort triplets by (column, row); equal positions share one slot.
+  std::vector<int> order(num_triplets);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return cols[a] != cols[b] ? cols[a] < cols[b] : rows[a] < rows[b];
+  });
+  dimension = n;
+  col_start.assign(n + 1, 0);
+  row_index.clear();
+  slot_of_triplet.assign(num_triplets, -1);
+  int last_row = -1, last_col = -1;
+  for (int k : order) {
+    if (rows[k] != last_row || cols[k] != last_col) {
+      row_index.push_back(rows[k]);
+      ++col_start[cols[k] + 1];
+      last_row = rows[k];
+      last_col = cols[k];
+    }
+    slot_of_triplet[k] = num_slots() - 1;
+  }
+  for (int j = 0; j < n; ++j) col_start[j + 1] += col_start[j];
+  return true;
+}
+
+void SymmetricPattern::Gather(const double* triplet_values,
+                              double* slot_values) const {
+  std::fill(slot_values, slot_values + num_slots(), 0.0);
+  for (size_t k = 0; k < slot_of_triplet.size(); ++k) {
+    slot_values[slot_of_triplet[k]] += triplet_values[k];
+  }
+}
+
+void SymmetricPattern::Multiply(const double* slot_values, const double* x,
+                                double* y) const {
+  std::fill(y, y + dimension, 0.0);
+  for (int j = 0; j < dimension; ++j) {
+    for (int s = col_start[j]; s < col_start[j + 1]; ++s) {
+      const int i = row_index[s];
+      y[i] += slot_values[s] * x[j];
+      if (i != j) y[j] += slot_values[s] * x[i];
+    }
+  }
+}
+
+}  // namespace walkopt

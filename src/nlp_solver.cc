@@ -1,0 +1,205 @@
+#include "walkopt/nlp_solver.h"
+
+#include <cmath>
+#include <exception>
+#include <string>
+
+#include "walkopt/sqp_solver.h"
+#ifdef WALKOPT_WITH_IPOPT
+#include "walkopt/ipopt_solver.h"
+#endif
+
+namespace walkopt {
+namespace {
+
+bool Fail(const std::string& text, std::string* error) {
+  if (error != nullptr) *error = text;
+  return false;
+}
+
+bool IsPositiveFinite(double value) {
+  return std::isfinite(value) && value > 0.0;
+}
+
+// The common options onto a backend's own Options: both backends name the
+// shared fields identically, so one template serves them.
+template <class BackendOptions>
+BackendOptions MapCommonOptions(const NlpSolverOptions& options) {
+  BackendOptions mapped;
+  mapped.hessian = options.hessian;
+  mapped.tolerance = options.tolerance;
+  mapped.constraint_tolerance = options.constraint_tolerance;
+  mapped.acceptable_tolerance = options.acceptable_tolerance;
+  mapped.max_iterations = options.max_iterations;
+  mapped.max_seconds = options.max_seconds;
+  mapped.verbose = options.verbose;
+  mapped.log = options.log;
+  return mapped;
+}
+
+void ReportInvalidInput(SolverBackend backend, const std::string& message,
+                        SolverSummary* summary) {
+  *summary = SolverSummary();
+  summary->backend = SolverBackendToString(backend);
+  summary->termination_type = TerminationType::kInvalidInput;
+  summary->message = message;
+}
+
+bool RunBackend(Nlp* nlp, const NlpSolverOptions& options,
+                const WarmStart& start, SolverSummary* summary) {
+  switch (options.backend) {
+    case SolverBackend::kSqp:
+      return SqpSolver(MapCommonOptions<SqpSolver::Options>(options))
+          .Solve(nlp, start, summary);
+    case SolverBackend::kIpopt:
+#ifdef WALKOPT_WITH_IPOPT
+      return IpoptSolver(MapCommonOptions<IpoptSolver::Options>(options))
+          .Solve(nlp, start, summary);
+#else
+      break;
+#endif
+  }
+  ReportInvalidInput(options.backend,
+                     "solver backend unavailable in this build", summary);
+  return false;
+}
+
+}  // namespace
+
+const char* SolverBackendToString(SolverBackend backend) {
+  switch (backend) {
+    case SolverBackend::kSqp:
+      return "sqp";
+    case SolverBackend::kIpopt:
+      return "ipopt";
+  }
+  return "unknown";
+}
+
+bool StringToSolverBackend(const std::string& name, SolverBackend* backend) {
+  if (name == "sqp") {
+    *backend = SolverBackend::kSqp;
+  } else if (name == "ipopt") {
+    *backend = SolverBackend::kIpopt;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool IsBackendAvailable(SolverBackend backend) {
+  switch (backend) {
+    case SolverBackend::kSqp:
+      return true;
+    case SolverBackend::kIpopt:
+#ifdef WALKOPT_WITH_IPOPT
+      return true;
+#else
+      return false;
+#endif
+  }
+  return false;
+}
+
+const char* HessianApproximationToString(HessianApproximation h) {
+  switch (h) {
+    case HessianApproximation::kExact:
+      return "exact";
+    case HessianApproximation::kQuasiNewton:
+      return "quasi_newton";
+  }
+  return "unknown";
+}
+
+bool StringToHessianApproximation(const std::string& name,
+                                  HessianApproximation* h) {
+  if (name == "exact") {
+    *h = HessianApproximation::kExact;
+  } else if (name == "quasi_newton") {
+    *h = HessianApproximation::kQuasiNewton;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool NlpSolverOptions::IsValid(std::string* error) const {
+  if (backend != SolverBackend::kSqp && backend != SolverBackend::kIpopt) {
+    return Fail("solver.backend must be sqp or ipopt", error);
+  }
+  if (!IsBackendAvailable(backend)) {
+    return Fail(std::string("solver.backend is ") +
+                    SolverBackendToString(backend) +
+                    ", but walkopt was built without it (rebuild with "
+                    "WALKOPT_WITH_IPOPT=ON and IPOPT installed, e.g. Debian's "
+                    "coinor-libipopt-dev, or use solver.backend: sqp)",
+                error);
+  }
+  if (hessian != HessianApproximation::kExact &&
+      hessian != HessianApproximation::kQuasiNewton) {
+    return Fail("solver.hessian must be exact or quasi_newton", error);
+  }
+  if (!IsPositiveFinite(tolerance)) {
+    return Fail("solver.tolerance must be finite and > 0, got " +
+                    std::to_string(tolerance),
+                error);
+  }
+  if (!IsPositiveFinite(constraint_tolerance)) {
+    return Fail("solver.constraint_tolerance must be finite and > 0, got " +
+                    std::to_string(constraint_tolerance),
+                error);
+  }
+  if (!std::isfinite(acceptable_tolerance) ||
+      acceptable_tolerance < tolerance) {
+    return Fail(
+        "solver.acceptable_tolerance must be finite and >= "
+        "solver.tolerance, got " +
+            std::to_string(acceptable_tolerance),
+        error);
+  }
+  if (max_iterations < 0) {
+    return Fail("solver.max_iterations must be >= 0, got " +
+                    std::to_string(max_iterations),
+                error);
+  }
+  if (!IsPositiveFinite(max_seconds)) {
+    return Fail("solver.max_seconds must be finite and > 0, got " +
+                    std::to_string(max_seconds),
+                error);
+  }
+  return true;
+}
+
+bool SolveNlp(Nlp* nlp, const NlpSolverOptions& options, const WarmStart& start,
+              SolverSummary* summary) {
+  if (summary == nullptr) return false;
+  std::string error;
+  if (!options.IsValid(&error)) {
+    ReportInvalidInput(options.backend, "invalid solver options: " + error,
+                       summary);
+    return false;
+  }
+  if (nlp == nullptr) {
+    ReportInvalidInput(options.backend, "SolveNlp: nlp is null", summary);
+    return false;
+  }
+  // The backends report failed optimizations in the summary; an exception
+  // can still escape from a user's NLP callbacks or from an allocation, and
+  // SolveNlp promises never to throw.
+  try {
+    return RunBackend(nlp, options, start, summary);
+  } catch (const std::exception& e) {
+    *summary = SolverSummary();
+    summary->backend = SolverBackendToString(options.backend);
+    summary->termination_type = TerminationType::kEvaluationError;
+    summary->message = std::string("exception during the solve: ") + e.what();
+  } catch (...) {
+    *summary = SolverSummary();
+    summary->backend = SolverBackendToString(options.backend);
+    summary->termination_type = TerminationType::kEvaluationError;
+    summary->message = "unknown exception during the solve";
+  }
+  return false;
+}
+
+}  // namespace walkopt

@@ -1,0 +1,24 @@
+// Number <-> text for every file walkopt writes. Doubles are printed with the
+// fewest significant digits (at most 17) that read back to the same bits, so
+// a summary rebuilt from solution.json files is byte-identical to the one
+// written from the results in memory.
+#ifndef WALKOPT_SRC_NUMBER_FORMAT_H_
+#define WALKOPT_SRC_NUMBER_FORMAT_H_
+
+#include <string>
+
+namespace walkopt {
+
+// "0.4", "1e-08", "-0", "nan", "inf", "-inf".
+std::string FormatDouble(double value);
+
+// Strict parse of a whole string as a decimal floating-point number (no
+// leading/trailing space, no hex). NaN and Inf spellings parse to NaN/Inf;
+// callers decide whether they are allowed. False if `text` is not a number.
+bool ParseDouble(const std::string& text, double* value);
+// Strict parse of a decimal integer that fits in an int.
+bool ParseInt(const std::string& text, int* value);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_SRC_NUMBER_FORMAT_H_

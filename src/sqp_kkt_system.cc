@@ -1,0 +1,166 @@
+#include "sqp_kkt_system.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace walkopt {
+namespace {
+
+constexpr double kMaxSolveResidual = 1e-8;
+
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double* seconds)
+      : seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() {
+    *seconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
+            .count();
+  }
+
+ private:
+  double* seconds_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+bool SqpKktSystem::Initialize(int n, int m,
+                              const std::vector<int>& hessian_rows,
+                              const std::vector<int>& hessian_cols,
+                              const std::vector<int>& jacobian_rows,
+                              const std::vector<int>& jacobian_cols,
+                              const KktRegularization& regularization,
+                              KktBackend backend, std::string* error) {
+  ScopedTimer timer(&seconds_);
+  n_ = n;
+  m_ = m;
+  hessian_rows_ = hessian_rows;
+  hessian_cols_ = hessian_cols;
+  jacobian_rows_ = jacobian_rows;
+  jacobian_cols_ = jacobian_cols;
+  nnz_h_ = static_cast<int>(hessian_rows.size());
+  nnz_j_ = static_cast<int>(jacobian_rows.size());
+  regularization_ = regularization;
+  std::vector<int> rows, cols;
+  rows.reserve(nnz_h_ + n + nnz_j_ + m);
+  cols.reserve(rows.capacity());
+  for (int k = 0; k < nnz_h_; ++k) {
+    rows.push_back(std::max(hessian_rows[k], hessian_cols[k]));
+    cols.push_back(std::min(hessian_rows[k], hessian_cols[k]));
+  }
+  for (int j = 0; j < n; ++j) {
+    rows.push_back(j);
+    cols.push_back(j);
+  }
+  for (int k = 0; k < nnz_j_; ++k) {
+    rows.push_back(n + jacobian_rows[k]);
+    cols.push_back(jacobian_cols[k]);
+  }
+  for (int i = 0; i < m; ++i) {
+    rows.push_back(n + i);
+    cols.push_back(n + i);
+  }
+  values_.assign(rows.size(), 0.0);
+  solver_ = CreateKktSolver(backend);
+  if (!solver_->Analyze(n + m, rows, cols)) {
+    *error = "KKT analysis failed: " + solver_->error();
+    return false;
+  }
+  return true;
+}
+
+void SqpKktSystem::Assemble(const Values& v, double delta_w) {
+  double* h = values_.data();
+  double* diag_x = h + nnz_h_;
+  double* jac = diag_x + n_;
+  double* diag_c = jac + nnz_j_;
+  auto is_fixed = [&](int j) { return v.fixed != nullptr && v.fixed[j]; };
+  auto is_dropped = [&](int i) { return v.dropped != nullptr && v.dropped[i]; };
+  for (int k = 0; k < nnz_h_; ++k) {
+    h[k] = (is_fixed(hessian_rows_[k]) || is_fixed(hessian_cols_[k]))
+               ? 0.0
+               : v.hessian[k];
+  }
+  for (int j = 0; j < n_; ++j) {
+    diag_x[j] = is_fixed(j) ? 1.0
+                            : delta_w + (v.primal_diagonal != nullptr
+                                             ? v.primal_diagonal[j]
+                                             : 0.0);
+  }
+  for (int k = 0; k < nnz_j_; ++k) {
+    jac[k] = (is_fixed(jacobian_cols_[k]) || is_dropped(jacobian_rows_[k]))
+                 ? 0.0
+                 : v.jacobian[k];
+  }
+  for (int i = 0; i < m_; ++i) {
+    diag_c[i] =
+        is_dropped(i)
+            ? -1.0
+            : -(regularization_.constraint +
+                (v.dual_diagonal != nullptr ? v.dual_diagonal[i] : 0.0));
+  }
+}
+
+bool SqpKktSystem::FactorizeOnce(const Values& values, double delta_w,
+                                 bool* correct) {
+  Assemble(values, delta_w);
+  ++num_factorizations_;
+  if (!solver_->Factorize(values_.data())) {
+    error_ = "KKT factorization failed: " + solver_->error();
+    return false;
+  }
+  const Inertia in = solver_->inertia();
+  *correct = in.positive == n_ && in.negative == m_ && in.zero == 0;
+  return true;
+}
+
+bool SqpKktSystem::Factorize(const Values& values, double initial_delta_w) {
+  ScopedTimer timer(&seconds_);
+  bool correct = false;
+  delta_w_ = std::max(0.0, initial_delta_w);
+  if (!FactorizeOnce(values, delta_w_, &correct)) return false;
+  if (correct) return true;
+  // IPOPT's inertia correction (Waechter & Biegler 2006, Algorithm IC).
+  double growth = 8.0;
+  if (delta_w_ > 0.0) {
+    delta_w_ *= growth;
+  } else if (last_delta_w_ == 0.0) {
+    delta_w_ = regularization_.first;
+    growth = 100.0;
+  } else {
+    delta_w_ = std::max(regularization_.min, last_delta_w_ / 3.0);
+  }
+  while (true) {
+    if (!FactorizeOnce(values, delta_w_, &correct)) return false;
+    if (correct) {
+      last_delta_w_ = delta_w_;
+      return true;
+    }
+    delta_w_ *= growth;
+    if (delta_w_ > regularization_.max) {
+      error_ =
+          "inertia correction failed: the Hessian regularization "
+          "exceeded its maximum";
+      return false;
+    }
+  }
+}
+
+bool SqpKktSystem::Solve(const double* rhs, double* solution) {
+  ScopedTimer timer(&seconds_);
+  double residual = 0.0;
+  if (!solver_->Solve(rhs, solution, &residual)) {
+    error_ = "KKT solve failed: " + solver_->error();
+    return false;
+  }
+  if (!(residual <= kMaxSolveResidual)) {
+    error_ =
+        "KKT solve inaccurate: relative residual " + std::to_string(residual);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace walkopt

@@ -1,0 +1,92 @@
+// walkopt (internal): the KKT matrix of the SQP and of its QP subproblem,
+//
+//   [ H + Sigma + delta_w I      J'              ]   n rows (variables)
+//   [ J                     -(D + delta_c I)     ]   m rows (constraints)
+//
+// assembled into one sparsity pattern fixed at Initialize (Hessian pattern,
+// full diagonal, Jacobian pattern, full diagonal), values written into fixed
+// slots. The same symbolic factorization serves every system of a solve.
+//
+// Variables can be "fixed" (row and column replaced by the identity: an
+// active bound in the equality-QP shortcut, or x_l == x_u) and rows
+// "dropped" (replaced by -1: an inactive inequality, or a free row), so the
+// equality-constrained and the interior-point QP share the pattern.
+//
+// Factorize applies IPOPT's inertia correction: delta_w grows until the
+// inertia is (n, m, 0), i.e. the Hessian block is positive definite on the
+// null space of the constraint block; delta_w starts from a third of the
+// last value that worked, so a convex problem soon runs with delta_w = 0.
+#ifndef WALKOPT_SQP_KKT_SYSTEM_H_
+#define WALKOPT_SQP_KKT_SYSTEM_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kkt_solver.h"
+
+namespace walkopt {
+
+struct KktRegularization {
+  double first = 1e-4;
+  double min = 1e-20;
+  double max = 1e20;
+  double constraint = 1e-8;  // delta_c
+};
+
+class SqpKktSystem {
+ public:
+  // The Hessian pattern is the lower triangle of the (1,1) block.
+  bool Initialize(int n, int m, const std::vector<int>& hessian_rows,
+                  const std::vector<int>& hessian_cols,
+                  const std::vector<int>& jacobian_rows,
+                  const std::vector<int>& jacobian_cols,
+                  const KktRegularization& regularization, KktBackend backend,
+                  std::string* error);
+
+  // Inputs of one system. Pointers stay owned by the caller.
+  struct Values {
+    const double* hessian = nullptr;          // per Hessian triplet
+    const double* jacobian = nullptr;         // per Jacobian triplet
+    const double* primal_diagonal = nullptr;  // Sigma, n (nullptr: zero)
+    const double* dual_diagonal = nullptr;    // D, m (nullptr: zero)
+    const char* fixed = nullptr;              // n flags (nullptr: none)
+    const char* dropped = nullptr;            // m flags (nullptr: none)
+    // delta_c for this system; negative: the configured value.
+    double constraint_regularization = -1.0;
+  };
+  // Factorizes with inertia correction. False on breakdown or when
+  // delta_w exceeds its maximum (the error says which).
+  // `initial_delta_w` > 0 is tried first (the value an earlier system of
+  // the same QP needed), saving the factorization with delta_w = 0.
+  bool Factorize(const Values& values, double initial_delta_w = 0.0);
+  // Solves with the last factorization. False when the solve failed or its
+  // relative residual stays above 1e-8 after refinement.
+  bool Solve(const double* rhs, double* solution);
+
+  double hessian_regularization() const { return delta_w_; }
+  int num_factorizations() const { return num_factorizations_; }
+  double seconds() const { return seconds_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  void Assemble(const Values& values, double delta_w);
+  bool FactorizeOnce(const Values& values, double delta_w, bool* correct);
+
+  int n_ = 0, m_ = 0;
+  int nnz_h_ = 0, nnz_j_ = 0;
+  std::vector<int> hessian_rows_, hessian_cols_;
+  std::vector<int> jacobian_rows_, jacobian_cols_;
+  std::vector<double> values_;  // one per KKT triplet
+  KktRegularization regularization_;
+  std::unique_ptr<KktSolver> solver_;
+  double delta_w_ = 0.0;
+  double last_delta_w_ = 0.0;
+  int num_factorizations_ = 0;
+  double seconds_ = 0.0;
+  std::string error_;
+};
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_SQP_KKT_SYSTEM_H_

@@ -1,0 +1,207 @@
+#include "sqp_problem.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace walkopt {
+namespace {
+
+bool AllFinite(const double* v, int size) {
+  for (int i = 0; i < size; ++i) {
+    if (!std::isfinite(v[i])) return false;
+  }
+  return true;
+}
+
+// Adds the wall time of its scope to *seconds.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double* seconds)
+      : seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() {
+    *seconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
+            .count();
+  }
+
+ private:
+  double* seconds_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+bool CheckBounds(const std::vector<double>& lower,
+                 const std::vector<double>& upper, const char* what,
+                 std::string* error) {
+  for (size_t i = 0; i < lower.size(); ++i) {
+    if (std::isnan(lower[i]) || std::isnan(upper[i]) || lower[i] > upper[i] ||
+        lower[i] == std::numeric_limits<double>::infinity() ||
+        upper[i] == -std::numeric_limits<double>::infinity()) {
+      *error = std::string("inconsistent ") + what + " bounds at index " +
+               std::to_string(i) + ": [" + std::to_string(lower[i]) + ", " +
+               std::to_string(upper[i]) + "]";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool CheckPattern(const std::vector<int>& rows, const std::vector<int>& cols,
+                  int num_rows, int num_cols, bool lower, const char* what,
+                  std::string* error) {
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k] < 0 || rows[k] >= num_rows || cols[k] < 0 ||
+        cols[k] >= num_cols || (lower && rows[k] < cols[k])) {
+      *error = std::string(what) + " structure entry " + std::to_string(k) +
+               " (" + std::to_string(rows[k]) + ", " + std::to_string(cols[k]) +
+               ") is out of range" + (lower ? " or above the diagonal" : "");
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool SqpProblem::Initialize(Nlp* nlp, std::string* error) {
+  if (nlp == nullptr) {
+    *error = "the NLP is null";
+    return false;
+  }
+  nlp_ = nlp;
+  n_ = nlp->num_variables();
+  m_ = nlp->num_constraints();
+  const int nnz_j = nlp->num_jacobian_nonzeros();
+  const int nnz_h = nlp->has_hessian() ? nlp->num_hessian_nonzeros() : 0;
+  if (n_ <= 0 || m_ < 0 || nnz_j < 0 || nnz_h < 0) {
+    *error = "the NLP has " + std::to_string(n_) + " variables, " +
+             std::to_string(m_) + " constraints, " + std::to_string(nnz_j) +
+             " Jacobian and " + std::to_string(nnz_h) +
+             " Hessian nonzeros: need n > 0 and no negative counts";
+    return false;
+  }
+  x_lower_.resize(n_);
+  x_upper_.resize(n_);
+  c_lower_unscaled_.resize(m_);
+  c_upper_unscaled_.resize(m_);
+  nlp->GetBounds(x_lower_.data(), x_upper_.data(), c_lower_unscaled_.data(),
+                 c_upper_unscaled_.data());
+  if (!CheckBounds(x_lower_, x_upper_, "variable", error) ||
+      !CheckBounds(c_lower_unscaled_, c_upper_unscaled_, "constraint", error)) {
+    return false;
+  }
+  jac_rows_.resize(nnz_j);
+  jac_cols_.resize(nnz_j);
+  if (nnz_j > 0) nlp->GetJacobianStructure(jac_rows_.data(), jac_cols_.data());
+  hess_rows_.resize(nnz_h);
+  hess_cols_.resize(nnz_h);
+  if (nnz_h > 0) nlp->GetHessianStructure(hess_rows_.data(), hess_cols_.data());
+  if (!CheckPattern(jac_rows_, jac_cols_, m_, n_, false, "Jacobian", error) ||
+      !CheckPattern(hess_rows_, hess_cols_, n_, n_, true, "Hessian", error)) {
+    return false;
+  }
+  row_scale_.assign(m_, 1.0);
+  objective_scale_ = 1.0;
+  c_lower_ = c_lower_unscaled_;
+  c_upper_ = c_upper_unscaled_;
+  scaled_y_.resize(m_);
+  return true;
+}
+
+bool SqpProblem::ComputeScaling(const double* x, bool enabled,
+                                double max_gradient) {
+  objective_scale_ = 1.0;
+  std::fill(row_scale_.begin(), row_scale_.end(), 1.0);
+  std::vector<double> g(n_), jac(jac_rows_.size());
+  if (!EvalDerivatives(x, g.data(), jac.data())) return false;
+  if (enabled) {
+    double norm = 0.0;
+    for (double v : g) norm = std::max(norm, std::abs(v));
+    objective_scale_ = norm > max_gradient ? max_gradient / norm : 1.0;
+    std::vector<double> row_norm(m_, 0.0);
+    for (size_t k = 0; k < jac.size(); ++k) {
+      row_norm[jac_rows_[k]] =
+          std::max(row_norm[jac_rows_[k]], std::abs(jac[k]));
+    }
+    for (int i = 0; i < m_; ++i) {
+      row_scale_[i] =
+          row_norm[i] > max_gradient ? max_gradient / row_norm[i] : 1.0;
+    }
+  }
+  for (int i = 0; i < m_; ++i) {
+    c_lower_[i] = c_lower_unscaled_[i] * row_scale_[i];
+    c_upper_[i] = c_upper_unscaled_[i] * row_scale_[i];
+  }
+  return true;
+}
+
+bool SqpProblem::EvalValues(const double* x, double* f, double* c) {
+  ScopedTimer timer(&seconds_);
+  ++num_f_;
+  if (!nlp_->EvalObjective(x, f) || !std::isfinite(*f)) return false;
+  *f *= objective_scale_;
+  if (m_ == 0) return true;
+  ++num_c_;
+  if (!nlp_->EvalConstraints(x, c) || !AllFinite(c, m_)) return false;
+  for (int i = 0; i < m_; ++i) c[i] *= row_scale_[i];
+  return true;
+}
+
+bool SqpProblem::EvalDerivatives(const double* x, double* g, double* jacobian) {
+  ScopedTimer timer(&seconds_);
+  ++num_g_;
+  if (!nlp_->EvalGradient(x, g) || !AllFinite(g, n_)) return false;
+  for (int j = 0; j < n_; ++j) g[j] *= objective_scale_;
+  if (jac_rows_.empty()) return true;
+  ++num_j_;
+  const int nnz = static_cast<int>(jac_rows_.size());
+  if (!nlp_->EvalJacobian(x, jacobian) || !AllFinite(jacobian, nnz)) {
+    return false;
+  }
+  for (int k = 0; k < nnz; ++k) jacobian[k] *= row_scale_[jac_rows_[k]];
+  return true;
+}
+
+bool SqpProblem::EvalHessian(const double* x, const double* y, double* values) {
+  ScopedTimer timer(&seconds_);
+  ++num_h_;
+  for (int i = 0; i < m_; ++i) scaled_y_[i] = y[i] * row_scale_[i];
+  return nlp_->EvalHessian(x, objective_scale_, scaled_y_.data(), values) &&
+         AllFinite(values, static_cast<int>(hess_rows_.size()));
+}
+
+bool SqpProblem::EvalPoint(SqpPoint* p) {
+  p->c.resize(m_);
+  p->g.resize(n_);
+  p->jacobian.resize(jac_rows_.size());
+  return EvalValues(p->x.data(), &p->f, p->c.data()) &&
+         EvalDerivatives(p->x.data(), p->g.data(), p->jacobian.data());
+}
+
+void SqpProblem::JacobianTimes(const double* values, const double* x,
+                               double* y) const {
+  std::fill(y, y + m_, 0.0);
+  for (size_t k = 0; k < jac_rows_.size(); ++k) {
+    y[jac_rows_[k]] += values[k] * x[jac_cols_[k]];
+  }
+}
+
+void SqpProblem::JacobianTransposeTimes(const double* values, const double* x,
+                                        double* y) const {
+  std::fill(y, y + n_, 0.0);
+  for (size_t k = 0; k < jac_rows_.size(); ++k) {
+    y[jac_cols_[k]] += values[k] * x[jac_rows_[k]];
+  }
+}
+
+void SqpProblem::AddCountsTo(SolverSummary* summary) const {
+  summary->num_objective_evaluations = num_f_;
+  summary->num_gradient_evaluations = num_g_;
+  summary->num_constraint_evaluations = num_c_;
+  summary->num_jacobian_evaluations = num_j_;
+  summary->num_hessian_evaluations = num_h_;
+  summary->evaluation_seconds = seconds_;
+}
+
+}  // namespace walkopt

@@ -1,0 +1,731 @@
+#include "sqp_qp_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace walkopt {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kBoundPush = 1e-2;  // IPOPT's bound_push / bound_frac
+constexpr double kInitialMu = 1e-1;
+constexpr double kFractionToBoundary = 0.995;
+// Interior-point iterations without halving the error before giving up.
+constexpr int kStallIterations = 10;
+
+double NormInf(const std::vector<double>& v) {
+  double norm = 0.0;
+  for (double x : v) norm = std::max(norm, std::abs(x));
+  return norm;
+}
+
+double Distance(double value, double lower, double upper) {
+  if (value < lower) return lower - value;
+  if (value > upper) return value - upper;
+  return 0.0;
+}
+
+// The interior of [lower, upper] pushed away from finite bounds, IPOPT-style.
+double PushInside(double value, double lower, double upper) {
+  const double width = upper - lower;
+  double lo = lower, hi = upper;
+  if (std::isfinite(lower)) {
+    lo = lower + std::min(kBoundPush * std::max(1.0, std::abs(lower)),
+                          std::isfinite(width) ? kBoundPush * width : kInf);
+  }
+  if (std::isfinite(upper)) {
+    hi = upper - std::min(kBoundPush * std::max(1.0, std::abs(upper)),
+                          std::isfinite(width) ? kBoundPush * width : kInf);
+  }
+  if (lo > hi) return 0.5 * (lower + upper);
+  return std::min(std::max(value, lo), hi);
+}
+
+// Largest step in [0, 1] keeping w + alpha dw >= (1 - tau) w, w > 0.
+void LimitStep(double w, double dw, double* alpha) {
+  if (dw < 0.0) *alpha = std::min(*alpha, -kFractionToBoundary * w / dw);
+}
+
+}  // namespace
+
+void QpSolver::Initialize(int n, int m, const std::vector<int>& hessian_rows,
+                          const std::vector<int>& hessian_cols,
+                          const std::vector<int>& jacobian_rows,
+                          const std::vector<int>& jacobian_cols,
+                          const QpOptions& options, SqpKktSystem* kkt) {
+  n_ = n;
+  m_ = m;
+  hessian_rows_ = hessian_rows;
+  hessian_cols_ = hessian_cols;
+  jacobian_rows_ = jacobian_rows;
+  jacobian_cols_ = jacobian_cols;
+  options_ = options;
+  kkt_ = kkt;
+  row_type_.assign(m, kFree);
+  ResetActiveSet();
+}
+
+void QpSolver::ResetActiveSet() {
+  have_active_set_ = false;
+  last_was_shortcut_ = false;
+  var_state_.assign(n_, kInactive);
+  row_state_.assign(m_, kInactive);
+}
+
+void QpSolver::SetActiveSetFromMultipliers(const QpProblem& qp, const double* y,
+                                           const double* z) {
+  Classify(qp);
+  for (int j = 0; j < n_; ++j) {
+    if (var_state_[j] == kFixed) continue;
+    var_state_[j] = kInactive;
+    if (z[j] > 0.0 && std::isfinite(qp.d_lower[j])) var_state_[j] = kLower;
+    if (z[j] < 0.0 && std::isfinite(qp.d_upper[j])) var_state_[j] = kUpper;
+  }
+  for (int i = 0; i < m_; ++i) {
+    row_state_[i] = kInactive;
+    if (row_type_[i] != kInequality) continue;
+    if (y[i] < 0.0 && std::isfinite(qp.c_lower[i])) row_state_[i] = kLower;
+    if (y[i] > 0.0 && std::isfinite(qp.c_upper[i])) row_state_[i] = kUpper;
+  }
+  have_active_set_ = true;
+}
+
+void QpSolver::HessianTimes(const double* hessian, const double* x,
+                            double* y) const {
+  std::fill(y, y + n_, 0.0);
+  for (size_t k = 0; k < hessian_rows_.size(); ++k) {
+    const int r = hessian_rows_[k], c = hessian_cols_[k];
+    y[r] += hessian[k] * x[c];
+    if (r != c) y[c] += hessian[k] * x[r];
+  }
+}
+
+void QpSolver::JacobianTimes(const double* jacobian, const double* x,
+                             double* y) const {
+  std::fill(y, y + m_, 0.0);
+  for (size_t k = 0; k < jacobian_rows_.size(); ++k) {
+    y[jacobian_rows_[k]] += jacobian[k] * x[jacobian_cols_[k]];
+  }
+}
+
+void QpSolver::JacobianTransposeTimes(const double* jacobian, const double* x,
+                                      double* y) const {
+  std::fill(y, y + n_, 0.0);
+  for (size_t k = 0; k < jacobian_rows_.size(); ++k) {
+    y[jacobian_cols_[k]] += jacobian[k] * x[jacobian_rows_[k]];
+  }
+}
+
+void QpSolver::Classify(const QpProblem& qp) {
+  for (int i = 0; i < m_; ++i) {
+    const bool lower = std::isfinite(qp.c_lower[i]);
+    const bool upper = std::isfinite(qp.c_upper[i]);
+    row_type_[i] = !lower && !upper                 ? kFree
+                   : qp.c_lower[i] == qp.c_upper[i] ? kEquality
+                                                    : kInequality;
+  }
+  for (int j = 0; j < n_; ++j) {
+    if (qp.d_lower[j] == qp.d_upper[j]) var_state_[j] = kFixed;
+  }
+}
+
+bool QpSolver::Solve(const QpProblem& qp, QpSolution* solution) {
+  Classify(qp);
+  solution->d.assign(n_, 0.0);
+  solution->y.assign(m_, 0.0);
+  solution->z.assign(n_, 0.0);
+  solution->iterations = 0;
+  solution->factorizations = 0;
+  solution->shortcut = false;
+  solution->converged = false;
+  delta_w_ = 0.0;
+  const int before = kkt_->num_factorizations();
+  bool ok = false;
+  if (options_.active_set_shortcut && SolveShortcut(qp, solution)) {
+    ok = true;
+  } else {
+    ok = SolveInteriorPoint(qp, solution);
+  }
+  solution->factorizations = kkt_->num_factorizations() - before;
+  if (ok) Finish(qp, solution);
+  return ok;
+}
+
+// The QP's outputs that both methods share: violation and curvature.
+void QpSolver::Finish(const QpProblem& qp, QpSolution* solution) {
+  std::vector<double> jd(m_), hd(n_);
+  JacobianTimes(qp.jacobian, solution->d.data(), jd.data());
+  solution->linearized_violation = 0.0;
+  for (int i = 0; i < m_; ++i) {
+    solution->linearized_violation +=
+        Distance(qp.c[i] + jd[i], qp.c_lower[i], qp.c_upper[i]);
+  }
+  HessianTimes(qp.hessian, solution->d.data(), hd.data());
+  double curvature = 0.0;
+  for (int j = 0; j < n_; ++j) {
+    curvature += solution->d[j] * hd[j];
+    if (var_state_[j] != kFixed || !solution->shortcut) {
+      curvature += delta_w_ * solution->d[j] * solution->d[j];
+    }
+  }
+  solution->curvature = curvature;
+  solution->regularization = delta_w_;
+}
+
+bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
+  last_was_shortcut_ = false;
+  // Without a previous QP, predict: equalities active, nothing else.
+  std::vector<char> fixed(n_, 0), dropped(m_, 0);
+  std::vector<double> d_fixed(n_, 0.0), y_base(m_, 0.0), target(m_, 0.0);
+  for (int j = 0; j < n_; ++j) {
+    const char state = have_active_set_ || var_state_[j] == kFixed
+                           ? var_state_[j]
+                           : char(kInactive);
+    if (state == kInactive) continue;
+    fixed[j] = 1;
+    d_fixed[j] = state == kUpper ? qp.d_upper[j] : qp.d_lower[j];
+    if (!std::isfinite(d_fixed[j])) return false;
+  }
+  for (int i = 0; i < m_; ++i) {
+    char state = kInactive;
+    if (row_type_[i] == kEquality) {
+      state = kLower;
+    } else if (row_type_[i] == kInequality && have_active_set_) {
+      state = row_state_[i];
+    }
+    if (state == kInactive) {
+      dropped[i] = 1;
+      continue;
+    }
+    target[i] = state == kUpper ? qp.c_upper[i] : qp.c_lower[i];
+    y_base[i] = qp.y[i];
+  }
+
+  SqpKktSystem::Values values;
+  values.hessian = qp.hessian;
+  values.jacobian = qp.jacobian;
+  values.fixed = fixed.data();
+  values.dropped = dropped.data();
+  if (!kkt_->Factorize(values)) {
+    error_ = kkt_->error();
+    return false;
+  }
+  delta_w_ = kkt_->hessian_regularization();
+
+  std::vector<double> rhs(n_ + m_), sol(n_ + m_), hd(n_), jty(n_), jd(m_);
+  HessianTimes(qp.hessian, d_fixed.data(), hd.data());
+  JacobianTransposeTimes(qp.jacobian, y_base.data(), jty.data());
+  JacobianTimes(qp.jacobian, d_fixed.data(), jd.data());
+  for (int j = 0; j < n_; ++j) {
+    rhs[j] = fixed[j] ? d_fixed[j] : -(qp.g[j] + hd[j] + jty[j]);
+  }
+  for (int i = 0; i < m_; ++i) {
+    rhs[n_ + i] = dropped[i] ? 0.0 : -(qp.c[i] + jd[i] - target[i]);
+  }
+  if (!kkt_->Solve(rhs.data(), sol.data())) return false;
+
+  std::vector<double>& d = solution->d;
+  std::vector<double>& y = solution->y;
+  std::vector<double>& z = solution->z;
+  for (int j = 0; j < n_; ++j) d[j] = fixed[j] ? d_fixed[j] : sol[j];
+  for (int i = 0; i < m_; ++i)
+    y[i] = y_base[i] + (dropped[i] ? 0.0 : sol[n_ + i]);
+  HessianTimes(qp.hessian, d.data(), hd.data());
+  JacobianTransposeTimes(qp.jacobian, y.data(), jty.data());
+  double scale = 1.0;
+  for (int j = 0; j < n_; ++j) scale = std::max(scale, std::abs(qp.g[j]));
+  for (int j = 0; j < n_; ++j) {
+    z[j] = fixed[j] ? qp.g[j] + hd[j] + jty[j] : 0.0;
+  }
+
+  // Optimal for the full QP? Primal feasibility of what was dropped, signs
+  // of the multipliers of what was held, and |y| <= rho (no elastic
+  // variable would be active).
+  const double dual_tol = 1e-9 * scale;
+  for (int j = 0; j < n_; ++j) {
+    const double tol = 1e-10 * (1.0 + std::abs(d[j]));
+    if (!fixed[j]) {
+      if (d[j] < qp.d_lower[j] - tol || d[j] > qp.d_upper[j] + tol) {
+        return false;
+      }
+    } else if (var_state_[j] == kLower && z[j] < -dual_tol) {
+      return false;
+    } else if (var_state_[j] == kUpper && z[j] > dual_tol) {
+      return false;
+    }
+  }
+  JacobianTimes(qp.jacobian, d.data(), jd.data());
+  for (int i = 0; i < m_; ++i) {
+    if (std::abs(y[i]) > qp.penalty) return false;
+    if (row_type_[i] != kInequality) continue;
+    const double value = qp.c[i] + jd[i];
+    if (dropped[i]) {
+      const double tol_lo = 1e-9 * std::max(1.0, std::abs(qp.c_lower[i]));
+      const double tol_up = 1e-9 * std::max(1.0, std::abs(qp.c_upper[i]));
+      if (value < qp.c_lower[i] - tol_lo || value > qp.c_upper[i] + tol_up) {
+        return false;
+      }
+    } else if (row_state_[i] == kLower && y[i] > dual_tol) {
+      return false;
+    } else if (row_state_[i] == kUpper && y[i] < -dual_tol) {
+      return false;
+    }
+  }
+  for (int j = 0; j < n_; ++j) {
+    d[j] = std::min(std::max(d[j], qp.d_lower[j]), qp.d_upper[j]);
+  }
+  solution->shortcut = true;
+  solution->converged = true;
+  last_was_shortcut_ = true;
+  return true;
+}
+
+bool QpSolver::SecondOrderCorrection(const QpProblem& qp, const double* c_trial,
+                                     const std::vector<double>& d,
+                                     std::vector<double>* corrected) {
+  if (!last_was_shortcut_) return false;
+  std::vector<double> rhs(n_ + m_, 0.0), sol(n_ + m_);
+  for (int i = 0; i < m_; ++i) {
+    char state = row_type_[i] == kEquality ? char(kLower) : row_state_[i];
+    if (row_type_[i] == kFree ||
+        (row_type_[i] == kInequality && !have_active_set_)) {
+      state = kInactive;
+    }
+    if (state == kInactive) continue;
+    const double target = state == kUpper ? qp.c_upper[i] : qp.c_lower[i];
+    rhs[n_ + i] = -(c_trial[i] - target);
+  }
+  if (!kkt_->Solve(rhs.data(), sol.data())) return false;
+  corrected->resize(n_);
+  for (int j = 0; j < n_; ++j) {
+    (*corrected)[j] =
+        std::min(std::max(d[j] + sol[j], qp.d_lower[j]), qp.d_upper[j]);
+  }
+  return true;
+}
+
+namespace {
+
+// The interior-point iterate: primal d, s (inequality rows), elastic p, q;
+// multipliers y and one per finite bound.
+// Slacks of finite bounds are kept as variables of their own: wl = d - l,
+// wu = u - d, wsl = s - c_l, wsu = c_u - s.
+struct IpState {
+  std::vector<double> d, zl, zu, wl, wu;         // n
+  std::vector<double> y, s, zsl, zsu, wsl, wsu;  // m
+  std::vector<double> p, zp, q, zq;              // m
+  void Resize(int n, int m) {
+    for (auto* v : {&d, &zl, &zu, &wl, &wu}) v->assign(n, 0.0);
+    for (auto* v : {&y, &s, &zsl, &zsu, &wsl, &wsu, &p, &zp, &q, &zq}) {
+      v->assign(m, 0.0);
+    }
+  }
+};
+
+}  // namespace
+
+bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
+  last_was_shortcut_ = false;
+  const int n = n_, m = m_;
+  const double rho = qp.penalty;
+  const double* l = qp.d_lower;
+  const double* u = qp.d_upper;
+  const double* cl = qp.c_lower;
+  const double* cu = qp.c_upper;
+  std::vector<char> fixed(n, 0), dropped(m, 0);
+  for (int j = 0; j < n; ++j) fixed[j] = var_state_[j] == kFixed;
+  for (int i = 0; i < m; ++i) dropped[i] = row_type_[i] == kFree;
+  auto has_s = [&](int i) { return row_type_[i] == kInequality; };
+  auto active_row = [&](int i) { return row_type_[i] != kFree; };
+
+  // Starting point: d pushed inside its bounds, s inside the row bounds,
+  // p and q absorbing the rest so the rows start satisfied.
+  IpState x, dx, aff;
+  x.Resize(n, m);
+  const double mu0 = kInitialMu;
+  for (int j = 0; j < n; ++j) {
+    if (fixed[j]) continue;
+    x.d[j] = PushInside(0.0, l[j], u[j]);
+    if (std::isfinite(l[j])) {
+      x.wl[j] = x.d[j] - l[j];
+      x.zl[j] = mu0 / x.wl[j];
+    }
+    if (std::isfinite(u[j])) {
+      x.wu[j] = u[j] - x.d[j];
+      x.zu[j] = mu0 / x.wu[j];
+    }
+  }
+  std::vector<double> lin(m);
+  JacobianTimes(qp.jacobian, x.d.data(), lin.data());
+  const double theta = std::max(mu0 / rho, 1e-10);
+  for (int i = 0; i < m; ++i) {
+    if (!active_row(i)) continue;
+    lin[i] += qp.c[i];
+    double s = cl[i];
+    if (has_s(i)) {
+      s = PushInside(lin[i], cl[i], cu[i]);
+      if (std::isfinite(cl[i])) {
+        x.wsl[i] = s - cl[i];
+        x.zsl[i] = mu0 / x.wsl[i];
+      }
+      if (std::isfinite(cu[i])) {
+        x.wsu[i] = cu[i] - s;
+        x.zsu[i] = mu0 / x.wsu[i];
+      }
+    }
+    x.s[i] = s;
+    const double v = lin[i] - s;
+    x.p[i] = std::max(v, 0.0) + theta;
+    x.q[i] = std::max(-v, 0.0) + theta;
+    x.zp[i] = rho;
+    x.zq[i] = rho;
+  }
+
+  double g_norm = 1.0, c_norm = 1.0;
+  for (int j = 0; j < n; ++j) g_norm = std::max(g_norm, std::abs(qp.g[j]));
+  for (int i = 0; i < m; ++i) c_norm = std::max(c_norm, std::abs(qp.c[i]));
+  const double tol_primal = options_.tolerance * c_norm;
+
+  std::vector<double> rd(n), rs(m), rp(m), rq(m), rc(m);
+  std::vector<double> hd(n), jty(n), jd(m);
+  std::vector<double> sigma_d(n), dual_diag(m), rhs(n + m), sol(n + m);
+  // Per-pair complementarity targets of the current Newton system.
+  std::vector<double> tl(n), tu(n), tsl(m), tsu(m), tp(m), tq(m);
+  std::vector<double> bp(m), bq(m), bs(m);
+  std::vector<double> sig_p(m), sig_q(m), sig_s(m);
+
+  auto residuals = [&](double* mu) {
+    HessianTimes(qp.hessian, x.d.data(), hd.data());
+    JacobianTransposeTimes(qp.jacobian, x.y.data(), jty.data());
+    JacobianTimes(qp.jacobian, x.d.data(), jd.data());
+    double sum = 0.0;
+    int pairs = 0;
+    for (int j = 0; j < n; ++j) {
+      if (fixed[j]) {
+        rd[j] = 0.0;
+        continue;
+      }
+      rd[j] = qp.g[j] + hd[j] + delta_w_ * x.d[j] + jty[j] - x.zl[j] + x.zu[j];
+      if (std::isfinite(l[j])) sum += x.zl[j] * (x.wl[j]), ++pairs;
+      if (std::isfinite(u[j])) sum += x.zu[j] * (x.wu[j]), ++pairs;
+    }
+    for (int i = 0; i < m; ++i) {
+      rs[i] = rp[i] = rq[i] = rc[i] = 0.0;
+      if (!active_row(i)) continue;
+      rp[i] = rho - x.y[i] - x.zp[i];
+      rq[i] = rho + x.y[i] - x.zq[i];
+      rc[i] = qp.c[i] + jd[i] - x.p[i] + x.q[i] - x.s[i];
+      sum += x.p[i] * x.zp[i] + x.q[i] * x.zq[i];
+      pairs += 2;
+      if (has_s(i)) {
+        rs[i] = -x.y[i] - x.zsl[i] + x.zsu[i];
+        if (std::isfinite(cl[i])) sum += x.zsl[i] * (x.wsl[i]), ++pairs;
+        if (std::isfinite(cu[i])) sum += x.zsu[i] * (x.wsu[i]), ++pairs;
+      }
+    }
+    *mu = pairs > 0 ? sum / pairs : 0.0;
+    return pairs;
+  };
+
+  // The Newton direction for complementarity target sigma_mu; with
+  // `corrector`, Mehrotra's second-order term from the affine direction.
+  auto direction = [&](double sigma_mu, const IpState* corrector) {
+    for (int j = 0; j < n; ++j) {
+      sigma_d[j] = 0.0;
+      if (fixed[j]) {
+        rhs[j] = 0.0;
+        continue;
+      }
+      double b = rd[j];
+      if (std::isfinite(l[j])) {
+        const double w = x.wl[j];
+        tl[j] = sigma_mu - w * x.zl[j] -
+                (corrector ? corrector->d[j] * corrector->zl[j] : 0.0);
+        sigma_d[j] += x.zl[j] / w;
+        b -= tl[j] / w;
+      }
+      if (std::isfinite(u[j])) {
+        const double w = x.wu[j];
+        tu[j] = sigma_mu - w * x.zu[j] -
+                (corrector ? -corrector->d[j] * corrector->zu[j] : 0.0);
+        sigma_d[j] += x.zu[j] / w;
+        b += tu[j] / w;
+      }
+      rhs[j] = -b;
+    }
+    for (int i = 0; i < m; ++i) {
+      dual_diag[i] = 0.0;
+      rhs[n + i] = 0.0;
+      if (!active_row(i)) continue;
+      double r = -rc[i];
+      tp[i] = sigma_mu - x.p[i] * x.zp[i] -
+              (corrector ? corrector->p[i] * corrector->zp[i] : 0.0);
+      sig_p[i] = x.zp[i] / x.p[i];
+      bp[i] = rp[i] - tp[i] / x.p[i];
+      tq[i] = sigma_mu - x.q[i] * x.zq[i] -
+              (corrector ? corrector->q[i] * corrector->zq[i] : 0.0);
+      sig_q[i] = x.zq[i] / x.q[i];
+      bq[i] = rq[i] - tq[i] / x.q[i];
+      double diag = 1.0 / sig_p[i] + 1.0 / sig_q[i];
+      r += -bp[i] / sig_p[i] + bq[i] / sig_q[i];
+      if (has_s(i)) {
+        double sig = 0.0, b = rs[i];
+        if (std::isfinite(cl[i])) {
+          const double w = x.wsl[i];
+          tsl[i] = sigma_mu - w * x.zsl[i] -
+                   (corrector ? corrector->s[i] * corrector->zsl[i] : 0.0);
+          sig += x.zsl[i] / w;
+          b -= tsl[i] / w;
+        }
+        if (std::isfinite(cu[i])) {
+          const double w = x.wsu[i];
+          tsu[i] = sigma_mu - w * x.zsu[i] -
+                   (corrector ? -corrector->s[i] * corrector->zsu[i] : 0.0);
+          sig += x.zsu[i] / w;
+          b += tsu[i] / w;
+        }
+        sig_s[i] = sig;
+        bs[i] = b;
+        diag += 1.0 / sig;
+        r -= b / sig;
+      }
+      dual_diag[i] = diag;
+      rhs[n + i] = r;
+    }
+  };
+
+  auto recover = [&](IpState* out) {
+    for (int j = 0; j < n; ++j) {
+      out->d[j] = fixed[j] ? 0.0 : sol[j];
+      out->zl[j] = out->zu[j] = 0.0;
+      if (fixed[j]) continue;
+      if (std::isfinite(l[j])) {
+        out->zl[j] = (tl[j] - x.zl[j] * out->d[j]) / (x.wl[j]);
+      }
+      if (std::isfinite(u[j])) {
+        out->zu[j] = (tu[j] + x.zu[j] * out->d[j]) / (x.wu[j]);
+      }
+    }
+    for (int i = 0; i < m; ++i) {
+      out->y[i] = out->s[i] = out->p[i] = out->q[i] = 0.0;
+      out->zsl[i] = out->zsu[i] = out->zp[i] = out->zq[i] = 0.0;
+      if (!active_row(i)) continue;
+      const double dy = sol[n + i];
+      out->y[i] = dy;
+      out->p[i] = -(bp[i] - dy) / sig_p[i];
+      out->q[i] = -(bq[i] + dy) / sig_q[i];
+      out->zp[i] = (tp[i] - x.zp[i] * out->p[i]) / x.p[i];
+      out->zq[i] = (tq[i] - x.zq[i] * out->q[i]) / x.q[i];
+      if (has_s(i)) {
+        const double ds = -(bs[i] - dy) / sig_s[i];
+        out->s[i] = ds;
+        if (std::isfinite(cl[i])) {
+          out->zsl[i] = (tsl[i] - x.zsl[i] * ds) / (x.wsl[i]);
+        }
+        if (std::isfinite(cu[i])) {
+          out->zsu[i] = (tsu[i] + x.zsu[i] * ds) / (x.wsu[i]);
+        }
+      }
+    }
+  };
+
+  auto max_step = [&](const IpState& dir) {
+    double alpha = 1.0;
+    for (int j = 0; j < n; ++j) {
+      if (fixed[j]) continue;
+      if (std::isfinite(l[j])) {
+        LimitStep(x.wl[j], dir.d[j], &alpha);
+        LimitStep(x.zl[j], dir.zl[j], &alpha);
+      }
+      if (std::isfinite(u[j])) {
+        LimitStep(x.wu[j], -dir.d[j], &alpha);
+        LimitStep(x.zu[j], dir.zu[j], &alpha);
+      }
+    }
+    for (int i = 0; i < m; ++i) {
+      if (!active_row(i)) continue;
+      LimitStep(x.p[i], dir.p[i], &alpha);
+      LimitStep(x.zp[i], dir.zp[i], &alpha);
+      LimitStep(x.q[i], dir.q[i], &alpha);
+      LimitStep(x.zq[i], dir.zq[i], &alpha);
+      if (!has_s(i)) continue;
+      if (std::isfinite(cl[i])) {
+        LimitStep(x.wsl[i], dir.s[i], &alpha);
+        LimitStep(x.zsl[i], dir.zsl[i], &alpha);
+      }
+      if (std::isfinite(cu[i])) {
+        LimitStep(x.wsu[i], -dir.s[i], &alpha);
+        LimitStep(x.zsu[i], dir.zsu[i], &alpha);
+      }
+    }
+    return alpha;
+  };
+
+  // Complementarity after a step alpha along dir (Mehrotra's mu_aff).
+  auto mu_after = [&](const IpState& dir, double alpha) {
+    double sum = 0.0;
+    int pairs = 0;
+    auto add = [&](double w, double dw, double z, double dz) {
+      sum += (w + alpha * dw) * (z + alpha * dz);
+      ++pairs;
+    };
+    for (int j = 0; j < n; ++j) {
+      if (fixed[j]) continue;
+      if (std::isfinite(l[j])) add(x.wl[j], dir.d[j], x.zl[j], dir.zl[j]);
+      if (std::isfinite(u[j])) add(x.wu[j], -dir.d[j], x.zu[j], dir.zu[j]);
+    }
+    for (int i = 0; i < m; ++i) {
+      if (!active_row(i)) continue;
+      add(x.p[i], dir.p[i], x.zp[i], dir.zp[i]);
+      add(x.q[i], dir.q[i], x.zq[i], dir.zq[i]);
+      if (!has_s(i)) continue;
+      if (std::isfinite(cl[i])) add(x.wsl[i], dir.s[i], x.zsl[i], dir.zsl[i]);
+      if (std::isfinite(cu[i])) add(x.wsu[i], -dir.s[i], x.zsu[i], dir.zsu[i]);
+    }
+    return pairs > 0 ? sum / pairs : 0.0;
+  };
+
+  auto update = [&](const IpState& dir, double alpha) {
+    auto axpy = [alpha](const std::vector<double>& a, std::vector<double>* b) {
+      for (size_t k = 0; k < a.size(); ++k) (*b)[k] += alpha * a[k];
+    };
+    axpy(dir.d, &x.d);
+    // Slacks are updated, never recomputed as differences: near an active
+    // bound, s - c_l would lose every digit.
+    for (int j = 0; j < n; ++j) {
+      x.wl[j] += alpha * dir.d[j];
+      x.wu[j] -= alpha * dir.d[j];
+    }
+    for (int i = 0; i < m; ++i) {
+      x.wsl[i] += alpha * dir.s[i];
+      x.wsu[i] -= alpha * dir.s[i];
+    }
+    axpy(dir.zl, &x.zl);
+    axpy(dir.zu, &x.zu);
+    axpy(dir.y, &x.y);
+    axpy(dir.s, &x.s);
+    axpy(dir.zsl, &x.zsl);
+    axpy(dir.zsu, &x.zsu);
+    axpy(dir.p, &x.p);
+    axpy(dir.zp, &x.zp);
+    axpy(dir.q, &x.q);
+    axpy(dir.zq, &x.zq);
+  };
+
+  dx.Resize(n, m);
+  aff.Resize(n, m);
+  SqpKktSystem::Values values;
+  values.hessian = qp.hessian;
+  values.jacobian = qp.jacobian;
+  values.primal_diagonal = sigma_d.data();
+  values.dual_diagonal = dual_diag.data();
+  values.fixed = fixed.data();
+  values.dropped = dropped.data();
+
+  bool converged = false;
+  int iteration = 0;
+  double best_error = std::numeric_limits<double>::infinity();
+  int best_iteration = 0;
+  for (; iteration < options_.max_iterations; ++iteration) {
+    double mu = 0.0;
+    const int pairs = residuals(&mu);
+    const double err_dual =
+        std::max({NormInf(rd), NormInf(rs), NormInf(rp), NormInf(rq)});
+    const double err_primal = NormInf(rc);
+    // Multipliers near rho (elastic rows) carry rho's rounding errors.
+    const double tol_dual = options_.tolerance * std::max(g_norm, NormInf(x.y));
+    const double tol_mu = tol_dual;
+    if (err_dual <= tol_dual && err_primal <= tol_primal && mu <= tol_mu) {
+      converged = true;
+      break;
+    }
+    // Stalled (rounding floor above the tolerance): stop with the best.
+    const double error =
+        std::max({err_dual / tol_dual, err_primal / tol_primal, mu / tol_mu});
+    if (error < 0.5 * best_error) {
+      best_error = error;
+      best_iteration = iteration;
+    } else if (iteration - best_iteration >= kStallIterations) {
+      break;
+    }
+    // Predictor (affine scaling, sigma = 0).
+    direction(0.0, nullptr);
+    // The elastic diagonal D > 0 already makes the matrix quasi-definite;
+    // delta_c only when that fails, since delta_c >> D would stall the
+    // primal residual of rows with tiny D.
+    values.constraint_regularization = 0.0;
+    if (!kkt_->Factorize(values, delta_w_)) {
+      values.constraint_regularization = -1.0;
+      if (!kkt_->Factorize(values, delta_w_)) {
+        error_ = kkt_->error();
+        return false;
+      }
+    }
+    if (kkt_->hessian_regularization() > delta_w_) {
+      // The QP was not convex here: continue on the convexified QP.
+      delta_w_ = kkt_->hessian_regularization();
+      residuals(&mu);
+      direction(0.0, nullptr);
+    }
+    if (!kkt_->Solve(rhs.data(), sol.data())) {
+      error_ = kkt_->error();
+      return false;
+    }
+    recover(&aff);
+    double alpha = max_step(aff);
+    if (pairs > 0) {
+      // Corrector: centering sigma = (mu_aff / mu)^3, same factorization.
+      const double mu_aff = mu_after(aff, alpha);
+      const double ratio = mu > 0.0 ? std::min(1.0, mu_aff / mu) : 0.0;
+      const double sigma = ratio * ratio * ratio;
+      direction(sigma * mu, &aff);
+      if (!kkt_->Solve(rhs.data(), sol.data())) {
+        error_ = kkt_->error();
+        return false;
+      }
+      recover(&dx);
+      alpha = max_step(dx);
+      update(dx, alpha);
+    } else {
+      update(aff, alpha);
+    }
+    if (alpha < 1e-14) break;  // stalled: return the best iterate
+  }
+  solution->iterations = iteration;
+  solution->converged = converged;
+
+  // Outputs and the predicted active set for the next shortcut.
+  solution->d = x.d;
+  solution->y = x.y;
+  HessianTimes(qp.hessian, x.d.data(), hd.data());
+  JacobianTransposeTimes(qp.jacobian, x.y.data(), jty.data());
+  bool elastic = false;
+  for (int j = 0; j < n; ++j) {
+    if (fixed[j]) {
+      solution->z[j] = qp.g[j] + hd[j] + jty[j];
+      continue;
+    }
+    solution->z[j] = x.zl[j] - x.zu[j];
+    char state = kInactive;
+    if (std::isfinite(l[j]) && x.zl[j] > x.wl[j]) state = kLower;
+    if (std::isfinite(u[j]) && x.zu[j] > x.wu[j]) state = kUpper;
+    var_state_[j] = state;
+  }
+  for (int i = 0; i < m; ++i) {
+    row_state_[i] = kInactive;
+    if (!active_row(i)) continue;
+    if (x.p[i] > x.zp[i] || x.q[i] > x.zq[i]) elastic = true;
+    if (!has_s(i)) continue;
+    if (std::isfinite(cl[i]) && x.zsl[i] > x.wsl[i]) row_state_[i] = kLower;
+    if (std::isfinite(cu[i]) && x.zsu[i] > x.wsu[i]) row_state_[i] = kUpper;
+  }
+  // An elastic solution does not predict a consistent active set.
+  have_active_set_ = converged && !elastic;
+  for (int j = 0; j < n; ++j) {
+    solution->d[j] = std::min(std::max(solution->d[j], l[j]), u[j]);
+  }
+  return true;
+}
+
+}  // namespace walkopt

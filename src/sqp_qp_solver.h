@@ -1,0 +1,121 @@
+// walkopt (internal): the QP subproblem of one SQP iteration, in the scaled
+// problem's units:
+//
+//   min  g'd + 1/2 d'(H + delta_w I)d + rho sum_i (p_i + q_i)
+//   s.t. c_l <= c + J d - p + q <= c_u,   p, q >= 0,   l <= d <= u
+//
+// the elastic (l1-penalty) form: always feasible, so rank-deficient or
+// inconsistent linearized constraints never stop the SQP; the multipliers
+// satisfy |y_i| <= rho.
+//
+// Two methods share the KKT pattern and its symbolic factorization:
+// - the equality-QP shortcut: bounds and inequalities predicted active (from
+//   the previous QP) held as equalities, the others dropped, elastic
+//   variables at zero; one factorization. Kept only when the result is
+//   optimal for the full QP (primal feasible, multiplier signs right,
+//   |y| <= rho); otherwise
+// - a primal-dual interior-point method (Mehrotra predictor-corrector, one
+//   factorization and two solves per iteration, s, p, q and all bound
+//   multipliers eliminated into diagonals of the KKT matrix).
+//
+// delta_w is the inertia correction: the QP actually solved is convex.
+// The KKT systems are solved for the multiplier step, so the constraint
+// regularization delta_c never shifts the solution of the shortcut.
+#ifndef WALKOPT_SQP_QP_SOLVER_H_
+#define WALKOPT_SQP_QP_SOLVER_H_
+
+#include <string>
+#include <vector>
+
+#include "sqp_kkt_system.h"
+
+namespace walkopt {
+
+struct QpProblem {
+  const double* g = nullptr;         // n
+  const double* c = nullptr;         // m
+  const double* jacobian = nullptr;  // per Jacobian triplet
+  const double* hessian = nullptr;   // per Hessian triplet
+  const double* d_lower = nullptr;   // x_l - x (may be -inf)
+  const double* d_upper = nullptr;   // x_u - x (may be +inf)
+  const double* c_lower = nullptr;   // m
+  const double* c_upper = nullptr;   // m
+  const double* y = nullptr;         // current multipliers (shortcut's base)
+  double penalty = 1.0;              // rho
+};
+
+struct QpSolution {
+  std::vector<double> d, y, z;        // step, constraint and bound multipliers
+  double linearized_violation = 0.0;  // sum_i dist(c + J d, [c_l, c_u])
+  double curvature = 0.0;             // d'(H + delta_w I)d
+  double regularization = 0.0;        // delta_w
+  int iterations = 0;                 // interior-point iterations
+  int factorizations = 0;
+  bool shortcut = false;   // solved by the equality QP
+  bool converged = false;  // to qp_tolerance (else the best iterate)
+};
+
+struct QpOptions {
+  int max_iterations = 200;
+  double tolerance = 1e-11;
+  bool active_set_shortcut = true;
+};
+
+class QpSolver {
+ public:
+  void Initialize(int n, int m, const std::vector<int>& hessian_rows,
+                  const std::vector<int>& hessian_cols,
+                  const std::vector<int>& jacobian_rows,
+                  const std::vector<int>& jacobian_cols,
+                  const QpOptions& options, SqpKktSystem* kkt);
+
+  // False on a linear-algebra breakdown (error() says why).
+  bool Solve(const QpProblem& qp, QpSolution* solution);
+
+  // After a shortcut solve, the correction of `d` against the constraint
+  // values c_trial at x + d, with the same factorization (Maratos effect).
+  // False when the last solve was not the shortcut.
+  bool SecondOrderCorrection(const QpProblem& qp, const double* c_trial,
+                             const std::vector<double>& d,
+                             std::vector<double>* corrected);
+
+  // Forget the active set (e.g. after a change of the Hessian model).
+  void ResetActiveSet();
+  // Predict the active set from given multipliers (a warm start): z_j > 0
+  // holds x_j at its lower bound, z_j < 0 at its upper; y_i < 0 holds an
+  // inequality at its lower bound, y_i > 0 at its upper.
+  void SetActiveSetFromMultipliers(const QpProblem& qp, const double* y,
+                                   const double* z);
+  const std::string& error() const { return error_; }
+
+ private:
+  enum Activity : char { kInactive = 0, kLower = 1, kUpper = 2, kFixed = 3 };
+  enum RowType : char { kFree, kEquality, kInequality };
+
+  void Classify(const QpProblem& qp);
+  bool SolveShortcut(const QpProblem& qp, QpSolution* solution);
+  bool SolveInteriorPoint(const QpProblem& qp, QpSolution* solution);
+  void Finish(const QpProblem& qp, QpSolution* solution);
+
+  void HessianTimes(const double* hessian, const double* x, double* y) const;
+  void JacobianTimes(const double* jacobian, const double* x, double* y) const;
+  void JacobianTransposeTimes(const double* jacobian, const double* x,
+                              double* y) const;
+
+  int n_ = 0, m_ = 0;
+  std::vector<int> hessian_rows_, hessian_cols_;
+  std::vector<int> jacobian_rows_, jacobian_cols_;
+  QpOptions options_;
+  SqpKktSystem* kkt_ = nullptr;
+
+  std::vector<RowType> row_type_;
+  std::vector<char> var_state_, row_state_;  // Activity, predicted
+  bool have_active_set_ = false;
+  bool last_was_shortcut_ = false;
+  double delta_w_ = 0.0;  // regularization of the QP being solved
+  std::string error_;
+};
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_SQP_QP_SOLVER_H_

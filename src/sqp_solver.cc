@@ -1,0 +1,689 @@
+// The SQP minimizer: each iteration reads as its named steps, each stopping
+// test is its own predicate. See docs/solver.md for the algorithm.
+#include "walkopt/sqp_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "sqp_convergence.h"
+#include "sqp_hessian.h"
+#include "sqp_kkt_system.h"
+#include "sqp_log.h"
+#include "sqp_merit.h"
+#include "sqp_problem.h"
+#include "sqp_qp_solver.h"
+
+namespace walkopt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+double NormInf(const std::vector<double>& v) {
+  double norm = 0.0;
+  for (double x : v) norm = std::max(norm, std::abs(x));
+  return norm;
+}
+
+double Dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double sum = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+bool Positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+std::string FormatNumber(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3g", v);
+  return buffer;
+}
+
+// Consecutive iterations at ρ = ρ_max without predicted progress on the
+// violation after which the point is declared locally infeasible.
+constexpr int kInfeasibleStallIterations = 5;
+// Consecutive steps of relative length below 1e-14 before giving up.
+constexpr int kMaxTinySteps = 5;
+
+class Minimizer {
+ public:
+  Minimizer(const SqpSolver::Options& options, SolverSummary* summary)
+      : options_(options),
+        summary_(summary),
+        log_(options.log, options.verbose),
+        start_time_(Clock::now()) {}
+
+  void Run(Nlp* nlp, const WarmStart& start);
+
+ private:
+  bool Iterate();
+  void DescribeStep(const QpSolution& qp, double alpha, int trials, bool soc);
+  bool HandleLineSearchFailure();
+  bool StopWithoutProgress();
+  void FillSummary();
+  bool Setup(Nlp* nlp, const WarmStart& start);
+  bool CheckTermination(const KktErrors& errors);
+  bool ComputeHessian();
+  bool SolveQp(const KktErrors& errors, QpSolution* qp);
+  bool LineSearch(const QpSolution& qp, SqpPoint* trial, double* alpha,
+                  int* trials, bool* soc);
+  bool IsElastic(const QpSolution& qp, double violation) const;
+  bool TryPoint(const std::vector<double>& d, double alpha, double merit0,
+                double pred, SqpPoint* trial, double* merit);
+  bool EvalTrialDerivatives(SqpPoint* trial);
+  void AcceptStep(const QpSolution& qp, SqpPoint* trial);
+  void Record(const KktErrors& errors);
+  void Finish(TerminationType type, const std::string& message);
+  QpProblem MakeQp();
+
+  const SqpSolver::Options& options_;
+  SolverSummary* summary_;
+  SqpLog log_;
+  Clock::time_point start_time_;
+
+  SqpProblem problem_;
+  SqpKktSystem kkt_;
+  SqpHessian hessian_;
+  QpSolver qp_solver_;
+  SqpPoint point_;
+  std::vector<double> y_, z_;  // scaled multipliers
+  std::vector<double> d_lower_, d_upper_;
+  double penalty_ = 1.0;
+  int iteration_ = 0;
+  int acceptable_count_ = 0;
+  int infeasible_stall_ = 0;
+  int tiny_steps_ = 0;  // consecutive iterations that did not move x
+  bool bfgs_reset_ = false;
+  KktErrors last_errors_;
+  bool have_multipliers_ = false;
+  IterationSummary current_;  // step information of the last iteration
+  bool finished_ = false;
+};
+
+void Minimizer::Finish(TerminationType type, const std::string& message) {
+  finished_ = true;
+  summary_->termination_type = type;
+  summary_->message = message;
+}
+
+bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
+  std::string error;
+  if (!options_.IsValid(&error)) {
+    Finish(TerminationType::kInvalidInput, "invalid options: " + error);
+    return false;
+  }
+  if (!problem_.Initialize(nlp, &error)) {
+    Finish(TerminationType::kInvalidInput, error);
+    return false;
+  }
+  const int n = problem_.n(), m = problem_.m();
+  point_.x.assign(n, 0.0);
+  if (start.x.empty()) {
+    problem_.GetStartingPoint(point_.x.data());
+  } else if (static_cast<int>(start.x.size()) == n) {
+    point_.x = start.x;
+  } else {
+    Finish(TerminationType::kInvalidInput,
+           "warm start has " + std::to_string(start.x.size()) +
+               " variables, the NLP " + std::to_string(n));
+    return false;
+  }
+  if ((!start.constraint_multipliers.empty() &&
+       static_cast<int>(start.constraint_multipliers.size()) != m) ||
+      (!start.bound_multipliers.empty() &&
+       static_cast<int>(start.bound_multipliers.size()) != n)) {
+    Finish(TerminationType::kInvalidInput,
+           "warm-start multipliers do not match the NLP's sizes");
+    return false;
+  }
+  for (int j = 0; j < n; ++j) {
+    if (!std::isfinite(point_.x[j])) {
+      Finish(
+          TerminationType::kInvalidInput,
+          "starting point component " + std::to_string(j) + " is not finite");
+      return false;
+    }
+    point_.x[j] = std::min(std::max(point_.x[j], problem_.x_lower()[j]),
+                           problem_.x_upper()[j]);
+  }
+  if (!problem_.ComputeScaling(point_.x.data(), options_.scaling,
+                               options_.scaling_max_gradient) ||
+      !problem_.EvalPoint(&point_)) {
+    Finish(TerminationType::kEvaluationError,
+           "the objective, constraints or their derivatives are not finite "
+           "at the starting point");
+    return false;
+  }
+  const double sf = problem_.objective_scale();
+  y_.assign(m, 0.0);
+  z_.assign(n, 0.0);
+  for (int i = 0; i < m && !start.constraint_multipliers.empty(); ++i) {
+    y_[i] = start.constraint_multipliers[i] * sf / problem_.row_scale()[i];
+  }
+  for (int j = 0; j < n && !start.bound_multipliers.empty(); ++j) {
+    z_[j] = start.bound_multipliers[j] * sf;
+  }
+  have_multipliers_ = !start.constraint_multipliers.empty() ||
+                      !start.bound_multipliers.empty() || m == 0;
+  penalty_ = std::max(options_.initial_penalty, 2.0 * NormInf(y_));
+  penalty_ = std::min(penalty_, options_.max_penalty);
+
+  SqpHessian::Kind kind = SqpHessian::Kind::kExact;
+  if (options_.hessian == HessianApproximation::kQuasiNewton ||
+      !problem_.has_hessian()) {
+    kind = n <= options_.dense_bfgs_max_variables
+               ? SqpHessian::Kind::kDenseBfgs
+               : SqpHessian::Kind::kDiagonalBfgs;
+  }
+  hessian_.Initialize(kind, n, problem_.hessian_rows(),
+                      problem_.hessian_cols());
+  KktRegularization reg;
+  reg.first = options_.first_hessian_regularization;
+  reg.min = options_.min_hessian_regularization;
+  reg.max = options_.max_hessian_regularization;
+  reg.constraint = options_.constraint_regularization;
+  if (!kkt_.Initialize(n, m, hessian_.rows(), hessian_.cols(),
+                       problem_.jacobian_rows(), problem_.jacobian_cols(), reg,
+                       KktBackend::kCholmod, &error)) {
+    Finish(TerminationType::kNumericalFailure, error);
+    return false;
+  }
+  QpOptions qp_options;
+  qp_options.max_iterations = options_.qp_max_iterations;
+  qp_options.tolerance = options_.qp_tolerance;
+  qp_options.active_set_shortcut = options_.qp_active_set_shortcut;
+  qp_solver_.Initialize(n, m, hessian_.rows(), hessian_.cols(),
+                        problem_.jacobian_rows(), problem_.jacobian_cols(),
+                        qp_options, &kkt_);
+  d_lower_.resize(n);
+  d_upper_.resize(n);
+  if (!start.constraint_multipliers.empty() ||
+      !start.bound_multipliers.empty()) {
+    qp_solver_.SetActiveSetFromMultipliers(MakeQp(), y_.data(), z_.data());
+  }
+  std::ostringstream banner;
+  banner << "walkopt SQP: " << n << " variables, " << m << " constraints, "
+         << problem_.jacobian_rows().size() << " Jacobian and "
+         << hessian_.rows().size() << " Hessian nonzeros ("
+         << (kind == SqpHessian::Kind::kExact       ? "exact Hessian"
+             : kind == SqpHessian::Kind::kDenseBfgs ? "dense damped BFGS"
+                                                    : "diagonal damped BFGS")
+         << "), objective scale " << sf << "\n";
+  log_.Text(banner.str());
+  return true;
+}
+
+void Minimizer::Record(const KktErrors& errors) {
+  IterationSummary it = current_;
+  it.iteration = iteration_;
+  it.objective = point_.f / problem_.objective_scale();
+  it.primal_infeasibility = errors.max_violation;
+  it.dual_infeasibility = errors.stationarity;
+  it.complementarity = errors.complementarity;
+  it.penalty = penalty_;
+  summary_->iterations.push_back(it);
+  log_.Line(it);
+}
+
+bool Minimizer::CheckTermination(const KktErrors& e) {
+  const bool feasible = e.max_violation <= options_.constraint_tolerance;
+  const bool stationary = have_multipliers_ &&
+                          e.stationarity <= options_.tolerance &&
+                          e.complementarity <= options_.tolerance;
+  if (feasible && stationary) {
+    Finish(TerminationType::kConverged,
+           "optimal: KKT conditions hold to the requested tolerance");
+    return true;
+  }
+  const bool acceptable =
+      have_multipliers_ &&
+      e.max_violation <= options_.acceptable_constraint_tolerance &&
+      e.stationarity <= options_.acceptable_tolerance &&
+      e.complementarity <= options_.acceptable_tolerance;
+  acceptable_count_ = acceptable ? acceptable_count_ + 1 : 0;
+  if (acceptable_count_ >= options_.acceptable_iterations) {
+    Finish(TerminationType::kAcceptable,
+           "acceptable: KKT conditions hold to the acceptable tolerance for " +
+               std::to_string(acceptable_count_) + " iterations");
+    return true;
+  }
+  if (NormInf(point_.x) > options_.diverging_threshold ||
+      (point_.f / problem_.objective_scale() < -options_.unbounded_objective &&
+       e.max_violation <= options_.acceptable_constraint_tolerance)) {
+    Finish(TerminationType::kDiverging,
+           "diverging: the iterates or the objective are unbounded");
+    return true;
+  }
+  if (!feasible && stationary) {
+    // A stationary point of f + rho * violation that violates the
+    // constraints: raise rho; at its maximum, a stationary point of the
+    // violation itself.
+    if (penalty_ >= options_.max_penalty) {
+      if (e.max_violation > options_.acceptable_constraint_tolerance) {
+        Finish(TerminationType::kLocallyInfeasible,
+               "locally infeasible: stationary point of the constraint "
+               "violation (max violation " +
+                   FormatNumber(e.max_violation) + ")");
+      } else {
+        Finish(TerminationType::kNumericalFailure,
+               "constraints still violated by " +
+                   FormatNumber(e.max_violation) +
+                   " at the maximal penalty: the multipliers are unbounded "
+                   "(no constraint qualification holds here)");
+      }
+      return true;
+    }
+    penalty_ = std::min(10.0 * penalty_, options_.max_penalty);
+  }
+  if (infeasible_stall_ >= kInfeasibleStallIterations) {
+    Finish(TerminationType::kLocallyInfeasible,
+           "locally infeasible: the linearized constraints admit no "
+           "reduction of the violation at the maximal penalty");
+    return true;
+  }
+  if (iteration_ >= options_.max_iterations) {
+    Finish(TerminationType::kIterationLimit,
+           "iteration limit (" + std::to_string(options_.max_iterations) +
+               ") reached");
+    return true;
+  }
+  if (Seconds(start_time_) > options_.max_seconds) {
+    Finish(TerminationType::kTimeLimit, "wall-time limit reached");
+    return true;
+  }
+  return false;
+}
+
+bool Minimizer::ComputeHessian() {
+  if (hessian_.kind() != SqpHessian::Kind::kExact) return true;
+  if (!problem_.EvalHessian(point_.x.data(), y_.data(),
+                            hessian_.mutable_values()->data())) {
+    Finish(TerminationType::kEvaluationError,
+           "the Hessian of the Lagrangian is not finite at iteration " +
+               std::to_string(iteration_));
+    return false;
+  }
+  return true;
+}
+
+QpProblem Minimizer::MakeQp() {
+  for (int j = 0; j < problem_.n(); ++j) {
+    d_lower_[j] = problem_.x_lower()[j] - point_.x[j];
+    d_upper_[j] = problem_.x_upper()[j] - point_.x[j];
+  }
+  QpProblem qp;
+  qp.g = point_.g.data();
+  qp.c = point_.c.data();
+  qp.jacobian = point_.jacobian.data();
+  qp.hessian = hessian_.values().data();
+  qp.d_lower = d_lower_.data();
+  qp.d_upper = d_upper_.data();
+  qp.c_lower = problem_.c_lower().data();
+  qp.c_upper = problem_.c_upper().data();
+  qp.y = y_.data();
+  qp.penalty = penalty_;
+  return qp;
+}
+
+// One QP, re-solved once with a tenfold penalty when it had to relax the
+// linearized constraints (elastic) and the penalty may still grow.
+bool Minimizer::SolveQp(const KktErrors& errors, QpSolution* qp) {
+  const double violation =
+      L1Violation(point_.c, problem_.c_lower(), problem_.c_upper());
+  int factorizations = 0;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (!qp_solver_.Solve(MakeQp(), qp)) {
+      Finish(TerminationType::kNumericalFailure,
+             "QP subproblem failed: " + qp_solver_.error());
+      return false;
+    }
+    factorizations += qp->factorizations;
+    if (!IsElastic(*qp, violation) || penalty_ >= options_.max_penalty) break;
+    penalty_ = std::min(10.0 * penalty_, options_.max_penalty);
+  }
+  qp->factorizations = factorizations;
+  const bool no_progress =
+      violation - qp->linearized_violation <= 1e-6 * violation;
+  const bool infeasible_here =
+      errors.max_violation > options_.constraint_tolerance;
+  infeasible_stall_ =
+      penalty_ >= options_.max_penalty && no_progress && infeasible_here
+          ? infeasible_stall_ + 1
+          : 0;
+  return true;
+}
+
+// The QP relaxed the linearized constraints substantially (the shortcut
+// never does: it is kept only when no elastic variable would be active).
+bool Minimizer::IsElastic(const QpSolution& qp, double violation) const {
+  return !qp.shortcut &&
+         qp.linearized_violation >
+             0.1 * violation + 0.1 * options_.constraint_tolerance;
+}
+
+bool Minimizer::TryPoint(const std::vector<double>& d, double alpha,
+                         double merit0, double pred, SqpPoint* trial,
+                         double* merit) {
+  const int n = problem_.n();
+  trial->x.resize(n);
+  for (int j = 0; j < n; ++j) {
+    trial->x[j] =
+        std::min(std::max(point_.x[j] + alpha * d[j], problem_.x_lower()[j]),
+                 problem_.x_upper()[j]);
+  }
+  trial->c.resize(problem_.m());
+  *merit = std::numeric_limits<double>::infinity();
+  if (!problem_.EvalValues(trial->x.data(), &trial->f, trial->c.data())) {
+    return false;
+  }
+  *merit = Merit(trial->f,
+                 L1Violation(trial->c, problem_.c_lower(), problem_.c_upper()),
+                 penalty_);
+  const double slack = 10.0 * std::numeric_limits<double>::epsilon() *
+                       std::max(1.0, std::abs(merit0));
+  return *merit <= merit0 - options_.armijo * alpha * pred + slack;
+}
+
+// Backtracking on the l1 merit with a second-order correction after a
+// rejected full step; non-finite trial values count as rejections.
+bool Minimizer::LineSearch(const QpSolution& qp, SqpPoint* trial, double* alpha,
+                           int* trials, bool* soc) {
+  MeritModel model;
+  model.gradient_step = Dot(point_.g, qp.d);
+  model.curvature = qp.curvature;
+  model.violation =
+      L1Violation(point_.c, problem_.c_lower(), problem_.c_upper());
+  model.linearized_violation = qp.linearized_violation;
+  penalty_ = UpdatePenalty(model, penalty_, options_.max_penalty);
+  const double pred = std::max(PredictedReduction(model, penalty_), 0.0);
+  const double merit0 = Merit(point_.f, model.violation, penalty_);
+  // SNOPT's major step limit: the first trial moves x by at most
+  // max_relative_step (1 + |x|_inf) in the max-norm.
+  const double d_norm = NormInf(qp.d);
+  const double limit = options_.max_relative_step * (1.0 + NormInf(point_.x));
+  *alpha = d_norm > limit ? limit / d_norm : 1.0;
+  *trials = 0;
+  *soc = false;
+  // A predicted reduction at the rounding level of the merit cannot be
+  // verified by comparing merit values: take the step if it is finite.
+  const bool noise_level = pred <= 100.0 *
+                                       std::numeric_limits<double>::epsilon() *
+                                       std::max(1.0, std::abs(merit0));
+  std::vector<double> corrected;
+  while (*alpha >= options_.min_step_length) {
+    ++*trials;
+    double merit = 0.0;
+    bool accepted = TryPoint(qp.d, *alpha, merit0, pred, trial, &merit) ||
+                    (noise_level && std::isfinite(merit));
+    if (!accepted && *trials == 1 && std::isfinite(merit) &&
+        options_.second_order_correction &&
+        qp_solver_.SecondOrderCorrection(MakeQp(), trial->c.data(), qp.d,
+                                         &corrected)) {
+      SqpPoint soc_trial;
+      double soc_merit = 0.0;
+      if (TryPoint(corrected, 1.0, merit0, pred, &soc_trial, &soc_merit) &&
+          EvalTrialDerivatives(&soc_trial)) {
+        *trial = std::move(soc_trial);
+        *soc = true;
+        return true;
+      }
+    }
+    if (accepted) {
+      if (EvalTrialDerivatives(trial)) return true;
+      merit = std::numeric_limits<double>::infinity();
+    }
+    // Quadratic interpolation of the merit along the step, safeguarded
+    // to [0.1, 0.5] alpha; halving when the trial was not finite.
+    double next = 0.5 * *alpha;
+    if (std::isfinite(merit)) {
+      const double slope = -pred;
+      const double curvature = merit - merit0 - *alpha * slope;
+      if (curvature > 0.0) {
+        next = -slope * *alpha * *alpha / (2.0 * curvature);
+      }
+      next = std::min(std::max(next, 0.1 * *alpha), 0.5 * *alpha);
+    }
+    *alpha = next;
+  }
+  return false;
+}
+
+bool Minimizer::EvalTrialDerivatives(SqpPoint* trial) {
+  trial->g.resize(problem_.n());
+  trial->jacobian.resize(problem_.jacobian_rows().size());
+  return problem_.EvalDerivatives(trial->x.data(), trial->g.data(),
+                                  trial->jacobian.data());
+}
+
+// Moves to the trial point with full multiplier steps, whatever the step
+// length: with y <- y + alpha (y_qp - y) a short step leaves y, and so the
+// curvature of the constraints in the Hessian, stale, which keeps the next
+// steps long and short again.
+void Minimizer::AcceptStep(const QpSolution& qp, SqpPoint* trial) {
+  const int n = problem_.n();
+  std::vector<double> y_new = qp.y, z_new = qp.z;
+  if (hessian_.kind() != SqpHessian::Kind::kExact) {
+    std::vector<double> s(n), r(n), jty_old(n), jty_new(n);
+    problem_.JacobianTransposeTimes(point_.jacobian.data(), y_new.data(),
+                                    jty_old.data());
+    problem_.JacobianTransposeTimes(trial->jacobian.data(), y_new.data(),
+                                    jty_new.data());
+    for (int j = 0; j < n; ++j) {
+      s[j] = trial->x[j] - point_.x[j];
+      r[j] = (trial->g[j] + jty_new[j]) - (point_.g[j] + jty_old[j]);
+    }
+    hessian_.Update(s, r);
+  }
+  point_ = std::move(*trial);
+  y_ = std::move(y_new);
+  z_ = std::move(z_new);
+  have_multipliers_ = true;
+}
+
+// One major iteration: Hessian, QP, line search, step. False when the
+// solve has finished (its status set).
+bool Minimizer::Iterate() {
+  ++iteration_;
+  current_ = IterationSummary();
+  if (!ComputeHessian()) return false;
+  QpSolution qp;
+  if (!SolveQp(last_errors_, &qp)) return false;
+  SqpPoint trial;
+  double alpha = 0.0;
+  int trials = 0;
+  bool soc = false;
+  const bool moved = LineSearch(qp, &trial, &alpha, &trials, &soc);
+  DescribeStep(qp, alpha, trials, soc);
+  if (!moved) return HandleLineSearchFailure();
+  bfgs_reset_ = false;
+  const double moved_by = alpha * current_.step_norm;
+  tiny_steps_ =
+      moved_by <= 1e-14 * (1.0 + NormInf(point_.x)) ? tiny_steps_ + 1 : 0;
+  AcceptStep(qp, &trial);
+  return tiny_steps_ < kMaxTinySteps || !StopWithoutProgress();
+}
+
+void Minimizer::DescribeStep(const QpSolution& qp, double alpha, int trials,
+                             bool soc) {
+  current_.step_norm = NormInf(qp.d);
+  current_.step_length = alpha;
+  current_.regularization = qp.regularization;
+  current_.line_search_trials = trials;
+  current_.factorizations = qp.factorizations;
+  current_.note = soc ? "soc" : (qp.shortcut ? "eqp" : "");
+  if (IsElastic(
+          qp, L1Violation(point_.c, problem_.c_lower(), problem_.c_upper()))) {
+    current_.note += " elastic";
+  }
+  if (!qp.converged) current_.note += " qp-inexact";
+}
+
+// Acceptable if the point already is; one reset of a quasi-Newton model;
+// else a numerical failure. False when the solve has finished.
+bool Minimizer::HandleLineSearchFailure() {
+  if (acceptable_count_ > 0) {
+    Finish(TerminationType::kAcceptable,
+           "acceptable: the line search cannot improve further at a point "
+           "that satisfies the acceptable tolerances");
+    return false;
+  }
+  if (hessian_.kind() != SqpHessian::Kind::kExact && !bfgs_reset_) {
+    hessian_.Reset();
+    qp_solver_.ResetActiveSet();
+    bfgs_reset_ = true;
+    return true;
+  }
+  Finish(TerminationType::kNumericalFailure,
+         "line search failed: no acceptable step along the QP direction");
+  return false;
+}
+
+// After kMaxTinySteps steps that did not change x. Always returns true
+// (the solve has finished).
+bool Minimizer::StopWithoutProgress() {
+  Record(ComputeKktErrors(problem_, point_, y_, z_));
+  if (acceptable_count_ > 0) {
+    Finish(TerminationType::kAcceptable,
+           "acceptable: no further progress at a point that satisfies the "
+           "acceptable tolerances");
+  } else {
+    Finish(TerminationType::kNumericalFailure,
+           "no progress: " + std::to_string(kMaxTinySteps) +
+               " consecutive steps too short to change x");
+  }
+  return true;
+}
+
+void Minimizer::Run(Nlp* nlp, const WarmStart& start) {
+  summary_->backend = "sqp";
+  if (Setup(nlp, start)) {
+    while (true) {
+      last_errors_ = ComputeKktErrors(problem_, point_, y_, z_);
+      Record(last_errors_);
+      if (CheckTermination(last_errors_) || !Iterate()) break;
+    }
+  }
+  FillSummary();
+}
+
+void Minimizer::FillSummary() {
+  // The returned point, unscaled.
+  const double sf = problem_.objective_scale();
+  const int n = static_cast<int>(point_.x.size());
+  summary_->num_iterations = iteration_;
+  if (n > 0 && point_.c.size() == static_cast<size_t>(problem_.m()) &&
+      point_.g.size() == static_cast<size_t>(n)) {
+    const KktErrors e = ComputeKktErrors(problem_, point_, y_, z_);
+    summary_->objective = point_.f / sf;
+    summary_->max_constraint_violation = e.max_violation;
+    summary_->stationarity = e.stationarity;
+    summary_->complementarity = e.complementarity;
+    summary_->unscaled_stationarity = e.unscaled_stationarity;
+    summary_->unscaled_complementarity = e.unscaled_complementarity;
+    summary_->x = point_.x;
+    summary_->constraint_multipliers.resize(y_.size());
+    for (size_t i = 0; i < y_.size(); ++i) {
+      summary_->constraint_multipliers[i] =
+          y_[i] * problem_.row_scale()[i] / sf;
+    }
+    summary_->bound_multipliers.resize(z_.size());
+    for (size_t j = 0; j < z_.size(); ++j) {
+      summary_->bound_multipliers[j] = z_[j] / sf;
+    }
+  }
+  problem_.AddCountsTo(summary_);
+  summary_->num_factorizations = kkt_.num_factorizations();
+  summary_->linear_solver_seconds = kkt_.seconds();
+  summary_->total_seconds = Seconds(start_time_);
+  summary_->other_seconds =
+      std::max(0.0, summary_->total_seconds - summary_->evaluation_seconds -
+                        summary_->linear_solver_seconds);
+  if (!finished_) {
+    Finish(TerminationType::kNumericalFailure, "stopped without a status");
+  }
+  log_.Text(std::string("EXIT: ") +
+            TerminationTypeToString(summary_->termination_type) + ": " +
+            summary_->message + "\n");
+}
+
+}  // namespace
+
+bool SqpSolver::Options::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& text) {
+    if (error != nullptr) *error = text;
+    return false;
+  };
+  if (!Positive(tolerance)) return fail("tolerance must be positive");
+  if (!Positive(constraint_tolerance)) {
+    return fail("constraint_tolerance must be positive");
+  }
+  if (!Positive(acceptable_tolerance) || acceptable_tolerance < tolerance) {
+    return fail("acceptable_tolerance must be positive and >= tolerance");
+  }
+  if (!Positive(acceptable_constraint_tolerance) ||
+      acceptable_constraint_tolerance < constraint_tolerance) {
+    return fail(
+        "acceptable_constraint_tolerance must be positive and >= "
+        "constraint_tolerance");
+  }
+  if (max_iterations < 0) return fail("max_iterations must be >= 0");
+  if (!(max_seconds > 0.0)) return fail("max_seconds must be positive");
+  if (acceptable_iterations < 1) {
+    return fail("acceptable_iterations must be >= 1");
+  }
+  if (!Positive(diverging_threshold) || !Positive(unbounded_objective)) {
+    return fail("diverging_threshold and unbounded_objective must be positive");
+  }
+  if (!Positive(scaling_max_gradient)) {
+    return fail("scaling_max_gradient must be positive");
+  }
+  if (qp_max_iterations < 1) return fail("qp_max_iterations must be >= 1");
+  if (!Positive(qp_tolerance)) return fail("qp_tolerance must be positive");
+  if (!Positive(initial_penalty) || !Positive(max_penalty) ||
+      initial_penalty > max_penalty) {
+    return fail("need 0 < initial_penalty <= max_penalty");
+  }
+  if (!Positive(max_relative_step)) {
+    return fail("max_relative_step must be positive");
+  }
+  if (!(armijo > 0.0 && armijo < 0.5))
+    return fail("armijo must be in (0, 0.5)");
+  if (!(min_step_length > 0.0 && min_step_length < 1.0)) {
+    return fail("min_step_length must be in (0, 1)");
+  }
+  if (!Positive(first_hessian_regularization) ||
+      !Positive(min_hessian_regularization) ||
+      !Positive(max_hessian_regularization) ||
+      min_hessian_regularization > first_hessian_regularization ||
+      first_hessian_regularization > max_hessian_regularization) {
+    return fail(
+        "need 0 < min_hessian_regularization <= first_hessian_regularization "
+        "<= max_hessian_regularization");
+  }
+  if (!Positive(constraint_regularization)) {
+    return fail("constraint_regularization must be positive");
+  }
+  if (dense_bfgs_max_variables < 0) {
+    return fail("dense_bfgs_max_variables must be >= 0");
+  }
+  return true;
+}
+
+SqpSolver::SqpSolver() = default;
+SqpSolver::SqpSolver(Options options) : options_(std::move(options)) {}
+
+bool SqpSolver::Solve(Nlp* nlp, const WarmStart& start,
+                      SolverSummary* summary) const {
+  *summary = SolverSummary();
+  Minimizer(options_, summary).Run(nlp, start);
+  return IsSuccess(summary->termination_type);
+}
+
+}  // namespace walkopt

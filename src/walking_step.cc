@@ -1,0 +1,116 @@
+#include "walkopt/walking_step.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "walkopt/walking_step_problem.h"
+
+namespace walkopt {
+namespace {
+
+// Stage k of `stages` on the geometric path from `start` to `end`.
+double Geometric(double start, double end, int k, int stages) {
+  if (stages == 1) return end;
+  return start * std::pow(end / start, static_cast<double>(k) / (stages - 1));
+}
+
+void Fail(TerminationType type, const std::string& message,
+          WalkingStepResult* result) {
+  result->termination_type = type;
+  result->message = message;
+}
+
+// Every result figure of the final stage's solution x.
+void EvaluateResult(WalkingStepProblem* problem, const std::vector<double>& x,
+                    WalkingStepResult* result) {
+  const WalkingStepOptions& options = problem->options();
+  const double T = options.task.period;
+  result->x = x;
+  result->sl = x[problem->sl_index()];
+  result->speed = result->sl / T;
+  result->f0 = problem->TorqueCost(x);
+  result->cot = problem->CostOfTransport(x);
+  result->violations = problem->Violations(x);
+  result->max_violation = 0.0;
+  for (const ConstraintFamilyViolation& v : result->violations) {
+    result->max_violation = std::max(result->max_violation, v.max_violation);
+  }
+  result->contact_time = std::numeric_limits<double>::quiet_NaN();
+  result->contact_time_percent = std::numeric_limits<double>::quiet_NaN();
+  result->nodes.clear();
+  for (int h = 0; h < problem->num_nodes(); ++h) {
+    result->nodes.push_back(problem->Sample(x, problem->node_time(h)));
+    if (std::isnan(result->contact_time) &&
+        result->nodes.back().lambda_y > options.contact.contact_threshold) {
+      result->contact_time = problem->node_time(h);
+      result->contact_time_percent = 100.0 * result->contact_time / T;
+    }
+  }
+  const int samples = options.output.trajectory_samples;
+  result->trajectory.clear();
+  for (int s = 0; s < samples; ++s) {
+    const double t = s == samples - 1 ? T : T * s / (samples - 1);
+    result->trajectory.push_back(problem->Sample(x, t));
+  }
+}
+
+}  // namespace
+
+bool SolveWalkingStep(const WalkingStepOptions& options,
+                      const WarmStart* warm_start, WalkingStepResult* result) {
+  const auto begin = std::chrono::steady_clock::now();
+  *result = WalkingStepResult();
+  std::string error;
+  if (!options.IsValid(&error)) {
+    Fail(TerminationType::kInvalidInput, error, result);
+    return false;
+  }
+  result->total_mass = options.model.total_mass();
+  const int stages = options.continuation.stages;
+  try {
+    WarmStart start;
+    std::unique_ptr<WalkingStepProblem> problem;
+    for (int k = 0; k < stages; ++k) {
+      const double a =
+          Geometric(options.continuation.contact_sharpness_start,
+                    options.contact.contact_sharpness, k, stages);
+      const double b =
+          Geometric(options.continuation.sliding_sharpness_start,
+                    options.contact.sliding_sharpness, k, stages);
+      problem = std::make_unique<WalkingStepProblem>(options, a, b);
+      if (k == 0) {
+        result->sl_lower = problem->sl_lower();
+        if (warm_start != nullptr &&
+            static_cast<int>(warm_start->x.size()) ==
+                problem->nlp().num_variables()) {
+          start = *warm_start;
+        }
+      }
+      ContinuationStage stage;
+      stage.contact_sharpness = a;
+      stage.sliding_sharpness = b;
+      SolveNlp(&problem->nlp(), options.solver, start, &stage.summary);
+      result->stages.push_back(stage);
+      const SolverSummary& summary = result->stages.back().summary;
+      if (summary.x.empty()) break;  // nothing to continue from
+      start.x = summary.x;
+      start.constraint_multipliers = summary.constraint_multipliers;
+      start.bound_multipliers = summary.bound_multipliers;
+    }
+    const SolverSummary& last = result->stages.back().summary;
+    result->termination_type = last.termination_type;
+    result->message = "stage " + std::to_string(result->stages.size()) + "/" +
+                      std::to_string(stages) + ": " + last.message;
+    if (!last.x.empty()) EvaluateResult(problem.get(), last.x, result);
+  } catch (const std::invalid_argument& e) {
+    Fail(TerminationType::kInvalidInput, e.what(), result);
+  }
+  result->solve_seconds = std::chrono::duration<double>(
+                              std::chrono::steady_clock::now() - begin)
+                              .count();
+  return result->converged();
+}
+
+}  // namespace walkopt

@@ -1,0 +1,294 @@
+// The per-node functors of the walking-step transcription (docs/formulation.md
+// maps every seed equation to one of them). Each is evaluated by AutoDiffNlp
+// with double, ceres::Jet and nested Jets over the node's local inputs only.
+//
+// Node input layout, for a model with n links (biped joints):
+//   inputs[4 j + k], j < n, k < 4   control point first + k of joint j, where
+//                                   first = spline.FirstControlPoint(t_h)
+//   inputs[4 n], inputs[4 n + 1]    lambda_x, lambda_y at the node
+//   inputs[4 n + 2]                 sl
+//   inputs[4 n + 3 ...]             padding up to the block size (ignored)
+// At node 0 lambda is fixed at 0 and its slots are padding too.
+//
+// Scaling. lambda is a variable in units of the body weight M g, and every
+// row is written dimensionless (forces over M g, lengths over the leg length
+// L, velocities over L / T), so that all variables and rows are O(1): the
+// cones, quadratic in the forces, would otherwise span ten decades.
+#ifndef WALKOPT_WALKING_STEP_FUNCTORS_H_
+#define WALKOPT_WALKING_STEP_FUNCTORS_H_
+
+#include <cmath>
+
+#include "walkopt/contact_terms.h"
+#include "walkopt/inverse_dynamics.h"
+#include "walkopt/kinematics.h"
+#include "walkopt/planar_model.h"
+#include "walkopt/scalar.h"
+
+namespace walkopt {
+namespace walking {
+
+constexpr int kRoot = PlanarModel::kNumRootCoordinates;
+constexpr int kMaxCoordinates = kRoot + PlanarModel::kMaxLinks;
+
+// What every node functor knows of its node; immutable.
+struct NodeContext {
+  const PlanarModel* model = nullptr;  // owned by the problem
+  double weights[3][4] = {};           // spline basis for q, qd, qdd
+  bool lambda_is_variable = true;      // false at node 0
+  ContactCoefficients contact;
+  double clearance = 0.0;              // eps(t_h), m
+  double cost_weight = 0.0;            // quadrature weight / normalization
+  double weight = 1.0;                 // M g, N: the unit of lambda
+  double length = 1.0;                 // L, m: the unit of lengths
+  double period = 1.0;                 // T, s: L / T is the unit of speed
+  int num_links() const { return model->num_links(); }
+};
+
+template <typename T>
+struct NodeState {
+  T q[kMaxCoordinates];
+  T qd[kMaxCoordinates];
+  T qdd[kMaxCoordinates];
+  T lambda[2];
+  T sl;
+};
+
+// q, qd, qdd of the node from its control points; the root held at 0.
+template <typename T>
+void GatherJoints(const NodeContext& node, const T* in, NodeState<T>* s) {
+  for (int i = 0; i < kRoot; ++i) {
+    s->q[i] = s->qd[i] = s->qdd[i] = Constant<T>(0.0);
+  }
+  for (int j = 0; j < node.num_links(); ++j) {
+    T* out[3] = {&s->q[kRoot + j], &s->qd[kRoot + j], &s->qdd[kRoot + j]};
+    for (int d = 0; d < 3; ++d) {
+      T sum = Constant<T>(node.weights[d][0]) * in[4 * j];
+      for (int k = 1; k < 4; ++k) {
+        sum += Constant<T>(node.weights[d][k]) * in[4 * j + k];
+      }
+      *out[d] = sum;
+    }
+  }
+}
+
+// The whole node state: joints, lambda (0 at node 0) and sl.
+template <typename T>
+void GatherState(const NodeContext& node, const T* in, NodeState<T>* s) {
+  GatherJoints(node, in, s);
+  const int n = node.num_links();
+  if (node.lambda_is_variable) {
+    const T weight = Constant<T>(node.weight);
+    s->lambda[0] = weight * in[4 * n];
+    s->lambda[1] = weight * in[4 * n + 1];
+  } else {
+    s->lambda[0] = s->lambda[1] = Constant<T>(0.0);
+  }
+  s->sl = in[4 * n + 2];
+}
+
+// phi_i(0) - phi_m(T) for a symmetric gait: 0 for a link that is its own
+// mirror (a trunk); +-pi for a leg link traversed reversed by its mirror,
+// on the branch continuous with walking: a stance-side link (the one of the
+// pair nearer P0, so with the smaller index) points up at 0 where its
+// mirror points down at T, +pi; its mirror -pi.
+inline double MirrorShift(const PlanarModel& model, int i) {
+  const Link& link = model.links()[i];
+  if (link.mirror < 0 || !link.mirror_reversed) return 0.0;
+  return i < link.mirror ? M_PI : -M_PI;
+}
+
+// Kinematics and inverse dynamics of one node. The scratch is large for
+// nested Jets (kinematics.h), so it lives once per thread and scalar type.
+template <typename T>
+struct NodeDynamics {
+  NodeState<T> state;
+  KinematicsData<T> kinematics;
+  T tau[kMaxCoordinates];
+
+  static NodeDynamics& Evaluate(const NodeContext& node, const T* in) {
+    static thread_local NodeDynamics scratch;
+    GatherState(node, in, &scratch.state);
+    ComputeKinematics(*node.model, scratch.state.q, scratch.state.qd,
+                      scratch.state.qdd, &scratch.kinematics);
+    InverseDynamics(*node.model, scratch.kinematics, scratch.state.lambda,
+                    scratch.tau);
+    return scratch;
+  }
+};
+
+// The reciprocals of the units that make each row dimensionless.
+template <typename T>
+struct Scales {
+  explicit Scales(const NodeContext& node)
+      : force(Constant<T>(1.0 / node.weight)),
+        length(Constant<T>(1.0 / node.length)),
+        moment(Constant<T>(1.0 / (node.weight * node.length))),
+        power(Constant<T>(node.period / (node.weight * node.length))) {}
+  T force, length, moment, power;
+};
+
+template <typename T>
+Point2<T> Tip(const NodeContext& node, const KinematicsData<T>& k) {
+  return Difference(k.P[node.model->tip_link() + 1], k.P[0]);
+}
+
+// Node 0: the stance foot's unilateral contact and friction cone, (4)-(5).
+// lambda(0) = 0 makes every swing-foot term vanish identically there.
+struct FirstNodeConstraints {
+  static constexpr int kNumOutputs = 2;
+  NodeContext node;
+  template <typename T>
+  bool operator()(const T* in, T* out) const {
+    const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
+    const T inverse_weight = Constant<T>(1.0 / node.weight);
+    const T normal = d.tau[1] * inverse_weight;
+    out[0] = normal;
+    out[1] = FrictionConeMargin(normal, d.tau[0] * inverse_weight,
+                                node.contact.mu_static);
+    return true;
+  }
+};
+
+// Interior nodes: (7), (8), (6) = 0; swing cone (5), stance unilateral (4)
+// and cone (5), swing-foot clearance (2) >= 0.
+struct InteriorNodeConstraints {
+  static constexpr int kNumOutputs = 7;
+  NodeContext node;
+  template <typename T>
+  bool operator()(const T* in, T* out) const {
+    const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
+    ContactTerms<T> terms;
+    EvaluateContactTerms(*node.model, node.contact, d.kinematics, d.tau,
+                         d.state.lambda, d.state.sl, &terms);
+    const Scales<T> u(node);
+    out[0] = terms.normal_force * u.moment;
+    out[1] = terms.friction * u.power;
+    out[2] = terms.sliding_avoidance * u.moment;
+    out[3] = terms.swing_cone * u.force * u.force;
+    out[4] = terms.stance_normal * u.force;
+    out[5] = terms.stance_cone * u.force * u.force;
+    out[6] = (Tip(node, d.kinematics).y - Constant<T>(node.clearance)) *
+             u.length;
+    return true;
+  }
+};
+
+// Node N-1: (7), (8), swing cone (5), and the unloaded stance foot (3):
+// tau_F(T) = 0. Clearance and sliding avoidance are implied there by
+// P4(T) = (sl, 0) and are left out.
+struct LastNodeConstraints {
+  static constexpr int kNumOutputs = 6;
+  NodeContext node;
+  template <typename T>
+  bool operator()(const T* in, T* out) const {
+    const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
+    ContactTerms<T> terms;
+    EvaluateContactTerms(*node.model, node.contact, d.kinematics, d.tau,
+                         d.state.lambda, d.state.sl, &terms);
+    const Scales<T> u(node);
+    out[0] = terms.normal_force * u.moment;
+    out[1] = terms.friction * u.power;
+    out[2] = terms.swing_cone * u.force * u.force;
+    out[3] = d.tau[0] * u.force;
+    out[4] = d.tau[1] * u.force;
+    out[5] = d.tau[2] * u.moment;
+    return true;
+  }
+};
+
+// P4 = (sign sl, 0) at a boundary node, (2): sign = +1 at T, -1 at 0.
+struct TipPlacement {
+  static constexpr int kNumOutputs = 2;
+  NodeContext node;
+  double sign = 1.0;
+  template <typename T>
+  bool operator()(const T* in, T* out) const {
+    static thread_local NodeState<T> s;  // large for nested Jets
+    GatherState(node, in, &s);
+    T tip[2];
+    TipPosition(*node.model, s.q, tip);
+    const T inverse_length = Constant<T>(1.0 / node.length);
+    out[0] = (tip[0] - Constant<T>(sign) * s.sl) * inverse_length;
+    out[1] = tip[1] * inverse_length;
+    return true;
+  }
+};
+
+// The node's share of f0 = int sum_i tau_i^2 dt / (M^2 g^1.5 sl^2.5): the
+// quadrature weight and M^2 g^1.5 are folded into node.cost_weight.
+struct NodeTorqueCost {
+  NodeContext node;
+  template <typename T>
+  bool operator()(const T* in, T* value) const {
+    using std::pow;
+    using std::sqrt;
+    const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
+    T sum = Constant<T>(0.0);
+    for (int j = 0; j < node.num_links(); ++j) {
+      sum += d.tau[kRoot + j] * d.tau[kRoot + j];
+    }
+    const T& sl = d.state.sl;
+    if (!(ValueOf(sl) > 0.0)) return false;
+    *value = Constant<T>(node.cost_weight) * sum / (sl * sl * sqrt(sl));
+    return true;
+  }
+};
+
+// Symmetric gait for one link i: phi_i(0) = phi_m(T) + MirrorShift(i) and
+// phidot_i(0) = phidot_m(T), m the link's mirror. Inputs: node 0's control points of every joint,
+// then node N-1's, in the node layout (4 per joint), then padding. The rows
+// are linear in the control points.
+struct SymmetryConstraints {
+  static constexpr int kNumOutputs = 2;
+  NodeContext first;
+  NodeContext last;
+  int link = 0;
+  template <typename T>
+  bool operator()(const T* in, T* out) const {
+    const PlanarModel& model = *first.model;
+    const Link& self = model.links()[link];
+    const int mirror = self.mirror < 0 ? link : self.mirror;
+    const T* end_inputs = in + 4 * model.num_links();
+    const double shift = MirrorShift(model, link);
+    out[0] = AbsoluteAngle(first, in, link, 0) -
+             AbsoluteAngle(last, end_inputs, mirror, 0) - Constant<T>(shift);
+    out[1] = AbsoluteAngle(first, in, link, 1) -
+             AbsoluteAngle(last, end_inputs, mirror, 1);
+    return true;
+  }
+
+ private:
+  // phi_i (derivative 0) or its rate (1): the relative angles summed along
+  // the path from the root, rot0 being held at 0. Written without a
+  // NodeState: for the nested Jets of this wide block it would be megabytes.
+  template <typename T>
+  static T AbsoluteAngle(const NodeContext& node, const T* in, int i,
+                         int derivative) {
+    T sum = Constant<T>(0.0);
+    for (int k = i; k >= 0; k = node.model->links()[k].parent) {
+      for (int c = 0; c < 4; ++c) {
+        sum += Constant<T>(node.weights[derivative][c]) * in[4 * k + c];
+      }
+    }
+    return sum;
+  }
+};
+
+// A joint angle q[3 + j] at a node, for its limits: inputs are joint j's four
+// control points.
+struct JointAngle {
+  double weights[4] = {};
+  template <typename T>
+  bool operator()(const T* in, T* out) const {
+    T sum = Constant<T>(weights[0]) * in[0];
+    for (int k = 1; k < 4; ++k) sum += Constant<T>(weights[k]) * in[k];
+    out[0] = sum;
+    return true;
+  }
+};
+
+}  // namespace walking
+}  // namespace walkopt
+
+#endif  // WALKOPT_WALKING_STEP_FUNCTORS_H_

@@ -1,0 +1,80 @@
+#include <cmath>
+#include <sstream>
+
+#include "walkopt/walking_step_options.h"
+
+namespace walkopt {
+namespace {
+
+// Accumulates the first failed check as "key: found X, allowed Y".
+class Checker {
+ public:
+  void Positive(const char* key, double value) {
+    Check(key, value, std::isfinite(value) && value > 0.0, "a finite number > 0");
+  }
+  void NonNegative(const char* key, double value) {
+    Check(key, value, std::isfinite(value) && value >= 0.0,
+          "a finite number >= 0");
+  }
+  void AtLeast(const char* key, int value, int minimum) {
+    std::ostringstream allowed;
+    allowed << "an integer >= " << minimum;
+    Check(key, value, value >= minimum, allowed.str());
+  }
+  void Check(const char* key, double value, bool ok,
+             const std::string& allowed) {
+    if (ok || !message_.empty()) return;
+    std::ostringstream out;
+    out << key << ": found " << value << ", allowed " << allowed;
+    message_ = out.str();
+  }
+  bool Report(std::string* error) const {
+    if (message_.empty()) return true;
+    if (error != nullptr) *error = message_;
+    return false;
+  }
+  bool failed() const { return !message_.empty(); }
+
+ private:
+  std::string message_;
+};
+
+}  // namespace
+
+bool WalkingStepOptions::IsValid(std::string* error) const {
+  std::string model_error;
+  if (!model.IsValid(&model_error)) {
+    if (error != nullptr) *error = "model: " + model_error;
+    return false;
+  }
+  Checker check;
+  check.Positive("task.period", task.period);
+  check.Positive("task.sl_guess", task.sl_guess);
+  check.NonNegative("task.min_speed", task.min_speed);
+  check.AtLeast("task.num_nodes", task.num_nodes, 2);
+  check.AtLeast("task.num_control_points", task.num_control_points, 4);
+  check.NonNegative("task.clearance_height", task.clearance_height);
+  check.NonNegative("contact.mu_static", contact.mu_static);
+  check.NonNegative("contact.mu_dynamic", contact.mu_dynamic);
+  check.Check("contact.mu_dynamic", contact.mu_dynamic,
+              contact.mu_dynamic <= contact.mu_static,
+              "a value <= contact.mu_static");
+  check.Positive("contact.contact_sharpness", contact.contact_sharpness);
+  check.Positive("contact.sliding_sharpness", contact.sliding_sharpness);
+  check.NonNegative("contact.contact_threshold", contact.contact_threshold);
+  check.AtLeast("continuation.stages", continuation.stages, 1);
+  check.Positive("continuation.contact_sharpness_start",
+                 continuation.contact_sharpness_start);
+  check.Positive("continuation.sliding_sharpness_start",
+                 continuation.sliding_sharpness_start);
+  check.AtLeast("output.trajectory_samples", output.trajectory_samples, 2);
+  if (!check.Report(error)) return false;
+  std::string solver_error;
+  if (!solver.IsValid(&solver_error)) {
+    if (error != nullptr) *error = "solver: " + solver_error;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace walkopt

@@ -1,0 +1,588 @@
+// The `walkopt` executable, driven as a user would: exit codes, messages,
+// and the run/shard/merge/resume guarantees of docs/cli.md on real solves of
+// configs/table1.yaml.
+//
+// The binary is $WALKOPT_CLI, or the WALKOPT_CLI_PATH the build defines
+// ($<TARGET_FILE:walkopt_cli>).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "walkopt/version.h"
+
+extern char** environ;
+
+namespace walkopt {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string SourceDir() {
+  const char* dir = std::getenv("WALKOPT_SOURCE_DIR");
+  return dir != nullptr ? dir : "..";
+}
+
+std::string CliPath() {
+  if (const char* path = std::getenv("WALKOPT_CLI")) return path;
+#ifdef WALKOPT_CLI_PATH
+  return WALKOPT_CLI_PATH;
+#else
+  return "";
+#endif
+}
+
+std::string Table1() { return SourceDir() + "/configs/table1.yaml"; }
+
+std::string Scratch(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/cli_test/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(fs::path(dir).parent_path());
+  return dir;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void WriteFile(const std::string& path, const std::string& text) {
+  fs::create_directories(fs::path(path).parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// The environment without Slurm variables (a CI machine may be a Slurm
+// node), plus `extra`.
+std::vector<std::string> Environment(
+    const std::map<std::string, std::string>& extra) {
+  std::vector<std::string> env;
+  for (char** e = environ; *e != nullptr; ++e) {
+    if (std::string(*e).rfind("SLURM_", 0) != 0) env.push_back(*e);
+  }
+  for (const auto& item : extra) env.push_back(item.first + "=" + item.second);
+  return env;
+}
+
+pid_t Spawn(const std::vector<std::string>& args,
+            const std::map<std::string, std::string>& extra_env,
+            const std::string& out_path, const std::string& err_path) {
+  std::vector<std::string> argv_strings = {CliPath()};
+  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_strings) argv.push_back(&a[0]);
+  argv.push_back(nullptr);
+  std::vector<std::string> env_strings = Environment(extra_env);
+  std::vector<char*> envp;
+  for (std::string& e : env_strings) envp.push_back(&e[0]);
+  envp.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int status =
+      posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  return status == 0 ? pid : -1;
+}
+
+int Wait(pid_t pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + WTERMSIG(status);
+}
+
+Outcome Walkopt(const std::vector<std::string>& args,
+                const std::map<std::string, std::string>& extra_env = {}) {
+  static int counter = 0;
+  const std::string base = ::testing::TempDir() + "/cli_test_output_" +
+                           std::to_string(::getpid()) + "_" +
+                           std::to_string(counter++);
+  Outcome outcome;
+  const pid_t pid = Spawn(args, extra_env, base + ".out", base + ".err");
+  if (pid < 0) return outcome;
+  outcome.exit_code = Wait(pid);
+  outcome.out = ReadFile(base + ".out");
+  outcome.err = ReadFile(base + ".err");
+  fs::remove(base + ".out");
+  fs::remove(base + ".err");
+  return outcome;
+}
+
+// ---------------------------------------------------------------------------
+// Without solving.
+
+TEST(CliTest, BinaryIsThere) {
+  ASSERT_FALSE(CliPath().empty())
+      << "set WALKOPT_CLI or define WALKOPT_CLI_PATH to the walkopt binary";
+  EXPECT_TRUE(fs::exists(CliPath())) << CliPath();
+}
+
+TEST(CliTest, VersionAndHelp) {
+  const Outcome version = Walkopt({"--version"});
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out, "walkopt " WALKOPT_VERSION_STRING "\n");
+  const Outcome help = Walkopt({"--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* text :
+       {"run", "validate", "merge", "Exit codes:", "0  every case converged",
+        "1  some case did not converge", "2  bad usage or bad config",
+        "3  an I/O failure"}) {
+    EXPECT_NE(help.out.find(text), std::string::npos) << text;
+  }
+  const Outcome run_help = Walkopt({"run", "--help"});
+  EXPECT_EQ(run_help.exit_code, 0);
+  for (const char* text :
+       {"--out", "--threads", "--shard", "--resume", "--set", "--verbose",
+        "--quiet", "SLURM_ARRAY_TASK_ID", "Exit codes:"}) {
+    EXPECT_NE(run_help.out.find(text), std::string::npos) << text;
+  }
+}
+
+TEST(CliTest, BadUsageExitsWithTwo) {
+  const std::vector<std::vector<std::string>> cases = {
+      {},
+      {"frobnicate"},
+      {"run"},
+      {"run", Table1(), "--threads", "0"},
+      {"run", Table1(), "--threads", "many"},
+      {"run", Table1(), "--verbose", "--quiet"},
+      {"run", Table1(), "--bogus"},
+      {"merge", "a"},
+      {"validate"},
+  };
+  for (const auto& args : cases) {
+    const Outcome outcome = Walkopt(args);
+    std::string joined;
+    for (const std::string& a : args) joined += a + " ";
+    EXPECT_EQ(outcome.exit_code, 2) << joined << "\n" << outcome.err;
+    EXPECT_FALSE(outcome.err.empty()) << joined;
+  }
+  const std::string out = Scratch("bad_shard");
+  const Outcome shard =
+      Walkopt({"run", Table1(), "--shard", "4/3", "--out", out});
+  EXPECT_EQ(shard.exit_code, 2);
+  EXPECT_EQ(shard.err, "walkopt: error: --shard '4/3': need 1 <= K <= N\n");
+  EXPECT_FALSE(fs::exists(out));
+  const Outcome slurm =
+      Walkopt({"run", Table1(), "--out", out},
+              {{"SLURM_ARRAY_TASK_ID", "5"}, {"SLURM_ARRAY_TASK_COUNT", "3"}});
+  EXPECT_EQ(slurm.exit_code, 2);
+  EXPECT_NE(slurm.err.find("inconsistent Slurm array variables"),
+            std::string::npos)
+      << slurm.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+struct BadConfig {
+  const char* file;
+  const char* yaml;
+  const char* message;  // after "walkopt: error: <dir>/"
+};
+
+TEST(CliTest, BadConfigsExitWithTwoAndOneExactMessage) {
+  const BadConfig bad[] = {
+      {"negative.yaml", "task:\n  period: -0.4\n",
+       "negative.yaml:2:11: task.period: value out of range: found -0.4; "
+       "allowed: a number > 0 (s)"},
+      {"typo.yaml", "contact:\n  mu_statik: 0.8\n",
+       "typo.yaml:2:3: contact.mu_statik: unknown key: found 'mu_statik'; "
+       "allowed: mu_static, mu_dynamic, contact_sharpness, "
+       "sliding_sharpness, contact_threshold (did you mean 'mu_static'?)"},
+      {"duplicate.yaml", "task:\n  num_nodes: 19\n  num_nodes: 21\n",
+       "duplicate.yaml:3:3: task.num_nodes: duplicate key: found 'num_nodes' "
+       "again (first at line 2, column 3); allowed: each key once per map"},
+      {"type.yaml", "task:\n  num_control_points: many\n",
+       "type.yaml:2:23: task.num_control_points: wrong type: found 'many'; "
+       "allowed: an integer in [4, 10000]"},
+      {"nan.yaml", "task:\n  sl_guess: .NaN\n",
+       "nan.yaml:2:13: task.sl_guess: not a finite number: found '.NaN'; "
+       "allowed: a number > 0 (m)"},
+      {"syntax.yaml", "task: {period: 0.4\n",
+       "syntax.yaml:2:1: YAML syntax error: end of map flow not found; "
+       "allowed: well-formed YAML (https://yaml.org/spec/1.2/)"},
+      {"empty.yaml", "",
+       "empty.yaml: empty file: found no YAML content; allowed: a study "
+       "config (docs/config.md)"},
+  };
+  const std::string dir = Scratch("bad_configs");
+  fs::create_directories(dir);
+  for (const BadConfig& config : bad) {
+    const std::string path = dir + "/" + config.file;
+    WriteFile(path, config.yaml);
+    const std::string expected =
+        "walkopt: error: " + dir + "/" + config.message + "\n";
+    const Outcome validate = Walkopt({"validate", path});
+    EXPECT_EQ(validate.exit_code, 2) << config.file;
+    EXPECT_EQ(validate.err, expected);
+    EXPECT_EQ(validate.out, "");
+    const std::string out = dir + "/results_" + config.file;
+    const Outcome run = Walkopt({"run", path, "--out", out});
+    EXPECT_EQ(run.exit_code, 2) << config.file;
+    EXPECT_EQ(run.err, expected);
+    EXPECT_FALSE(fs::exists(out)) << "a bad config must not start a run";
+  }
+  const Outcome missing = Walkopt({"validate", dir + "/missing.yaml"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.err, "walkopt: error: " + dir +
+                             "/missing.yaml: cannot read file: found No such "
+                             "file or directory; allowed: a readable YAML "
+                             "file\n");
+  const Outcome set =
+      Walkopt({"validate", Table1(), "--set", "task.sl_guess=1"});
+  EXPECT_EQ(set.exit_code, 2);
+  EXPECT_EQ(set.err,
+            "walkopt: error: --set task.sl_guess=1: task.sl_guess: cannot "
+            "override a key that varies between cases: found 'task.sl_guess' "
+            "set by cases[2]; allowed: a key that the cases list and the sweep "
+            "leave alone (edit the config instead)\n");
+}
+
+TEST(CliTest, ValidateEveryShippedConfig) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(SourceDir() + "/configs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++count;
+    const Outcome outcome = Walkopt({"validate", entry.path().string()});
+    EXPECT_EQ(outcome.exit_code, 0) << entry.path() << "\n" << outcome.err;
+  }
+  EXPECT_GE(count, 5);
+  const Outcome table1 = Walkopt({"validate", Table1()});
+  EXPECT_EQ(table1.out,
+            Table1() +
+                ": valid study 'table1', 3 cases, results in results/table1\n"
+                "  A  task.period=0.4  task.sl_guess=0.3\n"
+                "  B  task.period=0.5  task.sl_guess=0.4\n"
+                "  C  task.period=0.6  task.sl_guess=0.5\n");
+}
+
+TEST(CliTest, IoFailuresExitWithThree) {
+  const std::string dir = Scratch("io");
+  fs::create_directories(dir);
+  WriteFile(dir + "/a_file", "not a folder\n");
+  const Outcome run =
+      Walkopt({"run", Table1(), "--out", dir + "/a_file/results"});
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_NE(run.err.find("walkopt: error: cannot create folder '" + dir +
+                         "/a_file/results'"),
+            std::string::npos)
+      << run.err;
+  // A run folder whose study.json is corrupt cannot be read.
+  WriteFile(dir + "/broken/study.json", "{\"study\": [unterminated\n");
+  const Outcome merge =
+      Walkopt({"merge", dir + "/broken", "--out", dir + "/m"});
+  EXPECT_EQ(merge.exit_code, 3) << merge.err;
+  // A folder that is not a run at all is bad usage.
+  fs::create_directories(dir + "/empty_folder");
+  const Outcome not_run =
+      Walkopt({"merge", dir + "/empty_folder", "--out", dir + "/m"});
+  EXPECT_EQ(not_run.exit_code, 2) << not_run.err;
+}
+
+// ---------------------------------------------------------------------------
+// With solves of configs/table1.yaml.
+
+// The columns of summary.csv, with solve_seconds blanked: everything else
+// must be byte-identical between runs.
+std::string WithoutTiming(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    std::string field;
+    while (std::getline(row, field, ',')) fields.push_back(field);
+    if (fields.size() == 14) fields[12] = "";
+    for (size_t i = 0; i < fields.size(); ++i)
+      out += (i ? "," : "") + fields[i];
+    out += "\n";
+  }
+  return out;
+}
+
+std::string JsonWithoutTiming(const std::string& json) {
+  std::istringstream in(json);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (line.find("\"solve_seconds\"") == std::string::npos) out += line + "\n";
+  }
+  return out;
+}
+
+std::string MarkdownWithoutTiming(const std::string& md) {
+  std::istringstream in(md);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] == '|') {
+      std::vector<std::string> cells;
+      std::stringstream row(line);
+      std::string cell;
+      while (std::getline(row, cell, '|')) cells.push_back(cell);
+      if (cells.size() >= 14) cells[cells.size() - 2] = "";  // time (s)
+      line.clear();
+      for (const std::string& c : cells) line += c + "|";
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
+void ExpectSameSummaries(const std::string& a, const std::string& b) {
+  EXPECT_EQ(WithoutTiming(ReadFile(a + "/summary.csv")),
+            WithoutTiming(ReadFile(b + "/summary.csv")));
+  EXPECT_EQ(JsonWithoutTiming(ReadFile(a + "/summary.json")),
+            JsonWithoutTiming(ReadFile(b + "/summary.json")));
+  EXPECT_EQ(MarkdownWithoutTiming(ReadFile(a + "/summary.md")),
+            MarkdownWithoutTiming(ReadFile(b + "/summary.md")));
+}
+
+// Exit code 0 exactly when every row converged.
+int ExpectedExitCode(const std::string& summary_csv) {
+  std::istringstream in(summary_csv);
+  std::string line;
+  std::getline(in, line);
+  int code = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    std::string field;
+    while (std::getline(row, field, ',')) fields.push_back(field);
+    if (fields.size() != 14) return -1;
+    if (fields[10] != "converged" && fields[10] != "acceptable") code = 1;
+  }
+  return code;
+}
+
+// The single-threaded reference run, made once.
+const std::string& Reference() {
+  static const std::string* dir = [] {
+    auto* path = new std::string(Scratch("reference"));
+    const Outcome outcome =
+        Walkopt({"run", Table1(), "--out", *path, "--threads", "1"});
+    EXPECT_EQ(outcome.exit_code,
+              ExpectedExitCode(ReadFile(*path + "/summary.csv")))
+        << outcome.err;
+    return path;
+  }();
+  return *dir;
+}
+
+TEST(CliRunTest, WritesTheDocumentedFolder) {
+  const std::string& dir = Reference();
+  const std::string csv = ReadFile(dir + "/summary.csv");
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line,
+            "case,period,sl_guess,sl_lower,sl,speed,tc,tc_percent,f0,cot,"
+            "status,iterations,solve_seconds,max_violation");
+  std::vector<std::string> ids;
+  while (std::getline(in, line)) ids.push_back(line.substr(0, line.find(',')));
+  EXPECT_EQ(ids, (std::vector<std::string>{"A", "B", "C"}));
+  for (const std::string& id : ids) {
+    const std::string c = dir + "/cases/" + id;
+    for (const char* file : {"config.yaml", "trajectory.csv", "nodes.csv",
+                             "solver.log", "solution.json"}) {
+      EXPECT_TRUE(fs::exists(c + "/" + file)) << c << "/" << file;
+    }
+    const YAML::Node solution = YAML::LoadFile(c + "/solution.json");
+    EXPECT_EQ(solution["case"].as<std::string>(), id);
+    EXPECT_DOUBLE_EQ(solution["total_mass"].as<double>(), 20.0);
+    EXPECT_FALSE(solution["termination_type"].as<std::string>().empty());
+    EXPECT_GE(solution["stages"].size(), 1u);
+    const std::string nodes = ReadFile(c + "/nodes.csv");
+    EXPECT_EQ(std::count(nodes.begin(), nodes.end(), '\n'), 19 + 1);
+    const std::string trajectory = ReadFile(c + "/trajectory.csv");
+    EXPECT_EQ(std::count(trajectory.begin(), trajectory.end(), '\n'), 201 + 1);
+    EXPECT_EQ(nodes.substr(0, nodes.find(',')), "t");
+  }
+  EXPECT_TRUE(fs::exists(dir + "/summary.md"));
+  EXPECT_TRUE(fs::exists(dir + "/summary.json"));
+  EXPECT_TRUE(fs::exists(dir + "/study.json"));
+}
+
+TEST(CliRunTest, ThreadCountDoesNotChangeTheResults) {
+  const std::string dir = Scratch("threads3");
+  const Outcome outcome =
+      Walkopt({"run", Table1(), "--out", dir, "--threads", "3", "--quiet"});
+  EXPECT_EQ(outcome.exit_code,
+            ExpectedExitCode(ReadFile(Reference() + "/summary.csv")));
+  EXPECT_EQ(outcome.out, "");  // --quiet
+  ExpectSameSummaries(dir, Reference());
+  for (const char* id : {"A", "B", "C"}) {
+    const std::string a = std::string("/cases/") + id;
+    EXPECT_EQ(ReadFile(dir + a + "/trajectory.csv"),
+              ReadFile(Reference() + a + "/trajectory.csv"));
+    EXPECT_EQ(ReadFile(dir + a + "/nodes.csv"),
+              ReadFile(Reference() + a + "/nodes.csv"));
+  }
+}
+
+TEST(CliRunTest, ThreeShardsMergeToTheSingleRun) {
+  std::vector<std::string> shards;
+  for (int k = 1; k <= 3; ++k) {
+    shards.push_back(Scratch("shard" + std::to_string(k)));
+    const Outcome outcome = Walkopt({"run", Table1(), "--out", shards.back(),
+                                     "--shard", std::to_string(k) + "/3"});
+    EXPECT_EQ(outcome.exit_code,
+              ExpectedExitCode(ReadFile(shards.back() + "/summary.csv")))
+        << outcome.err;
+    // Round-robin: shard k holds exactly the k-th case.
+    const std::string csv = ReadFile(shards.back() + "/summary.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2) << csv;
+  }
+  const std::string merged = Scratch("merged");
+  const Outcome merge =
+      Walkopt({"merge", shards[0], shards[1], shards[2], "--out", merged});
+  EXPECT_EQ(merge.exit_code,
+            ExpectedExitCode(ReadFile(Reference() + "/summary.csv")))
+      << merge.err;
+  ExpectSameSummaries(merged, Reference());
+  EXPECT_EQ(ReadFile(merged + "/study.json"),
+            ReadFile(Reference() + "/study.json"));
+  // The Slurm variables select the same shard as --shard.
+  const std::string slurm = Scratch("slurm");
+  const Outcome outcome =
+      Walkopt({"run", Table1(), "--out", slurm},
+              {{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_COUNT", "3"}});
+  EXPECT_EQ(outcome.exit_code,
+            ExpectedExitCode(ReadFile(slurm + "/summary.csv")));
+  ExpectSameSummaries(slurm, shards[1]);
+  EXPECT_EQ(ReadFile(slurm + "/study.json"),
+            ReadFile(shards[1] + "/study.json"));
+  // Merging an incomplete set is refused.
+  const Outcome incomplete =
+      Walkopt({"merge", shards[0], shards[2], "--out", Scratch("incomplete")});
+  EXPECT_EQ(incomplete.exit_code, 2);
+  EXPECT_NE(incomplete.err.find("incomplete merge"), std::string::npos);
+}
+
+bool HasTemporaries(const std::string& dir) {
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name[0] == '.' && name.find(".tmp.") != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(CliRunTest, KillThenResumeEqualsOneRun) {
+  const std::string dir = Scratch("killed");
+  const std::string base = ::testing::TempDir() + "/cli_test_killed";
+  const pid_t pid = Spawn({"run", Table1(), "--out", dir, "--threads", "1"}, {},
+                          base + ".out", base + ".err");
+  ASSERT_GT(pid, 0);
+  const std::string first = dir + "/cases/A/solution.json";
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  int status = 0;
+  bool exited = false;
+  while (!fs::exists(first) && std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      exited = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (!exited) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+  }
+  ASSERT_TRUE(fs::exists(first)) << ReadFile(base + ".err");
+  // Whatever the moment of the kill, every visible solution.json is whole.
+  for (const auto& entry : fs::directory_iterator(dir + "/cases")) {
+    const std::string solution = entry.path().string() + "/solution.json";
+    if (fs::exists(solution)) {
+      EXPECT_NO_THROW(YAML::LoadFile(solution));
+    }
+  }
+  const std::string solved_before_kill = ReadFile(first);
+  const Outcome resumed = Walkopt({"run", Table1(), "--out", dir, "--resume"});
+  EXPECT_EQ(resumed.exit_code,
+            ExpectedExitCode(ReadFile(Reference() + "/summary.csv")))
+      << resumed.err;
+  ExpectSameSummaries(dir, Reference());
+  EXPECT_EQ(ReadFile(first), solved_before_kill)
+      << "--resume solved a finished case again";
+  EXPECT_FALSE(HasTemporaries(dir));
+  // Resuming a finished run solves nothing and rewrites the same bytes,
+  // timings included.
+  const std::string summary = ReadFile(dir + "/summary.csv");
+  const std::string json = ReadFile(dir + "/summary.json");
+  const Outcome again = Walkopt({"run", Table1(), "--out", dir, "--resume"});
+  EXPECT_EQ(again.exit_code, resumed.exit_code);
+  EXPECT_EQ(ReadFile(dir + "/summary.csv"), summary);
+  EXPECT_EQ(ReadFile(dir + "/summary.json"), json);
+  // Resuming with a different config is refused, and changes nothing.
+  const std::string manifest = ReadFile(dir + "/study.json");
+  const Outcome changed = Walkopt({"run", Table1(), "--out", dir, "--resume",
+                                   "--set", "task.num_nodes=21"});
+  EXPECT_EQ(changed.exit_code, 2);
+  EXPECT_NE(changed.err.find("results of another config"), std::string::npos)
+      << changed.err;
+  EXPECT_EQ(ReadFile(dir + "/study.json"), manifest);
+  EXPECT_EQ(ReadFile(dir + "/summary.csv"), summary);
+}
+
+TEST(CliRunTest, NonConvergedCasesExitWithOneAndAreStillWritten) {
+  const std::string dir = Scratch("iteration_limit");
+  const Outcome outcome = Walkopt({"run", Table1(), "--out", dir, "--set",
+                                   "solver.max_iterations=1", "--quiet"});
+  EXPECT_EQ(outcome.exit_code, 1) << outcome.err;
+  const std::string csv = ReadFile(dir + "/summary.csv");
+  EXPECT_EQ(ExpectedExitCode(csv), 1);
+  EXPECT_NE(csv.find("iteration_limit"), std::string::npos) << csv;
+  for (const char* id : {"A", "B", "C"}) {
+    const YAML::Node solution =
+        YAML::LoadFile(dir + "/cases/" + id + "/solution.json");
+    EXPECT_FALSE(solution["converged"].as<bool>());
+    EXPECT_FALSE(solution["message"].as<std::string>().empty());
+  }
+}
+
+TEST(CliRunTest, CheckGradientsReportsEveryFamily) {
+  const Outcome outcome =
+      Walkopt({"check-gradients", Table1(), "--case", "B", "--points", "1"});
+  EXPECT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1)
+      << outcome.exit_code << "\n"
+      << outcome.err;
+  EXPECT_EQ(outcome.out.rfind("case B (2 points: the initial guess and 1 "
+                              "random)\n",
+                              0),
+            0u)
+      << outcome.out;
+  EXPECT_NE(outcome.out.find("max rel error"), std::string::npos);
+  // Exit 1 exactly when some family is reported above the tolerance.
+  EXPECT_EQ(outcome.exit_code == 1,
+            outcome.out.find(" FAIL ") != std::string::npos)
+      << outcome.out;
+  const Outcome unknown = Walkopt({"check-gradients", Table1(), "--case", "Z"});
+  EXPECT_EQ(unknown.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace walkopt

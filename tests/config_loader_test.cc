@@ -1,0 +1,582 @@
+// The config loader: every kind of bad input gives one exact message; good
+// configs resolve to the expected cases; ids, order and shards are
+// deterministic.
+#include "config_loader.h"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "option_keys.h"
+#include "walkopt/config_error.h"
+#include "walkopt/study.h"
+
+namespace walkopt {
+namespace {
+
+std::string SourceDir() {
+  const char* dir = std::getenv("WALKOPT_SOURCE_DIR");
+  return dir != nullptr ? dir : "..";
+}
+
+std::string LoadError(const std::string& yaml,
+                      const std::vector<std::string>& overrides = {}) {
+  try {
+    LoadStudyFromString(yaml, "test.yaml", overrides);
+  } catch (const ConfigError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+struct BadConfig {
+  const char* name;
+  const char* yaml;
+  const char* message;
+};
+
+const BadConfig kBadConfigs[] = {
+    {"negative period", "task:\n  period: -0.4\n",
+     "test.yaml:2:11: task.period: value out of range: found -0.4; allowed: "
+     "a number > 0 (s)"},
+    {"zero period", "task: {period: 0}\n",
+     "test.yaml:1:16: task.period: value out of range: found 0; allowed: a "
+     "number > 0 (s)"},
+    {"unknown key with did-you-mean", "task:\n  perod: 0.4\n",
+     "test.yaml:2:3: task.perod: unknown key: found 'perod'; allowed: period, "
+     "sl_guess, min_speed, num_nodes, num_control_points, clearance_height, "
+     "joint_limits (did you mean 'period'?)"},
+    {"key in the wrong section", "task:\n  mu_static: 0.4\n",
+     "test.yaml:2:3: task.mu_static: unknown key: found 'mu_static'; allowed: "
+     "period, sl_guess, min_speed, num_nodes, num_control_points, "
+     "clearance_height, joint_limits (did you mean 'contact.mu_static'?)"},
+    {"unknown section", "contacts:\n  mu_static: 0.4\n",
+     "test.yaml:1:1: contacts: unknown key: found 'contacts'; allowed: name, "
+     "description, warm_start, model, task, contact, continuation, solver, "
+     "output, sweep, cases (did you mean 'contact'?)"},
+    {"duplicate key", "task:\n  period: 0.4\n  period: 0.5\n",
+     "test.yaml:3:3: task.period: duplicate key: found 'period' again (first "
+     "at line 2, column 3); allowed: each key once per map"},
+    {"duplicate section", "task: {period: 0.4}\nsolver: {}\ntask: {}\n",
+     "test.yaml:3:1: task: duplicate key: found 'task' again (first at line "
+     "1, column 1); allowed: each key once per map"},
+    {"quoted number", "task:\n  period: \"0.4\"\n",
+     "test.yaml:2:11: task.period: wrong type: found a string \"0.4\"; "
+     "allowed: a number > 0 (s)"},
+    {"word for a number", "task:\n  period: fast\n",
+     "test.yaml:2:11: task.period: wrong type: found 'fast'; allowed: a "
+     "number > 0 (s)"},
+    {"list for a number", "task:\n  period: [0.4]\n",
+     "test.yaml:2:11: task.period: wrong type: found a list; allowed: a "
+     "number > 0 (s)"},
+    {"null value", "task:\n  period:\n",
+     "test.yaml:2:3: task.period: wrong type: found nothing (null); allowed: "
+     "a number > 0 (s)"},
+    {"section not a map", "task: 3\n",
+     "test.yaml:1:7: task: wrong type: found '3'; allowed: a map of period, "
+     "sl_guess, min_speed, num_nodes, num_control_points, clearance_height, "
+     "joint_limits"},
+    {"one node", "task:\n  num_nodes: 1\n",
+     "test.yaml:2:14: task.num_nodes: value out of range: found 1; allowed: "
+     "an integer in [2, 100000]"},
+    {"three control points", "task:\n  num_control_points: 3\n",
+     "test.yaml:2:23: task.num_control_points: value out of range: found 3; "
+     "allowed: an integer in [4, 10000]"},
+    {"fractional integer", "task:\n  num_nodes: 19.5\n",
+     "test.yaml:2:14: task.num_nodes: wrong type: found 19.5; allowed: an "
+     "integer in [2, 100000]"},
+    {"huge integer", "task:\n  num_nodes: 99999999999\n",
+     "test.yaml:2:14: task.num_nodes: value out of range: found 99999999999; "
+     "allowed: an integer in [2, 100000]"},
+    {"NaN", "contact:\n  mu_static: .nan\n",
+     "test.yaml:2:14: contact.mu_static: not a finite number: found '.nan'; "
+     "allowed: a number >= 0"},
+    {"Inf", "task:\n  period: .inf\n",
+     "test.yaml:2:11: task.period: not a finite number: found '.inf'; "
+     "allowed: a number > 0 (s)"},
+    {"overflow", "task:\n  period: 1e999\n",
+     "test.yaml:2:11: task.period: not a finite number: found '1e999'; "
+     "allowed: a number > 0 (s)"},
+    {"negative friction", "contact:\n  mu_static: -0.1\n",
+     "test.yaml:2:14: contact.mu_static: value out of range: found -0.1; "
+     "allowed: a number >= 0"},
+    {"dynamic above static friction",
+     "contact:\n  mu_static: 0.5\n  mu_dynamic: 0.7\n",
+     "test.yaml:3:15: contact.mu_dynamic: value out of range: found 0.7 > "
+     "contact.mu_static = 0.5; allowed: 0 <= mu_dynamic <= mu_static"},
+    {"acceptable below tolerance",
+     "solver:\n  tolerance: 1e-6\n  acceptable_tolerance: 1e-8\n",
+     "test.yaml:3:25: solver.acceptable_tolerance: value out of range: found "
+     "1e-08 < solver.tolerance = 1e-06; allowed: a number >= "
+     "solver.tolerance"},
+    {"bad enum", "solver:\n  backend: sqpp\n",
+     "test.yaml:2:12: solver.backend: value not allowed: found 'sqpp'; "
+     "allowed: sqp | ipopt (did you mean 'sqp'?)"},
+    {"bad bool", "task:\n  joint_limits: maybe\n",
+     "test.yaml:2:17: task.joint_limits: wrong type: found 'maybe'; allowed: "
+     "true or false"},
+    {"YAML syntax error", "task: [1, 2\n",
+     "test.yaml:2:1: YAML syntax error: end of sequence flow not found; "
+     "allowed: well-formed YAML (https://yaml.org/spec/1.2/)"},
+    {"bad indentation", "task:\n  period: 0.4\n    sl_guess: 0.3\n",
+     "test.yaml:3:13: YAML syntax error: illegal map value; allowed: "
+     "well-formed YAML (https://yaml.org/spec/1.2/)"},
+    {"empty file", "",
+     "test.yaml: empty file: found no YAML content; allowed: a study config "
+     "(docs/config.md)"},
+    {"only comments", "# nothing here\n\n",
+     "test.yaml: empty file: found no YAML content; allowed: a study config "
+     "(docs/config.md)"},
+    {"not a map", "- 1\n- 2\n",
+     "test.yaml:1:1: wrong type: found a list; allowed: a map of study keys "
+     "(docs/config.md)"},
+    {"two documents", "task: {}\n---\ntask: {}\n",
+     "test.yaml:2:1: several YAML documents: found more than one document; "
+     "allowed: one document per config file"},
+    {"stray comma", "task: {}\n,\n",
+     "test.yaml:2:1: YAML syntax error: end of map not found; allowed: "
+     "well-formed YAML (https://yaml.org/spec/1.2/)"},
+    {"stray comma after a list", "- a\n,\n",
+     "test.yaml:2:1: YAML syntax error: unexpected ','; allowed: well-formed "
+     "YAML (https://yaml.org/spec/1.2/)"},
+    {"only a comma", ",",
+     "test.yaml:1:1: YAML syntax error: unexpected ','; allowed: well-formed "
+     "YAML (https://yaml.org/spec/1.2/)"},
+    {"unknown preset", "model:\n  preset: seed_bipd\n",
+     "test.yaml:2:11: model.preset: value not allowed: found 'seed_bipd'; "
+     "allowed: seed_biped | five_link_biped (did you mean 'seed_biped'?)"},
+    {"model without tip link",
+     "model:\n  links:\n    - {name: a, parent: root, length: 1, mass: 1, "
+     "mass_position: 0.5}\n",
+     "test.yaml:1:1: model.tip_link: missing required key: found nothing; "
+     "allowed: the name of the link that carries the swing foot (required "
+     "when model.links defines the model) (to change links of the default "
+     "model instead, add 'preset: seed_biped')"},
+    {"link without mass",
+     "model:\n  tip_link: a\n  links:\n    - {name: a, parent: root, length: "
+     "1, mass_position: 0.5}\n",
+     "test.yaml:4:7: model.links[0].mass: missing required key: found "
+     "nothing; allowed: a number >= 0 (kg)"},
+    {"mass off the link",
+     "model:\n  tip_link: a\n  links:\n    - {name: a, parent: root, length: "
+     "1, mass: 1, mass_position: 1.5}\n",
+     "test.yaml:4:66: model.links.a.mass_position: value out of range: found "
+     "1.5 > length = 1; allowed: a number in [0, length] (m)"},
+    {"unknown parent",
+     "model:\n  tip_link: b\n  links:\n    - {name: a, parent: root, length: "
+     "1, mass: 1, mass_position: 0.5}\n    - {name: b, parent: aa, length: 1, "
+     "mass: 1, mass_position: 0.5}\n",
+     "test.yaml:5:25: model.links.b.parent: unknown link: found 'aa'; "
+     "allowed: root or a link name: a (did you mean 'a'?)"},
+    {"override of an unknown link",
+     "model:\n  preset: seed_biped\n  links:\n    - {name: right_shin, mass: "
+     "3}\n",
+     "test.yaml:4:14: model.links[0].name: unknown link: found "
+     "'right_shin'; allowed: a link of the model: right_shank, right_thigh, "
+     "left_thigh, left_shank (did you mean 'right_shank'?)"},
+    {"negative link mass",
+     "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
+     "mass: -3}\n",
+     "test.yaml:4:33: model.links[0].mass: value out of range: found -3; "
+     "allowed: a number >= 0 (kg)"},
+    {"negative gravity", "model:\n  gravity: -9.81\n",
+     "test.yaml:2:12: model.gravity: value out of range: found -9.81; "
+     "allowed: a number >= 0 (m/s^2)"},
+    {"unknown sweep key", "sweep:\n  grid:\n    task.perod: [0.4]\n",
+     "test.yaml:3:18: sweep.grid.task.perod[0]: unknown key: found "
+     "'task.perod'; allowed: a numeric key of docs/config.md (task.period, "
+     "contact.mu_static, model.links.<link>.mass, ...) (did you mean "
+     "'task.period'?)"},
+    {"non-numeric sweep key", "sweep:\n  grid:\n    solver.backend: [sqp]\n",
+     "test.yaml:3:22: sweep.grid.solver.backend[0]: not a numeric key: found "
+     "'solver.backend'; allowed: a numeric key of docs/config.md "
+     "(task.period, contact.mu_static, model.links.<link>.mass, ...)"},
+    {"sweep value out of range",
+     "sweep:\n  grid:\n    task.period: [0.4, -0.5]\n",
+     "test.yaml:3:24: sweep.grid.task.period[1]: value out of range: found "
+     "-0.5; allowed: a number > 0 (s)"},
+    {"empty sweep list", "sweep:\n  grid:\n    task.period: []\n",
+     "test.yaml:3:18: sweep.grid.task.period: wrong type: found a list; "
+     "allowed: a non-empty list of numbers"},
+    {"zip length mismatch",
+     "sweep:\n  zip:\n    task.period: [0.4, 0.5]\n    task.sl_guess: "
+     "[0.3]\n",
+     "test.yaml:4:20: sweep.zip.task.sl_guess: list length mismatch: found 1 "
+     "values; allowed: as many values as sweep.zip.task.period (2)"},
+    {"key in grid and zip",
+     "sweep:\n  grid:\n    task.period: [0.4]\n  zip:\n    task.period: "
+     "[0.5]\n",
+     "test.yaml:5:5: sweep.zip.task.period: duplicate key: found "
+     "'task.period' again (also in sweep.grid); allowed: each key swept "
+     "once"},
+    {"swept key also set by a case",
+     "cases:\n  - {id: A, task: {period: 0.4}}\nsweep:\n  grid:\n    "
+     "task.period: [0.5]\n",
+     "test.yaml:5:19: sweep.grid.task.period: key both swept and set by a "
+     "case: found 'task.period' also set in cases[0]; allowed: a key either "
+     "in the sweep or in the cases list"},
+    {"swept friction violating mu_dynamic",
+     "sweep:\n  grid:\n    contact.mu_static: [0.8, 0.4]\n",
+     "test.yaml:3:30: contact.mu_dynamic: value out of range in case "
+     "'case-001': found 0.6 > contact.mu_static = 0.4; allowed: 0 <= "
+     "mu_dynamic <= mu_static"},
+    {"duplicate case id", "cases:\n  - id: A\n  - id: A\n",
+     "test.yaml:3:9: cases[1].id: duplicate case id: found 'A' again; "
+     "allowed: a unique id per case"},
+    {"case id with a slash", "cases:\n  - id: a/b\n",
+     "test.yaml:2:9: cases[0].id: value not allowed: found 'a/b'; allowed: 1 "
+     "to 64 of letters, digits, '_', '-', '.'"},
+    {"empty cases list", "cases: []\n",
+     "test.yaml:1:8: cases: wrong type: found a list; allowed: a non-empty "
+     "list of case overrides"},
+    {"unknown key in a case", "cases:\n  - {id: A, tsk: {period: 0.4}}\n",
+     "test.yaml:2:13: cases[0].tsk: unknown key: found 'tsk'; allowed: id, "
+     "model, task, contact, continuation, solver, output (did you mean "
+     "'task'?)"},
+    {"case value out of range", "cases:\n  - {id: A, task: {period: -1}}\n",
+     "test.yaml:2:28: cases[0].task.period: value out of range: found -1; "
+     "allowed: a number > 0 (s)"},
+    {"bad warm_start", "warm_start: 1\n",
+     "test.yaml:1:13: warm_start: wrong type: found '1'; allowed: true or "
+     "false"},
+    {"complex key", "? [a, b]\n: 1\n",
+     "test.yaml:1:3: wrong type: found a list as a key; allowed: a plain key "
+     "name"},
+};
+
+TEST(ConfigLoaderTest, EveryBadConfigGivesItsExactMessage) {
+  for (const BadConfig& bad : kBadConfigs) {
+    EXPECT_EQ(LoadError(bad.yaml), bad.message) << "config: " << bad.name;
+  }
+}
+
+TEST(ConfigLoaderTest, ErrorFieldsMatchTheMessage) {
+  try {
+    LoadStudyFromString("task:\n  period: -0.4\n", "x.yaml", {});
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.location().source, "x.yaml");
+    EXPECT_EQ(error.location().line, 2);
+    EXPECT_EQ(error.location().column, 11);
+    EXPECT_EQ(error.key_path(), "task.period");
+    EXPECT_EQ(error.problem(), "value out of range");
+    EXPECT_EQ(error.found(), "-0.4");
+    EXPECT_EQ(error.allowed(), "a number > 0 (s)");
+  }
+}
+
+TEST(ConfigLoaderTest, BadOverridesGiveTheirExactMessage) {
+  const std::string table1 =
+      "cases:\n  - {id: A, task: {period: 0.4}}\n  - {id: B, task: {period: "
+      "0.5}}\n";
+  EXPECT_EQ(LoadError("{}", {"task.num_nodes=-3"}),
+            "--set task.num_nodes=-3: task.num_nodes: value out of range: "
+            "found -3; allowed: an integer in [2, 100000]");
+  EXPECT_EQ(LoadError("{}", {"foo"}),
+            "--set foo: malformed override: found \"foo\"; allowed: "
+            "key.path=value");
+  EXPECT_EQ(LoadError("{}", {"task.perod=1"}),
+            "--set task.perod=1: task.perod: unknown key: found 'task.perod'; "
+            "allowed: a key of docs/config.md (did you mean 'task.period'?)");
+  EXPECT_EQ(LoadError("{}", {"task.period="}),
+            "--set task.period=: task.period: wrong type: found nothing "
+            "(null); allowed: a number > 0 (s)");
+  EXPECT_EQ(LoadError(table1, {"task.period=0.7"}),
+            "--set task.period=0.7: task.period: cannot override a key that "
+            "varies between cases: found 'task.period' set by cases[1]; "
+            "allowed: a key that the cases list and the sweep leave alone "
+            "(edit the config instead)");
+}
+
+TEST(ConfigLoaderTest, MissingUnreadableAndEmptyFiles) {
+  const std::string dir = ::testing::TempDir() + "/config_loader_files";
+  std::filesystem::create_directories(dir);
+  const std::string missing = dir + "/missing.yaml";
+  try {
+    LoadStudy(missing, {});
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              missing +
+                  ": cannot read file: found No such file or directory; "
+                  "allowed: a readable YAML file");
+  }
+  const std::string empty = dir + "/empty.yaml";
+  std::ofstream(empty).close();
+  try {
+    LoadStudy(empty, {});
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.problem(), "empty file");
+    EXPECT_EQ(error.location().source, empty);
+  }
+  try {
+    LoadStudy(dir, {});  // a folder is not a readable file
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.location().source, dir);
+  }
+}
+
+TEST(ConfigLoaderTest, Table1ResolvesToItsThreeCases) {
+  const Study study = LoadStudy(SourceDir() + "/configs/table1.yaml", {});
+  EXPECT_EQ(study.name, "table1");
+  EXPECT_EQ(study.output_dir, "results/table1");
+  ASSERT_EQ(study.cases.size(), 3u);
+  const char* ids[] = {"A", "B", "C"};
+  const double periods[] = {0.4, 0.5, 0.6};
+  const double guesses[] = {0.3, 0.4, 0.5};
+  for (int i = 0; i < 3; ++i) {
+    const StudyCase& c = study.cases[i];
+    EXPECT_EQ(c.id, ids[i]);
+    EXPECT_EQ(c.options.task.period, periods[i]);
+    EXPECT_EQ(c.options.task.sl_guess, guesses[i]);
+    EXPECT_EQ(c.options.task.min_speed, 0.5);
+    EXPECT_EQ(c.options.task.num_nodes, 19);
+    EXPECT_EQ(c.options.model.name(), "seed_biped");
+    EXPECT_EQ(c.warm_start_source, -1);
+    ASSERT_EQ(c.swept.size(), 2u);
+    EXPECT_EQ(c.swept[0].key, "task.period");
+    EXPECT_EQ(c.swept[1].key, "task.sl_guess");
+  }
+}
+
+TEST(ConfigLoaderTest, EveryShippedConfigIsValid) {
+  int count = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(SourceDir() + "/configs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++count;
+    EXPECT_NO_THROW(LoadStudy(entry.path().string(), {})) << entry.path();
+  }
+  EXPECT_GE(count, 5);
+}
+
+TEST(ConfigLoaderTest, GridIsCartesianFirstKeySlowestWithStableIds) {
+  const Study study = LoadStudyFromString(
+      "sweep:\n  grid:\n    task.period: [0.4, 0.5]\n    contact.mu_static: "
+      "[0.7, 0.8, 0.9]\n",
+      "grid.yaml", {});
+  ASSERT_EQ(study.cases.size(), 6u);
+  EXPECT_EQ(study.name, "grid");
+  for (int i = 0; i < 6; ++i) {
+    const StudyCase& c = study.cases[i];
+    char id[16];
+    std::snprintf(id, sizeof(id), "case-%03d", i);
+    EXPECT_EQ(c.id, id);
+    EXPECT_EQ(c.options.task.period, i < 3 ? 0.4 : 0.5);
+    EXPECT_EQ(c.options.contact.mu_static, (i % 3 == 0)   ? 0.7
+                                           : (i % 3 == 1) ? 0.8
+                                                          : 0.9);
+    EXPECT_EQ(c.warm_start_source, -1);  // warm_start is off
+  }
+}
+
+TEST(ConfigLoaderTest, ZipPairsListsAndWarmStartsChainAlongIt) {
+  const Study study = LoadStudyFromString(
+      "warm_start: true\nsweep:\n  zip:\n    task.period: [0.4, 0.5, 0.6]\n"
+      "    task.sl_guess: [0.3, 0.4, 0.5]\n",
+      "zip.yaml", {});
+  ASSERT_EQ(study.cases.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(study.cases[i].options.task.period, 0.4 + 0.1 * i);
+    EXPECT_NEAR(study.cases[i].options.task.sl_guess, 0.3 + 0.1 * i, 1e-15);
+    EXPECT_EQ(study.cases[i].warm_start_source, i - 1);
+  }
+}
+
+TEST(ConfigLoaderTest, NamedCasesWithASweepGetSuffixedIds) {
+  const Study study = LoadStudyFromString(
+      "cases:\n  - id: A\n    task: {period: 0.4}\n  - task: {period: 0.6}\n"
+      "sweep:\n  grid:\n    contact.mu_static: [0.7, 0.9]\n",
+      "mixed.yaml", {});
+  ASSERT_EQ(study.cases.size(), 4u);
+  EXPECT_EQ(study.cases[0].id, "A-000");
+  EXPECT_EQ(study.cases[1].id, "A-001");
+  EXPECT_EQ(study.cases[2].id, "case-002");
+  EXPECT_EQ(study.cases[3].id, "case-003");
+  EXPECT_EQ(study.cases[3].options.task.period, 0.6);
+  EXPECT_EQ(study.cases[3].options.contact.mu_static, 0.9);
+}
+
+TEST(ConfigLoaderTest, LoadingIsDeterministic) {
+  const std::string yaml =
+      "sweep:\n  grid:\n    task.period: [0.4, 0.5]\n    model.links."
+      "right_shank.mass: [3, 4]\n";
+  const Study a = LoadStudyFromString(yaml, "d.yaml", {});
+  const Study b = LoadStudyFromString(yaml, "d.yaml", {});
+  ASSERT_EQ(a.cases.size(), b.cases.size());
+  for (size_t i = 0; i < a.cases.size(); ++i) {
+    EXPECT_EQ(a.cases[i].id, b.cases[i].id);
+    EXPECT_EQ(CaseConfigJson(a.cases[i]), CaseConfigJson(b.cases[i]));
+  }
+  EXPECT_EQ(a.cases[3].options.model.links()[0].mass, 4.0);
+}
+
+TEST(ConfigLoaderTest, PresetLinkOverridesAndSetOverrides) {
+  const Study study = LoadStudyFromString(
+      "model:\n  preset: five_link_biped\n  links:\n    - {name: trunk, mass: "
+      "15}\n",
+      "m.yaml",
+      {"model.links.trunk.length=0.7", "task.num_nodes=25",
+       "solver.backend=sqp", "warm_start=true", "name=renamed"});
+  ASSERT_EQ(study.cases.size(), 1u);
+  const PlanarModel& model = study.cases[0].options.model;
+  EXPECT_EQ(model.name(), "five_link_biped");
+  const int trunk = 2;
+  EXPECT_EQ(model.links()[trunk].name, "trunk");
+  EXPECT_EQ(model.links()[trunk].mass, 15.0);
+  EXPECT_EQ(model.links()[trunk].length, 0.7);
+  EXPECT_EQ(study.cases[0].options.task.num_nodes, 25);
+  EXPECT_TRUE(study.warm_start);
+  EXPECT_EQ(study.name, "renamed");
+  EXPECT_EQ(study.output_dir, "results/renamed");
+}
+
+TEST(ConfigLoaderTest, ExplicitModelDefinition) {
+  const Study study = LoadStudyFromString(
+      "model:\n  name: pendulum\n  tip_link: lower\n  gravity: 1.62\n  links:\n"
+      "    - {name: upper, parent: root, length: 1, mass: 2, mass_position: "
+      "0.5, joint_min: -1, joint_max: .inf}\n"
+      "    - {name: lower, parent: upper, length: 0.8, mass: 1, "
+      "mass_position: 0.8, inertia: 0.01}\n",
+      "p.yaml", {});
+  const PlanarModel& model = study.cases[0].options.model;
+  EXPECT_EQ(model.name(), "pendulum");
+  ASSERT_EQ(model.num_links(), 2);
+  EXPECT_EQ(model.tip_link(), 1);
+  EXPECT_EQ(model.gravity(), 1.62);
+  EXPECT_EQ(model.links()[1].parent, 0);
+  EXPECT_EQ(model.links()[0].joint_min, -1.0);
+  EXPECT_TRUE(std::isinf(model.links()[0].joint_max));
+  EXPECT_EQ(model.links()[1].inertia, 0.01);
+}
+
+TEST(ConfigLoaderTest, ResolvedCaseConfigReloadsToTheSameCase) {
+  const Study study = LoadStudyFromString(
+      "name: rt\nmodel:\n  preset: five_link_biped\ntask: {clearance_height: "
+      "0.02}\nsolver: {hessian: quasi_newton, tolerance: 1.25e-7}\n"
+      "sweep:\n  grid:\n    task.period: [0.1, 0.30000000000000004]\n",
+      "rt.yaml", {});
+  for (const StudyCase& c : study.cases) {
+    const std::string yaml = CaseConfigYaml(study, c);
+    const Study again = LoadStudyFromString(yaml, "resolved.yaml", {});
+    ASSERT_EQ(again.cases.size(), 1u);
+    EXPECT_EQ(again.cases[0].id, c.id);
+    EXPECT_EQ(again.name, study.name);
+    EXPECT_EQ(CaseConfigJson(again.cases[0]), CaseConfigJson(c)) << yaml;
+  }
+}
+
+TEST(ShardTest, ParsesKOverN) {
+  Shard shard;
+  std::string error;
+  ASSERT_TRUE(ParseShard("2/8", &shard, &error));
+  EXPECT_EQ(shard.index, 2);
+  EXPECT_EQ(shard.count, 8);
+  for (const char* bad :
+       {"0/3", "4/3", "1/0", "a/b", "1-3", "1/", "/3", "-1/3", "1/3/4", ""}) {
+    EXPECT_FALSE(ParseShard(bad, &shard, &error)) << bad;
+    EXPECT_FALSE(error.empty());
+  }
+}
+
+TEST(ShardTest, ReadsSlurmArrayVariables) {
+  Shard shard;
+  std::string error;
+  unsetenv("SLURM_ARRAY_TASK_ID");
+  unsetenv("SLURM_ARRAY_TASK_COUNT");
+  unsetenv("SLURM_ARRAY_TASK_MIN");
+  unsetenv("SLURM_ARRAY_TASK_STEP");
+  EXPECT_FALSE(ShardFromEnvironment(&shard, &error));
+  EXPECT_TRUE(error.empty());
+  setenv("SLURM_ARRAY_TASK_ID", "0", 1);
+  setenv("SLURM_ARRAY_TASK_COUNT", "4", 1);
+  ASSERT_TRUE(ShardFromEnvironment(&shard, &error));
+  EXPECT_EQ(shard.index, 1);
+  EXPECT_EQ(shard.count, 4);
+  setenv("SLURM_ARRAY_TASK_ID", "8", 1);
+  setenv("SLURM_ARRAY_TASK_MIN", "2", 1);
+  setenv("SLURM_ARRAY_TASK_STEP", "2", 1);
+  ASSERT_TRUE(ShardFromEnvironment(&shard, &error));
+  EXPECT_EQ(shard.index, 4);  // tasks 2, 4, 6, 8
+  setenv("SLURM_ARRAY_TASK_ID", "10", 1);
+  EXPECT_FALSE(ShardFromEnvironment(&shard, &error));
+  EXPECT_FALSE(error.empty());
+  unsetenv("SLURM_ARRAY_TASK_ID");
+  unsetenv("SLURM_ARRAY_TASK_COUNT");
+  unsetenv("SLURM_ARRAY_TASK_MIN");
+  unsetenv("SLURM_ARRAY_TASK_STEP");
+}
+
+void ExpectPartition(const Study& study, int count) {
+  std::vector<int> owner(study.cases.size(), 0);
+  for (int k = 1; k <= count; ++k) {
+    const std::vector<int> part = ShardCaseIndices(study, {k, count});
+    for (size_t j = 1; j < part.size(); ++j) EXPECT_LT(part[j - 1], part[j]);
+    for (int i : part) {
+      ASSERT_GE(i, 0);
+      ASSERT_LT(i, static_cast<int>(study.cases.size()));
+      EXPECT_EQ(owner[i], 0) << "case " << i << " in two shards";
+      owner[i] = k;
+    }
+  }
+  for (size_t i = 0; i < owner.size(); ++i) {
+    EXPECT_NE(owner[i], 0) << "case " << i << " in no shard";
+    // A warm-start chain stays in one shard.
+    const int source = study.cases[i].warm_start_source;
+    if (source >= 0) {
+      EXPECT_EQ(owner[source], owner[i]);
+    }
+  }
+}
+
+TEST(ShardTest, ShardsPartitionTheCases) {
+  const std::string grid =
+      "sweep:\n  grid:\n    task.period: [0.4, 0.5, 0.6]\n    "
+      "contact.mu_static: [0.6, 0.7, 0.8, 0.9]\n";
+  const Study plain = LoadStudyFromString(grid, "g.yaml", {});
+  const Study chained =
+      LoadStudyFromString("warm_start: true\n" + grid, "g.yaml", {});
+  for (int count = 1; count <= 13; ++count) {
+    ExpectPartition(plain, count);
+    ExpectPartition(chained, count);
+  }
+  // Without warm starts, cases are dealt round-robin.
+  EXPECT_EQ(ShardCaseIndices(plain, {2, 5}), (std::vector<int>{1, 6, 11}));
+  // With them, each row of the grid (a chain along the last key) is dealt.
+  EXPECT_EQ(ShardCaseIndices(chained, {2, 2}), (std::vector<int>{4, 5, 6, 7}));
+}
+
+TEST(OptionKeysTest, DocsDescribeEveryKey) {
+  std::ifstream in(SourceDir() + "/docs/config.md");
+  ASSERT_TRUE(in) << "docs/config.md";
+  const std::string docs((std::istreambuf_iterator<char>(in)),
+                         std::istreambuf_iterator<char>());
+  for (const OptionKey& key : OptionKeys()) {
+    EXPECT_NE(docs.find("`" + key.path() + "`"), std::string::npos)
+        << key.path() << " is not documented in docs/config.md";
+  }
+  for (const char* key :
+       {"`name`", "`description`", "`warm_start`", "`sweep.grid`",
+        "`sweep.zip`", "`cases`", "`output.dir`", "`model.preset`",
+        "`model.links`", "`model.tip_link`", "`model.gravity`"}) {
+    EXPECT_NE(docs.find(key), std::string::npos) << key;
+  }
+}
+
+TEST(OptionKeysTest, DidYouMeanFindsCloseWords) {
+  EXPECT_EQ(EditDistance("period", "perod"), 1);
+  EXPECT_EQ(ClosestMatch("perod", {"period", "sl_guess"}), "period");
+  EXPECT_EQ(ClosestMatch("zzzzzz", {"period", "sl_guess"}), "");
+}
+
+}  // namespace
+}  // namespace walkopt

@@ -1,0 +1,1020 @@
+// Test problems for every NLP solver test: Hock-Schittkowski problems with
+// their standard starting points and known optima, and the degenerate cases
+// issue 4 names, each built with AutoDiffNlp.
+//
+// Sources: W. Hock, K. Schittkowski, "Test Examples for Nonlinear Programming
+// Codes", LNEMS 187, Springer 1981 (problem numbers HSnnn); K. Schittkowski,
+// "More Test Examples for Nonlinear Programming Codes", LNEMS 282, Springer
+// 1987. x* and f* are the published values: closed forms where the
+// literature gives one, otherwise the printed digits (seven significant
+// digits for HS077-HS079 and HS100, so compare with a tolerance of about
+// 1e-6 relative, not tighter).
+//
+// Use as a parameterized test table:
+//
+//   class MySolverTest : public ::testing::TestWithParam<hs::TestProblem> {};
+//   TEST_P(MySolverTest, ReachesKnownOptimum) {
+//     const hs::TestProblem& problem = GetParam();
+//     std::unique_ptr<walkopt::AutoDiffNlp> nlp = problem.make();
+//     ...
+//   }
+//   INSTANTIATE_TEST_SUITE_P(All, MySolverTest,
+//                            ::testing::ValuesIn(hs::AllProblems()),
+//                            hs::TestProblemName());
+//
+// Problems deliberately mix block shapes (dense blocks, blocks over subsets
+// of the variables, an input repeated within a block, objectives split in
+// several terms, problems without constraints) so that the AutoDiffNlp
+// assembly is exercised by the same list.
+#ifndef WALKOPT_TESTS_HOCK_SCHITTKOWSKI_H_
+#define WALKOPT_TESTS_HOCK_SCHITTKOWSKI_H_
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "walkopt/autodiff_nlp.h"
+
+namespace walkopt {
+namespace hs {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// What a correct solver reports on the problem.
+enum class Outcome {
+  kOptimum,            // converges to x*, f*
+  kLocallyInfeasible,  // x* is then a stationary point of the violation
+  kUnbounded,          // f is unbounded below on the feasible set
+};
+
+struct TestProblem {
+  std::string name;  // a valid gtest name: letters, digits, underscores
+  std::function<std::unique_ptr<AutoDiffNlp>()> make;
+  Outcome outcome = Outcome::kOptimum;
+  std::vector<double> x_star;
+  double f_star = 0.0;
+  // LICQ fails at x*, or the constraint Jacobian is rank deficient: an
+  // interior-point or SQP method may reach x* or report a clean failure.
+  bool degenerate = false;
+  // A quasi-Newton (limited-memory) Hessian is expected to reach x* too.
+  bool quasi_newton = true;
+  // How closely a solver that converged (constraint tolerance 1e-8) must
+  // match x* and f*, relative to max(1, |value|). 1e-6 but where the note
+  // says why the problem or its published digits allow no better.
+  double tolerance = 1e-6;
+  std::string note;
+};
+
+// Lets gtest print a problem by name and name the instantiated tests.
+inline void PrintTo(const TestProblem& problem, std::ostream* os) {
+  *os << problem.name;
+}
+struct TestProblemName {
+  template <class ParamInfo>
+  std::string operator()(const ParamInfo& info) const {
+    return info.param.name;
+  }
+};
+
+namespace internal {
+
+// A number with all its significant digits, for messages.
+inline std::string Num(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.12g", value);
+  return buffer;
+}
+
+// A double constant as the functor's scalar (short for Constant<T>).
+template <class T>
+inline T C(double value) {
+  return Constant<T>(value);
+}
+
+// The scalar type a generic functor lambda is called with.
+template <class Pointer>
+using ScalarOf = std::remove_cv_t<std::remove_pointer_t<Pointer>>;
+
+inline std::unique_ptr<AutoDiffNlp> WithVariables(
+    const std::vector<double>& start, const std::vector<double>& lower,
+    const std::vector<double>& upper) {
+  auto nlp = std::make_unique<AutoDiffNlp>();
+  nlp->AddVariables(lower, upper, start, "x");
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Free(const std::vector<double>& start) {
+  return WithVariables(start, std::vector<double>(start.size(), -kInf),
+                       std::vector<double>(start.size(), kInf));
+}
+
+// ---- Hock & Schittkowski (1981) --------------------------------------------
+
+inline std::unique_ptr<AutoDiffNlp> Hs001() {
+  auto nlp = WithVariables({-2.0, 1.0}, {-kInf, -1.5}, {kInf, kInf});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        const T a = x[1] - x[0] * x[0];
+        const T b = C<T>(1.0) - x[0];
+        f[0] = C<T>(100.0) * a * a + b * b;
+        return true;
+      },
+      {0, 1});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs006() {
+  auto nlp = Free({-1.2, 1.0});
+  nlp->AddObjectiveTerm<1>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = (C<T>(1.0) - x[0]) * (C<T>(1.0) - x[0]);
+        return true;
+      },
+      {0});
+  nlp->AddConstraintBlock<2, 1>("parabola",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = C<T>(10.0) * (x[1] - x[0] * x[0]);
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs007() {
+  auto nlp = Free({2.0, 2.0});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        using std::log;
+        f[0] = log(C<T>(1.0) + x[0] * x[0]) - x[1];
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 1>("curve",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  const T a = C<T>(1.0) + x[0] * x[0];
+                                  c[0] = a * a + x[1] * x[1] - C<T>(4.0);
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs010() {
+  auto nlp = Free({-10.0, 10.0});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        f[0] = x[0] - x[1];
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 1>("ellipse",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = C<T>(-3.0) * x[0] * x[0] +
+                                         C<T>(2.0) * x[0] * x[1] - x[1] * x[1] +
+                                         C<T>(1.0);
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs011() {
+  auto nlp = Free({4.9, 0.1});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] =
+            (x[0] - C<T>(5.0)) * (x[0] - C<T>(5.0)) + x[1] * x[1] - C<T>(25.0);
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 1>("parabola",
+                                [](const auto* x, auto* c) {
+                                  c[0] = x[1] - x[0] * x[0];
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+// HS011's optimum lies on x2 = x1^2, where stationarity is the cubic
+// 2 x1^3 + x1 - 5 = 0 (Cardano's formula).
+inline std::vector<double> Hs011Solution() {
+  const double q = 1.25;  // x^3 + p x = 2q with p = 1/2
+  const double d = std::sqrt(q * q + 0.5 * 0.5 * 0.5 / 27.0);
+  const double x1 = std::cbrt(q + d) + std::cbrt(q - d);
+  return {x1, x1 * x1};
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs012() {
+  auto nlp = Free({0.0, 0.0});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = C<T>(0.5) * x[0] * x[0] + x[1] * x[1] - x[0] * x[1] -
+               C<T>(7.0) * x[0] - C<T>(7.0) * x[1];
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 1>("ellipse",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = C<T>(25.0) - C<T>(4.0) * x[0] * x[0] -
+                                         x[1] * x[1];
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs013() {
+  auto nlp = WithVariables({-2.0, -2.0}, {0.0, 0.0}, {kInf, kInf});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = (x[0] - C<T>(2.0)) * (x[0] - C<T>(2.0)) + x[1] * x[1];
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 1>("cusp",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  const T a = C<T>(1.0) - x[0];
+                                  c[0] = a * a * a - x[1];
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs014() {
+  auto nlp = Free({2.0, 2.0});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = (x[0] - C<T>(2.0)) * (x[0] - C<T>(2.0)) +
+               (x[1] - C<T>(1.0)) * (x[1] - C<T>(1.0));
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 2>("line_and_ellipse",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] - C<T>(2.0) * x[1] + C<T>(1.0);
+                                  c[1] = C<T>(-0.25) * x[0] * x[0] -
+                                         x[1] * x[1] + C<T>(1.0);
+                                  return true;
+                                },
+                                {0, 1}, {0.0, 0.0}, {0.0, kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs021() {
+  auto nlp = WithVariables({-1.0, -1.0}, {2.0, -50.0}, {50.0, 50.0});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = C<T>(0.01) * x[0] * x[0] + x[1] * x[1] - C<T>(100.0);
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 1>("linear",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = C<T>(10.0) * x[0] - x[1] - C<T>(10.0);
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs028() {
+  auto nlp = Free({-4.0, 1.0, 1.0});
+  nlp->AddObjectiveTerm<3>(
+      [](const auto* x, auto* f) {
+        f[0] = (x[0] + x[1]) * (x[0] + x[1]) + (x[1] + x[2]) * (x[1] + x[2]);
+        return true;
+      },
+      {0, 1, 2});
+  nlp->AddConstraintBlock<3, 1>("linear",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] + C<T>(2.0) * x[1] +
+                                         C<T>(3.0) * x[2] - C<T>(1.0);
+                                  return true;
+                                },
+                                {0, 1, 2}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs035() {
+  auto nlp =
+      WithVariables({0.5, 0.5, 0.5}, {0.0, 0.0, 0.0}, {kInf, kInf, kInf});
+  nlp->AddObjectiveTerm<3>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = C<T>(9.0) - C<T>(8.0) * x[0] - C<T>(6.0) * x[1] -
+               C<T>(4.0) * x[2] + C<T>(2.0) * x[0] * x[0] +
+               C<T>(2.0) * x[1] * x[1] + x[2] * x[2] + C<T>(2.0) * x[0] * x[1] +
+               C<T>(2.0) * x[0] * x[2];
+        return true;
+      },
+      {0, 1, 2});
+  nlp->AddConstraintBlock<3, 1>("linear",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = C<T>(3.0) - x[0] - x[1] -
+                                         C<T>(2.0) * x[2];
+                                  return true;
+                                },
+                                {0, 1, 2}, {0.0}, {kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs039() {
+  auto nlp = Free({2.0, 2.0, 2.0, 2.0});
+  nlp->AddObjectiveTerm<1>(
+      [](const auto* x, auto* f) {
+        f[0] = -x[0];
+        return true;
+      },
+      {0});
+  // Two blocks over overlapping subsets of x.
+  nlp->AddConstraintBlock<3, 1>("cubic",
+                                [](const auto* x, auto* c) {
+                                  c[0] =
+                                      x[1] - x[0] * x[0] * x[0] - x[2] * x[2];
+                                  return true;
+                                },
+                                {0, 1, 2}, {0.0}, {0.0});
+  nlp->AddConstraintBlock<3, 1>("quadratic",
+                                [](const auto* x, auto* c) {
+                                  c[0] = x[0] * x[0] - x[1] - x[2] * x[2];
+                                  return true;
+                                },
+                                {0, 1, 3}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs040() {
+  auto nlp = Free({0.8, 0.8, 0.8, 0.8});
+  nlp->AddObjectiveTerm<4>(
+      [](const auto* x, auto* f) {
+        f[0] = -x[0] * x[1] * x[2] * x[3];
+        return true;
+      },
+      {0, 1, 2, 3});
+  nlp->AddConstraintBlock<2, 1>("cubic",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] * x[0] * x[0] + x[1] * x[1] -
+                                         C<T>(1.0);
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {0.0});
+  // x1^2 x4 - x3 written as u0 * u1 * u2 - u3 with x1 given twice: exercises
+  // a repeated input within a block.
+  nlp->AddConstraintBlock<4, 1>("product",
+                                [](const auto* u, auto* c) {
+                                  c[0] = u[0] * u[1] * u[2] - u[3];
+                                  return true;
+                                },
+                                {0, 0, 3, 2}, {0.0}, {0.0});
+  nlp->AddConstraintBlock<2, 1>("square",
+                                [](const auto* x, auto* c) {
+                                  c[0] = x[1] * x[1] - x[0];
+                                  return true;
+                                },
+                                {1, 3}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs043() {
+  auto nlp = Free({0.0, 0.0, 0.0, 0.0});
+  nlp->AddObjectiveTerm<4>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = x[0] * x[0] + x[1] * x[1] + C<T>(2.0) * x[2] * x[2] +
+               x[3] * x[3] - C<T>(5.0) * x[0] - C<T>(5.0) * x[1] -
+               C<T>(21.0) * x[2] + C<T>(7.0) * x[3];
+        return true;
+      },
+      {0, 1, 2, 3});
+  nlp->AddConstraintBlock<4, 3>(
+      "rosen_suzuki",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        c[0] = C<T>(8.0) - x[0] * x[0] - x[1] * x[1] - x[2] * x[2] -
+               x[3] * x[3] - x[0] + x[1] - x[2] + x[3];
+        c[1] = C<T>(10.0) - x[0] * x[0] - C<T>(2.0) * x[1] * x[1] -
+               x[2] * x[2] - C<T>(2.0) * x[3] * x[3] + x[0] + x[3];
+        c[2] = C<T>(5.0) - C<T>(2.0) * x[0] * x[0] - x[1] * x[1] - x[2] * x[2] -
+               C<T>(2.0) * x[0] + x[1] + x[3];
+        return true;
+      },
+      {0, 1, 2, 3}, {0.0, 0.0, 0.0}, {kInf, kInf, kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+// A squared difference (u0 - u1)^2, or (u0 - 1)^2 with one input and the
+// constant, used by the sum-of-squares objectives below as separate terms.
+struct SquaredDifference {
+  template <class T>
+  bool operator()(const T* u, T* f) const {
+    const T d = u[0] - u[1];
+    f[0] = d * d;
+    return true;
+  }
+};
+struct SquaredDistanceToOne {
+  template <class T>
+  bool operator()(const T* u, T* f) const {
+    const T d = u[0] - C<T>(1.0);
+    f[0] = d * d;
+    return true;
+  }
+};
+
+inline std::unique_ptr<AutoDiffNlp> Hs048() {
+  auto nlp = Free({3.0, 5.0, -3.0, 2.0, -2.0});
+  nlp->AddObjectiveTerm<1>(SquaredDistanceToOne(), {0});
+  nlp->AddObjectiveTerm<2>(SquaredDifference(), {1, 2});
+  nlp->AddObjectiveTerm<2>(SquaredDifference(), {3, 4});
+  nlp->AddConstraintBlock<5, 2>(
+      "linear",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        c[0] = x[0] + x[1] + x[2] + x[3] + x[4] - C<T>(5.0);
+        c[1] = x[2] - C<T>(2.0) * (x[3] + x[4]) + C<T>(3.0);
+        return true;
+      },
+      {0, 1, 2, 3, 4}, {0.0, 0.0}, {0.0, 0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs051() {
+  auto nlp = Free({2.5, 0.5, 2.0, -1.0, 0.5});
+  nlp->AddObjectiveTerm<2>(SquaredDifference(), {0, 1});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        const T d = x[0] + x[1] - C<T>(2.0);
+        f[0] = d * d;
+        return true;
+      },
+      {1, 2});
+  nlp->AddObjectiveTerm<1>(SquaredDistanceToOne(), {3});
+  nlp->AddObjectiveTerm<1>(SquaredDistanceToOne(), {4});
+  // Each row over its own subset of x: a sparse Jacobian.
+  nlp->AddConstraintBlock<2, 1>("row1",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] + C<T>(3.0) * x[1] - C<T>(4.0);
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {0.0});
+  nlp->AddConstraintBlock<3, 1>("row2",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] + x[1] - C<T>(2.0) * x[2];
+                                  return true;
+                                },
+                                {2, 3, 4}, {0.0}, {0.0});
+  nlp->AddConstraintBlock<2, 1>("row3",
+                                [](const auto* x, auto* c) {
+                                  c[0] = x[0] - x[1];
+                                  return true;
+                                },
+                                {1, 4}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs071() {
+  auto nlp = WithVariables({1.0, 5.0, 5.0, 1.0}, {1.0, 1.0, 1.0, 1.0},
+                           {5.0, 5.0, 5.0, 5.0});
+  nlp->AddObjectiveTerm<4>(
+      [](const auto* x, auto* f) {
+        f[0] = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
+        return true;
+      },
+      {0, 1, 2, 3});
+  nlp->AddConstraintBlock<4, 1>("product",
+                                [](const auto* x, auto* c) {
+                                  c[0] = x[0] * x[1] * x[2] * x[3];
+                                  return true;
+                                },
+                                {0, 1, 2, 3}, {25.0}, {kInf});
+  nlp->AddConstraintBlock<4, 1>("sphere",
+                                [](const auto* x, auto* c) {
+                                  c[0] = x[0] * x[0] + x[1] * x[1] +
+                                         x[2] * x[2] + x[3] * x[3];
+                                  return true;
+                                },
+                                {0, 1, 2, 3}, {40.0}, {40.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs076() {
+  auto nlp = WithVariables({0.5, 0.5, 0.5, 0.5}, {0.0, 0.0, 0.0, 0.0},
+                           {kInf, kInf, kInf, kInf});
+  nlp->AddObjectiveTerm<4>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = x[0] * x[0] + C<T>(0.5) * x[1] * x[1] + x[2] * x[2] +
+               C<T>(0.5) * x[3] * x[3] - x[0] * x[2] + x[2] * x[3] - x[0] -
+               C<T>(3.0) * x[1] + x[2] - x[3];
+        return true;
+      },
+      {0, 1, 2, 3});
+  nlp->AddConstraintBlock<4, 3>(
+      "linear",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        c[0] = C<T>(5.0) - x[0] - C<T>(2.0) * x[1] - x[2] - x[3];
+        c[1] = C<T>(4.0) - C<T>(3.0) * x[0] - x[1] - C<T>(2.0) * x[2] + x[3];
+        c[2] = x[1] + C<T>(4.0) * x[2] - C<T>(1.5);
+        return true;
+      },
+      {0, 1, 2, 3}, {0.0, 0.0, 0.0}, {kInf, kInf, kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs077() {
+  auto nlp = Free({2.0, 2.0, 2.0, 2.0, 2.0});
+  nlp->AddObjectiveTerm<5>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        const T a = x[0] - C<T>(1.0), b = x[0] - x[1], d = x[2] - C<T>(1.0);
+        const T e = x[3] - C<T>(1.0), g = x[4] - C<T>(1.0);
+        f[0] = a * a + b * b + d * d + e * e * e * e + g * g * g * g * g * g;
+        return true;
+      },
+      {0, 1, 2, 3, 4});
+  nlp->AddConstraintBlock<5, 2>(
+      "equalities",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        using std::sin;
+        c[0] =
+            x[0] * x[0] * x[3] + sin(x[3] - x[4]) - C<T>(2.0 * std::sqrt(2.0));
+        c[1] = x[1] + x[2] * x[2] * x[2] * x[2] * x[3] * x[3] -
+               C<T>(8.0 + std::sqrt(2.0));
+        return true;
+      },
+      {0, 1, 2, 3, 4}, {0.0, 0.0}, {0.0, 0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs078() {
+  auto nlp = Free({-2.0, 1.5, 2.0, -1.0, -1.0});
+  nlp->AddObjectiveTerm<5>(
+      [](const auto* x, auto* f) {
+        f[0] = x[0] * x[1] * x[2] * x[3] * x[4];
+        return true;
+      },
+      {0, 1, 2, 3, 4});
+  nlp->AddConstraintBlock<5, 1>("sphere",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] * x[0] + x[1] * x[1] +
+                                         x[2] * x[2] + x[3] * x[3] +
+                                         x[4] * x[4] - C<T>(10.0);
+                                  return true;
+                                },
+                                {0, 1, 2, 3, 4}, {0.0}, {0.0});
+  nlp->AddConstraintBlock<4, 1>("products",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] * x[1] - C<T>(5.0) * x[2] * x[3];
+                                  return true;
+                                },
+                                {1, 2, 3, 4}, {0.0}, {0.0});
+  nlp->AddConstraintBlock<2, 1>("cubes",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] * x[0] * x[0] +
+                                         x[1] * x[1] * x[1] + C<T>(1.0);
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs079() {
+  auto nlp = Free({2.0, 2.0, 2.0, 2.0, 2.0});
+  nlp->AddObjectiveTerm<1>(SquaredDistanceToOne(), {0});
+  nlp->AddObjectiveTerm<2>(SquaredDifference(), {0, 1});
+  nlp->AddObjectiveTerm<2>(SquaredDifference(), {1, 2});
+  auto quartic_difference = [](const auto* u, auto* f) {
+    const auto d = u[0] - u[1];
+    f[0] = d * d * d * d;
+    return true;
+  };
+  nlp->AddObjectiveTerm<2>(quartic_difference, {2, 3});
+  nlp->AddObjectiveTerm<2>(quartic_difference, {3, 4});
+  nlp->AddConstraintBlock<3, 1>("c1",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] + x[1] * x[1] +
+                                         x[2] * x[2] * x[2] -
+                                         C<T>(2.0 + 3.0 * std::sqrt(2.0));
+                                  return true;
+                                },
+                                {0, 1, 2}, {0.0}, {0.0});
+  nlp->AddConstraintBlock<3, 1>("c2",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] - x[1] * x[1] + x[2] + C<T>(2.0) -
+                                         C<T>(2.0 * std::sqrt(2.0));
+                                  return true;
+                                },
+                                {1, 2, 3}, {0.0}, {0.0});
+  nlp->AddConstraintBlock<2, 1>("c3",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] * x[1] - C<T>(2.0);
+                                  return true;
+                                },
+                                {0, 4}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs100() {
+  auto nlp = Free({1.0, 2.0, 0.0, 4.0, 0.0, 1.0, 1.0});
+  // The objective split in two terms over different subsets.
+  nlp->AddObjectiveTerm<5>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        const T a = x[0] - C<T>(10.0), b = x[1] - C<T>(12.0),
+                d = x[3] - C<T>(11.0);
+        const T x3sq = x[2] * x[2], x5sq = x[4] * x[4];
+        f[0] = a * a + C<T>(5.0) * b * b + x3sq * x3sq + C<T>(3.0) * d * d +
+               C<T>(10.0) * x5sq * x5sq * x5sq;
+        return true;
+      },
+      {0, 1, 2, 3, 4});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        const T x7sq = x[1] * x[1];
+        f[0] = C<T>(7.0) * x[0] * x[0] + x7sq * x7sq - C<T>(4.0) * x[0] * x[1] -
+               C<T>(10.0) * x[0] - C<T>(8.0) * x[1];
+        return true;
+      },
+      {5, 6});
+  nlp->AddConstraintBlock<5, 2>(
+      "c12",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        const T x2sq = x[1] * x[1];
+        c[0] = C<T>(127.0) - C<T>(2.0) * x[0] * x[0] - C<T>(3.0) * x2sq * x2sq -
+               x[2] - C<T>(4.0) * x[3] * x[3] - C<T>(5.0) * x[4];
+        c[1] = C<T>(282.0) - C<T>(7.0) * x[0] - C<T>(3.0) * x[1] -
+               C<T>(10.0) * x[2] * x[2] - x[3] + x[4];
+        return true;
+      },
+      {0, 1, 2, 3, 4}, {0.0, 0.0}, {kInf, kInf});
+  nlp->AddConstraintBlock<5, 2>(
+      "c34",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        // x = (x1, x2, x3, x6, x7)
+        c[0] = C<T>(196.0) - C<T>(23.0) * x[0] - x[1] * x[1] -
+               C<T>(6.0) * x[3] * x[3] + C<T>(8.0) * x[4];
+        c[1] = C<T>(-4.0) * x[0] * x[0] - x[1] * x[1] +
+               C<T>(3.0) * x[0] * x[1] - C<T>(2.0) * x[2] * x[2] -
+               C<T>(5.0) * x[3] + C<T>(11.0) * x[4];
+        return true;
+      },
+      {0, 1, 2, 5, 6}, {0.0, 0.0}, {kInf, kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+// ---- Degenerate cases of issue 4 --------------------------------------------
+
+// Four equalities of rank two, consistent: min |x|^2 over x in R^5 s.t.
+//   s(x) = 5, 2 s(x) = 10, s(x)^2 = 25 (all one constraint), x1 - x2 = 1,
+// with s(x) = x1 + ... + x5. The Jacobian has rank two at every point (the
+// gradient of s^2 is 2 s times that of s). Five variables, so that no solver
+// treats it as a square system. Solution (1.5, 0.5, 1, 1, 1), f = 5.5.
+inline std::unique_ptr<AutoDiffNlp> DependentEqualities() {
+  auto nlp = Free({3.0, -1.0, 0.5, 2.0, 0.0});
+  nlp->AddObjectiveTerm<5>(
+      [](const auto* x, auto* f) {
+        f[0] =
+            x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3] + x[4] * x[4];
+        return true;
+      },
+      {0, 1, 2, 3, 4});
+  nlp->AddConstraintBlock<5, 3>("redundant",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  const T s = x[0] + x[1] + x[2] + x[3] + x[4];
+                                  c[0] = s - C<T>(5.0);
+                                  c[1] = C<T>(2.0) * s - C<T>(10.0);
+                                  c[2] = s * s - C<T>(25.0);
+                                  return true;
+                                },
+                                {0, 1, 2, 3, 4}, {0.0, 0.0, 0.0},
+                                {0.0, 0.0, 0.0});
+  nlp->AddConstraintBlock<2, 1>("difference",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] - x[1] - C<T>(1.0);
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+// An MPCC: min (x1 - 1)^2 + (x2 + 1)^2 s.t. x1 x2 = 0, x >= 0. The unique
+// solution (1, 0) has the active gradients (0, 1) of x1 x2 and of x2 >= 0:
+// linearly dependent, so neither LICQ nor MFCQ holds.
+inline std::unique_ptr<AutoDiffNlp> Complementarity() {
+  auto nlp = WithVariables({1.0, 1.0}, {0.0, 0.0}, {kInf, kInf});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = (x[0] - C<T>(1.0)) * (x[0] - C<T>(1.0)) +
+               (x[1] + C<T>(1.0)) * (x[1] + C<T>(1.0));
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 1>("complementarity",
+                                [](const auto* x, auto* c) {
+                                  c[0] = x[0] * x[1];
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+// Two disjoint unit discs centred at (0, 0) and (3, 0): no feasible point.
+// The constraint violation (l1 or l2) is stationary at (1.5, 0).
+inline std::unique_ptr<AutoDiffNlp> Infeasible() {
+  auto nlp = Free({0.5, 0.5});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        f[0] = x[0] * x[0] + x[1] * x[1];
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 2>("discs",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  const T d = x[0] - C<T>(3.0);
+                                  c[0] = x[0] * x[0] + x[1] * x[1];
+                                  c[1] = d * d + x[1] * x[1];
+                                  return true;
+                                },
+                                {0, 1}, {-kInf, -kInf}, {1.0, 1.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+// min x1 - log(x1) + (x2 - 1)^2 s.t. x1^2 + x2^2 <= 10, with no bound on
+// x1: the objective cannot be evaluated for x1 <= 0 (returns false). From
+// (3, 0) the full Newton step in x1 is -6, to x1 = -3: a solver must
+// backtrack. Solution (1, 1), f = 1, the constraint inactive.
+inline std::unique_ptr<AutoDiffNlp> NanObjective() {
+  auto nlp = Free({3.0, 0.0});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        using std::log;
+        if (!(x[0] > C<T>(0.0))) return false;
+        f[0] = x[0] - log(x[0]) + (x[1] - C<T>(1.0)) * (x[1] - C<T>(1.0));
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 1>("disc",
+                                [](const auto* x, auto* c) {
+                                  c[0] = x[0] * x[0] + x[1] * x[1];
+                                  return true;
+                                },
+                                {0, 1}, {-kInf}, {10.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+// min -x1 - x2 s.t. x1 = x2, x1 >= 0: unbounded below along x1 = x2 -> inf.
+inline std::unique_ptr<AutoDiffNlp> Unbounded() {
+  auto nlp = WithVariables({1.0, 1.0}, {0.0, -kInf}, {kInf, kInf});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        f[0] = -x[0] - x[1];
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 1>("diagonal",
+                                [](const auto* x, auto* c) {
+                                  c[0] = x[0] - x[1];
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline TestProblem Optimum(std::string name,
+                           std::function<std::unique_ptr<AutoDiffNlp>()> make,
+                           std::vector<double> x_star, double f_star,
+                           std::string note) {
+  TestProblem problem;
+  problem.name = std::move(name);
+  problem.make = std::move(make);
+  problem.x_star = std::move(x_star);
+  problem.f_star = f_star;
+  problem.note = std::move(note);
+  return problem;
+}
+
+inline std::vector<TestProblem> MakeAllProblems() {
+  const double sqrt3 = std::sqrt(3.0), sqrt7 = std::sqrt(7.0);
+  const std::vector<double> hs011 = Hs011Solution();
+  const double hs011_f =
+      (hs011[0] - 5.0) * (hs011[0] - 5.0) + hs011[1] * hs011[1] - 25.0;
+  std::vector<TestProblem> all = {
+      Optimum("hs001", Hs001, {1.0, 1.0}, 0.0,
+              "Rosenbrock with a bound x2 >= -1.5; no constraints"),
+      Optimum("hs006", Hs006, {1.0, 1.0}, 0.0, "one nonlinear equality"),
+      Optimum("hs007", Hs007, {0.0, sqrt3}, -sqrt3, "one nonlinear equality"),
+      Optimum("hs010", Hs010, {0.0, 1.0}, -1.0,
+              "far start (-10, 10), one active inequality"),
+      Optimum("hs011", Hs011, hs011, hs011_f,
+              "x* from the cubic 2 x1^3 + x1 - 5 = 0 on x2 = x1^2"),
+      Optimum("hs012", Hs012, {2.0, 3.0}, -30.0, "one active inequality"),
+      Optimum("hs013", Hs013, {1.0, 0.0}, 1.0,
+              "degenerate: the cusp (1 - x1)^3 >= x2 meets x2 >= 0 at x*, no "
+              "constraint qualification holds; the start violates the "
+              "bounds; a violation eps moves x* by eps^(1/3): tolerance "
+              "1e-2"),
+      Optimum("hs014", Hs014, {0.5 * (sqrt7 - 1.0), 0.25 * (sqrt7 + 1.0)},
+              9.0 - 23.0 * sqrt7 / 8.0, "an equality and an inequality"),
+      Optimum("hs021", Hs021, {2.0, 0.0}, -99.96,
+              "active bound, start outside the bounds"),
+      Optimum("hs028", Hs028, {0.5, -0.5, 0.5}, 0.0, "linear equality"),
+      Optimum("hs035", Hs035, {4.0 / 3.0, 7.0 / 9.0, 4.0 / 9.0}, 1.0 / 9.0,
+              "convex QP with bounds"),
+      Optimum("hs039", Hs039, {1.0, 1.0, 0.0, 0.0}, -1.0,
+              "two equalities over overlapping variable subsets"),
+      Optimum("hs040", Hs040,
+              {std::pow(2.0, -1.0 / 3.0), std::pow(2.0, -0.5),
+               std::pow(2.0, -11.0 / 12.0), std::pow(2.0, -0.25)},
+              -0.25, "three equalities; one block repeats an input"),
+      Optimum("hs043", Hs043, {0.0, 1.0, 2.0, -1.0}, -44.0,
+              "Rosen-Suzuki, three inequalities"),
+      Optimum("hs048", Hs048, {1.0, 1.0, 1.0, 1.0, 1.0}, 0.0,
+              "linear equalities, objective in three terms"),
+      Optimum("hs051", Hs051, {1.0, 1.0, 1.0, 1.0, 1.0}, 0.0,
+              "sparse linear equalities, objective in four terms"),
+      Optimum("hs071", Hs071, {1.0, 4.74299963, 3.82114998, 1.37940829},
+              17.0140173, "the IPOPT tutorial problem"),
+      Optimum("hs076", Hs076, {3.0 / 11.0, 23.0 / 11.0, 0.0, 6.0 / 11.0},
+              -103.0 / 22.0, "QP with linear inequalities and bounds"),
+      Optimum("hs077", Hs077,
+              {1.166172, 1.182111, 1.380257, 1.506036, 0.6109203}, 0.24150513,
+              "two nonlinear equalities, 7-digit literature values"),
+      Optimum("hs078", Hs078,
+              {-1.717142, 1.595708, 1.827248, -0.7636429, -0.7636435},
+              -2.91970041,
+              "three nonlinear equalities; the published x* is accurate to "
+              "about 2e-6 only (its x4 and x5 differ by 6e-7 although the "
+              "problem is symmetric in them): tolerance 1e-5"),
+      Optimum("hs079", Hs079,
+              {1.191127, 1.362603, 1.472818, 1.635017, 1.679081}, 0.0787768209,
+              "three nonlinear equalities over variable subsets"),
+      Optimum("hs100", Hs100,
+              {2.330499, 1.951372, -0.4775414, 4.365726, -0.6244870, 1.038131,
+               1.594227},
+              680.6300573, "four nonlinear inequalities, 7 variables"),
+      Optimum("dependent_equalities", DependentEqualities,
+              {1.5, 0.5, 1.0, 1.0, 1.0}, 5.5,
+              "degenerate: four consistent equalities of rank two"),
+      Optimum("complementarity", Complementarity, {1.0, 0.0}, 1.0,
+              "degenerate: MPCC x1 x2 = 0, x >= 0; no LICQ/MFCQ at x*"),
+      Optimum("nan_objective", NanObjective, {1.0, 1.0}, 1.0,
+              "objective returns false for x1 <= 0, hit by the first full "
+              "step"),
+  };
+  for (TestProblem& problem : all) {
+    if (problem.name == "hs013" || problem.name == "dependent_equalities" ||
+        problem.name == "complementarity") {
+      problem.degenerate = true;
+    }
+    if (problem.name == "hs078") problem.tolerance = 1e-5;
+    // At the cusp a violation eps of x2 >= 0 (IPOPT relaxes bounds by 1e-8)
+    // admits x1 - 1 ~ eps^(1/3), about 2e-3, and f lower by as much.
+    if (problem.name == "hs013") problem.tolerance = 1e-2;
+  }
+
+  TestProblem infeasible = Optimum(
+      "infeasible", Infeasible, {1.5, 0.0}, 2.25,
+      "two disjoint discs; x* is the stationary point of the violation");
+  infeasible.outcome = Outcome::kLocallyInfeasible;
+  all.push_back(infeasible);
+
+  TestProblem unbounded =
+      Optimum("unbounded", Unbounded, {}, -kInf,
+              "linear objective unbounded below along x1 = x2");
+  unbounded.outcome = Outcome::kUnbounded;
+  all.push_back(unbounded);
+  return all;
+}
+
+}  // namespace internal
+
+// Every problem, in a fixed order.
+inline const std::vector<TestProblem>& AllProblems() {
+  static const std::vector<TestProblem> all = internal::MakeAllProblems();
+  return all;
+}
+
+// The problems with Outcome::kOptimum.
+inline std::vector<TestProblem> OptimumProblems() {
+  std::vector<TestProblem> result;
+  for (const TestProblem& problem : AllProblems()) {
+    if (problem.outcome == Outcome::kOptimum) result.push_back(problem);
+  }
+  return result;
+}
+
+// Empty when x and f agree with the problem's x*, f* to `tolerance`
+// (relative to max(1, |value|), entry by entry; by default the problem's
+// own tolerance); otherwise what differs.
+inline std::string OptimumMismatch(const TestProblem& problem,
+                                   const std::vector<double>& x, double f,
+                                   double tolerance = -1.0) {
+  if (tolerance < 0.0) tolerance = problem.tolerance;
+  if (x.size() != problem.x_star.size()) {
+    return "x has " + std::to_string(x.size()) + " entries, x* " +
+           std::to_string(problem.x_star.size());
+  }
+  std::string why;
+  for (size_t j = 0; j < x.size(); ++j) {
+    const double target = problem.x_star[j];
+    if (!(std::abs(x[j] - target) <=
+          tolerance * std::max(1.0, std::abs(target)))) {
+      why += "x[" + std::to_string(j) + "] = " + internal::Num(x[j]) +
+             ", x* = " + internal::Num(target) + "; ";
+    }
+  }
+  if (!(std::abs(f - problem.f_star) <=
+        tolerance * std::max(1.0, std::abs(problem.f_star)))) {
+    why +=
+        "f = " + internal::Num(f) + ", f* = " + internal::Num(problem.f_star);
+  }
+  return why;
+}
+
+// The problem named `name`; aborts the test program (a typo in a test) when
+// there is none.
+inline const TestProblem& ProblemNamed(const std::string& name) {
+  for (const TestProblem& problem : AllProblems()) {
+    if (problem.name == name) return problem;
+  }
+  std::abort();
+}
+
+}  // namespace hs
+}  // namespace walkopt
+
+#endif  // WALKOPT_TESTS_HOCK_SCHITTKOWSKI_H_

@@ -1,0 +1,205 @@
+// The CHOLMOD KKT backend against the dense Eigen reference: same inertia,
+// same solution, on random quasi-definite and indefinite sparse matrices.
+#include "kkt_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace walkopt {
+namespace {
+
+struct Triplets {
+  int n = 0;
+  std::vector<int> rows, cols;
+  std::vector<double> values;
+  void Add(int r, int c, double v) {
+    if (r < c) std::swap(r, c);
+    rows.push_back(r);
+    cols.push_back(c);
+    values.push_back(v);
+  }
+};
+
+// [H J'; J -C] with H = M'M + I restricted to a sparse pattern (kept
+// positive definite by a dominant diagonal), J random sparse, C = delta I.
+Triplets QuasiDefinite(int nx, int nc, double delta, std::mt19937* rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::bernoulli_distribution keep(0.3);
+  Triplets t;
+  t.n = nx + nc;
+  for (int i = 0; i < nx; ++i) {
+    double off = 0.0;
+    for (int j = 0; j < i; ++j) {
+      if (keep(*rng)) {
+        const double v = u(*rng);
+        t.Add(i, j, v);
+        off += std::abs(v);
+      }
+    }
+    t.Add(i, i, nx + 1.0 + off);  // dominant: positive definite
+  }
+  for (int r = 0; r < nc; ++r) {
+    for (int j = 0; j < nx; ++j) {
+      if (j == r % nx) {
+        t.Add(nx + r, j, 1.0 + std::abs(u(*rng)));  // no empty rows
+      } else if (keep(*rng)) {
+        t.Add(nx + r, j, u(*rng));
+      }
+    }
+    t.Add(nx + r, nx + r, -delta);
+  }
+  return t;
+}
+
+// A random sparse symmetric indefinite matrix: every diagonal entry is
+// nonzero with a random sign, so every leading minor is generically nonzero.
+Triplets Indefinite(int n, std::mt19937* rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::bernoulli_distribution keep(0.25), positive(0.5);
+  Triplets t;
+  t.n = n;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < i; ++j) {
+      if (keep(*rng)) t.Add(i, j, u(*rng));
+    }
+    const double magnitude = 0.5 + std::abs(u(*rng));
+    t.Add(i, i, positive(*rng) ? magnitude : -magnitude);
+  }
+  return t;
+}
+
+// Same inertia; the same solution where the matrix is well conditioned,
+// else (compare_solution false) a small backward error only.
+void ExpectAgree(const Triplets& t, std::mt19937* rng,
+                 bool compare_solution = true) {
+  auto cholmod = CreateKktSolver(KktBackend::kCholmod);
+  auto dense = CreateKktSolver(KktBackend::kDense);
+  ASSERT_TRUE(cholmod->Analyze(t.n, t.rows, t.cols)) << cholmod->error();
+  ASSERT_TRUE(dense->Analyze(t.n, t.rows, t.cols)) << dense->error();
+  ASSERT_TRUE(cholmod->Factorize(t.values.data())) << cholmod->error();
+  ASSERT_TRUE(dense->Factorize(t.values.data())) << dense->error();
+  const Inertia a = cholmod->inertia(), b = dense->inertia();
+  EXPECT_EQ(a.positive, b.positive);
+  EXPECT_EQ(a.negative, b.negative);
+  EXPECT_EQ(a.zero, 0);
+  ASSERT_EQ(b.zero, 0);
+
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> rhs(t.n), x(t.n), x_ref(t.n);
+  for (double& v : rhs) v = u(*rng);
+  double residual = 1.0;
+  ASSERT_TRUE(cholmod->Solve(rhs.data(), x.data(), &residual));
+  ASSERT_TRUE(dense->Solve(rhs.data(), x_ref.data()));
+  EXPECT_LT(residual, 1e-12);
+  if (!compare_solution) return;
+  double scale = 0.0;
+  for (double v : x_ref) scale = std::max(scale, std::abs(v));
+  for (int i = 0; i < t.n; ++i) {
+    EXPECT_NEAR(x[i], x_ref[i], 1e-9 * (1.0 + scale)) << "entry " << i;
+  }
+}
+
+TEST(KktSolver, QuasiDefiniteMatchesDenseReference) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int nx = 5 + trial * 3, nc = 2 + trial * 2;
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    ExpectAgree(QuasiDefinite(nx, nc, 1e-4, &rng), &rng);
+  }
+}
+
+TEST(KktSolver, QuasiDefiniteWithRedundantRowsMatchesDenseReference) {
+  // Duplicate constraint rows (rank-deficient J): the -delta I block keeps
+  // the matrix nonsingular with inertia (nx, nc, 0).
+  std::mt19937 rng(11);
+  Triplets t = QuasiDefinite(12, 6, 1e-6, &rng);
+  const int nx = 12, n = t.n;
+  const size_t count = t.rows.size();
+  for (size_t k = 0; k < count; ++k) {
+    if (t.rows[k] == nx && t.cols[k] < nx) t.Add(n, t.cols[k], t.values[k]);
+  }
+  t.Add(n, n, -1e-6);
+  t.n = n + 1;
+  ExpectAgree(t, &rng, /*compare_solution=*/false);
+  auto solver = CreateKktSolver(KktBackend::kCholmod);
+  ASSERT_TRUE(solver->Analyze(t.n, t.rows, t.cols));
+  ASSERT_TRUE(solver->Factorize(t.values.data()));
+  EXPECT_EQ(solver->inertia().positive, nx);
+  EXPECT_EQ(solver->inertia().negative, 7);
+}
+
+TEST(KktSolver, IndefiniteMatchesDenseReference) {
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    ExpectAgree(Indefinite(4 + trial * 4, &rng), &rng);
+  }
+}
+
+TEST(KktSolver, DuplicateTripletsAdd) {
+  // [[2, 1], [1, -3]] given with the diagonal split in two entries each.
+  const std::vector<int> rows = {0, 0, 1, 1, 1}, cols = {0, 0, 0, 1, 1};
+  const std::vector<double> values = {1.5, 0.5, 1.0, -1.0, -2.0};
+  auto solver = CreateKktSolver(KktBackend::kCholmod);
+  ASSERT_TRUE(solver->Analyze(2, rows, cols));
+  ASSERT_TRUE(solver->Factorize(values.data()));
+  EXPECT_EQ(solver->inertia().positive, 1);
+  EXPECT_EQ(solver->inertia().negative, 1);
+  const double rhs[2] = {3.0, -2.0};  // solution (1, 1)
+  double x[2];
+  ASSERT_TRUE(solver->Solve(rhs, x));
+  EXPECT_NEAR(x[0], 1.0, 1e-14);
+  EXPECT_NEAR(x[1], 1.0, 1e-14);
+}
+
+TEST(KktSolver, RefactorizationReusesTheAnalysis) {
+  std::mt19937 rng(5);
+  Triplets t = QuasiDefinite(20, 8, 1e-4, &rng);
+  auto cholmod = CreateKktSolver(KktBackend::kCholmod);
+  auto dense = CreateKktSolver(KktBackend::kDense);
+  ASSERT_TRUE(cholmod->Analyze(t.n, t.rows, t.cols));
+  ASSERT_TRUE(dense->Analyze(t.n, t.rows, t.cols));
+  std::uniform_real_distribution<double> u(0.5, 2.0);
+  for (int round = 0; round < 5; ++round) {
+    std::vector<double> values = t.values;
+    for (double& v : values) v *= u(rng);
+    ASSERT_TRUE(cholmod->Factorize(values.data()));
+    ASSERT_TRUE(dense->Factorize(values.data()));
+    EXPECT_EQ(cholmod->inertia().negative, dense->inertia().negative);
+    std::vector<double> rhs(t.n, 1.0), x(t.n), x_ref(t.n);
+    ASSERT_TRUE(cholmod->Solve(rhs.data(), x.data()));
+    ASSERT_TRUE(dense->Solve(rhs.data(), x_ref.data()));
+    for (int i = 0; i < t.n; ++i) EXPECT_NEAR(x[i], x_ref[i], 1e-9);
+  }
+}
+
+TEST(KktSolver, SingularMatrixReportsZeroPivotAndRefusesToSolve) {
+  // [[1, 1], [1, 1]] is singular: LDL' gives D = (1, 0).
+  const std::vector<int> rows = {0, 1, 1}, cols = {0, 0, 1};
+  const std::vector<double> values = {1.0, 1.0, 1.0};
+  for (KktBackend backend : {KktBackend::kCholmod, KktBackend::kDense}) {
+    auto solver = CreateKktSolver(backend);
+    ASSERT_TRUE(solver->Analyze(2, rows, cols));
+    ASSERT_TRUE(solver->Factorize(values.data()));
+    EXPECT_EQ(solver->inertia().zero, 1);
+    const double rhs[2] = {1.0, 2.0};
+    double x[2];
+    EXPECT_FALSE(solver->Solve(rhs, x));
+  }
+}
+
+TEST(KktSolver, BadPatternAndValuesAreReported) {
+  auto solver = CreateKktSolver(KktBackend::kCholmod);
+  EXPECT_FALSE(solver->Analyze(2, {0}, {1}));  // upper triangle
+  EXPECT_FALSE(solver->error().empty());
+  EXPECT_FALSE(solver->Analyze(2, {2}, {0}));  // out of range
+  ASSERT_TRUE(solver->Analyze(1, {0}, {0}));
+  const double nan = std::nan("");
+  EXPECT_FALSE(solver->Factorize(&nan));
+}
+
+}  // namespace
+}  // namespace walkopt

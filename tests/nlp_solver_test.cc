@@ -1,0 +1,257 @@
+// The backend-neutral layer: enum names, NlpSolverOptions validation,
+// SolveNlp's input checks and exception safety, and the summary reports.
+#include "walkopt/nlp_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hock_schittkowski.h"
+#include "walkopt/autodiff_nlp.h"
+#include "walkopt/solver_summary.h"
+
+namespace walkopt {
+namespace {
+
+const TerminationType kAllTerminationTypes[] = {
+    TerminationType::kConverged,         TerminationType::kAcceptable,
+    TerminationType::kLocallyInfeasible, TerminationType::kIterationLimit,
+    TerminationType::kTimeLimit,         TerminationType::kEvaluationError,
+    TerminationType::kNumericalFailure,  TerminationType::kInvalidInput,
+    TerminationType::kDiverging,
+};
+
+TEST(TerminationTypeTest, NamesRoundTripAndAreDistinct) {
+  std::set<std::string> names;
+  for (TerminationType type : kAllTerminationTypes) {
+    const std::string name = TerminationTypeToString(type);
+    EXPECT_TRUE(names.insert(name).second) << name;
+    TerminationType parsed = TerminationType::kDiverging;
+    if (type == TerminationType::kDiverging) {
+      parsed = TerminationType::kConverged;
+    }
+    ASSERT_TRUE(StringToTerminationType(name, &parsed)) << name;
+    EXPECT_EQ(parsed, type);
+  }
+  EXPECT_STREQ(TerminationTypeToString(TerminationType::kLocallyInfeasible),
+               "locally_infeasible");
+  TerminationType unchanged = TerminationType::kTimeLimit;
+  EXPECT_FALSE(StringToTerminationType("Converged", &unchanged));
+  EXPECT_FALSE(StringToTerminationType("", &unchanged));
+  EXPECT_EQ(unchanged, TerminationType::kTimeLimit);
+}
+
+TEST(TerminationTypeTest, OnlyConvergedAndAcceptableAreSuccesses) {
+  for (TerminationType type : kAllTerminationTypes) {
+    EXPECT_EQ(IsSuccess(type), type == TerminationType::kConverged ||
+                                   type == TerminationType::kAcceptable)
+        << TerminationTypeToString(type);
+  }
+}
+
+TEST(SolverBackendTest, NamesRoundTrip) {
+  for (SolverBackend backend : {SolverBackend::kSqp, SolverBackend::kIpopt}) {
+    SolverBackend parsed = backend == SolverBackend::kSqp
+                               ? SolverBackend::kIpopt
+                               : SolverBackend::kSqp;
+    ASSERT_TRUE(StringToSolverBackend(SolverBackendToString(backend), &parsed));
+    EXPECT_EQ(parsed, backend);
+  }
+  SolverBackend unchanged = SolverBackend::kIpopt;
+  EXPECT_FALSE(StringToSolverBackend("snopt", &unchanged));
+  EXPECT_EQ(unchanged, SolverBackend::kIpopt);
+  EXPECT_TRUE(IsBackendAvailable(SolverBackend::kSqp));
+#ifdef WALKOPT_WITH_IPOPT
+  EXPECT_TRUE(IsBackendAvailable(SolverBackend::kIpopt));
+#else
+  EXPECT_FALSE(IsBackendAvailable(SolverBackend::kIpopt));
+#endif
+}
+
+TEST(HessianApproximationTest, NamesRoundTrip) {
+  HessianApproximation h = HessianApproximation::kExact;
+  ASSERT_TRUE(StringToHessianApproximation("quasi_newton", &h));
+  EXPECT_EQ(h, HessianApproximation::kQuasiNewton);
+  ASSERT_TRUE(StringToHessianApproximation("exact", &h));
+  EXPECT_EQ(h, HessianApproximation::kExact);
+  EXPECT_STREQ(HessianApproximationToString(HessianApproximation::kQuasiNewton),
+               "quasi_newton");
+  EXPECT_FALSE(StringToHessianApproximation("bfgs", &h));
+  EXPECT_EQ(h, HessianApproximation::kExact);
+}
+
+TEST(NlpSolverOptionsTest, DefaultsAreValid) {
+  std::string error;
+  EXPECT_TRUE(NlpSolverOptions().IsValid(&error)) << error;
+  EXPECT_TRUE(NlpSolverOptions().IsValid(nullptr));
+}
+
+TEST(NlpSolverOptionsTest, EachBadFieldIsNamed) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Case {
+    const char* field;
+    void (*spoil)(NlpSolverOptions*, double, double);
+  };
+  const Case cases[] = {
+      {"tolerance",
+       [](NlpSolverOptions* o, double, double) { o->tolerance = 0; }},
+      {"tolerance",
+       [](NlpSolverOptions* o, double n, double) { o->tolerance = n; }},
+      {"constraint_tolerance", [](NlpSolverOptions* o, double,
+                                  double) { o->constraint_tolerance = -1; }},
+      {"acceptable_tolerance",
+       [](NlpSolverOptions* o, double, double) {
+         o->acceptable_tolerance = 1e-10;  // below tolerance
+       }},
+      {"max_iterations",
+       [](NlpSolverOptions* o, double, double) { o->max_iterations = -1; }},
+      {"max_seconds",
+       [](NlpSolverOptions* o, double, double i) { o->max_seconds = i; }},
+      {"max_seconds",
+       [](NlpSolverOptions* o, double, double) { o->max_seconds = 0; }},
+  };
+  for (const Case& c : cases) {
+    NlpSolverOptions options;
+    c.spoil(&options, nan, inf);
+    std::string error;
+    EXPECT_FALSE(options.IsValid(&error)) << c.field;
+    EXPECT_NE(error.find(c.field), std::string::npos) << error;
+  }
+}
+
+TEST(SolveNlpTest, InvalidInputIsReported) {
+  std::unique_ptr<AutoDiffNlp> nlp = hs::ProblemNamed("hs071").make();
+  NlpSolverOptions options;
+  options.tolerance = -1.0;
+  SolverSummary summary;
+  EXPECT_FALSE(SolveNlp(nlp.get(), options, WarmStart(), &summary));
+  EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput);
+  EXPECT_EQ(summary.backend, "sqp");
+  EXPECT_NE(summary.message.find("solver.tolerance"), std::string::npos)
+      << summary.message;
+
+  EXPECT_FALSE(SolveNlp(nullptr, NlpSolverOptions(), WarmStart(), &summary));
+  EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput);
+  EXPECT_FALSE(SolveNlp(nlp.get(), NlpSolverOptions(), WarmStart(), nullptr));
+}
+
+TEST(SolveNlpTest, DefaultBackendSolvesHs071) {
+  const hs::TestProblem& problem = hs::ProblemNamed("hs071");
+  std::unique_ptr<AutoDiffNlp> nlp = problem.make();
+  SolverSummary summary;
+  ASSERT_TRUE(SolveNlp(nlp.get(), NlpSolverOptions(), WarmStart(), &summary))
+      << summary.FullReport();
+  EXPECT_EQ(summary.backend, "sqp");
+  EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
+}
+
+// A functor that throws: SolveNlp reports it, whichever backend runs.
+struct Throwing {
+  template <class T>
+  bool operator()(const T* x, T* f) const {
+    if (x[0] < Constant<T>(1.0)) throw std::runtime_error("model exploded");
+    f[0] = x[0] * x[0];
+    return true;
+  }
+};
+
+TEST(SolveNlpTest, ExceptionsFromTheNlpNeverEscape) {
+  std::vector<SolverBackend> backends = {SolverBackend::kSqp};
+  if (IsBackendAvailable(SolverBackend::kIpopt)) {
+    backends.push_back(SolverBackend::kIpopt);
+  }
+  for (SolverBackend backend : backends) {
+    AutoDiffNlp nlp;
+    nlp.AddVariables(1, -10.0, 10.0, 3.0);
+    nlp.AddObjectiveTerm<1>(Throwing(), {0});
+    NlpSolverOptions options;
+    options.backend = backend;
+    SolverSummary summary;
+    bool success = true;
+    EXPECT_NO_THROW(success = SolveNlp(&nlp, options, WarmStart(), &summary));
+    EXPECT_FALSE(success);
+    EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
+        << SolverBackendToString(backend) << ": " << summary.message;
+    EXPECT_NE(summary.message.find("model exploded"), std::string::npos)
+        << summary.message;
+  }
+}
+
+// ---- Reports
+// ------------------------------------------------------------------
+
+SolverSummary ExampleSummary() {
+  SolverSummary summary;
+  summary.backend = "sqp";
+  summary.termination_type = TerminationType::kConverged;
+  summary.message = "KKT conditions hold";
+  summary.objective = 17.014017140224134;
+  summary.max_constraint_violation = 3e-12;
+  summary.num_iterations = 8;
+  summary.num_objective_evaluations = 9;
+  summary.num_gradient_evaluations = 9;
+  summary.num_constraint_evaluations = 9;
+  summary.num_jacobian_evaluations = 9;
+  summary.num_hessian_evaluations = 8;
+  summary.num_factorizations = 11;
+  summary.evaluation_seconds = 0.25;
+  summary.linear_solver_seconds = 0.5;
+  summary.other_seconds = 0.25;
+  summary.total_seconds = 1.0;
+  return summary;
+}
+
+TEST(SolverSummaryTest, BriefReportIsOneLineWithTheEssentials) {
+  const std::string brief = ExampleSummary().BriefReport();
+  EXPECT_EQ(brief.find('\n'), std::string::npos);
+  EXPECT_NE(brief.find("sqp"), std::string::npos);
+  EXPECT_NE(brief.find("converged"), std::string::npos);
+  EXPECT_NE(brief.find("1.7014017140e+01"), std::string::npos) << brief;
+  EXPECT_NE(brief.find("8 iterations"), std::string::npos);
+}
+
+TEST(SolverSummaryTest, FullReportHasCountsTimesAndExitLine) {
+  const std::string full = ExampleSummary().FullReport();
+  for (const char* expected :
+       {"backend: sqp", "Number of Iterations....: 8", "1.7014017140224134e+01",
+        "Number of KKT factorizations                         = 11",
+        "Number of Lagrangian Hessian evaluations             = 8",
+        "Total time (s)                                       = 1.000",
+        "EXIT: Optimal Solution Found. (converged)", "KKT conditions hold"}) {
+    EXPECT_NE(full.find(expected), std::string::npos)
+        << "missing \"" << expected << "\" in\n"
+        << full;
+  }
+}
+
+TEST(SolverSummaryTest, EveryTerminationHasItsOwnExitLine) {
+  std::set<std::string> exit_lines;
+  for (TerminationType type : kAllTerminationTypes) {
+    SolverSummary summary = ExampleSummary();
+    summary.termination_type = type;
+    const std::string full = summary.FullReport();
+    const size_t exit = full.find("EXIT: ");
+    ASSERT_NE(exit, std::string::npos);
+    const std::string line = full.substr(exit, full.find('\n', exit) - exit);
+    EXPECT_NE(line.find(TerminationTypeToString(type)), std::string::npos);
+    EXPECT_TRUE(exit_lines.insert(line).second) << line;
+  }
+}
+
+TEST(SolverSummaryTest, UnreportedCountsShowAsNotAvailable) {
+  SolverSummary summary = ExampleSummary();
+  summary.num_factorizations = -1;
+  EXPECT_NE(summary.FullReport().find(
+                "Number of KKT factorizations                         = n/a"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace walkopt

@@ -1,0 +1,411 @@
+// The results layer: atomic files, exact number round trips, solution.json
+// written and read back, and merge equal to a single write.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "json_writer.h"
+#include "number_format.h"
+#include "walkopt/config_error.h"
+#include "walkopt/results.h"
+#include "walkopt/study.h"
+
+namespace walkopt {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string FreshDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/results_writer_" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::vector<std::string> Listing(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    names.push_back(fs::relative(entry.path(), dir).string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(NumberFormatTest, EveryDoubleRoundTrips) {
+  std::mt19937_64 random(42);
+  std::vector<double> values = {0.0,       -0.0,
+                                0.1,       0.4,
+                                1.0 / 3.0, 1e-300,
+                                5e-324,    1.7976931348623157e308,
+                                -2.5e-8,   123456789012345678.0};
+  for (int i = 0; i < 20000; ++i) {
+    uint64_t bits = random();
+    double value;
+    std::memcpy(&value, &bits, sizeof(value));
+    if (std::isfinite(value)) values.push_back(value);
+  }
+  std::uniform_real_distribution<double> uniform(-10.0, 10.0);
+  for (int i = 0; i < 20000; ++i) values.push_back(uniform(random));
+  for (double value : values) {
+    const std::string text = FormatDouble(value);
+    double back = 0.0;
+    ASSERT_TRUE(ParseDouble(text, &back)) << text;
+    EXPECT_EQ(std::memcmp(&back, &value, sizeof(double)), 0) << text;
+  }
+  EXPECT_EQ(FormatDouble(80.0), "80");
+  EXPECT_EQ(FormatDouble(0.4), "0.4");
+  EXPECT_EQ(FormatDouble(1e-8), "1e-08");
+  EXPECT_EQ(FormatDouble(-0.0), "-0");
+  EXPECT_EQ(FormatDouble(std::nan("")), "nan");
+  EXPECT_EQ(FormatDouble(-HUGE_VAL), "-inf");
+}
+
+TEST(AtomicWriteTest, WritesReplacesAndLeavesNoTemporary) {
+  const std::string dir = FreshDir("atomic");
+  const std::string path = dir + "/file.csv";
+  WriteFileAtomically(path, "first\n");
+  EXPECT_EQ(ReadWholeFile(path), "first\n");
+  const std::string big(1 << 20, 'x');
+  WriteFileAtomically(path, big);
+  EXPECT_EQ(ReadWholeFile(path), big);
+  EXPECT_EQ(Listing(dir), (std::vector<std::string>{"file.csv"}));
+}
+
+TEST(AtomicWriteTest, FailureThrowsAndKeepsTheOldState) {
+  const std::string dir = FreshDir("atomic_failure");
+  WriteFileAtomically(dir + "/plain", "a file\n");
+  // A folder in the way of the rename: the write fails, the folder stays,
+  // no temporary is left.
+  fs::create_directories(dir + "/target");
+  EXPECT_THROW(WriteFileAtomically(dir + "/target", "data"), IoError);
+  EXPECT_TRUE(fs::is_directory(dir + "/target"));
+  // A parent that is a regular file.
+  try {
+    WriteFileAtomically(dir + "/plain/child", "data");
+    FAIL() << "no error";
+  } catch (const IoError& error) {
+    EXPECT_NE(std::string(error.what()).find(dir + "/plain/"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_THROW(MakeDirectories(dir + "/plain/sub"), IoError);
+  EXPECT_EQ(ReadWholeFile(dir + "/plain"), "a file\n");
+  EXPECT_EQ(Listing(dir), (std::vector<std::string>{"plain", "target"}));
+}
+
+TEST(AtomicWriteTest, PrepareRemovesTemporariesOfAKilledRun) {
+  const std::string dir = FreshDir("stale");
+  fs::create_directories(dir + "/cases/A");
+  std::ofstream(dir + "/cases/A/.trajectory.csv.tmp.123.0") << "partial";
+  std::ofstream(dir + "/.summary.csv.tmp.9.1") << "partial";
+  std::ofstream(dir + "/cases/A/nodes.csv") << "t\n";
+  RunFolder(dir).Prepare();
+  EXPECT_EQ(Listing(dir), (std::vector<std::string>{"cases", "cases/A",
+                                                    "cases/A/nodes.csv"}));
+}
+
+TEST(JsonWriterTest, OutputIsValidJsonThatReadsBack) {
+  JsonWriter json;
+  json.BeginObject();
+  json.Field("text",
+             std::string("quote \" backslash \\ newline \n tab \t \x01"));
+  json.Field("number", 0.1);
+  json.Field("nan", std::nan(""));
+  json.Field("integer", 42);
+  json.Field("flag", true);
+  json.Key("empty_object");
+  json.BeginObject();
+  json.EndObject();
+  json.Key("empty_array");
+  json.BeginArray();
+  json.EndArray();
+  json.Key("numbers");
+  json.NumberArray({1.5, -2.0, std::nan("")});
+  json.Key("nested");
+  json.Raw("{\n  \"a\": 1\n}\n");
+  json.EndObject();
+  const YAML::Node root = YAML::Load(json.str());
+  EXPECT_EQ(root["text"].as<std::string>(),
+            "quote \" backslash \\ newline \n tab \t \x01");
+  EXPECT_EQ(root["number"].as<double>(), 0.1);
+  EXPECT_TRUE(root["nan"].IsNull());
+  EXPECT_EQ(root["integer"].as<int>(), 42);
+  EXPECT_TRUE(root["flag"].as<bool>());
+  EXPECT_TRUE(root["empty_object"].IsMap());
+  EXPECT_EQ(root["empty_array"].size(), 0u);
+  EXPECT_EQ(root["numbers"].size(), 3u);
+  EXPECT_TRUE(root["numbers"][2].IsNull());
+  EXPECT_EQ(root["nested"]["a"].as<int>(), 1);
+}
+
+// A result as SolveWalkingStep fills it, with awkward numbers.
+WalkingStepResult MakeResult(const StudyCase& c, unsigned seed, bool success) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  WalkingStepResult r;
+  r.termination_type =
+      success ? TerminationType::kConverged : TerminationType::kIterationLimit;
+  r.message = success ? "KKT point" : "iteration limit \"3000\" reached";
+  r.total_mass = c.options.model.total_mass();
+  r.sl_lower = c.options.task.min_speed * c.options.task.period;
+  r.sl = r.sl_lower + u(random) / 3.0;
+  r.speed = r.sl / c.options.task.period;
+  r.contact_time = success ? 0.8 * c.options.task.period : std::nan("");
+  r.contact_time_percent = success ? 80.0 : std::nan("");
+  r.f0 = u(random) * 1e-3;
+  r.cot = u(random);
+  r.max_violation = 1e-9 * u(random);
+  r.violations = {{"dynamics", 1e-10 * u(random)}, {"friction_cone", 0.0}};
+  for (int s = 0; s < c.options.continuation.stages; ++s) {
+    ContinuationStage stage;
+    stage.contact_sharpness = 1e3 * (s + 1);
+    stage.sliding_sharpness = 20.0 * (s + 1);
+    stage.summary.backend = "sqp";
+    stage.summary.termination_type = r.termination_type;
+    stage.summary.num_iterations = 10 + s;
+    for (int k = 0; k < 4; ++k) {
+      stage.summary.x.push_back(u(random) - 0.5);
+      stage.summary.constraint_multipliers.push_back(u(random) * 1e5);
+      stage.summary.bound_multipliers.push_back(-u(random));
+      IterationSummary it;
+      it.iteration = k;
+      it.objective = u(random);
+      it.note = k == 2 ? "soc" : "";
+      stage.summary.iterations.push_back(it);
+    }
+    r.stages.push_back(stage);
+  }
+  r.x = r.stages.back().summary.x;
+  const int n = c.options.model.num_coordinates();
+  for (int i = 0; i < c.options.task.num_nodes; ++i) {
+    TrajectorySample sample;
+    sample.t = c.options.task.period * i / (c.options.task.num_nodes - 1);
+    for (int j = 0; j < n; ++j) {
+      sample.q.push_back(u(random));
+      sample.qd.push_back(u(random));
+      sample.qdd.push_back(u(random));
+      sample.tau.push_back(u(random));
+    }
+    sample.lambda_y = u(random) * 100.0;
+    r.nodes.push_back(sample);
+  }
+  r.trajectory = r.nodes;
+  r.solve_seconds = u(random);
+  return r;
+}
+
+Study FiveCaseStudy() {
+  return LoadStudyFromString(
+      "name: five\nwarm_start: true\ntask: {num_nodes: 5}\nsweep:\n  zip:\n"
+      "    task.period: [0.4, 0.45, 0.5, 0.55, 0.6]\n",
+      "five.yaml", {});
+}
+
+TEST(RunFolderTest, SolutionJsonRoundTripsExactly) {
+  const Study study = FiveCaseStudy();
+  const std::string dir = FreshDir("round_trip");
+  RunFolder folder(dir);
+  folder.Prepare();
+  for (int i = 0; i < 2; ++i) {
+    const StudyCase& c = study.cases[i];
+    const WalkingStepResult result = MakeResult(c, 7 + i, i == 0);
+    folder.WriteCase(study, i, result, "iter objective\n");
+    StoredCase stored;
+    std::string error;
+    ASSERT_TRUE(folder.ReadCase(c.id, &stored, &error)) << error;
+    EXPECT_EQ(SummaryCsv({stored.row}),
+              SummaryCsv({MakeSummaryRow(c, result)}));
+    EXPECT_EQ(SummaryJson("s", {stored.row}),
+              SummaryJson("s", {MakeSummaryRow(c, result)}));
+    EXPECT_EQ(stored.row.success, i == 0);
+    EXPECT_EQ(stored.fingerprint, CaseFingerprint(study, i));
+    EXPECT_EQ(stored.warm_start.x, result.x);
+    EXPECT_EQ(stored.warm_start.constraint_multipliers,
+              result.stages.back().summary.constraint_multipliers);
+    EXPECT_EQ(stored.warm_start.bound_multipliers,
+              result.stages.back().summary.bound_multipliers);
+    if (i == 1) {
+      EXPECT_TRUE(std::isnan(stored.row.tc));
+    }
+  }
+  EXPECT_EQ(
+      Listing(dir + "/cases/case-000"),
+      (std::vector<std::string>{"config.yaml", "nodes.csv", "solution.json",
+                                "solver.log", "trajectory.csv"}));
+  EXPECT_EQ(ReadWholeFile(dir + "/cases/case-000/solver.log"),
+            "iter objective\n");
+  std::string error;
+  StoredCase stored;
+  EXPECT_FALSE(folder.ReadCase("case-004", &stored, &error));
+}
+
+TEST(RunFolderTest, SolutionJsonHoldsEveryResultField) {
+  const Study study = FiveCaseStudy();
+  const std::string dir = FreshDir("fields");
+  RunFolder folder(dir);
+  const WalkingStepResult result = MakeResult(study.cases[1], 3, true);
+  folder.WriteCase(study, 1, result, "");
+  const YAML::Node root = YAML::LoadFile(folder.SolutionPath("case-001"));
+  for (const char* key : {"termination_type",
+                          "message",
+                          "total_mass",
+                          "sl",
+                          "sl_lower",
+                          "speed",
+                          "contact_time",
+                          "contact_time_percent",
+                          "f0",
+                          "cot",
+                          "max_violation",
+                          "violations",
+                          "stages",
+                          "x",
+                          "solve_seconds",
+                          "config",
+                          "summary",
+                          "warm_start_from",
+                          "fingerprint",
+                          "nodes",
+                          "trajectory"}) {
+    EXPECT_TRUE(root[key].IsDefined()) << key;
+  }
+  EXPECT_EQ(root["message"].as<std::string>(), result.message);
+  EXPECT_EQ(root["total_mass"].as<double>(), 20.0);
+  EXPECT_EQ(root["warm_start_from"].as<std::string>(), "case-000");
+  EXPECT_EQ(root["violations"]["dynamics"].as<double>(),
+            result.violations[0].max_violation);
+  ASSERT_EQ(root["stages"].size(), result.stages.size());
+  const YAML::Node last = root["stages"][result.stages.size() - 1];
+  EXPECT_EQ(last["contact_sharpness"].as<double>(),
+            result.stages.back().contact_sharpness);
+  EXPECT_EQ(last["summary"]["iterations"].size(), 4u);
+  EXPECT_EQ(last["summary"]["iterations"][2]["note"].as<std::string>(), "soc");
+  EXPECT_EQ(root["config"]["task"]["period"].as<double>(), 0.45);
+  EXPECT_EQ(root["config"]["model"]["links"].size(), 4u);
+  // The resolved config next to it reloads to the same case.
+  const Study again =
+      LoadStudy(folder.CaseDir("case-001") + "/config.yaml", {});
+  EXPECT_EQ(CaseConfigJson(again.cases[0]), CaseConfigJson(study.cases[1]));
+}
+
+TEST(TrajectoryCsvTest, ColumnsAreNamedAfterTheModel) {
+  const std::vector<std::string> columns =
+      TrajectoryColumns(PlanarModel::SeedBiped());
+  std::string header;
+  for (const std::string& c : columns)
+    header += (header.empty() ? "" : ",") + c;
+  EXPECT_EQ(header,
+            "t,q_x0,q_y0,q_rot0,q_right_shank,q_right_thigh,q_left_thigh,"
+            "q_left_shank,qd_x0,qd_y0,qd_rot0,qd_right_shank,qd_right_thigh,"
+            "qd_left_thigh,qd_left_shank,qdd_x0,qdd_y0,qdd_rot0,"
+            "qdd_right_shank,qdd_right_thigh,qdd_left_thigh,qdd_left_shank,"
+            "tau_x0,tau_y0,tau_rot0,tau_right_shank,tau_right_thigh,"
+            "tau_left_thigh,tau_left_shank,lambda_x,lambda_y,foot_x,foot_y,"
+            "foot_xd,foot_yd,clearance,com_x,com_y");
+  const Study study = FiveCaseStudy();
+  const WalkingStepResult result = MakeResult(study.cases[0], 1, true);
+  const std::string csv =
+      TrajectoryCsv(study.cases[0].options.model, result.nodes);
+  std::istringstream in(csv);
+  std::string line;
+  int rows = -1;
+  while (std::getline(in, line)) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','),
+              static_cast<long>(columns.size()) - 1);
+    if (rows == 2) {
+      double q0 = 0.0;
+      const size_t first = line.find(',');
+      ASSERT_TRUE(ParseDouble(
+          line.substr(first + 1, line.find(',', first + 1) - first - 1), &q0));
+      EXPECT_EQ(q0, result.nodes[1].q[0]);
+    }
+  }
+  EXPECT_EQ(rows, 5);
+}
+
+TEST(SummaryTest, CsvHasTheDocumentedColumns) {
+  EXPECT_EQ(SummaryCsv({}),
+            "case,period,sl_guess,sl_lower,sl,speed,tc,tc_percent,f0,cot,"
+            "status,iterations,solve_seconds,max_violation\n");
+}
+
+// Writes the cases `indices` of `study` into `dir` as one run would.
+std::vector<SummaryRow> WriteRun(const Study& study, const std::string& dir,
+                                 const Shard& shard) {
+  RunFolder folder(dir);
+  folder.Prepare();
+  const std::vector<int> indices = ShardCaseIndices(study, shard);
+  folder.WriteManifest(study, shard, indices);
+  std::vector<SummaryRow> rows;
+  for (int i : indices) {
+    const WalkingStepResult result =
+        MakeResult(study.cases[i], 100 + i, i != 3);
+    folder.WriteCase(study, i, result, "log of " + study.cases[i].id + "\n");
+    rows.push_back(MakeSummaryRow(study.cases[i], result));
+  }
+  folder.WriteSummaries(study.name, rows);
+  return rows;
+}
+
+TEST(MergeTest, ShardsMergeToTheSingleRun) {
+  const Study study = LoadStudyFromString(
+      "name: m\ntask: {num_nodes: 4}\nsweep:\n  grid:\n    task.period: [0.4, "
+      "0.5, 0.6]\n    contact.mu_static: [0.7, 0.9]\n",
+      "m.yaml", {});
+  const std::string base = FreshDir("merge");
+  WriteRun(study, base + "/single", {1, 1});
+  std::vector<std::string> shards;
+  for (int k = 1; k <= 3; ++k) {
+    shards.push_back(base + "/shard" + std::to_string(k));
+    WriteRun(study, shards.back(), {k, 3});
+  }
+  const std::vector<SummaryRow> rows = MergeRuns(shards, base + "/merged");
+  EXPECT_EQ(rows.size(), 6u);
+  for (const char* file :
+       {"summary.csv", "summary.md", "summary.json", "study.json",
+        "cases/case-004/solution.json", "cases/case-004/trajectory.csv",
+        "cases/case-004/solver.log"}) {
+    EXPECT_EQ(ReadWholeFile(base + "/merged/" + file),
+              ReadWholeFile(base + "/single/" + file))
+        << file;
+  }
+  EXPECT_EQ(Listing(base + "/merged"), Listing(base + "/single"));
+}
+
+TEST(MergeTest, RefusesIncompleteOrForeignFolders) {
+  const Study study = LoadStudyFromString(
+      "name: five\nsweep:\n  grid:\n    task.period: [0.4, 0.5, 0.6]\n",
+      "five.yaml", {});
+  const std::string base = FreshDir("merge_bad");
+  WriteRun(study, base + "/a", {1, 2});
+  try {
+    MergeRuns({base + "/a"}, base + "/out");
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.problem(), "incomplete merge");
+  }
+  EXPECT_FALSE(fs::exists(base + "/out"));
+  const Study other = LoadStudyFromString("name: other\n", "o.yaml", {});
+  WriteRun(other, base + "/b", {1, 1});
+  try {
+    MergeRuns({base + "/a", base + "/b"}, base + "/out");
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.problem(), "runs of different studies");
+  }
+  EXPECT_THROW(MergeRuns({base + "/nothing"}, base + "/out"), ConfigError);
+}
+
+}  // namespace
+}  // namespace walkopt

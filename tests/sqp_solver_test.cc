@@ -1,0 +1,582 @@
+// The SQP solver on the shared Hock-Schittkowski table (known optima from
+// the literature) and on the degenerate, infeasible, NaN and unbounded
+// cases of issue 4.
+#include "walkopt/sqp_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "hock_schittkowski.h"
+#include "walkopt/autodiff_nlp.h"
+
+namespace walkopt {
+namespace {
+
+SqpSolver::Options OptionsWith(HessianApproximation hessian) {
+  SqpSolver::Options options;
+  options.hessian = hessian;
+  options.max_iterations = 500;
+  return options;
+}
+
+void ExpectOptimum(const hs::TestProblem& problem,
+                   const SolverSummary& summary) {
+  // Iteration and factorization counts in the XML report, for comparisons.
+  ::testing::Test::RecordProperty("iterations", summary.num_iterations);
+  ::testing::Test::RecordProperty("factorizations", summary.num_factorizations);
+  ASSERT_TRUE(IsSuccess(summary.termination_type))
+      << TerminationTypeToString(summary.termination_type) << ": "
+      << summary.message;
+  ASSERT_EQ(summary.x.size(), problem.x_star.size());
+  for (size_t j = 0; j < problem.x_star.size(); ++j) {
+    EXPECT_NEAR(summary.x[j], problem.x_star[j],
+                1e-6 * (1.0 + std::abs(problem.x_star[j])))
+        << "x[" << j << "]";
+  }
+  EXPECT_NEAR(summary.objective, problem.f_star,
+              1e-6 * (1.0 + std::abs(problem.f_star)));
+  EXPECT_LE(summary.max_constraint_violation, 1e-6);
+}
+
+class SqpOnTable : public ::testing::TestWithParam<hs::TestProblem> {};
+
+TEST_P(SqpOnTable, ExactHessianReachesTheKnownOptimum) {
+  const hs::TestProblem& problem = GetParam();
+  auto nlp = problem.make();
+  std::ostringstream log;
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  options.log = &log;
+  SolverSummary summary;
+  SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
+  SCOPED_TRACE(log.str());
+  ExpectOptimum(problem, summary);
+}
+
+TEST_P(SqpOnTable, QuasiNewtonReachesTheKnownOptimum) {
+  const hs::TestProblem& problem = GetParam();
+  if (!problem.quasi_newton) return;
+  auto nlp = problem.make();
+  std::ostringstream log;
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kQuasiNewton);
+  options.log = &log;
+  SolverSummary summary;
+  SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
+  SCOPED_TRACE(log.str());
+  ExpectOptimum(problem, summary);
+}
+
+SolverSummary SolveNamed(const std::string& name, SqpSolver::Options options,
+                         const WarmStart& start = WarmStart()) {
+  auto nlp = hs::ProblemNamed(name).make();
+  // SQP_TEST_VERBOSE=1 prints the iteration logs when debugging a failure.
+  if (std::getenv("SQP_TEST_VERBOSE") != nullptr) options.verbose = true;
+  SolverSummary summary;
+  SqpSolver(options).Solve(nlp.get(), start, &summary);
+  return summary;
+}
+
+std::string Describe(const SolverSummary& summary) {
+  return std::string(TerminationTypeToString(summary.termination_type)) + ": " +
+         summary.message;
+}
+
+TEST(SqpSolver, Hs013ConvergesOrFailsCleanly) {
+  // No constraint qualification at x*: the known point or a reported
+  // failure, within the iteration limit (never a hang).
+  for (HessianApproximation h :
+       {HessianApproximation::kExact, HessianApproximation::kQuasiNewton}) {
+    SqpSolver::Options options = OptionsWith(h);
+    const SolverSummary summary = SolveNamed("hs013", options);
+    EXPECT_LE(summary.num_iterations, options.max_iterations);
+    if (IsSuccess(summary.termination_type)) {
+      // At the cusp (1 - x1)^3 >= x2 a violation v allows x1 - 1 up to
+      // v^(1/3): the distance to x* follows from the reached violation.
+      EXPECT_LE(summary.max_constraint_violation,
+                options.acceptable_constraint_tolerance);
+      const double reach =
+          2.0 * std::cbrt(summary.max_constraint_violation) + 1e-6;
+      EXPECT_NEAR(summary.x[0], 1.0, reach);
+      EXPECT_NEAR(summary.x[1], 0.0, reach);
+      EXPECT_NEAR(summary.objective, 1.0, 3.0 * reach);
+    } else {
+      EXPECT_FALSE(summary.message.empty());
+      EXPECT_NE(summary.termination_type, TerminationType::kInvalidInput);
+    }
+  }
+}
+
+TEST(SqpSolver, InfeasibleProblemIsReportedLocallyInfeasible) {
+  for (HessianApproximation h :
+       {HessianApproximation::kExact, HessianApproximation::kQuasiNewton}) {
+    const SolverSummary summary = SolveNamed("infeasible", OptionsWith(h));
+    EXPECT_EQ(summary.termination_type, TerminationType::kLocallyInfeasible)
+        << Describe(summary);
+    const hs::TestProblem& problem = hs::ProblemNamed("infeasible");
+    ASSERT_EQ(summary.x.size(), 2u);
+    EXPECT_NEAR(summary.x[0], problem.x_star[0], 1e-4);
+    EXPECT_NEAR(summary.x[1], problem.x_star[1], 1e-4);
+    EXPECT_GT(summary.max_constraint_violation, 0.1);
+  }
+}
+
+TEST(SqpSolver, UnboundedProblemIsReportedDiverging) {
+  const SolverSummary summary =
+      SolveNamed("unbounded", OptionsWith(HessianApproximation::kExact));
+  EXPECT_EQ(summary.termination_type, TerminationType::kDiverging)
+      << Describe(summary);
+}
+
+TEST(SqpSolver, NanAtTrialPointsIsBacktracked) {
+  const SolverSummary summary =
+      SolveNamed("nan_objective", OptionsWith(HessianApproximation::kExact));
+  ASSERT_TRUE(IsSuccess(summary.termination_type)) << Describe(summary);
+  EXPECT_NEAR(summary.x[0], 1.0, 1e-6);
+  EXPECT_NEAR(summary.x[1], 1.0, 1e-6);
+  bool backtracked = false;
+  for (const IterationSummary& it : summary.iterations) {
+    backtracked = backtracked || it.line_search_trials > 1;
+  }
+  EXPECT_TRUE(backtracked);
+}
+
+TEST(SqpSolver, NanAtTheStartIsAnEvaluationError) {
+  WarmStart start;
+  start.x = {-1.0, 0.0};  // the objective cannot be evaluated at x1 <= 0
+  const SolverSummary summary = SolveNamed(
+      "nan_objective", OptionsWith(HessianApproximation::kExact), start);
+  EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
+      << Describe(summary);
+  EXPECT_EQ(summary.num_iterations, 0);
+}
+
+TEST(SqpSolver, IterationLimitIsReported) {
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  options.max_iterations = 2;
+  const SolverSummary summary = SolveNamed("hs071", options);
+  EXPECT_EQ(summary.termination_type, TerminationType::kIterationLimit);
+  EXPECT_EQ(summary.num_iterations, 2);
+  EXPECT_EQ(summary.iterations.size(), 3u);  // iterates 0, 1, 2
+}
+
+TEST(SqpSolver, TimeLimitIsReported) {
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  options.max_seconds = 1e-12;
+  const SolverSummary summary = SolveNamed("hs100", options);
+  EXPECT_EQ(summary.termination_type, TerminationType::kTimeLimit)
+      << Describe(summary);
+}
+
+TEST(SqpSolver, RerunGivesBitwiseTheSameIterates) {
+  for (const char* name : {"hs071", "hs100", "complementarity"}) {
+    const SolverSummary a =
+        SolveNamed(name, OptionsWith(HessianApproximation::kExact));
+    const SolverSummary b =
+        SolveNamed(name, OptionsWith(HessianApproximation::kExact));
+    ASSERT_EQ(a.iterations.size(), b.iterations.size()) << name;
+    for (size_t k = 0; k < a.iterations.size(); ++k) {
+      EXPECT_EQ(a.iterations[k].objective, b.iterations[k].objective);
+      EXPECT_EQ(a.iterations[k].step_norm, b.iterations[k].step_norm);
+      EXPECT_EQ(a.iterations[k].dual_infeasibility,
+                b.iterations[k].dual_infeasibility);
+    }
+    EXPECT_EQ(a.x, b.x) << name;
+    EXPECT_EQ(a.constraint_multipliers, b.constraint_multipliers) << name;
+  }
+}
+
+TEST(SqpSolver, WarmStartFromTheSolutionConvergesAtOnce) {
+  for (const char* name : {"hs071", "hs035", "hs040", "hs100"}) {
+    const SqpSolver::Options options =
+        OptionsWith(HessianApproximation::kExact);
+    const SolverSummary cold = SolveNamed(name, options);
+    ASSERT_TRUE(IsSuccess(cold.termination_type)) << name;
+    WarmStart start;
+    start.x = cold.x;
+    start.constraint_multipliers = cold.constraint_multipliers;
+    start.bound_multipliers = cold.bound_multipliers;
+    const SolverSummary warm = SolveNamed(name, options, start);
+    ASSERT_TRUE(IsSuccess(warm.termination_type)) << name;
+    EXPECT_LE(warm.num_iterations, 1) << name;
+    EXPECT_LT(warm.num_iterations, cold.num_iterations) << name;
+  }
+}
+
+TEST(SqpSolver, WarmStartNearTheSolutionUsesTheGivenActiveSet) {
+  // Multipliers predict the active set (x1 at its lower bound, the product
+  // constraint at its lower bound): the first QP is the one-factorization
+  // equality QP, and the solve converges quickly.
+  const SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  const SolverSummary cold = SolveNamed("hs071", options);
+  ASSERT_TRUE(IsSuccess(cold.termination_type));
+  WarmStart start;
+  start.x = cold.x;
+  for (double& v : start.x) v += 1e-3;
+  start.constraint_multipliers = cold.constraint_multipliers;
+  start.bound_multipliers = cold.bound_multipliers;
+  const SolverSummary warm = SolveNamed("hs071", options, start);
+  ASSERT_TRUE(IsSuccess(warm.termination_type)) << Describe(warm);
+  ASSERT_GE(warm.iterations.size(), 2u);
+  EXPECT_EQ(warm.iterations[1].factorizations, 1);
+  EXPECT_LE(warm.num_iterations, 5);
+  for (size_t j = 0; j < cold.x.size(); ++j) {
+    EXPECT_NEAR(warm.x[j], cold.x[j], 1e-8);
+  }
+}
+
+TEST(SqpSolver, SummaryIsFilled) {
+  std::ostringstream log;
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  options.log = &log;
+  const SolverSummary s = SolveNamed("hs071", options);
+  ASSERT_TRUE(IsSuccess(s.termination_type));
+  EXPECT_EQ(s.backend, "sqp");
+  EXPECT_EQ(s.constraint_multipliers.size(), 2u);
+  EXPECT_EQ(s.bound_multipliers.size(), 4u);
+  EXPECT_GT(s.num_factorizations, 0);
+  EXPECT_GT(s.num_objective_evaluations, s.num_iterations);
+  EXPECT_GT(s.num_hessian_evaluations, 0);
+  EXPECT_EQ(static_cast<int>(s.iterations.size()), s.num_iterations + 1);
+  EXPECT_NEAR(s.total_seconds,
+              s.evaluation_seconds + s.linear_solver_seconds + s.other_seconds,
+              1e-9 + 1e-9 * s.total_seconds);
+  // HS071's published multipliers (IPOPT's tutorial output): the product
+  // constraint is active with y = -0.55229366, the norm with 0.16146856.
+  EXPECT_NEAR(s.constraint_multipliers[0], -0.55229366, 1e-6);
+  EXPECT_NEAR(s.constraint_multipliers[1], 0.16146856, 1e-6);
+  EXPECT_NEAR(s.bound_multipliers[0], 1.08787121, 1e-6);  // x1 at its lower
+  EXPECT_LE(s.stationarity, options.tolerance);
+  EXPECT_NE(log.str().find("inf_pr"), std::string::npos);
+  EXPECT_NE(log.str().find("EXIT: converged"), std::string::npos);
+}
+
+TEST(SqpSolver, InvalidOptionsAreReported) {
+  SqpSolver::Options options;
+  options.tolerance = -1.0;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_FALSE(error.empty());
+  const SolverSummary summary = SolveNamed("hs071", options);
+  EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput);
+  EXPECT_TRUE(SqpSolver::Options().IsValid(&error));
+}
+
+TEST(SqpSolver, WrongWarmStartSizeIsInvalidInput) {
+  WarmStart start;
+  start.x = {1.0, 2.0};
+  const SolverSummary summary =
+      SolveNamed("hs071", OptionsWith(HessianApproximation::kExact), start);
+  EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput);
+}
+
+// An NLP seen through a change of units: f times f_scale, constraint i
+// times c_scale[i] (positive), optionally one variable fixed (x_l = x_u)
+// and the Hessian hidden. The optimum in x is the same; the multipliers
+// scale as y_i f_scale / c_scale[i].
+class TransformedNlp : public Nlp {
+ public:
+  TransformedNlp(Nlp* base, double f_scale, std::vector<double> c_scale)
+      : base_(base), f_scale_(f_scale), c_scale_(std::move(c_scale)) {
+    rows_.resize(base->num_jacobian_nonzeros());
+    cols_.resize(rows_.size());
+    base->GetJacobianStructure(rows_.data(), cols_.data());
+  }
+  void FixVariable(int j, double value) {
+    fixed_ = j;
+    fixed_value_ = value;
+  }
+  void HideHessian() { hide_hessian_ = true; }
+
+  int num_variables() const override { return base_->num_variables(); }
+  int num_constraints() const override { return base_->num_constraints(); }
+  void GetBounds(double* xl, double* xu, double* cl,
+                 double* cu) const override {
+    base_->GetBounds(xl, xu, cl, cu);
+    for (int i = 0; i < num_constraints(); ++i) {
+      cl[i] *= c_scale_[i];
+      cu[i] *= c_scale_[i];
+    }
+    if (fixed_ >= 0) xl[fixed_] = xu[fixed_] = fixed_value_;
+  }
+  void GetStartingPoint(double* x) const override {
+    base_->GetStartingPoint(x);
+  }
+  bool EvalObjective(const double* x, double* f) override {
+    if (!base_->EvalObjective(x, f)) return false;
+    *f *= f_scale_;
+    return true;
+  }
+  bool EvalGradient(const double* x, double* g) override {
+    if (!base_->EvalGradient(x, g)) return false;
+    for (int j = 0; j < num_variables(); ++j) g[j] *= f_scale_;
+    return true;
+  }
+  bool EvalConstraints(const double* x, double* c) override {
+    if (!base_->EvalConstraints(x, c)) return false;
+    for (int i = 0; i < num_constraints(); ++i) c[i] *= c_scale_[i];
+    return true;
+  }
+  int num_jacobian_nonzeros() const override {
+    return static_cast<int>(rows_.size());
+  }
+  void GetJacobianStructure(int* rows, int* cols) const override {
+    base_->GetJacobianStructure(rows, cols);
+  }
+  bool EvalJacobian(const double* x, double* values) override {
+    if (!base_->EvalJacobian(x, values)) return false;
+    for (size_t k = 0; k < rows_.size(); ++k) values[k] *= c_scale_[rows_[k]];
+    return true;
+  }
+  bool has_hessian() const override {
+    return !hide_hessian_ && base_->has_hessian();
+  }
+  int num_hessian_nonzeros() const override {
+    return base_->num_hessian_nonzeros();
+  }
+  void GetHessianStructure(int* rows, int* cols) const override {
+    base_->GetHessianStructure(rows, cols);
+  }
+  bool EvalHessian(const double* x, double sigma, const double* y,
+                   double* values) override {
+    std::vector<double> scaled(y, y + num_constraints());
+    for (int i = 0; i < num_constraints(); ++i) scaled[i] *= c_scale_[i];
+    return base_->EvalHessian(x, sigma * f_scale_, scaled.data(), values);
+  }
+
+ private:
+  Nlp* base_;
+  double f_scale_;
+  std::vector<double> c_scale_;
+  std::vector<int> rows_, cols_;
+  int fixed_ = -1;
+  double fixed_value_ = 0.0;
+  bool hide_hessian_ = false;
+};
+
+TEST(SqpSolver, BadlyScaledProblemConvergesAndReportsUnscaledMultipliers) {
+  const hs::TestProblem& problem = hs::ProblemNamed("hs071");
+  const SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  auto reference_nlp = problem.make();
+  SolverSummary reference;
+  SqpSolver(options).Solve(reference_nlp.get(), WarmStart(), &reference);
+  ASSERT_TRUE(IsSuccess(reference.termination_type));
+
+  auto base = problem.make();
+  TransformedNlp nlp(base.get(), 1e4, {1e3, 1e-2});
+  SolverSummary summary;
+  SqpSolver(options).Solve(&nlp, WarmStart(), &summary);
+  ASSERT_TRUE(IsSuccess(summary.termination_type)) << Describe(summary);
+  for (size_t j = 0; j < problem.x_star.size(); ++j) {
+    EXPECT_NEAR(summary.x[j], problem.x_star[j],
+                1e-6 * (1 + problem.x_star[j]));
+  }
+  EXPECT_NEAR(summary.objective, 1e4 * problem.f_star, 1e-6 * 1e4 * 17.0);
+  EXPECT_NEAR(summary.constraint_multipliers[0],
+              reference.constraint_multipliers[0] * 1e4 / 1e3, 1e-5);
+  EXPECT_NEAR(summary.constraint_multipliers[1],
+              reference.constraint_multipliers[1] * 1e4 / 1e-2, 1e-1);
+  EXPECT_NEAR(summary.bound_multipliers[0],
+              reference.bound_multipliers[0] * 1e4, 1e-2);
+  // The unscaled stationarity is that of the problem as given.
+  EXPECT_LE(summary.unscaled_stationarity, 1e-8 * 1e4 * 100.0);
+}
+
+TEST(SqpSolver, FixedVariableStaysFixed) {
+  // HS071 with x4 fixed at its optimal value: the same optimum.
+  const hs::TestProblem& problem = hs::ProblemNamed("hs071");
+  auto base = problem.make();
+  TransformedNlp nlp(base.get(), 1.0, {1.0, 1.0});
+  nlp.FixVariable(3, problem.x_star[3]);
+  SolverSummary summary;
+  SqpSolver(OptionsWith(HessianApproximation::kExact))
+      .Solve(&nlp, WarmStart(), &summary);
+  ASSERT_TRUE(IsSuccess(summary.termination_type)) << Describe(summary);
+  EXPECT_EQ(summary.x[3], problem.x_star[3]);
+  for (size_t j = 0; j < problem.x_star.size(); ++j) {
+    EXPECT_NEAR(summary.x[j], problem.x_star[j],
+                1e-6 * (1 + problem.x_star[j]));
+  }
+}
+
+TEST(SqpSolver, NlpWithoutHessianUsesQuasiNewton) {
+  const hs::TestProblem& problem = hs::ProblemNamed("hs100");
+  auto base = problem.make();
+  TransformedNlp nlp(base.get(), 1.0, std::vector<double>(4, 1.0));
+  nlp.HideHessian();
+  std::ostringstream log;
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  options.log = &log;
+  SolverSummary summary;
+  SqpSolver(options).Solve(&nlp, WarmStart(), &summary);
+  ExpectOptimum(problem, summary);
+  EXPECT_EQ(summary.num_hessian_evaluations, 0);
+  EXPECT_NE(log.str().find("damped BFGS"), std::string::npos);
+}
+
+TEST(SqpSolver, LogReprintsTheHeaderEveryTenIterations) {
+  std::ostringstream log;
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kQuasiNewton);
+  options.log = &log;
+  const SolverSummary summary = SolveNamed("hs100", options);
+  ASSERT_GT(summary.iterations.size(), 20u);
+  size_t headers = 0;
+  for (size_t at = log.str().find("iter    objective"); at != std::string::npos;
+       at = log.str().find("iter    objective", at + 1)) {
+    ++headers;
+  }
+  EXPECT_EQ(headers, (summary.iterations.size() + 9) / 10);
+}
+
+template <class Pointer>
+using ScalarOf = std::remove_cv_t<std::remove_pointer_t<Pointer>>;
+
+// A large, sparse, degenerate problem shaped like the walking transcription:
+// P independent pairs, each min (x - a)^2 + (y - b)^2 s.t. x + y = 1 stated
+// three times (s - 1 = 0, 2 s - 2 = 0, s^2 - 1 = 0: 3P equality rows of
+// rank P), x, y >= 0 with the bound active in some pairs. Optimum in closed
+// form: x = clamp((1 + a - b) / 2, 0, 1), y = 1 - x.
+struct PairProblem {
+  std::unique_ptr<AutoDiffNlp> nlp;
+  std::vector<double> x_star;
+  double f_star = 0.0;
+};
+
+PairProblem MakePairProblem(int pairs) {
+  PairProblem p;
+  p.nlp = std::make_unique<AutoDiffNlp>();
+  for (int k = 0; k < pairs; ++k) {
+    const double a = 1.5 * std::sin(0.7 * k), b = 0.8 * std::cos(1.3 * k);
+    const int v = p.nlp->AddVariables(2, 0.0, hs::kInf, 2.0);
+    p.nlp->AddObjectiveTerm<2>(
+        [a, b](const auto* x, auto* f) {
+          using T = ScalarOf<decltype(x)>;
+          const T dx = x[0] - Constant<T>(a), dy = x[1] - Constant<T>(b);
+          f[0] = dx * dx + dy * dy;
+          return true;
+        },
+        {v, v + 1});
+    p.nlp->AddConstraintBlock<2, 3>(
+        "pair",
+        [](const auto* x, auto* c) {
+          using T = ScalarOf<decltype(x)>;
+          const T s = x[0] + x[1];
+          c[0] = s - Constant<T>(1.0);
+          c[1] = Constant<T>(2.0) * s - Constant<T>(2.0);
+          c[2] = s * s - Constant<T>(1.0);
+          return true;
+        },
+        {v, v + 1}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0});
+    const double x = std::min(std::max(0.5 * (1.0 + a - b), 0.0), 1.0);
+    p.x_star.push_back(x);
+    p.x_star.push_back(1.0 - x);
+    p.f_star += (x - a) * (x - a) + (1.0 - x - b) * (1.0 - x - b);
+  }
+  p.nlp->Finalize();
+  return p;
+}
+
+TEST(SqpSolver, LargeRankDeficientProblemConvergesWithOneFactorizationLate) {
+  PairProblem p = MakePairProblem(2000);  // 4000 variables, 6000 rows
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  if (std::getenv("SQP_TEST_VERBOSE") != nullptr) options.verbose = true;
+  SolverSummary summary;
+  SqpSolver(options).Solve(p.nlp.get(), WarmStart(), &summary);
+  ASSERT_TRUE(IsSuccess(summary.termination_type)) << Describe(summary);
+  ASSERT_EQ(summary.x.size(), p.x_star.size());
+  double max_error = 0.0;
+  for (size_t j = 0; j < p.x_star.size(); ++j) {
+    max_error = std::max(max_error, std::abs(summary.x[j] - p.x_star[j]));
+  }
+  EXPECT_LE(max_error, 1e-6);
+  EXPECT_NEAR(summary.objective, p.f_star, 1e-6 * (1.0 + p.f_star));
+  // Near convergence the active set has settled: the equality-QP shortcut
+  // solves each QP with one factorization.
+  ASSERT_GE(summary.iterations.size(), 3u);
+  EXPECT_EQ(summary.iterations.back().factorizations, 1);
+}
+
+TEST(SqpSolver, LargeProblemWithQuasiNewtonConverges) {
+  // Beyond dense_bfgs_max_variables: the diagonal damped BFGS model.
+  PairProblem p = MakePairProblem(700);
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kQuasiNewton);
+  if (std::getenv("SQP_TEST_VERBOSE") != nullptr) options.verbose = true;
+  SolverSummary summary;
+  SqpSolver(options).Solve(p.nlp.get(), WarmStart(), &summary);
+  ASSERT_TRUE(IsSuccess(summary.termination_type)) << Describe(summary);
+  double max_error = 0.0;
+  for (size_t j = 0; j < p.x_star.size(); ++j) {
+    max_error = std::max(max_error, std::abs(summary.x[j] - p.x_star[j]));
+  }
+  EXPECT_LE(max_error, 1e-6);
+}
+
+TEST(SqpSolver, ManyComplementarityPairsReachLocalOptima) {
+  // P pairs min (x - a)^2 + (y - b)^2 s.t. x y = 0, x, y >= 0, the shape of
+  // a contact gap times its normal force: an MPCC, no LICQ at any solution.
+  // The local solutions of a pair are (max(a, 0), 0) and (0, max(b, 0)) (or
+  // the origin when both a, b <= 0); the SQP must end at one of them in
+  // every pair.
+  const int pairs = 150;
+  AutoDiffNlp nlp;
+  std::vector<double> a(pairs), b(pairs);
+  for (int k = 0; k < pairs; ++k) {
+    a[k] = 1.2 * std::sin(0.9 * k + 0.3);
+    b[k] = 1.1 * std::cos(0.4 * k);
+    const int v = nlp.AddVariables(2, 0.0, hs::kInf, 0.7);
+    const double ak = a[k], bk = b[k];
+    nlp.AddObjectiveTerm<2>(
+        [ak, bk](const auto* x, auto* f) {
+          using T = ScalarOf<decltype(x)>;
+          const T dx = x[0] - Constant<T>(ak), dy = x[1] - Constant<T>(bk);
+          f[0] = dx * dx + dy * dy;
+          return true;
+        },
+        {v, v + 1});
+    nlp.AddConstraintBlock<2, 1>("complementarity",
+                                 [](const auto* x, auto* c) {
+                                   c[0] = x[0] * x[1];
+                                   return true;
+                                 },
+                                 {v, v + 1}, {0.0}, {0.0});
+  }
+  nlp.Finalize();
+  for (HessianApproximation h :
+       {HessianApproximation::kExact, HessianApproximation::kQuasiNewton}) {
+    SqpSolver::Options options = OptionsWith(h);
+    if (std::getenv("SQP_TEST_VERBOSE") != nullptr) options.verbose = true;
+    SolverSummary summary;
+    SqpSolver(options).Solve(&nlp, WarmStart(), &summary);
+    ASSERT_TRUE(IsSuccess(summary.termination_type)) << Describe(summary);
+    for (int k = 0; k < pairs; ++k) {
+      const double x = summary.x[2 * k], y = summary.x[2 * k + 1];
+      const bool first =
+          std::abs(x - std::max(a[k], 0.0)) < 1e-6 && std::abs(y) < 1e-6;
+      const bool second =
+          std::abs(x) < 1e-6 && std::abs(y - std::max(b[k], 0.0)) < 1e-6;
+      EXPECT_TRUE(first || second) << "pair " << k << ": (" << x << ", " << y
+                                   << "), a = " << a[k] << ", b = " << b[k];
+    }
+  }
+}
+
+// Every problem with a known optimum, but HS013, which may also fail
+// cleanly (its own test above).
+std::vector<hs::TestProblem> ProblemsThatMustConverge() {
+  std::vector<hs::TestProblem> result;
+  for (const hs::TestProblem& problem : hs::OptimumProblems()) {
+    if (problem.name != "hs013") result.push_back(problem);
+  }
+  return result;
+}
+
+INSTANTIATE_TEST_SUITE_P(Hs, SqpOnTable,
+                         ::testing::ValuesIn(ProblemsThatMustConverge()),
+                         hs::TestProblemName());
+
+}  // namespace
+}  // namespace walkopt

@@ -1,0 +1,186 @@
+// The assembled walking-step NLP: Jacobian and Hessian against central
+// finite differences at random points of the full problem, and the
+// sparsity patterns against every nonzero the differences find.
+#include "walkopt/walking_step_problem.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+
+#include "finite_difference.h"
+
+namespace walkopt {
+namespace {
+
+// Richardson-extrapolated central differences with this relative step: the
+// sharp contact terms (f1 with a = 1e5 1/m^2 varies over millimetres, f2
+// with b = 100 s/m over centimetres per second) need a step well below the
+// default eps^(1/5) for the O(h^4) truncation to vanish.
+constexpr double kStep = 3e-5;
+
+struct ProblemCase {
+  const char* name;
+  PlanarModel (*model)();
+  double a, b;  // smoothing of f1 and f2
+  int nodes;
+};
+
+// A point near the initial guess: perturbed control points, random forces
+// and half step, so that every term of every node is exercised.
+Eigen::VectorXd RandomPoint(WalkingStepProblem* problem, std::mt19937* rng) {
+  std::vector<double> guess = problem->InitialGuess();
+  std::uniform_real_distribution<double> angle(-0.05, 0.05);
+  std::uniform_real_distribution<double> force(0.0, 1.0);  // units of M g
+  Eigen::VectorXd x = Eigen::Map<Eigen::VectorXd>(guess.data(), guess.size());
+  for (int j = 0; j < problem->num_joints(); ++j) {
+    for (int k = 0; k < problem->options().task.num_control_points; ++k) {
+      x[problem->control_point_index(j, k)] += angle(*rng);
+    }
+  }
+  for (int h = 1; h < problem->num_nodes(); ++h) {
+    x[problem->lambda_x_index(h)] = 0.3 * force(*rng) - 0.15;
+    x[problem->lambda_y_index(h)] = force(*rng);
+  }
+  x[problem->sl_index()] = 0.3 + 0.1 * angle(*rng);
+  return x;
+}
+
+Eigen::MatrixXd DenseFromTriplets(int rows, int cols, const std::vector<int>& r,
+                                  const std::vector<int>& c,
+                                  const std::vector<double>& v) {
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(rows, cols);
+  for (size_t k = 0; k < v.size(); ++k) dense(r[k], c[k]) += v[k];
+  return dense;
+}
+
+class WalkingStepProblemTest : public ::testing::TestWithParam<ProblemCase> {
+ protected:
+  void SetUp() override {
+    options_.model = GetParam().model();
+    options_.task.num_nodes = GetParam().nodes;
+    problem_ = std::make_unique<WalkingStepProblem>(options_, GetParam().a,
+                                                    GetParam().b);
+  }
+  WalkingStepOptions options_;
+  std::unique_ptr<WalkingStepProblem> problem_;
+};
+
+TEST_P(WalkingStepProblemTest, JacobianMatchesFiniteDifferencesAndPattern) {
+  Nlp& nlp = problem_->nlp();
+  const int n = nlp.num_variables(), m = nlp.num_constraints();
+  const int nnz = nlp.num_jacobian_nonzeros();
+  std::vector<int> rows(nnz), cols(nnz);
+  nlp.GetJacobianStructure(rows.data(), cols.data());
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd x = RandomPoint(problem_.get(), &rng);
+    std::vector<double> values(nnz);
+    ASSERT_TRUE(nlp.EvalJacobian(x.data(), values.data()));
+    const Eigen::MatrixXd jacobian = DenseFromTriplets(m, n, rows, cols, values);
+    auto constraints = [&nlp, m](const Eigen::VectorXd& point) {
+      Eigen::VectorXd c(m);
+      EXPECT_TRUE(nlp.EvalConstraints(point.data(), c.data()));
+      return c;
+    };
+    const Eigen::MatrixXd reference =
+        numdiff::RichardsonDifferenceJacobian(constraints, x, kStep);
+    const double error = numdiff::RowRelativeError(jacobian, reference, 1e-6);
+    RecordProperty("jacobian_relative_error", std::to_string(error));
+    EXPECT_LT(error, 1e-6) << "trial " << trial;
+
+    // Every nonzero the differences see lies in the fixed pattern.
+    Eigen::MatrixXi in_pattern = Eigen::MatrixXi::Zero(m, n);
+    for (int k = 0; k < nnz; ++k) in_pattern(rows[k], cols[k]) = 1;
+    for (int i = 0; i < m; ++i) {
+      const double scale = std::max(1.0, reference.row(i).cwiseAbs().maxCoeff());
+      for (int j = 0; j < n; ++j) {
+        if (!in_pattern(i, j)) {
+          EXPECT_LT(std::abs(reference(i, j)), 1e-7 * scale)
+              << "row " << i << " (" << nlp.constraint_family(i) << ") col "
+              << j << " missing from the pattern";
+        }
+      }
+    }
+  }
+}
+
+TEST_P(WalkingStepProblemTest, HessianMatchesDifferencesOfTheGradient) {
+  Nlp& nlp = problem_->nlp();
+  const int n = nlp.num_variables(), m = nlp.num_constraints();
+  const int nnz = nlp.num_hessian_nonzeros();
+  std::vector<int> rows(nnz), cols(nnz);
+  nlp.GetHessianStructure(rows.data(), cols.data());
+  const int jnz = nlp.num_jacobian_nonzeros();
+  std::vector<int> jrows(jnz), jcols(jnz);
+  nlp.GetJacobianStructure(jrows.data(), jcols.data());
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 2; ++trial) {
+    const Eigen::VectorXd x = RandomPoint(problem_.get(), &rng);
+    Eigen::VectorXd y(m);
+    for (int i = 0; i < m; ++i) y[i] = normal(rng);
+    const double sigma = 0.7;
+    std::vector<double> values(nnz);
+    ASSERT_TRUE(nlp.EvalHessian(x.data(), sigma, y.data(), values.data()));
+    Eigen::MatrixXd lower = DenseFromTriplets(n, n, rows, cols, values);
+    for (int k = 0; k < nnz; ++k) {
+      EXPECT_GE(rows[k], cols[k]) << "the pattern is the lower triangle";
+    }
+    const Eigen::MatrixXd hessian =
+        lower + lower.transpose() -
+        Eigen::MatrixXd(lower.diagonal().asDiagonal());
+
+    // Gradient of the Lagrangian, sigma grad f + J^T y, from exact first
+    // derivatives; its differences are the reference.
+    auto lagrangian_gradient = [&](const Eigen::VectorXd& point) {
+      Eigen::VectorXd g(n);
+      std::vector<double> jv(jnz);
+      EXPECT_TRUE(nlp.EvalGradient(point.data(), g.data()));
+      EXPECT_TRUE(nlp.EvalJacobian(point.data(), jv.data()));
+      g *= sigma;
+      for (int k = 0; k < jnz; ++k) g[jcols[k]] += jv[k] * y[jrows[k]];
+      return g;
+    };
+    const Eigen::MatrixXd reference =
+        numdiff::CentralDifferenceJacobian(lagrangian_gradient, x, 1e-6);
+    const double error = numdiff::RowRelativeError(hessian, reference, 1e-4);
+    RecordProperty("hessian_relative_error", std::to_string(error));
+    EXPECT_LT(error, 1e-5) << "trial " << trial;
+  }
+}
+
+TEST_P(WalkingStepProblemTest, InitialGuessIsSymmetricAndOnTheGround) {
+  const std::vector<double> x = problem_->InitialGuess();
+  const double sl = x[problem_->sl_index()];
+  const TrajectorySample start = problem_->Sample(x, 0.0);
+  const TrajectorySample end = problem_->Sample(x, options_.task.period);
+  EXPECT_NEAR(start.foot_x, -sl, 1e-3);
+  EXPECT_NEAR(start.foot_y, 0.0, 1e-3);
+  EXPECT_NEAR(end.foot_x, sl, 1e-3);
+  EXPECT_NEAR(end.foot_y, 0.0, 1e-3);
+  const TrajectorySample mid = problem_->Sample(x, 0.5 * options_.task.period);
+  EXPECT_GT(mid.foot_y, 0.01) << "the guessed swing foot clears the ground";
+  for (const ConstraintFamilyViolation& v : problem_->Violations(x)) {
+    if (v.family == "symmetry_posture" || v.family == "symmetry_velocity") {
+      EXPECT_LT(v.max_violation, 1e-2) << v.family;
+    }
+    if (v.family == "joint_limits" || v.family == "bounds") {
+      EXPECT_EQ(v.max_violation, 0.0) << v.family;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Models, WalkingStepProblemTest,
+    ::testing::Values(
+        ProblemCase{"biped_mild", &PlanarModel::SeedBiped, 1e3, 20.0, 19},
+        ProblemCase{"biped_sharp", &PlanarModel::SeedBiped, 1e5, 100.0, 19},
+        ProblemCase{"five_link", &PlanarModel::FiveLinkBiped, 1e3, 20.0, 7}),
+    [](const ::testing::TestParamInfo<ProblemCase>& info) {
+      return std::string(info.param.name);
+    });
+
+}  // namespace
+}  // namespace walkopt
