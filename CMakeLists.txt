@@ -43,12 +43,15 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 include(GNUInstallDirs)
 include(WalkoptDependencies)
 
+if(WALKOPT_BUILD_TESTS)
+  enable_testing()  # before examples/, whose programs are smoke tests too
+endif()
+
 add_subdirectory(src)
 if(WALKOPT_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(WALKOPT_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(WALKOPT_FUZZ)

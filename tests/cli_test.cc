@@ -1,6 +1,6 @@
 // The `walkopt` executable, driven as a user would: exit codes, messages,
 // and the run/shard/merge/resume guarantees of docs/cli.md on real solves of
-// configs/table1.yaml.
+// tests/data/cli_study.yaml (Table 1 on a coarse grid).
 //
 // The binary is $WALKOPT_CLI, or the WALKOPT_CLI_PATH the build defines
 // ($<TARGET_FILE:walkopt_cli>).
@@ -47,6 +47,8 @@ std::string CliPath() {
 }
 
 std::string Table1() { return SourceDir() + "/configs/table1.yaml"; }
+// What the run tests solve: Table 1's cases, small enough to run in seconds.
+std::string SmallStudy() { return SourceDir() + "/tests/data/cli_study.yaml"; }
 
 std::string Scratch(const std::string& name) {
   const std::string dir = ::testing::TempDir() + "/cli_test/" + name;
@@ -305,7 +307,7 @@ TEST(CliTest, IoFailuresExitWithThree) {
 }
 
 // ---------------------------------------------------------------------------
-// With solves of configs/table1.yaml.
+// With solves of tests/data/cli_study.yaml.
 
 // The columns of summary.csv, with solve_seconds blanked: everything else
 // must be byte-identical between runs.
@@ -383,7 +385,7 @@ const std::string& Reference() {
   static const std::string* dir = [] {
     auto* path = new std::string(Scratch("reference"));
     const Outcome outcome =
-        Walkopt({"run", Table1(), "--out", *path, "--threads", "1"});
+        Walkopt({"run", SmallStudy(), "--out", *path, "--threads", "1"});
     EXPECT_EQ(outcome.exit_code,
               ExpectedExitCode(ReadFile(*path + "/summary.csv")))
         << outcome.err;
@@ -416,7 +418,8 @@ TEST(CliRunTest, WritesTheDocumentedFolder) {
     EXPECT_FALSE(solution["termination_type"].as<std::string>().empty());
     EXPECT_GE(solution["stages"].size(), 1u);
     const std::string nodes = ReadFile(c + "/nodes.csv");
-    EXPECT_EQ(std::count(nodes.begin(), nodes.end(), '\n'), 19 + 1);
+    // tests/data/cli_study.yaml: 7 nodes; the default 201 trajectory samples.
+    EXPECT_EQ(std::count(nodes.begin(), nodes.end(), '\n'), 7 + 1);
     const std::string trajectory = ReadFile(c + "/trajectory.csv");
     EXPECT_EQ(std::count(trajectory.begin(), trajectory.end(), '\n'), 201 + 1);
     EXPECT_EQ(nodes.substr(0, nodes.find(',')), "t");
@@ -429,7 +432,7 @@ TEST(CliRunTest, WritesTheDocumentedFolder) {
 TEST(CliRunTest, ThreadCountDoesNotChangeTheResults) {
   const std::string dir = Scratch("threads3");
   const Outcome outcome =
-      Walkopt({"run", Table1(), "--out", dir, "--threads", "3", "--quiet"});
+      Walkopt({"run", SmallStudy(), "--out", dir, "--threads", "3", "--quiet"});
   EXPECT_EQ(outcome.exit_code,
             ExpectedExitCode(ReadFile(Reference() + "/summary.csv")));
   EXPECT_EQ(outcome.out, "");  // --quiet
@@ -447,7 +450,7 @@ TEST(CliRunTest, ThreeShardsMergeToTheSingleRun) {
   std::vector<std::string> shards;
   for (int k = 1; k <= 3; ++k) {
     shards.push_back(Scratch("shard" + std::to_string(k)));
-    const Outcome outcome = Walkopt({"run", Table1(), "--out", shards.back(),
+    const Outcome outcome = Walkopt({"run", SmallStudy(), "--out", shards.back(),
                                      "--shard", std::to_string(k) + "/3"});
     EXPECT_EQ(outcome.exit_code,
               ExpectedExitCode(ReadFile(shards.back() + "/summary.csv")))
@@ -468,7 +471,7 @@ TEST(CliRunTest, ThreeShardsMergeToTheSingleRun) {
   // The Slurm variables select the same shard as --shard.
   const std::string slurm = Scratch("slurm");
   const Outcome outcome =
-      Walkopt({"run", Table1(), "--out", slurm},
+      Walkopt({"run", SmallStudy(), "--out", slurm},
               {{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_COUNT", "3"}});
   EXPECT_EQ(outcome.exit_code,
             ExpectedExitCode(ReadFile(slurm + "/summary.csv")));
@@ -493,7 +496,7 @@ bool HasTemporaries(const std::string& dir) {
 TEST(CliRunTest, KillThenResumeEqualsOneRun) {
   const std::string dir = Scratch("killed");
   const std::string base = ::testing::TempDir() + "/cli_test_killed";
-  const pid_t pid = Spawn({"run", Table1(), "--out", dir, "--threads", "1"}, {},
+  const pid_t pid = Spawn({"run", SmallStudy(), "--out", dir, "--threads", "1"}, {},
                           base + ".out", base + ".err");
   ASSERT_GT(pid, 0);
   const std::string first = dir + "/cases/A/solution.json";
@@ -521,7 +524,7 @@ TEST(CliRunTest, KillThenResumeEqualsOneRun) {
     }
   }
   const std::string solved_before_kill = ReadFile(first);
-  const Outcome resumed = Walkopt({"run", Table1(), "--out", dir, "--resume"});
+  const Outcome resumed = Walkopt({"run", SmallStudy(), "--out", dir, "--resume"});
   EXPECT_EQ(resumed.exit_code,
             ExpectedExitCode(ReadFile(Reference() + "/summary.csv")))
       << resumed.err;
@@ -533,13 +536,13 @@ TEST(CliRunTest, KillThenResumeEqualsOneRun) {
   // timings included.
   const std::string summary = ReadFile(dir + "/summary.csv");
   const std::string json = ReadFile(dir + "/summary.json");
-  const Outcome again = Walkopt({"run", Table1(), "--out", dir, "--resume"});
+  const Outcome again = Walkopt({"run", SmallStudy(), "--out", dir, "--resume"});
   EXPECT_EQ(again.exit_code, resumed.exit_code);
   EXPECT_EQ(ReadFile(dir + "/summary.csv"), summary);
   EXPECT_EQ(ReadFile(dir + "/summary.json"), json);
   // Resuming with a different config is refused, and changes nothing.
   const std::string manifest = ReadFile(dir + "/study.json");
-  const Outcome changed = Walkopt({"run", Table1(), "--out", dir, "--resume",
+  const Outcome changed = Walkopt({"run", SmallStudy(), "--out", dir, "--resume",
                                    "--set", "task.num_nodes=21"});
   EXPECT_EQ(changed.exit_code, 2);
   EXPECT_NE(changed.err.find("results of another config"), std::string::npos)
@@ -550,7 +553,7 @@ TEST(CliRunTest, KillThenResumeEqualsOneRun) {
 
 TEST(CliRunTest, NonConvergedCasesExitWithOneAndAreStillWritten) {
   const std::string dir = Scratch("iteration_limit");
-  const Outcome outcome = Walkopt({"run", Table1(), "--out", dir, "--set",
+  const Outcome outcome = Walkopt({"run", SmallStudy(), "--out", dir, "--set",
                                    "solver.max_iterations=1", "--quiet"});
   EXPECT_EQ(outcome.exit_code, 1) << outcome.err;
   const std::string csv = ReadFile(dir + "/summary.csv");
@@ -564,9 +567,23 @@ TEST(CliRunTest, NonConvergedCasesExitWithOneAndAreStillWritten) {
   }
 }
 
+TEST(CliRunTest, ReportIsWrittenByRunAndRegeneratedIdentically) {
+  const std::string& dir = Reference();
+  const std::string report = ReadFile(dir + "/report.html");
+  EXPECT_NE(report.find("<svg"), std::string::npos);
+  for (const char* id : {"A", "B", "C"}) {
+    EXPECT_TRUE(fs::exists(dir + "/cases/" + id + "/figures")) << id;
+  }
+  const Outcome regenerated = Walkopt({"report", dir});
+  EXPECT_EQ(regenerated.exit_code, 0) << regenerated.err;
+  EXPECT_EQ(ReadFile(dir + "/report.html"), report);
+  const Outcome not_results = Walkopt({"report", Scratch("no_results")});
+  EXPECT_EQ(not_results.exit_code, 3) << not_results.err;
+}
+
 TEST(CliRunTest, CheckGradientsReportsEveryFamily) {
   const Outcome outcome =
-      Walkopt({"check-gradients", Table1(), "--case", "B", "--points", "1"});
+      Walkopt({"check-gradients", SmallStudy(), "--case", "B", "--points", "1"});
   EXPECT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1)
       << outcome.exit_code << "\n"
       << outcome.err;
@@ -580,7 +597,7 @@ TEST(CliRunTest, CheckGradientsReportsEveryFamily) {
   EXPECT_EQ(outcome.exit_code == 1,
             outcome.out.find(" FAIL ") != std::string::npos)
       << outcome.out;
-  const Outcome unknown = Walkopt({"check-gradients", Table1(), "--case", "Z"});
+  const Outcome unknown = Walkopt({"check-gradients", SmallStudy(), "--case", "Z"});
   EXPECT_EQ(unknown.exit_code, 2);
 }
 

@@ -48,8 +48,9 @@ struct Link {
   double joint_min = -std::numeric_limits<double>::infinity();
   double joint_max = std::numeric_limits<double>::infinity();
   // Left/right symmetry of a gait: at t = T this link plays the role that
-  // link `mirror` played at t = 0 (phi_i(0) = phi_mirror(T) + pi when
-  // `mirror_reversed`, the link then being traversed the other way).
+  // link `mirror` played at t = 0. With `mirror_reversed` the mirror is
+  // traversed the other way, so phi_i(0) = phi_mirror(T) +- pi (+ for the
+  // link of the pair nearer P0; docs/formulation.md, Symmetry).
   int mirror = -1;  // -1: the link maps to itself
   bool mirror_reversed = false;
 };
