@@ -6,7 +6,7 @@
 #                   default configuration (configs/table1.yaml)
 #   make test       deps + Release build with assertions + every test (ctest)
 #   make sanitize   the same tests under ASan + UBSan in build-sanitize/
-#   make bench      the benchmarks (Google Benchmark + walkopt bench)
+#   make bench      the Google Benchmark micro-benchmarks (tests/benchmarks/)
 #   make fuzz       libFuzzer target for the config loader, in build-fuzz/
 #   make install PREFIX=/opt/walkopt
 #   make format     clang-format every source file
@@ -73,7 +73,6 @@ sanitize: deps
 	  $(CTEST) --output-on-failure -j $(JOBS)
 
 bench: build
-	$(CMAKE) --build $(BUILD_DIR) --target walkopt_benchmarks
 	$(BUILD_DIR)/bin/walkopt_benchmarks
 
 fuzz: deps

@@ -133,6 +133,24 @@ Point2<T> Tip(const NodeContext& node, const KinematicsData<T>& k) {
   return Difference(k.P[node.model->tip_link() + 1], k.P[0]);
 }
 
+// Every contact term of the node, dimensionless (see Scaling above).
+template <typename T>
+ContactTerms<T> ScaledContactTerms(const NodeContext& node,
+                                   const NodeDynamics<T>& d) {
+  ContactTerms<T> t;
+  EvaluateContactTerms(*node.model, node.contact, d.kinematics, d.tau,
+                       d.state.lambda, d.state.sl, &t);
+  const Scales<T> u(node);
+  t.normal_force *= u.moment;
+  t.friction *= u.power;
+  t.sliding_avoidance *= u.moment;
+  t.stance_normal *= u.force;
+  t.swing_normal *= u.force;
+  t.stance_cone *= u.force * u.force;
+  t.swing_cone *= u.force * u.force;
+  return t;
+}
+
 // Node 0: the stance foot's unilateral contact and friction cone, (4)-(5).
 // lambda(0) = 0 makes every swing-foot term vanish identically there.
 struct FirstNodeConstraints {
@@ -140,12 +158,10 @@ struct FirstNodeConstraints {
   NodeContext node;
   template <typename T>
   bool operator()(const T* in, T* out) const {
-    const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
-    const T inverse_weight = Constant<T>(1.0 / node.weight);
-    const T normal = d.tau[1] * inverse_weight;
-    out[0] = normal;
-    out[1] = FrictionConeMargin(normal, d.tau[0] * inverse_weight,
-                                node.contact.mu_static);
+    const ContactTerms<T> terms =
+        ScaledContactTerms(node, NodeDynamics<T>::Evaluate(node, in));
+    out[0] = terms.stance_normal;
+    out[1] = terms.stance_cone;
     return true;
   }
 };
@@ -158,18 +174,15 @@ struct InteriorNodeConstraints {
   template <typename T>
   bool operator()(const T* in, T* out) const {
     const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
-    ContactTerms<T> terms;
-    EvaluateContactTerms(*node.model, node.contact, d.kinematics, d.tau,
-                         d.state.lambda, d.state.sl, &terms);
-    const Scales<T> u(node);
-    out[0] = terms.normal_force * u.moment;
-    out[1] = terms.friction * u.power;
-    out[2] = terms.sliding_avoidance * u.moment;
-    out[3] = terms.swing_cone * u.force * u.force;
-    out[4] = terms.stance_normal * u.force;
-    out[5] = terms.stance_cone * u.force * u.force;
+    const ContactTerms<T> terms = ScaledContactTerms(node, d);
+    out[0] = terms.normal_force;
+    out[1] = terms.friction;
+    out[2] = terms.sliding_avoidance;
+    out[3] = terms.swing_cone;
+    out[4] = terms.stance_normal;
+    out[5] = terms.stance_cone;
     out[6] = (Tip(node, d.kinematics).y - Constant<T>(node.clearance)) *
-             u.length;
+             Scales<T>(node).length;
     return true;
   }
 };
@@ -183,13 +196,11 @@ struct LastNodeConstraints {
   template <typename T>
   bool operator()(const T* in, T* out) const {
     const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
-    ContactTerms<T> terms;
-    EvaluateContactTerms(*node.model, node.contact, d.kinematics, d.tau,
-                         d.state.lambda, d.state.sl, &terms);
+    const ContactTerms<T> terms = ScaledContactTerms(node, d);
     const Scales<T> u(node);
-    out[0] = terms.normal_force * u.moment;
-    out[1] = terms.friction * u.power;
-    out[2] = terms.swing_cone * u.force * u.force;
+    out[0] = terms.normal_force;
+    out[1] = terms.friction;
+    out[2] = terms.swing_cone;
     out[3] = d.tau[0] * u.force;
     out[4] = d.tau[1] * u.force;
     out[5] = d.tau[2] * u.moment;

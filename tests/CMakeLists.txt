@@ -57,7 +57,6 @@ add_test(NAME downstream_find_package
     -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream.cmake)
 set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 900)
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt"
-   AND WALKOPT_BUILD_BENCHMARKS)
+if(WALKOPT_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

@@ -1,0 +1,6 @@
+# Google Benchmark programs (`make bench`); not run by ctest.
+add_executable(walkopt_benchmarks walkopt_benchmarks.cc)
+target_include_directories(walkopt_benchmarks PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(walkopt_benchmarks PRIVATE walkopt benchmark::benchmark)
+set_target_properties(walkopt_benchmarks PROPERTIES
+                      RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")

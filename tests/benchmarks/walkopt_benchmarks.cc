@@ -1,0 +1,219 @@
+// Micro-benchmarks of the walking-step problem's building blocks, for grids
+// of N = 19 .. 2000 nodes (control points growing with N):
+//   - one interior node's constraint functor: double, Jet (Jacobian) and
+//     nested Jet (Hessian);
+//   - the assembled NLP's constraints, Jacobian and Hessian of the
+//     Lagrangian;
+//   - one KKT factorization and solve (CHOLMOD simplicial LDL') of the
+//     SQP's regularized system;
+//   - one SQP iteration.
+//
+//   make bench                    # or build/bin/walkopt_benchmarks
+//   build/bin/walkopt_benchmarks --benchmark_filter=Hessian
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+#include "kkt_solver.h"
+#include "walking_step_blocks.h"
+#include "walkopt/cubic_bspline.h"
+#include "walkopt/sqp_solver.h"
+#include "walkopt/walking_step_problem.h"
+
+namespace walkopt {
+namespace {
+
+WalkingStepOptions GridOptions(int nodes) {
+  WalkingStepOptions options;
+  options.task.num_nodes = nodes;
+  options.task.num_control_points = std::max(9, nodes / 2);
+  return options;
+}
+
+std::unique_ptr<WalkingStepProblem> MakeProblem(int nodes) {
+  const WalkingStepOptions options = GridOptions(nodes);
+  return std::make_unique<WalkingStepProblem>(
+      options, options.contact.contact_sharpness,
+      options.contact.sliding_sharpness);
+}
+
+void GridArguments(benchmark::internal::Benchmark* b) {
+  for (int n : {19, 50, 100, 200, 500, 1000, 2000}) b->Arg(n);
+  b->Unit(benchmark::kMicrosecond);
+}
+
+// ---- One node --------------------------------------------------------------
+
+constexpr int kInputs = walking::kBipedNodeInputs;
+
+struct NodeFixture {
+  WalkingStepOptions options;
+  walking::InteriorNodeConstraints functor;
+  double inputs[kInputs];
+
+  NodeFixture() {
+    const double T = options.task.period;
+    CubicBSpline spline(options.task.num_control_points, T);
+    walking::NodeContext& node = functor.node;
+    node.model = &options.model;
+    spline.Basis(0.3 * T, node.weights[0], node.weights[1], node.weights[2]);
+    node.weight = options.model.total_mass() * options.model.gravity();
+    node.length = 0.8;
+    node.period = T;
+    WalkingStepProblem problem(options, 1e5, 100.0);
+    const std::vector<double> x = problem.InitialGuess();
+    const int first = spline.FirstControlPoint(0.3 * T);
+    for (int j = 0; j < 4; ++j) {
+      for (int k = 0; k < 4; ++k) {
+        inputs[4 * j + k] = x[problem.control_point_index(j, first + k)];
+      }
+    }
+    inputs[16] = 0.05;
+    inputs[17] = 0.3;
+    inputs[18] = x[problem.sl_index()];
+  }
+};
+
+void BM_NodeDouble(benchmark::State& state) {
+  NodeFixture f;
+  double out[walking::InteriorNodeConstraints::kNumOutputs];
+  for (auto _ : state) {
+    f.functor(f.inputs, out);
+    benchmark::DoNotOptimize(out);
+  }
+}
+BENCHMARK(BM_NodeDouble);
+
+void BM_NodeJet(benchmark::State& state) {
+  using Jet = ceres::Jet<double, kInputs>;
+  NodeFixture f;
+  std::vector<Jet> in(kInputs), out(walking::InteriorNodeConstraints::kNumOutputs);
+  for (int k = 0; k < kInputs; ++k) in[k] = Jet(f.inputs[k], k);
+  for (auto _ : state) {
+    f.functor(in.data(), out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_NodeJet);
+
+void BM_NodeNestedJet(benchmark::State& state) {
+  using Inner = ceres::Jet<double, kInputs>;
+  using Outer = ceres::Jet<Inner, kInputs>;
+  NodeFixture f;
+  std::vector<Outer> in(kInputs),
+      out(walking::InteriorNodeConstraints::kNumOutputs);
+  for (int k = 0; k < kInputs; ++k) in[k] = Outer(Inner(f.inputs[k], k), k);
+  for (auto _ : state) {
+    f.functor(in.data(), out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_NodeNestedJet);
+
+// ---- The assembled NLP -----------------------------------------------------
+
+void BM_Constraints(benchmark::State& state) {
+  auto problem = MakeProblem(state.range(0));
+  Nlp& nlp = problem->nlp();
+  std::vector<double> x = problem->InitialGuess(), c(nlp.num_constraints());
+  for (auto _ : state) {
+    x[0] += 1e-12;  // defeat the evaluation cache
+    benchmark::DoNotOptimize(nlp.EvalConstraints(x.data(), c.data()));
+  }
+}
+BENCHMARK(BM_Constraints)->Apply(GridArguments);
+
+void BM_Jacobian(benchmark::State& state) {
+  auto problem = MakeProblem(state.range(0));
+  Nlp& nlp = problem->nlp();
+  std::vector<double> x = problem->InitialGuess(),
+                      values(nlp.num_jacobian_nonzeros());
+  for (auto _ : state) {
+    x[0] += 1e-12;
+    benchmark::DoNotOptimize(nlp.EvalJacobian(x.data(), values.data()));
+  }
+}
+BENCHMARK(BM_Jacobian)->Apply(GridArguments);
+
+void BM_Hessian(benchmark::State& state) {
+  auto problem = MakeProblem(state.range(0));
+  Nlp& nlp = problem->nlp();
+  std::vector<double> x = problem->InitialGuess(),
+                      y(nlp.num_constraints(), 0.1),
+                      values(nlp.num_hessian_nonzeros());
+  for (auto _ : state) {
+    x[0] += 1e-12;
+    benchmark::DoNotOptimize(
+        nlp.EvalHessian(x.data(), 1.0, y.data(), values.data()));
+  }
+}
+BENCHMARK(BM_Hessian)->Apply(GridArguments);
+
+// ---- KKT factorization -----------------------------------------------------
+
+// [H + I, J'; J, -1e-8 I] in the lower-triangle triplet form of kkt_solver.h.
+void BM_KktFactorizeAndSolve(benchmark::State& state) {
+  auto problem = MakeProblem(state.range(0));
+  Nlp& nlp = problem->nlp();
+  const int n = nlp.num_variables(), m = nlp.num_constraints();
+  const std::vector<double> x = problem->InitialGuess();
+  std::vector<int> rows, cols;
+  std::vector<double> values;
+  const int hnz = nlp.num_hessian_nonzeros(), jnz = nlp.num_jacobian_nonzeros();
+  rows.resize(hnz);
+  cols.resize(hnz);
+  values.resize(hnz);
+  nlp.GetHessianStructure(rows.data(), cols.data());
+  const std::vector<double> y(m, 0.1);
+  nlp.EvalHessian(x.data(), 1.0, y.data(), values.data());
+  std::vector<int> jr(jnz), jc(jnz);
+  std::vector<double> jv(jnz);
+  nlp.GetJacobianStructure(jr.data(), jc.data());
+  nlp.EvalJacobian(x.data(), jv.data());
+  for (int k = 0; k < jnz; ++k) {
+    rows.push_back(n + jr[k]);
+    cols.push_back(jc[k]);
+    values.push_back(jv[k]);
+  }
+  for (int i = 0; i < n + m; ++i) {
+    rows.push_back(i);
+    cols.push_back(i);
+    values.push_back(i < n ? 1.0 : -1e-8);
+  }
+  std::unique_ptr<KktSolver> solver = CreateKktSolver(KktBackend::kCholmod);
+  if (!solver->Analyze(n + m, rows, cols)) {
+    state.SkipWithError(solver->error().c_str());
+    return;
+  }
+  std::vector<double> rhs(n + m, 1.0), solution(n + m);
+  for (auto _ : state) {
+    solver->Factorize(values.data());
+    solver->Solve(rhs.data(), solution.data());
+    benchmark::DoNotOptimize(solution.data());
+  }
+  state.counters["dimension"] = n + m;
+}
+BENCHMARK(BM_KktFactorizeAndSolve)->Apply(GridArguments);
+
+// ---- One SQP iteration -----------------------------------------------------
+
+void BM_SqpIteration(benchmark::State& state) {
+  auto problem = MakeProblem(state.range(0));
+  SqpSolver::Options options;
+  options.max_iterations = 1;
+  SqpSolver solver(options);
+  const WarmStart start{problem->InitialGuess(), {}, {}};
+  for (auto _ : state) {
+    SolverSummary summary;
+    solver.Solve(&problem->nlp(), start, &summary);
+    benchmark::DoNotOptimize(summary.objective);
+  }
+}
+BENCHMARK(BM_SqpIteration)->Apply(GridArguments);
+
+}  // namespace
+}  // namespace walkopt
+
+BENCHMARK_MAIN();
