@@ -69,6 +69,7 @@ void QpSolver::Initialize(int n, int m, const std::vector<int>& hessian_rows,
 void QpSolver::ResetActiveSet() {
   have_active_set_ = false;
   last_was_shortcut_ = false;
+  last_was_interior_point_ = false;
   var_state_.assign(n_, kInactive);
   row_state_.assign(m_, kInactive);
 }
@@ -139,6 +140,7 @@ bool QpSolver::Solve(const QpProblem& qp, QpSolution* solution) {
   solution->factorizations = 0;
   solution->shortcut = false;
   solution->converged = false;
+  solution->required_penalty = 0.0;
   delta_w_ = 0.0;
   const int before = kkt_->num_factorizations();
   bool ok = false;
@@ -175,6 +177,7 @@ void QpSolver::Finish(const QpProblem& qp, QpSolution* solution) {
 
 bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
   last_was_shortcut_ = false;
+  last_was_interior_point_ = false;
   // Without a previous QP, predict: equalities active, nothing else.
   std::vector<char> fixed(n_, 0), dropped(m_, 0);
   std::vector<double> d_fixed(n_, 0.0), y_base(m_, 0.0), target(m_, 0.0);
@@ -241,7 +244,10 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
 
   // Optimal for the full QP? Primal feasibility of what was dropped, signs
   // of the multipliers of what was held, and |y| <= rho (no elastic
-  // variable would be active).
+  // variable would be active) or, up to max_shortcut_penalty, for the
+  // larger penalty max |y| that the caller then adopts (the multipliers of
+  // rows that were inconsistent in the previous, elastic QP start on the
+  // box |y| = rho and may move just beyond it).
   const double dual_tol = 1e-9 * scale;
   for (int j = 0; j < n_; ++j) {
     const double tol = 1e-10 * (1.0 + std::abs(d[j]));
@@ -257,7 +263,9 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
   }
   JacobianTimes(qp.jacobian, d.data(), jd.data());
   for (int i = 0; i < m_; ++i) {
-    if (std::abs(y[i]) > qp.penalty) return false;
+    if (std::abs(y[i]) > std::max(qp.penalty, qp.max_shortcut_penalty)) {
+      return false;
+    }
     if (row_type_[i] != kInequality) continue;
     const double value = qp.c[i] + jd[i];
     if (dropped[i]) {
@@ -275,21 +283,43 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
   for (int j = 0; j < n_; ++j) {
     d[j] = std::min(std::max(d[j], qp.d_lower[j]), qp.d_upper[j]);
   }
+  solution->required_penalty = NormInf(y);
   solution->shortcut = true;
   solution->converged = true;
   last_was_shortcut_ = true;
   return true;
 }
 
+bool QpSolver::FactorizeOnPredictedActiveSet(const QpProblem& qp) {
+  std::vector<char> fixed(n_, 0), dropped(m_, 0);
+  for (int j = 0; j < n_; ++j) fixed[j] = var_state_[j] != kInactive;
+  for (int i = 0; i < m_; ++i) {
+    dropped[i] = row_type_[i] == kFree ||
+                 (row_type_[i] == kInequality && row_state_[i] == kInactive);
+  }
+  SqpKktSystem::Values values;
+  values.hessian = qp.hessian;
+  values.jacobian = qp.jacobian;
+  values.fixed = fixed.data();
+  values.dropped = dropped.data();
+  last_was_interior_point_ = false;  // one correction per interior-point QP
+  return kkt_->Factorize(values);
+}
+
 bool QpSolver::SecondOrderCorrection(const QpProblem& qp, const double* c_trial,
                                      const std::vector<double>& d,
                                      std::vector<double>* corrected) {
-  if (!last_was_shortcut_) return false;
+  if (!last_was_shortcut_ && !last_was_interior_point_) return false;
+  // After the interior point, the equality QP on the active set its
+  // solution predicts (converged or not) is factorized for the correction:
+  // one factorization, so that its steps are corrected too.
+  const bool from_interior_point = !last_was_shortcut_;
+  if (from_interior_point && !FactorizeOnPredictedActiveSet(qp)) return false;
   std::vector<double> rhs(n_ + m_, 0.0), sol(n_ + m_);
   for (int i = 0; i < m_; ++i) {
     char state = row_type_[i] == kEquality ? char(kLower) : row_state_[i];
-    if (row_type_[i] == kFree ||
-        (row_type_[i] == kInequality && !have_active_set_)) {
+    if (row_type_[i] == kFree || (row_type_[i] == kInequality &&
+                                  !have_active_set_ && !from_interior_point)) {
       state = kInactive;
     }
     if (state == kInactive) continue;
@@ -327,6 +357,7 @@ struct IpState {
 
 bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   last_was_shortcut_ = false;
+  last_was_interior_point_ = false;
   const int n = n_, m = m_;
   const double rho = qp.penalty;
   const double* l = qp.d_lower;
@@ -700,7 +731,6 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   solution->y = x.y;
   HessianTimes(qp.hessian, x.d.data(), hd.data());
   JacobianTransposeTimes(qp.jacobian, x.y.data(), jty.data());
-  bool elastic = false;
   for (int j = 0; j < n; ++j) {
     if (fixed[j]) {
       solution->z[j] = qp.g[j] + hd[j] + jty[j];
@@ -715,16 +745,19 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   for (int i = 0; i < m; ++i) {
     row_state_[i] = kInactive;
     if (!active_row(i)) continue;
-    if (x.p[i] > x.zp[i] || x.q[i] > x.zq[i]) elastic = true;
     if (!has_s(i)) continue;
     if (std::isfinite(cl[i]) && x.zsl[i] > x.wsl[i]) row_state_[i] = kLower;
     if (std::isfinite(cu[i]) && x.zsu[i] > x.wsu[i]) row_state_[i] = kUpper;
   }
-  // An elastic solution does not predict a consistent active set.
-  have_active_set_ = converged && !elastic;
+  // Even an elastic solution predicts the bounds and inequalities: the
+  // shortcut verifies optimality for the full QP before it is kept, and
+  // near a solution of a problem whose redundant rows are inconsistent
+  // off the feasible set (s - 1 = 0 and s^2 - 1 = 0) every QP is elastic.
+  have_active_set_ = converged;
   for (int j = 0; j < n; ++j) {
     solution->d[j] = std::min(std::max(solution->d[j], l[j]), u[j]);
   }
+  last_was_interior_point_ = true;
   return true;
 }
 

@@ -42,6 +42,10 @@ struct QpProblem {
   const double* c_upper = nullptr;   // m
   const double* y = nullptr;         // current multipliers (shortcut's base)
   double penalty = 1.0;              // rho
+  // The shortcut may return multipliers up to this bound (> rho): its step
+  // is then the elastic QP's solution for rho = max |y|, which the caller
+  // must adopt (QpSolution::required_penalty).
+  double max_shortcut_penalty = 1.0;
 };
 
 struct QpSolution {
@@ -49,6 +53,7 @@ struct QpSolution {
   double linearized_violation = 0.0;  // sum_i dist(c + J d, [c_l, c_u])
   double curvature = 0.0;             // d'(H + delta_w I)d
   double regularization = 0.0;        // delta_w
+  double required_penalty = 0.0;      // shortcut: max |y| (rho must exceed)
   int iterations = 0;                 // interior-point iterations
   int factorizations = 0;
   bool shortcut = false;   // solved by the equality QP
@@ -72,9 +77,10 @@ class QpSolver {
   // False on a linear-algebra breakdown (error() says why).
   bool Solve(const QpProblem& qp, QpSolution* solution);
 
-  // After a shortcut solve, the correction of `d` against the constraint
-  // values c_trial at x + d, with the same factorization (Maratos effect).
-  // False when the last solve was not the shortcut.
+  // The correction of `d` against the constraint values c_trial at x + d
+  // (Maratos effect): after a shortcut solve with its factorization, after
+  // an interior-point solve (once) with one factorization of the equality
+  // QP on the active set its solution predicts. False otherwise.
   bool SecondOrderCorrection(const QpProblem& qp, const double* c_trial,
                              const std::vector<double>& d,
                              std::vector<double>* corrected);
@@ -88,6 +94,29 @@ class QpSolver {
                                    const double* z);
   const std::string& error() const { return error_; }
 
+  // The active-set prediction for the next shortcut, to undo a solve whose
+  // result is discarded.
+  // The second-order correction of a restored interior-point solve
+  // refactorizes on its predicted active set.
+  struct ActiveSet {
+    std::vector<char> variables, rows;
+    bool valid = false;
+    bool shortcut = false, interior_point = false;  // the last method
+  };
+  ActiveSet active_set() const {
+    return {var_state_, row_state_, have_active_set_, last_was_shortcut_,
+            last_was_interior_point_};
+  }
+  void set_active_set(const ActiveSet& set) {
+    var_state_ = set.variables;
+    row_state_ = set.rows;
+    have_active_set_ = set.valid;
+    // The factorization is the discarded solve's: a shortcut's correction
+    // would use the wrong matrix, an interior point's refactorizes.
+    last_was_shortcut_ = false;
+    last_was_interior_point_ = set.interior_point || set.shortcut;
+  }
+
  private:
   enum Activity : char { kInactive = 0, kLower = 1, kUpper = 2, kFixed = 3 };
   enum RowType : char { kFree, kEquality, kInequality };
@@ -96,6 +125,7 @@ class QpSolver {
   bool SolveShortcut(const QpProblem& qp, QpSolution* solution);
   bool SolveInteriorPoint(const QpProblem& qp, QpSolution* solution);
   void Finish(const QpProblem& qp, QpSolution* solution);
+  bool FactorizeOnPredictedActiveSet(const QpProblem& qp);
 
   void HessianTimes(const double* hessian, const double* x, double* y) const;
   void JacobianTimes(const double* jacobian, const double* x, double* y) const;
@@ -112,6 +142,7 @@ class QpSolver {
   std::vector<char> var_state_, row_state_;  // Activity, predicted
   bool have_active_set_ = false;
   bool last_was_shortcut_ = false;
+  bool last_was_interior_point_ = false;
   double delta_w_ = 0.0;  // regularization of the QP being solved
   std::string error_;
 };

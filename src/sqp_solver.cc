@@ -51,6 +51,16 @@ std::string FormatNumber(double v) {
 constexpr int kInfeasibleStallIterations = 5;
 // Consecutive steps of relative length below 1e-14 before giving up.
 constexpr int kMaxTinySteps = 5;
+// A tenfold penalty is kept when it at least halves the linearized
+// violation of the QP step (a cheap form of Byrd, Nocedal & Waltz's
+// steering rule).
+constexpr double kSteeringFraction = 0.5;
+// The shortcut may need a penalty up to this factor above rho; beyond it,
+// its multipliers signal a (nearly) inconsistent linearization and the
+// interior point solves the elastic QP instead. The penalty then becomes
+// this margin above max |y|.
+constexpr double kShortcutPenaltyGrowth = 10.0;
+constexpr double kPenaltyMarginOverMultipliers = 1.5;
 
 class Minimizer {
  public:
@@ -105,6 +115,8 @@ class Minimizer {
   bool have_multipliers_ = false;
   IterationSummary current_;  // step information of the last iteration
   bool finished_ = false;
+  // Unscaled objective at the previous termination test.
+  double previous_objective_ = std::numeric_limits<double>::infinity();
 };
 
 void Minimizer::Finish(TerminationType type, const std::string& message) {
@@ -242,8 +254,13 @@ bool Minimizer::CheckTermination(const KktErrors& e) {
            "optimal: KKT conditions hold to the requested tolerance");
     return true;
   }
+  const double f = point_.f / problem_.objective_scale();
+  const bool settled =
+      std::abs(f - previous_objective_) <=
+      options_.acceptable_objective_change * std::max(1.0, std::abs(f));
+  previous_objective_ = f;
   const bool acceptable =
-      have_multipliers_ &&
+      have_multipliers_ && settled &&
       e.max_violation <= options_.acceptable_constraint_tolerance &&
       e.stationarity <= options_.acceptable_tolerance &&
       e.complementarity <= options_.acceptable_tolerance;
@@ -329,6 +346,8 @@ QpProblem Minimizer::MakeQp() {
   qp.c_upper = problem_.c_upper().data();
   qp.y = y_.data();
   qp.penalty = penalty_;
+  qp.max_shortcut_penalty =
+      std::min(kShortcutPenaltyGrowth * penalty_, options_.max_penalty);
   return qp;
 }
 
@@ -337,16 +356,41 @@ QpProblem Minimizer::MakeQp() {
 bool Minimizer::SolveQp(const KktErrors& errors, QpSolution* qp) {
   const double violation =
       L1Violation(point_.c, problem_.c_lower(), problem_.c_upper());
-  int factorizations = 0;
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    if (!qp_solver_.Solve(MakeQp(), qp)) {
+  if (!qp_solver_.Solve(MakeQp(), qp)) {
+    Finish(TerminationType::kNumericalFailure,
+           "QP subproblem failed: " + qp_solver_.error());
+    return false;
+  }
+  int factorizations = qp->factorizations;
+  if (qp->shortcut && qp->required_penalty > penalty_) {
+    // The l1 merit is exact only for rho > max |y|: adopt the penalty the
+    // shortcut's step is the elastic QP's solution for.
+    penalty_ = std::min(kPenaltyMarginOverMultipliers * qp->required_penalty,
+                        options_.max_penalty);
+  }
+  if (IsElastic(*qp, violation) && penalty_ < options_.max_penalty) {
+    // Steering: a tenfold penalty is kept only when it buys a substantially
+    // smaller linearized violation. When the linearization is inconsistent
+    // (rank-deficient rows), no penalty makes it consistent, and raising
+    // rho would only inflate the multipliers (|y| <= rho), hence the
+    // constraint curvature in H and the inertia correction.
+    const double old_penalty = penalty_;
+    const QpSolver::ActiveSet prediction = qp_solver_.active_set();
+    penalty_ = std::min(10.0 * penalty_, options_.max_penalty);
+    QpSolution raised;
+    if (!qp_solver_.Solve(MakeQp(), &raised)) {
       Finish(TerminationType::kNumericalFailure,
              "QP subproblem failed: " + qp_solver_.error());
       return false;
     }
-    factorizations += qp->factorizations;
-    if (!IsElastic(*qp, violation) || penalty_ >= options_.max_penalty) break;
-    penalty_ = std::min(10.0 * penalty_, options_.max_penalty);
+    factorizations += raised.factorizations;
+    if (raised.linearized_violation <=
+        kSteeringFraction * qp->linearized_violation) {
+      *qp = std::move(raised);
+    } else {
+      penalty_ = old_penalty;
+      qp_solver_.set_active_set(prediction);
+    }
   }
   qp->factorizations = factorizations;
   const bool no_progress =
@@ -412,23 +456,49 @@ bool Minimizer::LineSearch(const QpSolution& qp, SqpPoint* trial, double* alpha,
   *trials = 0;
   *soc = false;
   // A predicted reduction at the rounding level of the merit cannot be
-  // verified by comparing merit values: take the step if it is finite.
-  const bool noise_level = pred <= 100.0 *
-                                       std::numeric_limits<double>::epsilon() *
-                                       std::max(1.0, std::abs(merit0));
-  std::vector<double> corrected;
+  // verified by comparing merit values: take the step if it does not raise
+  // the merit beyond that level either. (pred is clipped at 0, so a
+  // non-descent direction lands here too and must not be taken blindly.)
+  const double noise = 100.0 * std::numeric_limits<double>::epsilon() *
+                       std::max(1.0, std::abs(merit0));
+  const bool noise_level = pred <= noise;
+  // After a rejected first trial, the second-order correction dc of
+  // c(x + alpha_0 d) (the Maratos effect) is tried; if that is rejected
+  // too, the backtracking follows the arc x + alpha d + (alpha/alpha_0)^2 dc
+  // (Mayne & Polak 1982): the violation that grows like alpha^2 along a
+  // curved constraint is corrected at every step length, not only at the
+  // first.
+  const double alpha0 = *alpha;
+  std::vector<double> corrected, correction, arc;
   while (*alpha >= options_.min_step_length) {
     ++*trials;
     double merit = 0.0;
-    bool accepted = TryPoint(qp.d, *alpha, merit0, pred, trial, &merit) ||
-                    (noise_level && std::isfinite(merit));
+    const std::vector<double>* direction = &qp.d;
+    if (!correction.empty()) {
+      const double weight = *alpha / (alpha0 * alpha0);
+      arc.resize(qp.d.size());
+      for (size_t j = 0; j < arc.size(); ++j) {
+        arc[j] = qp.d[j] + weight * correction[j];
+      }
+      direction = &arc;
+    }
+    bool accepted = TryPoint(*direction, *alpha, merit0, pred, trial, &merit) ||
+                    (noise_level && merit <= merit0 + noise);
     if (!accepted && *trials == 1 && std::isfinite(merit) &&
         options_.second_order_correction &&
         qp_solver_.SecondOrderCorrection(MakeQp(), trial->c.data(), qp.d,
                                          &corrected)) {
+      correction.resize(qp.d.size());
+      for (size_t j = 0; j < correction.size(); ++j) {
+        correction[j] = corrected[j] - qp.d[j];
+      }
+      arc.assign(qp.d.size(), 0.0);
+      for (size_t j = 0; j < arc.size(); ++j) {
+        arc[j] = qp.d[j] + correction[j] / alpha0;
+      }
       SqpPoint soc_trial;
       double soc_merit = 0.0;
-      if (TryPoint(corrected, 1.0, merit0, pred, &soc_trial, &soc_merit) &&
+      if (TryPoint(arc, alpha0, merit0, pred, &soc_trial, &soc_merit) &&
           EvalTrialDerivatives(&soc_trial)) {
         *trial = std::move(soc_trial);
         *soc = true;
@@ -436,6 +506,7 @@ bool Minimizer::LineSearch(const QpSolution& qp, SqpPoint* trial, double* alpha,
       }
     }
     if (accepted) {
+      *soc = !correction.empty();
       if (EvalTrialDerivatives(trial)) return true;
       merit = std::numeric_limits<double>::infinity();
     }
@@ -632,6 +703,9 @@ bool SqpSolver::Options::IsValid(std::string* error) const {
     return fail(
         "acceptable_constraint_tolerance must be positive and >= "
         "constraint_tolerance");
+  }
+  if (!(acceptable_objective_change >= 0.0)) {
+    return fail("acceptable_objective_change must be >= 0");
   }
   if (max_iterations < 0) return fail("max_iterations must be >= 0");
   if (!(max_seconds > 0.0)) return fail("max_seconds must be positive");

@@ -423,7 +423,7 @@ TEST(SqpSolver, LogReprintsTheHeaderEveryTenIterations) {
   SqpSolver::Options options = OptionsWith(HessianApproximation::kQuasiNewton);
   options.log = &log;
   const SolverSummary summary = SolveNamed("hs100", options);
-  ASSERT_GT(summary.iterations.size(), 20u);
+  ASSERT_GT(summary.iterations.size(), 10u);  // at least one reprint
   size_t headers = 0;
   for (size_t at = log.str().find("iter    objective"); at != std::string::npos;
        at = log.str().find("iter    objective", at + 1)) {
@@ -577,6 +577,148 @@ std::vector<hs::TestProblem> ProblemsThatMustConverge() {
 INSTANTIATE_TEST_SUITE_P(Hs, SqpOnTable,
                          ::testing::ValuesIn(ProblemsThatMustConverge()),
                          hs::TestProblemName());
+
+}  // namespace
+}  // namespace walkopt
+
+namespace walkopt {
+namespace {
+
+// min (x1 - 0.1)^2 + x2^2 s.t. x2 = x1^2, x2 = 2 - x1^2, from (0, 0.5):
+// at x1 = 0 both rows have the gradient (0, 1) and the values x2 and
+// x2 - 2, so the linearization is inconsistent whatever the penalty. The
+// solutions are (1, 1), f* = 1.81, and (-1, 1), f* = 2.21.
+// The elastic QP must not drive rho to its maximum (issue: |y| <= rho
+// then inflates the constraint curvature of H); the penalty steering keeps
+// a raised rho only when it reduces the linearized violation.
+TEST(SqpSolver, InconsistentLinearizationAtTheStartConverges) {
+  AutoDiffNlp nlp;
+  const int v = nlp.AddVariables(2, -hs::kInf, hs::kInf, 0.0);
+  nlp.SetStartingPoint(v + 1, 0.5);
+  nlp.AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        const T dx = x[0] - Constant<T>(0.1);
+        f[0] = dx * dx + x[1] * x[1];
+        return true;
+      },
+      {v, v + 1});
+  nlp.AddConstraintBlock<2, 2>("parabolas",
+                               [](const auto* x, auto* c) {
+                                 using T = ScalarOf<decltype(x)>;
+                                 c[0] = x[1] - x[0] * x[0];
+                                 c[1] = x[1] + x[0] * x[0] - Constant<T>(2.0);
+                                 return true;
+                               },
+                               {v, v + 1}, {0.0, 0.0}, {0.0, 0.0});
+  nlp.Finalize();
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  if (std::getenv("SQP_TEST_VERBOSE") != nullptr) options.verbose = true;
+  SolverSummary summary;
+  SqpSolver(options).Solve(&nlp, WarmStart(), &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::kConverged)
+      << Describe(summary);
+  // Either local solution (+-1, 1), f = (x1 - 0.1)^2 + 1.
+  EXPECT_NEAR(std::abs(summary.x[0]), 1.0, 1e-6);
+  EXPECT_NEAR(summary.x[1], 1.0, 1e-6);
+  const double dx = summary.x[0] - 0.1;
+  EXPECT_NEAR(summary.objective, dx * dx + 1.0, 1e-6);
+  EXPECT_TRUE(std::abs(summary.objective - 1.81) < 1e-6 ||
+              std::abs(summary.objective - 2.21) < 1e-6);
+  double largest_penalty = 0.0;
+  for (const IterationSummary& it : summary.iterations) {
+    largest_penalty = std::max(largest_penalty, it.penalty);
+  }
+  EXPECT_LE(largest_penalty, 0.1 * options.max_penalty);
+}
+
+}  // namespace
+}  // namespace walkopt
+
+namespace walkopt {
+namespace {
+
+// The redundant pairs s - 1 = 0, 2 s - 2 = 0, s^2 - 1 = 0 are inconsistent
+// when linearized anywhere off s = 1, whatever the penalty: the elastic QP
+// relaxes them at every iterate until s = 1, and raising rho would not
+// change its step. Without the steering rule rho grows tenfold per elastic
+// QP (to ~1e3 here); with it, the only change allowed is the l1 exactness
+// rule rho = 1.5 max |y| once the shortcut's multipliers, which start on
+// the box |y| = rho of the elastic QP, step just beyond it.
+TEST(SqpSolver, RedundantInconsistentRowsKeepTheInitialPenalty) {
+  PairProblem p = MakePairProblem(20);
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  if (std::getenv("SQP_TEST_VERBOSE") != nullptr) options.verbose = true;
+  SolverSummary summary;
+  SqpSolver(options).Solve(p.nlp.get(), WarmStart(), &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::kConverged)
+      << Describe(summary);
+  for (size_t j = 0; j < p.x_star.size(); ++j) {
+    EXPECT_NEAR(summary.x[j], p.x_star[j], 1e-6) << "x[" << j << "]";
+  }
+  EXPECT_NEAR(summary.objective, p.f_star, 1e-6 * (1.0 + p.f_star));
+  double largest_penalty = 0.0;
+  for (const IterationSummary& it : summary.iterations) {
+    largest_penalty = std::max(largest_penalty, it.penalty);
+  }
+  EXPECT_LE(largest_penalty, 2.0 * options.initial_penalty);
+}
+
+}  // namespace
+}  // namespace walkopt
+
+namespace walkopt {
+namespace {
+
+// The Maratos example (Nocedal & Wright 2006, Example 15.4):
+// min 2 (x1^2 + x2^2 - 1) - x1 s.t. x1^2 + x2^2 = 1, x* = (1, 0), f* = -1,
+// y* = -3/2. From a point on the circle near x* the full SQP step raises
+// the l1 merit; the second-order correction must restore the full step and
+// the fast local convergence.
+TEST(SqpSolver, MaratosExampleTakesCorrectedFullSteps) {
+  AutoDiffNlp nlp;
+  const double theta = 0.3;
+  const int v = nlp.AddVariables(2, -hs::kInf, hs::kInf, 0.0);
+  nlp.SetStartingPoint(v, std::cos(theta));
+  nlp.SetStartingPoint(v + 1, std::sin(theta));
+  nlp.AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] =
+            Constant<T>(2.0) * (x[0] * x[0] + x[1] * x[1] - Constant<T>(1.0)) -
+            x[0];
+        return true;
+      },
+      {v, v + 1});
+  nlp.AddConstraintBlock<2, 1>("circle",
+                               [](const auto* x, auto* c) {
+                                 using T = ScalarOf<decltype(x)>;
+                                 c[0] = x[0] * x[0] + x[1] * x[1] -
+                                        Constant<T>(1.0);
+                                 return true;
+                               },
+                               {v, v + 1}, {0.0}, {0.0});
+  nlp.Finalize();
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  if (std::getenv("SQP_TEST_VERBOSE") != nullptr) options.verbose = true;
+  SolverSummary summary;
+  SqpSolver(options).Solve(&nlp, WarmStart(), &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::kConverged)
+      << Describe(summary);
+  EXPECT_NEAR(summary.x[0], 1.0, 1e-8);
+  EXPECT_NEAR(summary.x[1], 0.0, 1e-8);
+  EXPECT_NEAR(summary.objective, -1.0, 1e-8);
+  ASSERT_EQ(summary.constraint_multipliers.size(), 1u);
+  EXPECT_NEAR(summary.constraint_multipliers[0], -1.5, 1e-6);
+  int corrected_full_steps = 0;
+  for (const IterationSummary& it : summary.iterations) {
+    if (it.note.find("soc") != std::string::npos && it.step_length == 1.0) {
+      ++corrected_full_steps;
+    }
+  }
+  EXPECT_GE(corrected_full_steps, 1);
+  EXPECT_LE(summary.num_iterations, 8);
+}
 
 }  // namespace
 }  // namespace walkopt

@@ -54,6 +54,12 @@ class SqpSolver {
     // consecutive iterations, or at a point where the line search fails.
     int acceptable_iterations = 15;
     double acceptable_constraint_tolerance = 1e-6;
+    // ... and the objective to change by at most this, relative to
+    // max(1, |f|), from one iterate to the next (IPOPT's
+    // acceptable_obj_change_tol): iterates that still creep along a
+    // degenerate constraint (a cusp without constraint qualification) are
+    // not a solution yet, however small their scaled KKT error.
+    double acceptable_objective_change = 1e-7;
     // kDiverging when max|x| exceeds diverging_threshold (IPOPT's
     // diverging_iterates_tol), or when the objective goes below
     // -unbounded_objective at a point feasible to the acceptable
