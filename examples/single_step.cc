@@ -12,9 +12,9 @@ int main(int argc, char** argv) {
   // seed's 4-link biped with RABBIT's legs, 19 nodes, 9 control points per
   // joint, mu_S = 0.8, mu_D = 0.6, a = 1e5, b = 100, walkopt's SQP.
   walkopt::WalkingStepOptions options;
-  options.task.period = argc > 1 ? std::atof(argv[1]) : 0.5;   // T, s
+  options.task.period = argc > 1 ? std::atof(argv[1]) : 0.5;    // T, s
   options.task.sl_guess = argc > 2 ? std::atof(argv[2]) : 0.4;  // m
-  options.task.min_speed = 0.5;  // sl >= v_min T
+  options.task.min_speed = 0.5;                                 // sl >= v_min T
 
   // SolveWalkingStep builds the NLP, guesses a symmetric step, runs the
   // continuation on the contact smoothing and never throws for a failed

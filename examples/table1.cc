@@ -25,9 +25,8 @@ constexpr Case kCases[] = {
 }  // namespace
 
 int main() {
-  std::printf("%-4s %-5s %-7s %-8s %-8s %-14s %-18s %-16s %s\n", "case",
-              "T(s)", "sl_LB", "sl", "v(m/s)", "t_c(%T)", "f0", "COT",
-              "status");
+  std::printf("%-4s %-5s %-7s %-8s %-8s %-14s %-18s %-16s %s\n", "case", "T(s)",
+              "sl_LB", "sl", "v(m/s)", "t_c(%T)", "f0", "COT", "status");
   std::printf("%-4s %-5s %-7s %-8s %-8s %-14s %-18s %-16s\n", "", "", "",
               "ours", "ours", "ours / seed", "ours / seed", "ours / seed");
   bool all_converged = true;
@@ -38,12 +37,12 @@ int main() {
     options.task.min_speed = 0.5;
     walkopt::WalkingStepResult r;
     all_converged &= walkopt::SolveWalkingStep(options, nullptr, &r);
-    std::printf("%-4s %-5.2f %-7.3f %-8.4f %-8.4f %5.1f / %-6.1f %.3e / %.2e "
-                "%.3f / %.3f  %s\n",
-                c.id, c.period, r.sl_lower, r.sl, r.speed,
-                r.contact_time_percent, c.seed_tc_percent, r.f0, c.seed_f0,
-                r.cot, c.seed_cot,
-                walkopt::TerminationTypeToString(r.termination_type));
+    std::printf(
+        "%-4s %-5.2f %-7.3f %-8.4f %-8.4f %5.1f / %-6.1f %.3e / %.2e "
+        "%.3f / %.3f  %s\n",
+        c.id, c.period, r.sl_lower, r.sl, r.speed, r.contact_time_percent,
+        c.seed_tc_percent, r.f0, c.seed_f0, r.cot, c.seed_cot,
+        walkopt::TerminationTypeToString(r.termination_type));
   }
   return all_converged ? 0 : 1;
 }

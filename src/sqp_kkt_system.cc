@@ -1,28 +1,14 @@
 #include "sqp_kkt_system.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+
+#include "scoped_timer.h"
 
 namespace walkopt {
 namespace {
 
 constexpr double kMaxSolveResidual = 1e-8;
-
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double* seconds)
-      : seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() {
-    *seconds_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
-            .count();
-  }
-
- private:
-  double* seconds_;
-  std::chrono::steady_clock::time_point start_;
-};
 
 }  // namespace
 

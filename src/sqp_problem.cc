@@ -1,9 +1,10 @@
 #include "sqp_problem.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
+
+#include "scoped_timer.h"
 
 namespace walkopt {
 namespace {
@@ -14,22 +15,6 @@ bool AllFinite(const double* v, int size) {
   }
   return true;
 }
-
-// Adds the wall time of its scope to *seconds.
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double* seconds)
-      : seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() {
-    *seconds_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
-            .count();
-  }
-
- private:
-  double* seconds_;
-  std::chrono::steady_clock::time_point start_;
-};
 
 bool CheckBounds(const std::vector<double>& lower,
                  const std::vector<double>& upper, const char* what,

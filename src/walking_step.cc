@@ -73,18 +73,15 @@ bool SolveWalkingStep(const WalkingStepOptions& options,
     WarmStart start;
     std::unique_ptr<WalkingStepProblem> problem;
     for (int k = 0; k < stages; ++k) {
-      const double a =
-          Geometric(options.continuation.contact_sharpness_start,
-                    options.contact.contact_sharpness, k, stages);
-      const double b =
-          Geometric(options.continuation.sliding_sharpness_start,
-                    options.contact.sliding_sharpness, k, stages);
+      const double a = Geometric(options.continuation.contact_sharpness_start,
+                                 options.contact.contact_sharpness, k, stages);
+      const double b = Geometric(options.continuation.sliding_sharpness_start,
+                                 options.contact.sliding_sharpness, k, stages);
       problem = std::make_unique<WalkingStepProblem>(options, a, b);
       if (k == 0) {
         result->sl_lower = problem->sl_lower();
-        if (warm_start != nullptr &&
-            static_cast<int>(warm_start->x.size()) ==
-                problem->nlp().num_variables()) {
+        if (warm_start != nullptr && static_cast<int>(warm_start->x.size()) ==
+                                         problem->nlp().num_variables()) {
           start = *warm_start;
         }
       }
@@ -107,9 +104,9 @@ bool SolveWalkingStep(const WalkingStepOptions& options,
   } catch (const std::invalid_argument& e) {
     Fail(TerminationType::kInvalidInput, e.what(), result);
   }
-  result->solve_seconds = std::chrono::duration<double>(
-                              std::chrono::steady_clock::now() - begin)
-                              .count();
+  result->solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
+          .count();
   return result->converged();
 }
 

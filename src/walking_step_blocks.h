@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "walkopt/autodiff_nlp.h"
 #include "walking_step_functors.h"
+#include "walkopt/autodiff_nlp.h"
 
 namespace walkopt {
 namespace walking {

@@ -12,18 +12,20 @@ template <int kNodeInputs>
 int AddNodeBlock(const BlockRequest& r, AutoDiffNlp* nlp) {
   switch (r.kind) {
     case BlockKind::kFirstNode:
-      return nlp->AddConstraintBlock<kNodeInputs,
-                                     FirstNodeConstraints::kNumOutputs>(
-          r.family, FirstNodeConstraints{r.node}, r.inputs, r.lower, r.upper);
+      return nlp
+          ->AddConstraintBlock<kNodeInputs, FirstNodeConstraints::kNumOutputs>(
+              r.family, FirstNodeConstraints{r.node}, r.inputs, r.lower,
+              r.upper);
     case BlockKind::kInteriorNode:
       return nlp->AddConstraintBlock<kNodeInputs,
                                      InteriorNodeConstraints::kNumOutputs>(
           r.family, InteriorNodeConstraints{r.node}, r.inputs, r.lower,
           r.upper);
     case BlockKind::kLastNode:
-      return nlp->AddConstraintBlock<kNodeInputs,
-                                     LastNodeConstraints::kNumOutputs>(
-          r.family, LastNodeConstraints{r.node}, r.inputs, r.lower, r.upper);
+      return nlp
+          ->AddConstraintBlock<kNodeInputs, LastNodeConstraints::kNumOutputs>(
+              r.family, LastNodeConstraints{r.node}, r.inputs, r.lower,
+              r.upper);
     case BlockKind::kTipPlacement:
       return nlp->AddConstraintBlock<kNodeInputs, TipPlacement::kNumOutputs>(
           r.family, TipPlacement{r.node, r.sign}, r.inputs, r.lower, r.upper);

@@ -24,8 +24,7 @@ int NodeBlockSize(int num_links) {
   return num_links == 4 ? kBipedNodeInputs : kPaddedNodeInputs;
 }
 
-template int AddNodeBlock<kPaddedNodeInputs>(const BlockRequest&,
-                                             AutoDiffNlp*);
+template int AddNodeBlock<kPaddedNodeInputs>(const BlockRequest&, AutoDiffNlp*);
 
 }  // namespace walking
 }  // namespace walkopt

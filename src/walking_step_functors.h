@@ -37,11 +37,11 @@ struct NodeContext {
   double weights[3][4] = {};           // spline basis for q, qd, qdd
   bool lambda_is_variable = true;      // false at node 0
   ContactCoefficients contact;
-  double clearance = 0.0;              // eps(t_h), m
-  double cost_weight = 0.0;            // quadrature weight / normalization
-  double weight = 1.0;                 // M g, N: the unit of lambda
-  double length = 1.0;                 // L, m: the unit of lengths
-  double period = 1.0;                 // T, s: L / T is the unit of speed
+  double clearance = 0.0;    // eps(t_h), m
+  double cost_weight = 0.0;  // quadrature weight / normalization
+  double weight = 1.0;       // M g, N: the unit of lambda
+  double length = 1.0;       // L, m: the unit of lengths
+  double period = 1.0;       // T, s: L / T is the unit of speed
   int num_links() const { return model->num_links(); }
 };
 
@@ -247,9 +247,9 @@ struct NodeTorqueCost {
 };
 
 // Symmetric gait for one link i: phi_i(0) = phi_m(T) + MirrorShift(i) and
-// phidot_i(0) = phidot_m(T), m the link's mirror. Inputs: node 0's control points of every joint,
-// then node N-1's, in the node layout (4 per joint), then padding. The rows
-// are linear in the control points.
+// phidot_i(0) = phidot_m(T), m the link's mirror. Inputs: node 0's control
+// points of every joint, then node N-1's, in the node layout (4 per joint),
+// then padding. The rows are linear in the control points.
 struct SymmetryConstraints {
   static constexpr int kNumOutputs = 2;
   NodeContext first;

@@ -96,7 +96,8 @@ bool CheckPoint(WalkingStepProblem* problem, const std::vector<double>& x,
   for (int i = 0; i <= m; ++i) {
     double scale = 1.0, worst = 0.0;
     int worst_column = 0;
-    for (int j = 0; j < n; ++j) scale = std::max(scale, std::abs(reference[j][i]));
+    for (int j = 0; j < n; ++j)
+      scale = std::max(scale, std::abs(reference[j][i]));
     for (int j = 0; j < n; ++j) {
       const double error = std::abs(exact[i][j] - reference[j][i]) / scale;
       if (error > worst) {
@@ -132,8 +133,8 @@ bool CheckWalkingStepGradients(const WalkingStepOptions& options,
       const std::vector<double> x =
           point == 0 ? guess : Perturbed(problem, guess, &rng);
       if (!CheckPoint(&problem, x, check.relative_step, point, &errors)) {
-        report->message = "the problem cannot be evaluated at point " +
-                          std::to_string(point);
+        report->message =
+            "the problem cannot be evaluated at point " + std::to_string(point);
         return false;
       }
       ++report->num_points;

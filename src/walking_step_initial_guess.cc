@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "walkopt/walking_step_problem.h"
 #include "walking_step_functors.h"
+#include "walkopt/walking_step_problem.h"
 
 namespace walkopt {
 namespace {
@@ -63,7 +63,8 @@ void TwoLinkAngles(Vec2 a, Vec2 b, double l1, double l2, double* phi1,
 double Hermite(double p0, double p1, double v0, double v1, double t, double T,
                double* rate) {
   const double s = t / T;
-  const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
+  const double h00 = 2 * s * s * s - 3 * s * s + 1,
+               h10 = s * s * s - 2 * s * s + s;
   const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
   const double d00 = (6 * s * s - 6 * s) / T, d10 = 3 * s * s - 4 * s + 1;
   const double d01 = (-6 * s * s + 6 * s) / T, d11 = 3 * s * s - 2 * s;
@@ -82,8 +83,9 @@ GuessPostures SymmetricPostures(const PlanarModel& model, double sl) {
   if (p.path.size() != 4) {
     throw std::invalid_argument(
         "the automatic initial guess needs a biped: two 2-link legs from P0 "
-        "to the tip, mirrored and reversed (model '" + model.name() +
-        "' has " + std::to_string(p.path.size()) + " such links)");
+        "to the tip, mirrored and reversed (model '" +
+        model.name() + "' has " + std::to_string(p.path.size()) +
+        " such links)");
   }
   const std::vector<Link>& links = model.links();
   const double l[4] = {links[p.path[0]].length, links[p.path[1]].length,

@@ -1,7 +1,7 @@
+#include "walkopt/walking_step_options.h"
+
 #include <cmath>
 #include <sstream>
-
-#include "walkopt/walking_step_options.h"
 
 namespace walkopt {
 namespace {
@@ -10,7 +10,8 @@ namespace {
 class Checker {
  public:
   void Positive(const char* key, double value) {
-    Check(key, value, std::isfinite(value) && value > 0.0, "a finite number > 0");
+    Check(key, value, std::isfinite(value) && value > 0.0,
+          "a finite number > 0");
   }
   void NonNegative(const char* key, double value) {
     Check(key, value, std::isfinite(value) && value >= 0.0,

@@ -319,8 +319,8 @@ TrajectorySample WalkingStepProblem::Sample(const std::vector<double>& x,
                      &s.qd[walking::kRoot + j], &s.qdd[walking::kRoot + j]);
   }
   // lambda is piecewise linear between the nodes (0 at node 0).
-  const double position = std::clamp(t / options_.task.period, 0.0, 1.0) *
-                          (num_nodes() - 1);
+  const double position =
+      std::clamp(t / options_.task.period, 0.0, 1.0) * (num_nodes() - 1);
   const int left = std::min(static_cast<int>(position), num_nodes() - 2);
   const double w = position - left;
   const double weight = model.total_mass() * model.gravity();
@@ -396,8 +396,7 @@ std::vector<ConstraintFamilyViolation> WalkingStepProblem::Violations(
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < m; ++i) {
-    const double v =
-        finite ? std::max({cl[i] - c[i], c[i] - cu[i], 0.0}) : nan;
+    const double v = finite ? std::max({cl[i] - c[i], c[i] - cu[i], 0.0}) : nan;
     record(row_families_[i], v);
   }
   double bounds = 0.0;

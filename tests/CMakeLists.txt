@@ -1,9 +1,6 @@
 # Every tests/*_test.cc is one GoogleTest program; its tests are discovered
-# and registered with CTest one by one, except in the programs below, whose
-# tests share one expensive solve (a test-suite fixture) and so run as one
-# CTest test.
+# and registered with CTest one by one.
 include(GoogleTest)
-set(WALKOPT_WHOLE_PROGRAM_TESTS walking_step_test)
 
 file(GLOB WALKOPT_TEST_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc")
@@ -20,17 +17,10 @@ foreach(source ${WALKOPT_TEST_SOURCES})
   endif()
   set_target_properties(${name} PROPERTIES
                         RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
-  if(name IN_LIST WALKOPT_WHOLE_PROGRAM_TESTS)
-    add_test(NAME ${name} COMMAND ${name}
-             WORKING_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
-    set_tests_properties(${name} PROPERTIES
-      ENVIRONMENT "WALKOPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 900)
-  else()
-    gtest_discover_tests(${name}
-      WORKING_DIRECTORY "${PROJECT_BINARY_DIR}/tests"
-      DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "WALKOPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-  endif()
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY "${PROJECT_BINARY_DIR}/tests"
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "WALKOPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
 
 # The CLI tests drive the real binary.

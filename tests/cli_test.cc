@@ -450,8 +450,9 @@ TEST(CliRunTest, ThreeShardsMergeToTheSingleRun) {
   std::vector<std::string> shards;
   for (int k = 1; k <= 3; ++k) {
     shards.push_back(Scratch("shard" + std::to_string(k)));
-    const Outcome outcome = Walkopt({"run", SmallStudy(), "--out", shards.back(),
-                                     "--shard", std::to_string(k) + "/3"});
+    const Outcome outcome =
+        Walkopt({"run", SmallStudy(), "--out", shards.back(), "--shard",
+                 std::to_string(k) + "/3"});
     EXPECT_EQ(outcome.exit_code,
               ExpectedExitCode(ReadFile(shards.back() + "/summary.csv")))
         << outcome.err;
@@ -496,8 +497,8 @@ bool HasTemporaries(const std::string& dir) {
 TEST(CliRunTest, KillThenResumeEqualsOneRun) {
   const std::string dir = Scratch("killed");
   const std::string base = ::testing::TempDir() + "/cli_test_killed";
-  const pid_t pid = Spawn({"run", SmallStudy(), "--out", dir, "--threads", "1"}, {},
-                          base + ".out", base + ".err");
+  const pid_t pid = Spawn({"run", SmallStudy(), "--out", dir, "--threads", "1"},
+                          {}, base + ".out", base + ".err");
   ASSERT_GT(pid, 0);
   const std::string first = dir + "/cases/A/solution.json";
   const auto deadline =
@@ -524,7 +525,8 @@ TEST(CliRunTest, KillThenResumeEqualsOneRun) {
     }
   }
   const std::string solved_before_kill = ReadFile(first);
-  const Outcome resumed = Walkopt({"run", SmallStudy(), "--out", dir, "--resume"});
+  const Outcome resumed =
+      Walkopt({"run", SmallStudy(), "--out", dir, "--resume"});
   EXPECT_EQ(resumed.exit_code,
             ExpectedExitCode(ReadFile(Reference() + "/summary.csv")))
       << resumed.err;
@@ -536,14 +538,15 @@ TEST(CliRunTest, KillThenResumeEqualsOneRun) {
   // timings included.
   const std::string summary = ReadFile(dir + "/summary.csv");
   const std::string json = ReadFile(dir + "/summary.json");
-  const Outcome again = Walkopt({"run", SmallStudy(), "--out", dir, "--resume"});
+  const Outcome again =
+      Walkopt({"run", SmallStudy(), "--out", dir, "--resume"});
   EXPECT_EQ(again.exit_code, resumed.exit_code);
   EXPECT_EQ(ReadFile(dir + "/summary.csv"), summary);
   EXPECT_EQ(ReadFile(dir + "/summary.json"), json);
   // Resuming with a different config is refused, and changes nothing.
   const std::string manifest = ReadFile(dir + "/study.json");
-  const Outcome changed = Walkopt({"run", SmallStudy(), "--out", dir, "--resume",
-                                   "--set", "task.num_nodes=21"});
+  const Outcome changed = Walkopt({"run", SmallStudy(), "--out", dir,
+                                   "--resume", "--set", "task.num_nodes=21"});
   EXPECT_EQ(changed.exit_code, 2);
   EXPECT_NE(changed.err.find("results of another config"), std::string::npos)
       << changed.err;
@@ -582,8 +585,8 @@ TEST(CliRunTest, ReportIsWrittenByRunAndRegeneratedIdentically) {
 }
 
 TEST(CliRunTest, CheckGradientsReportsEveryFamily) {
-  const Outcome outcome =
-      Walkopt({"check-gradients", SmallStudy(), "--case", "B", "--points", "1"});
+  const Outcome outcome = Walkopt(
+      {"check-gradients", SmallStudy(), "--case", "B", "--points", "1"});
   EXPECT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1)
       << outcome.exit_code << "\n"
       << outcome.err;
@@ -597,7 +600,8 @@ TEST(CliRunTest, CheckGradientsReportsEveryFamily) {
   EXPECT_EQ(outcome.exit_code == 1,
             outcome.out.find(" FAIL ") != std::string::npos)
       << outcome.out;
-  const Outcome unknown = Walkopt({"check-gradients", SmallStudy(), "--case", "Z"});
+  const Outcome unknown =
+      Walkopt({"check-gradients", SmallStudy(), "--case", "Z"});
   EXPECT_EQ(unknown.exit_code, 2);
 }
 

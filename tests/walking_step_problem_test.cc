@@ -78,7 +78,8 @@ TEST_P(WalkingStepProblemTest, JacobianMatchesFiniteDifferencesAndPattern) {
     const Eigen::VectorXd x = RandomPoint(problem_.get(), &rng);
     std::vector<double> values(nnz);
     ASSERT_TRUE(nlp.EvalJacobian(x.data(), values.data()));
-    const Eigen::MatrixXd jacobian = DenseFromTriplets(m, n, rows, cols, values);
+    const Eigen::MatrixXd jacobian =
+        DenseFromTriplets(m, n, rows, cols, values);
     auto constraints = [&nlp, m](const Eigen::VectorXd& point) {
       Eigen::VectorXd c(m);
       EXPECT_TRUE(nlp.EvalConstraints(point.data(), c.data()));
@@ -94,7 +95,8 @@ TEST_P(WalkingStepProblemTest, JacobianMatchesFiniteDifferencesAndPattern) {
     Eigen::MatrixXi in_pattern = Eigen::MatrixXi::Zero(m, n);
     for (int k = 0; k < nnz; ++k) in_pattern(rows[k], cols[k]) = 1;
     for (int i = 0; i < m; ++i) {
-      const double scale = std::max(1.0, reference.row(i).cwiseAbs().maxCoeff());
+      const double scale =
+          std::max(1.0, reference.row(i).cwiseAbs().maxCoeff());
       for (int j = 0; j < n; ++j) {
         if (!in_pattern(i, j)) {
           EXPECT_LT(std::abs(reference(i, j)), 1e-7 * scale)

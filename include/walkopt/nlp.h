@@ -37,8 +37,8 @@ class Nlp {
   virtual int num_constraints() const = 0;
 
   // Each array has num_variables() or num_constraints() entries.
-  virtual void GetBounds(double* x_lower, double* x_upper,
-                         double* c_lower, double* c_upper) const = 0;
+  virtual void GetBounds(double* x_lower, double* x_upper, double* c_lower,
+                         double* c_upper) const = 0;
   // The default starting point used when the caller gives none.
   virtual void GetStartingPoint(double* x) const = 0;
 

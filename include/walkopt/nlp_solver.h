@@ -30,10 +30,11 @@ bool StringToSolverBackend(const std::string& name, SolverBackend* backend);
 bool IsBackendAvailable(SolverBackend backend);
 
 enum class HessianApproximation {
-  kExact,        // the NLP's Hessian of the Lagrangian (default when it has one)
+  kExact,  // the NLP's Hessian of the Lagrangian (default when it has one)
   kQuasiNewton,  // damped BFGS (SQP) / limited-memory BFGS (IPOPT)
 };
-const char* HessianApproximationToString(HessianApproximation h);  // "exact", "quasi_newton"
+const char* HessianApproximationToString(
+    HessianApproximation h);  // "exact", "quasi_newton"
 bool StringToHessianApproximation(const std::string& name,
                                   HessianApproximation* h);
 
@@ -66,8 +67,8 @@ struct WarmStart {
 // Solves `nlp` with the chosen backend. Never throws for a failed
 // optimization: the outcome and its reason are in `summary`. Returns
 // IsSuccess(summary->termination_type).
-bool SolveNlp(Nlp* nlp, const NlpSolverOptions& options,
-              const WarmStart& start, SolverSummary* summary);
+bool SolveNlp(Nlp* nlp, const NlpSolverOptions& options, const WarmStart& start,
+              SolverSummary* summary);
 
 }  // namespace walkopt
 

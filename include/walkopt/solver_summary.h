@@ -24,10 +24,10 @@ enum class TerminationType {
   kLocallyInfeasible,  // a stationary point of the constraint violation
   kIterationLimit,
   kTimeLimit,
-  kEvaluationError,    // f, c or derivatives not finite where they must be
-  kNumericalFailure,   // linear algebra or line search broke down
-  kInvalidInput,       // inconsistent bounds, bad options, bad sizes
-  kDiverging,          // iterates or objective unbounded
+  kEvaluationError,   // f, c or derivatives not finite where they must be
+  kNumericalFailure,  // linear algebra or line search broke down
+  kInvalidInput,      // inconsistent bounds, bad options, bad sizes
+  kDiverging,         // iterates or objective unbounded
 };
 
 // Lower-case names ("converged", "locally_infeasible", ...), used in every
@@ -45,13 +45,13 @@ struct IterationSummary {
   double primal_infeasibility = 0.0;  // max constraint violation (unscaled)
   double dual_infeasibility = 0.0;    // scaled stationarity error
   double complementarity = 0.0;
-  double step_norm = 0.0;             // max-norm of the primal step
-  double step_length = 0.0;           // line-search step accepted (alpha)
-  double regularization = 0.0;        // Hessian shift of the inertia fix
-  double penalty = 0.0;               // merit-function penalty parameter
+  double step_norm = 0.0;       // max-norm of the primal step
+  double step_length = 0.0;     // line-search step accepted (alpha)
+  double regularization = 0.0;  // Hessian shift of the inertia fix
+  double penalty = 0.0;         // merit-function penalty parameter
   int line_search_trials = 0;
-  int factorizations = 0;             // KKT factorizations this iteration
-  std::string note;                   // e.g. "soc", "elastic", "restore"
+  int factorizations = 0;  // KKT factorizations this iteration
+  std::string note;        // e.g. "soc", "elastic", "restore"
 };
 
 struct SolverSummary {
@@ -68,9 +68,9 @@ struct SolverSummary {
   double unscaled_stationarity = 0.0;
   double unscaled_complementarity = 0.0;
 
-  std::vector<double> x;                    // primal solution
+  std::vector<double> x;                       // primal solution
   std::vector<double> constraint_multipliers;  // y, one per constraint
-  std::vector<double> bound_multipliers;    // z = z_lower - z_upper, per x
+  std::vector<double> bound_multipliers;       // z = z_lower - z_upper, per x
 
   int num_iterations = 0;
   int num_objective_evaluations = 0;

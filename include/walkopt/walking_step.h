@@ -52,19 +52,19 @@ struct WalkingStepResult {
   TerminationType termination_type = TerminationType::kInvalidInput;
   std::string message;
 
-  double total_mass = 0.0;        // kg
-  double sl = 0.0;                // optimal half step, m
-  double sl_lower = 0.0;          // v_min T, m
-  double speed = 0.0;             // sl / T, m/s
+  double total_mass = 0.0;  // kg
+  double sl = 0.0;          // optimal half step, m
+  double sl_lower = 0.0;    // v_min T, m
+  double speed = 0.0;       // sl / T, m/s
   // First node with lambda_y > contact.contact_threshold; NaN without one.
-  double contact_time = 0.0;      // s
+  double contact_time = 0.0;          // s
   double contact_time_percent = 0.0;  // % of T
-  double f0 = 0.0;                // normalized torque cost (dimensionless)
-  double cot = 0.0;               // cost of transport (dimensionless)
-  double max_violation = 0.0;     // over every constraint family
+  double f0 = 0.0;                    // normalized torque cost (dimensionless)
+  double cot = 0.0;                   // cost of transport (dimensionless)
+  double max_violation = 0.0;         // over every constraint family
   std::vector<ConstraintFamilyViolation> violations;
 
-  std::vector<ContinuationStage> stages;  // the last one is the answer
+  std::vector<ContinuationStage> stages;     // the last one is the answer
   std::vector<TrajectorySample> nodes;       // at the N optimization nodes
   std::vector<TrajectorySample> trajectory;  // on the fine uniform grid
   std::vector<double> x;  // the final decision vector, for warm starts

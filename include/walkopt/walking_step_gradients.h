@@ -25,9 +25,9 @@
 namespace walkopt {
 
 struct GradientCheckOptions {
-  int num_random_points = 3;   // besides the initial guess (>= 0)
-  unsigned int seed = 1;       // of the random points
-  double relative_step = 1e-6; // h_j = relative_step * max(1, |x_j|)
+  int num_random_points = 3;    // besides the initial guess (>= 0)
+  unsigned int seed = 1;        // of the random points
+  double relative_step = 1e-6;  // h_j = relative_step * max(1, |x_j|)
 };
 
 struct GradientFamilyError {

@@ -15,29 +15,30 @@ namespace walkopt {
 
 // The step to take (seed section 3).
 struct StepTask {
-  double period = 0.5;        // T, s (> 0)
-  double sl_guess = 0.4;      // half step of the initial guess, m (> 0)
-  double min_speed = 0.5;     // v_min, m/s (>= 0); sl >= v_min T
-  int num_nodes = 19;         // N time nodes on [0, T] (>= 2)
-  int num_control_points = 9; // per moving joint (>= 4)
-  // Swing-foot clearance eps(t) = clearance_height * 4 (t/T) (1 - t/T), m (>= 0).
+  double period = 0.5;         // T, s (> 0)
+  double sl_guess = 0.4;       // half step of the initial guess, m (> 0)
+  double min_speed = 0.5;      // v_min, m/s (>= 0); sl >= v_min T
+  int num_nodes = 19;          // N time nodes on [0, T] (>= 2)
+  int num_control_points = 9;  // per moving joint (>= 4)
+  // Swing-foot clearance eps(t) = clearance_height * 4 (t/T) (1 - t/T), m (>=
+  // 0).
   double clearance_height = 0.0;
-  bool joint_limits = true;   // impose the model's joint limits
+  bool joint_limits = true;  // impose the model's joint limits
 };
 
 // Contact model (seed eqs. 5-8).
 struct ContactParameters {
-  double mu_static = 0.8;           // mu_S (>= 0)
-  double mu_dynamic = 0.6;          // mu_D (0 <= mu_D <= mu_S)
-  double contact_sharpness = 1e5;   // a in f1(y) = exp(-a y^2), 1/m^2 (> 0)
-  double sliding_sharpness = 100.0; // b in f2(xd) = -tanh(b xd), s/m (> 0)
-  double contact_threshold = 0.1;   // lambda_y above which t_c is read, N
+  double mu_static = 0.8;            // mu_S (>= 0)
+  double mu_dynamic = 0.6;           // mu_D (0 <= mu_D <= mu_S)
+  double contact_sharpness = 1e5;    // a in f1(y) = exp(-a y^2), 1/m^2 (> 0)
+  double sliding_sharpness = 100.0;  // b in f2(xd) = -tanh(b xd), s/m (> 0)
+  double contact_threshold = 0.1;    // lambda_y above which t_c is read, N
 };
 
 // Continuation on (a, b): `stages` solves from (a_start, b_start) to the
 // configured (a, b), geometric in between, each warm-started from the last.
 struct ContinuationOptions {
-  int stages = 3;                   // >= 1; 1 = no continuation
+  int stages = 3;  // >= 1; 1 = no continuation
   double contact_sharpness_start = 1e3;
   double sliding_sharpness_start = 20.0;
 };

@@ -6,7 +6,6 @@
 #include "cli/cli.h"
 #include "walkopt/config_error.h"
 #include "walkopt/study.h"
-
 #include "walkopt/walking_step_gradients.h"
 
 namespace walkopt {
@@ -59,7 +58,6 @@ int CheckGradientsCommand(const GradientArguments& arguments) {
   std::fflush(stdout);
   return all_pass ? kExitSuccess : kExitNotConverged;
 }
-
 
 }  // namespace cli
 }  // namespace walkopt

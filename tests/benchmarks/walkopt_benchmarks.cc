@@ -89,7 +89,8 @@ BENCHMARK(BM_NodeDouble);
 void BM_NodeJet(benchmark::State& state) {
   using Jet = ceres::Jet<double, kInputs>;
   NodeFixture f;
-  std::vector<Jet> in(kInputs), out(walking::InteriorNodeConstraints::kNumOutputs);
+  std::vector<Jet> in(kInputs),
+      out(walking::InteriorNodeConstraints::kNumOutputs);
   for (int k = 0; k < kInputs; ++k) in[k] = Jet(f.inputs[k], k);
   for (auto _ : state) {
     f.functor(in.data(), out.data());
