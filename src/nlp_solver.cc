@@ -21,19 +21,11 @@ bool IsPositiveFinite(double value) {
   return std::isfinite(value) && value > 0.0;
 }
 
-// The common options onto a backend's own Options: both backends name the
-// shared fields identically, so one template serves them.
+// A backend's own Options with the common fields taken from `options`.
 template <class BackendOptions>
 BackendOptions MapCommonOptions(const NlpSolverOptions& options) {
   BackendOptions mapped;
-  mapped.hessian = options.hessian;
-  mapped.tolerance = options.tolerance;
-  mapped.constraint_tolerance = options.constraint_tolerance;
-  mapped.acceptable_tolerance = options.acceptable_tolerance;
-  mapped.max_iterations = options.max_iterations;
-  mapped.max_seconds = options.max_seconds;
-  mapped.verbose = options.verbose;
-  mapped.log = options.log;
+  static_cast<CommonSolverOptions&>(mapped) = options;
   return mapped;
 }
 

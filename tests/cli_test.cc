@@ -50,8 +50,11 @@ std::string Table1() { return SourceDir() + "/configs/table1.yaml"; }
 // What the run tests solve: Table 1's cases, small enough to run in seconds.
 std::string SmallStudy() { return SourceDir() + "/tests/data/cli_study.yaml"; }
 
+// Per process: CTest runs the tests of this program in parallel processes,
+// each of which makes its own reference run.
 std::string Scratch(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/cli_test/" + name;
+  const std::string dir = ::testing::TempDir() + "/cli_test_" +
+                          std::to_string(::getpid()) + "/" + name;
   fs::remove_all(dir);
   fs::create_directories(fs::path(dir).parent_path());
   return dir;
@@ -496,7 +499,7 @@ bool HasTemporaries(const std::string& dir) {
 
 TEST(CliRunTest, KillThenResumeEqualsOneRun) {
   const std::string dir = Scratch("killed");
-  const std::string base = ::testing::TempDir() + "/cli_test_killed";
+  const std::string base = Scratch("killed_output");
   const pid_t pid = Spawn({"run", SmallStudy(), "--out", dir, "--threads", "1"},
                           {}, base + ".out", base + ".err");
   ASSERT_GT(pid, 0);

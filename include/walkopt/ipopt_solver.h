@@ -58,18 +58,9 @@ namespace walkopt {
 
 class IpoptSolver {
  public:
-  struct Options {
-    // The fields shared with NlpSolverOptions, same names and meaning.
-    HessianApproximation hessian = HessianApproximation::kExact;
-    double tolerance = 1e-8;
-    double constraint_tolerance = 1e-8;
-    double acceptable_tolerance = 1e-6;
-    int max_iterations = 3000;
-    double max_seconds = 3600.0;
-    // IPOPT's log goes to `log` when set, and to stdout when `verbose`.
-    bool verbose = false;
-    std::ostream* log = nullptr;  // not owned
-
+  // The shared fields (tolerances, limits, Hessian, log) are those of
+  // CommonSolverOptions (nlp_solver.h).
+  struct Options : CommonSolverOptions {
     // IPOPT-specific options.
     // IPOPT's print_level (0..12) for the log; 5 is IPOPT's usual table.
     int print_level = 5;

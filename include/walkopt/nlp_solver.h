@@ -38,8 +38,10 @@ const char* HessianApproximationToString(
 bool StringToHessianApproximation(const std::string& name,
                                   HessianApproximation* h);
 
-struct NlpSolverOptions {
-  SolverBackend backend = SolverBackend::kSqp;
+// The options every backend has, with the same meaning in each (the backend
+// Options structs derive from it, so that a comparison runs both backends on
+// the same footing).
+struct CommonSolverOptions {
   HessianApproximation hessian = HessianApproximation::kExact;
   // Convergence: scaled KKT error and unscaled constraint violation.
   double tolerance = 1e-8;
@@ -52,6 +54,10 @@ struct NlpSolverOptions {
   // solver.log), and also to stdout when `verbose`. Off by default.
   bool verbose = false;
   std::ostream* log = nullptr;  // not owned
+};
+
+struct NlpSolverOptions : CommonSolverOptions {
+  SolverBackend backend = SolverBackend::kSqp;
 
   bool IsValid(std::string* error) const;
 };

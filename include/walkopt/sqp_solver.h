@@ -37,17 +37,9 @@ namespace walkopt {
 
 class SqpSolver {
  public:
-  struct Options {
-    // The fields shared with NlpSolverOptions, same names and meaning.
-    HessianApproximation hessian = HessianApproximation::kExact;
-    double tolerance = 1e-8;
-    double constraint_tolerance = 1e-8;
-    double acceptable_tolerance = 1e-6;
-    int max_iterations = 3000;
-    double max_seconds = 3600.0;
-    bool verbose = false;
-    std::ostream* log = nullptr;
-
+  // The shared fields (tolerances, limits, Hessian, log) are those of
+  // CommonSolverOptions (nlp_solver.h).
+  struct Options : CommonSolverOptions {
     // --- Termination -----------------------------------------------------
     // "Acceptable" needs acceptable_tolerance (stationarity, complementarity)
     // and acceptable_constraint_tolerance (violation) to hold for this many
