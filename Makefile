@@ -44,7 +44,7 @@ deps:
 	if [ "$$(id -u)" = 0 ]; then \
 	  echo "deps: installing$$missing"; \
 	  export DEBIAN_FRONTEND=noninteractive; \
-	  apt-get update -q && apt-get install -y -q --no-install-recommends $$missing; \
+	  apt-get update -q && apt-get install -y -q $$missing; \
 	else \
 	  echo "deps: missing Debian packages:$$missing" >&2; \
 	  echo "deps: run as root:  apt-get install -y$$missing" >&2; \
