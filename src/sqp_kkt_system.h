@@ -64,6 +64,14 @@ class SqpKktSystem {
   // relative residual stays above 1e-8 after refinement.
   bool Solve(const double* rhs, double* solution);
 
+  int num_variables() const { return n_; }
+  int num_constraints() const { return m_; }
+  // The patterns given to Initialize, which the QP's products reuse.
+  const std::vector<int>& hessian_rows() const { return hessian_rows_; }
+  const std::vector<int>& hessian_cols() const { return hessian_cols_; }
+  const std::vector<int>& jacobian_rows() const { return jacobian_rows_; }
+  const std::vector<int>& jacobian_cols() const { return jacobian_cols_; }
+
   double hessian_regularization() const { return delta_w_; }
   int num_factorizations() const { return num_factorizations_; }
   double seconds() const { return seconds_; }

@@ -49,20 +49,12 @@ void LimitStep(double w, double dw, double* alpha) {
 
 }  // namespace
 
-void QpSolver::Initialize(int n, int m, const std::vector<int>& hessian_rows,
-                          const std::vector<int>& hessian_cols,
-                          const std::vector<int>& jacobian_rows,
-                          const std::vector<int>& jacobian_cols,
-                          const QpOptions& options, SqpKktSystem* kkt) {
-  n_ = n;
-  m_ = m;
-  hessian_rows_ = hessian_rows;
-  hessian_cols_ = hessian_cols;
-  jacobian_rows_ = jacobian_rows;
-  jacobian_cols_ = jacobian_cols;
+void QpSolver::Initialize(const QpOptions& options, SqpKktSystem* kkt) {
+  n_ = kkt->num_variables();
+  m_ = kkt->num_constraints();
   options_ = options;
   kkt_ = kkt;
-  row_type_.assign(m, kFree);
+  row_type_.assign(m_, kFree);
   ResetActiveSet();
 }
 
@@ -94,9 +86,11 @@ void QpSolver::SetActiveSetFromMultipliers(const QpProblem& qp, const double* y,
 
 void QpSolver::HessianTimes(const double* hessian, const double* x,
                             double* y) const {
+  const std::vector<int>& rows = kkt_->hessian_rows();
+  const std::vector<int>& cols = kkt_->hessian_cols();
   std::fill(y, y + n_, 0.0);
-  for (size_t k = 0; k < hessian_rows_.size(); ++k) {
-    const int r = hessian_rows_[k], c = hessian_cols_[k];
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const int r = rows[k], c = cols[k];
     y[r] += hessian[k] * x[c];
     if (r != c) y[c] += hessian[k] * x[r];
   }
@@ -104,18 +98,20 @@ void QpSolver::HessianTimes(const double* hessian, const double* x,
 
 void QpSolver::JacobianTimes(const double* jacobian, const double* x,
                              double* y) const {
+  const std::vector<int>& rows = kkt_->jacobian_rows();
+  const std::vector<int>& cols = kkt_->jacobian_cols();
   std::fill(y, y + m_, 0.0);
-  for (size_t k = 0; k < jacobian_rows_.size(); ++k) {
-    y[jacobian_rows_[k]] += jacobian[k] * x[jacobian_cols_[k]];
-  }
+  for (size_t k = 0; k < rows.size(); ++k)
+    y[rows[k]] += jacobian[k] * x[cols[k]];
 }
 
 void QpSolver::JacobianTransposeTimes(const double* jacobian, const double* x,
                                       double* y) const {
+  const std::vector<int>& rows = kkt_->jacobian_rows();
+  const std::vector<int>& cols = kkt_->jacobian_cols();
   std::fill(y, y + n_, 0.0);
-  for (size_t k = 0; k < jacobian_rows_.size(); ++k) {
-    y[jacobian_cols_[k]] += jacobian[k] * x[jacobian_rows_[k]];
-  }
+  for (size_t k = 0; k < rows.size(); ++k)
+    y[cols[k]] += jacobian[k] * x[rows[k]];
 }
 
 void QpSolver::Classify(const QpProblem& qp) {

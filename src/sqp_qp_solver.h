@@ -68,11 +68,8 @@ struct QpOptions {
 
 class QpSolver {
  public:
-  void Initialize(int n, int m, const std::vector<int>& hessian_rows,
-                  const std::vector<int>& hessian_cols,
-                  const std::vector<int>& jacobian_rows,
-                  const std::vector<int>& jacobian_cols,
-                  const QpOptions& options, SqpKktSystem* kkt);
+  // `kkt` (initialized, not owned) gives the sizes and sparsity patterns.
+  void Initialize(const QpOptions& options, SqpKktSystem* kkt);
 
   // False on a linear-algebra breakdown (error() says why).
   bool Solve(const QpProblem& qp, QpSolution* solution);
@@ -133,8 +130,6 @@ class QpSolver {
                               double* y) const;
 
   int n_ = 0, m_ = 0;
-  std::vector<int> hessian_rows_, hessian_cols_;
-  std::vector<int> jacobian_rows_, jacobian_cols_;
   QpOptions options_;
   SqpKktSystem* kkt_ = nullptr;
 

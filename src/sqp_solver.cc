@@ -211,9 +211,7 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
   qp_options.max_iterations = options_.qp_max_iterations;
   qp_options.tolerance = options_.qp_tolerance;
   qp_options.active_set_shortcut = options_.qp_active_set_shortcut;
-  qp_solver_.Initialize(n, m, hessian_.rows(), hessian_.cols(),
-                        problem_.jacobian_rows(), problem_.jacobian_cols(),
-                        qp_options, &kkt_);
+  qp_solver_.Initialize(qp_options, &kkt_);
   d_lower_.resize(n);
   d_upper_.resize(n);
   if (!start.constraint_multipliers.empty() ||
