@@ -126,6 +126,10 @@ std::vector<OptionKey> MakeOptionKeys() {
       Number("contact", "contact_threshold", "N", AtLeast(0),
              "lambda_y above which the contact time t_c is read",
              [](O& o) -> double& { return o.contact.contact_threshold; }));
+  keys.push_back(Number(
+      "contact", "complementarity_penalty", "", Above(0),
+      "pi: cost of the elastic slack of the complementarity rows (6)-(8)",
+      [](O& o) -> double& { return o.contact.complementarity_penalty; }));
   // continuation
   keys.push_back(Integer("continuation", "stages", Between(1, 100),
                          "solves from the start (a, b) to the final (a, b)",
@@ -138,6 +142,14 @@ std::vector<OptionKey> MakeOptionKeys() {
                         Above(0), "b of the first stage", [](O& o) -> double& {
                           return o.continuation.sliding_sharpness_start;
                         }));
+  keys.push_back(Integer(
+      "continuation", "stage_max_iterations", Between(1, 1000000),
+      "iteration limit of every stage but the last",
+      [](O& o) -> int& { return o.continuation.stage_max_iterations; }));
+  keys.push_back(Integer(
+      "continuation", "restarts", Between(0, 100),
+      "restarts of a failed last stage with the multipliers reset",
+      [](O& o) -> int& { return o.continuation.restarts; }));
   // solver
   keys.push_back(Choice<SolverBackend>(
       "solver", "backend",

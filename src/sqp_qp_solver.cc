@@ -137,7 +137,7 @@ bool QpSolver::Solve(const QpProblem& qp, QpSolution* solution) {
   solution->shortcut = false;
   solution->converged = false;
   solution->required_penalty = 0.0;
-  delta_w_ = 0.0;
+  delta_w_ = qp.proximal;
   const int before = kkt_->num_factorizations();
   bool ok = false;
   if (options_.active_set_shortcut && SolveShortcut(qp, solution)) {
@@ -206,7 +206,7 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
   values.jacobian = qp.jacobian;
   values.fixed = fixed.data();
   values.dropped = dropped.data();
-  if (!kkt_->Factorize(values)) {
+  if (!kkt_->Factorize(values, qp.proximal)) {
     error_ = kkt_->error();
     return false;
   }
@@ -299,7 +299,7 @@ bool QpSolver::FactorizeOnPredictedActiveSet(const QpProblem& qp) {
   values.fixed = fixed.data();
   values.dropped = dropped.data();
   last_was_interior_point_ = false;  // one correction per interior-point QP
-  return kkt_->Factorize(values);
+  return kkt_->Factorize(values, qp.proximal);
 }
 
 bool QpSolver::SecondOrderCorrection(const QpProblem& qp, const double* c_trial,

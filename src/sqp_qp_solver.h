@@ -46,6 +46,9 @@ struct QpProblem {
   // is then the elastic QP's solution for rho = max |y|, which the caller
   // must adopt (QpSolution::required_penalty).
   double max_shortcut_penalty = 1.0;
+  // A proximal term mu I added to H (the smallest delta_w of the QP): the
+  // caller's trust-region control of the step length.
+  double proximal = 0.0;
 };
 
 struct QpSolution {

@@ -13,6 +13,7 @@
 #include "sqp_hessian.h"
 #include "sqp_kkt_system.h"
 #include "sqp_log.h"
+#include "sqp_filter.h"
 #include "sqp_merit.h"
 #include "sqp_problem.h"
 #include "sqp_qp_solver.h"
@@ -62,6 +63,15 @@ constexpr double kSteeringFraction = 0.5;
 constexpr double kShortcutPenaltyGrowth = 10.0;
 constexpr double kPenaltyMarginOverMultipliers = 1.5;
 
+// The proximal term mu I on the QP's Hessian, a trust region in disguise
+// (Levenberg-Marquardt): raised tenfold after a step the line search had to
+// cut short or could not find, lowered tenfold after a full step, and
+// dropped below kMinProximal so that Newton's local rate is kept.
+constexpr double kFirstProximal = 1e-4;
+constexpr double kMinProximal = 1e-8;
+constexpr double kMaxProximal = 1e8;
+constexpr double kProximalGrowth = 10.0;
+
 class Minimizer {
  public:
   Minimizer(const SqpSolver::Options& options, SolverSummary* summary)
@@ -76,6 +86,7 @@ class Minimizer {
   bool Iterate();
   void DescribeStep(const QpSolution& qp, double alpha, int trials, bool soc);
   bool HandleLineSearchFailure();
+  void AdaptProximal(double alpha);
   bool StopWithoutProgress();
   void FillSummary();
   bool Setup(Nlp* nlp, const WarmStart& start);
@@ -106,6 +117,15 @@ class Minimizer {
   std::vector<double> y_, z_;  // scaled multipliers
   std::vector<double> d_lower_, d_upper_;
   double penalty_ = 1.0;
+  double proximal_ = 0.0;  // mu
+  SqpFilter filter_;
+  // Of the current line search: violation and g'd at point_, and whether
+  // the last accepted trial passed the filter's f-type (Armijo) test.
+  double theta_ = 0.0;
+  double gradient_step_ = 0.0;
+  bool f_type_ = false;
+  bool filter_active_ = false;  // false while the merit function decides
+  double theta0_ = 0.0;         // violation at the start (the filter's scale)
   int iteration_ = 0;
   int acceptable_count_ = 0;
   int infeasible_stall_ = 0;
@@ -173,6 +193,9 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
            "at the starting point");
     return false;
   }
+  theta0_ = L1Violation(point_.c, problem_.c_lower(), problem_.c_upper());
+  filter_.Reset(theta0_);
+  filter_active_ = options_.filter_line_search;
   const double sf = problem_.objective_scale();
   y_.assign(m, 0.0);
   z_.assign(n, 0.0);
@@ -346,6 +369,7 @@ QpProblem Minimizer::MakeQp() {
   qp.penalty = penalty_;
   qp.max_shortcut_penalty =
       std::min(kShortcutPenaltyGrowth * penalty_, options_.max_penalty);
+  qp.proximal = proximal_;
   return qp;
 }
 
@@ -425,9 +449,13 @@ bool Minimizer::TryPoint(const std::vector<double>& d, double alpha,
   if (!problem_.EvalValues(trial->x.data(), &trial->f, trial->c.data())) {
     return false;
   }
-  *merit = Merit(trial->f,
-                 L1Violation(trial->c, problem_.c_lower(), problem_.c_upper()),
-                 penalty_);
+  const double theta =
+      L1Violation(trial->c, problem_.c_lower(), problem_.c_upper());
+  *merit = Merit(trial->f, theta, penalty_);
+  if (filter_active_) {
+    return filter_.Accepts(theta_, point_.f, gradient_step_, alpha, theta,
+                           trial->f, options_.armijo, &f_type_);
+  }
   const double slack = 10.0 * std::numeric_limits<double>::epsilon() *
                        std::max(1.0, std::abs(merit0));
   return *merit <= merit0 - options_.armijo * alpha * pred + slack;
@@ -443,8 +471,13 @@ bool Minimizer::LineSearch(const QpSolution& qp, SqpPoint* trial, double* alpha,
   model.violation =
       L1Violation(point_.c, problem_.c_lower(), problem_.c_upper());
   model.linearized_violation = qp.linearized_violation;
-  penalty_ = UpdatePenalty(model, penalty_, options_.max_penalty);
+  if (!filter_active_) {
+    penalty_ = UpdatePenalty(model, penalty_, options_.max_penalty);
+  }
   const double pred = std::max(PredictedReduction(model, penalty_), 0.0);
+  theta_ = model.violation;
+  gradient_step_ = model.gradient_step;
+  f_type_ = false;
   const double merit0 = Merit(point_.f, model.violation, penalty_);
   // SNOPT's major step limit: the first trial moves x by at most
   // max_relative_step (1 + |x|_inf) in the max-norm.
@@ -568,9 +601,27 @@ bool Minimizer::Iterate() {
   double alpha = 0.0;
   int trials = 0;
   bool soc = false;
-  const bool moved = LineSearch(qp, &trial, &alpha, &trials, &soc);
+  // An inexact QP's step is no Newton step the filter could trust: the
+  // merit function decides it.
+  filter_active_ = options_.filter_line_search && qp.converged;
+  bool moved = LineSearch(qp, &trial, &alpha, &trials, &soc);
+  if (!moved && filter_active_) {
+    // The filter's restoration: the l1 merit function decides this step
+    // (its penalty steers towards feasibility and detects infeasibility),
+    // and the filter starts afresh from the point it reaches.
+    filter_active_ = false;
+    moved = LineSearch(qp, &trial, &alpha, &trials, &soc);
+    filter_active_ = true;
+    if (moved) {
+      filter_.Reset(theta0_);
+      f_type_ = true;
+    }
+  }
   DescribeStep(qp, alpha, trials, soc);
   if (!moved) return HandleLineSearchFailure();
+  AdaptProximal(alpha);
+  if (filter_active_ && !f_type_) filter_.Add(theta_, point_.f);
+  if (options_.filter_line_search && !filter_active_) filter_.Reset(theta0_);
   bfgs_reset_ = false;
   const double moved_by = alpha * current_.step_norm;
   tiny_steps_ =
@@ -594,7 +645,17 @@ void Minimizer::DescribeStep(const QpSolution& qp, double alpha, int trials,
   if (!qp.converged) current_.note += " qp-inexact";
 }
 
-// Acceptable if the point already is; one reset of a quasi-Newton model;
+void Minimizer::AdaptProximal(double alpha) {
+  if (alpha < 0.5) {
+    proximal_ = std::max(kProximalGrowth * proximal_, kFirstProximal);
+  } else if (alpha == 1.0) {
+    proximal_ /= kProximalGrowth;
+    if (proximal_ < kMinProximal) proximal_ = 0.0;
+  }
+}
+
+// Acceptable if the point already is; a shorter step (a larger proximal
+// term) while it may still grow; one reset of a quasi-Newton model;
 // else a numerical failure. False when the solve has finished.
 bool Minimizer::HandleLineSearchFailure() {
   if (acceptable_count_ > 0) {
@@ -602,6 +663,10 @@ bool Minimizer::HandleLineSearchFailure() {
            "acceptable: the line search cannot improve further at a point "
            "that satisfies the acceptable tolerances");
     return false;
+  }
+  if (proximal_ < kMaxProximal) {
+    proximal_ = std::max(100.0 * proximal_, kFirstProximal);
+    return true;
   }
   if (hessian_.kind() != SqpHessian::Kind::kExact && !bfgs_reset_) {
     hessian_.Reset();

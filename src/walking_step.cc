@@ -1,5 +1,6 @@
 #include "walkopt/walking_step.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -88,7 +89,26 @@ bool SolveWalkingStep(const WalkingStepOptions& options,
       ContinuationStage stage;
       stage.contact_sharpness = a;
       stage.sliding_sharpness = b;
-      SolveNlp(&problem->nlp(), options.solver, start, &stage.summary);
+      NlpSolverOptions solver = options.solver;
+      if (k + 1 < stages) {
+        solver.max_iterations = std::min(
+            solver.max_iterations, options.continuation.stage_max_iterations);
+      }
+      SolveNlp(&problem->nlp(), solver, start, &stage.summary);
+      // A failed last stage is restarted from its final point with fresh
+      // multipliers: on these degenerate rows a failure is typically the
+      // multipliers of redundant rows drifting large, which inflates the
+      // constraint curvature in the Hessian and shortens every step.
+      for (int r = 0; k + 1 == stages && r < options.continuation.restarts &&
+                      !IsSuccess(stage.summary.termination_type) &&
+                      !stage.summary.x.empty();
+           ++r) {
+        result->stages.push_back(stage);
+        stage.summary = SolverSummary();
+        SolveNlp(&problem->nlp(), solver,
+                 WarmStart{result->stages.back().summary.x, {}, {}},
+                 &stage.summary);
+      }
       result->stages.push_back(stage);
       const SolverSummary& summary = result->stages.back().summary;
       if (summary.x.empty()) break;  // nothing to continue from
@@ -101,6 +121,16 @@ bool SolveWalkingStep(const WalkingStepOptions& options,
     result->message = "stage " + std::to_string(result->stages.size()) + "/" +
                       std::to_string(stages) + ": " + last.message;
     if (!last.x.empty()) EvaluateResult(problem.get(), last.x, result);
+    if (result->converged() &&
+        result->max_violation > options.solver.constraint_tolerance) {
+      // A KKT point of the elastic problem whose slack did not vanish: a
+      // stationary point of the penalty, not a solution of the step.
+      Fail(TerminationType::kLocallyInfeasible,
+           "the elastic complementarity slack did not vanish (max violation " +
+               std::to_string(result->max_violation) +
+               "); raise contact.complementarity_penalty",
+           result);
+    }
   } catch (const std::invalid_argument& e) {
     Fail(TerminationType::kInvalidInput, e.what(), result);
   }

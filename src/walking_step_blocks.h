@@ -36,9 +36,9 @@ struct BlockRequest {
 int NumOutputs(BlockKind kind);
 
 // The node-layout block sizes compiled in: the 4-link biped exactly
-// (4 * 4 + 3 inputs), every other model padded to kMaxLinks links.
-constexpr int kBipedNodeInputs = 4 * 4 + 3;
-constexpr int kPaddedNodeInputs = 4 * PlanarModel::kMaxLinks + 3;
+// (4 * 4 + 4 inputs), every other model padded to kMaxLinks links.
+constexpr int kBipedNodeInputs = 4 * 4 + 4;
+constexpr int kPaddedNodeInputs = 4 * PlanarModel::kMaxLinks + 4;
 int NodeBlockSize(int num_links);
 
 // Adds the block to `nlp`; returns the first row (or -1 for a cost term).

@@ -52,6 +52,7 @@ struct NodeState {
   T qdd[kMaxCoordinates];
   T lambda[2];
   T sl;
+  T slack;  // the elastic bound on the complementarity rows
 };
 
 // q, qd, qdd of the node from its control points; the root held at 0.
@@ -85,6 +86,7 @@ void GatherState(const NodeContext& node, const T* in, NodeState<T>* s) {
     s->lambda[0] = s->lambda[1] = Constant<T>(0.0);
   }
   s->sl = in[4 * n + 2];
+  s->slack = in[4 * n + 3];
 }
 
 // phi_i(0) - phi_m(T) for a symmetric gait: 0 for a link that is its own
@@ -151,17 +153,36 @@ ContactTerms<T> ScaledContactTerms(const NodeContext& node,
   return t;
 }
 
+// The friction cone of a planar contact as its two faces, mu N - F >= 0 and
+// mu N + F >= 0: exactly the cone mu N >= |F|, with gradients that do not
+// vanish at N = F = 0 as those of the squared form mu^2 N^2 - F^2 do.
+template <typename T>
+void ConeFaces(const T& normal, const T& tangential, double mu, T* out) {
+  const T m = Constant<T>(mu);
+  out[0] = m * normal - tangential;
+  out[1] = m * normal + tangential;
+}
+
+// A complementarity residual r relaxed by the elastic slack s >= 0 as
+// r - s <= 0 and r + s >= 0 (|r| <= s).
+template <typename T>
+void Elastic(const T& residual, const T& slack, T* out) {
+  out[0] = residual - slack;
+  out[1] = residual + slack;
+}
+
 // Node 0: the stance foot's unilateral contact and friction cone, (4)-(5).
 // lambda(0) = 0 makes every swing-foot term vanish identically there.
 struct FirstNodeConstraints {
-  static constexpr int kNumOutputs = 2;
+  static constexpr int kNumOutputs = 3;
   NodeContext node;
   template <typename T>
   bool operator()(const T* in, T* out) const {
-    const ContactTerms<T> terms =
-        ScaledContactTerms(node, NodeDynamics<T>::Evaluate(node, in));
-    out[0] = terms.stance_normal;
-    out[1] = terms.stance_cone;
+    const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
+    const Scales<T> u(node);
+    out[0] = d.tau[1] * u.force;
+    ConeFaces(d.tau[1] * u.force, d.tau[0] * u.force, node.contact.mu_static,
+              out + 1);
     return true;
   }
 };
@@ -169,20 +190,24 @@ struct FirstNodeConstraints {
 // Interior nodes: (7), (8), (6) = 0; swing cone (5), stance unilateral (4)
 // and cone (5), swing-foot clearance (2) >= 0.
 struct InteriorNodeConstraints {
-  static constexpr int kNumOutputs = 7;
+  static constexpr int kNumOutputs = 12;
   NodeContext node;
   template <typename T>
   bool operator()(const T* in, T* out) const {
     const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
     const ContactTerms<T> terms = ScaledContactTerms(node, d);
-    out[0] = terms.normal_force;
-    out[1] = terms.friction;
-    out[2] = terms.sliding_avoidance;
-    out[3] = terms.swing_cone;
-    out[4] = terms.stance_normal;
-    out[5] = terms.stance_cone;
-    out[6] = (Tip(node, d.kinematics).y - Constant<T>(node.clearance)) *
-             Scales<T>(node).length;
+    const Scales<T> u(node);
+    const T& s = d.state.slack;
+    Elastic(terms.normal_force, s, out);
+    Elastic(terms.friction, s, out + 2);
+    Elastic(terms.sliding_avoidance, s, out + 4);
+    ConeFaces(d.state.lambda[1] * u.force, d.state.lambda[0] * u.force,
+              node.contact.mu_static, out + 6);
+    out[8] = d.tau[1] * u.force;
+    ConeFaces(d.tau[1] * u.force, d.tau[0] * u.force, node.contact.mu_static,
+              out + 9);
+    out[11] = (Tip(node, d.kinematics).y - Constant<T>(node.clearance)) *
+              u.length;
     return true;
   }
 };
@@ -191,19 +216,20 @@ struct InteriorNodeConstraints {
 // tau_F(T) = 0. Clearance and sliding avoidance are implied there by
 // P4(T) = (sl, 0) and are left out.
 struct LastNodeConstraints {
-  static constexpr int kNumOutputs = 6;
+  static constexpr int kNumOutputs = 9;
   NodeContext node;
   template <typename T>
   bool operator()(const T* in, T* out) const {
     const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
     const ContactTerms<T> terms = ScaledContactTerms(node, d);
     const Scales<T> u(node);
-    out[0] = terms.normal_force;
-    out[1] = terms.friction;
-    out[2] = terms.swing_cone;
-    out[3] = d.tau[0] * u.force;
-    out[4] = d.tau[1] * u.force;
-    out[5] = d.tau[2] * u.moment;
+    Elastic(terms.normal_force, d.state.slack, out);
+    Elastic(terms.friction, d.state.slack, out + 2);
+    ConeFaces(d.state.lambda[1] * u.force, d.state.lambda[0] * u.force,
+              node.contact.mu_static, out + 4);
+    out[6] = d.tau[0] * u.force;
+    out[7] = d.tau[1] * u.force;
+    out[8] = d.tau[2] * u.moment;
     return true;
   }
 };
@@ -288,6 +314,16 @@ struct SymmetryConstraints {
 
 // A joint angle q[3 + j] at a node, for its limits: inputs are joint j's four
 // control points.
+// The elastic penalty pi s on the complementarity slack.
+struct ElasticPenalty {
+  double penalty = 0.0;
+  template <typename T>
+  bool operator()(const T* in, T* value) const {
+    *value = Constant<T>(penalty) * in[0];
+    return true;
+  }
+};
+
 struct JointAngle {
   double weights[4] = {};
   template <typename T>

@@ -63,11 +63,16 @@ bool WalkingStepOptions::IsValid(std::string* error) const {
   check.Positive("contact.contact_sharpness", contact.contact_sharpness);
   check.Positive("contact.sliding_sharpness", contact.sliding_sharpness);
   check.NonNegative("contact.contact_threshold", contact.contact_threshold);
+  check.Positive("contact.complementarity_penalty",
+                 contact.complementarity_penalty);
   check.AtLeast("continuation.stages", continuation.stages, 1);
   check.Positive("continuation.contact_sharpness_start",
                  continuation.contact_sharpness_start);
   check.Positive("continuation.sliding_sharpness_start",
                  continuation.sliding_sharpness_start);
+  check.AtLeast("continuation.stage_max_iterations",
+                continuation.stage_max_iterations, 1);
+  check.AtLeast("continuation.restarts", continuation.restarts, 0);
   check.AtLeast("output.trajectory_samples", output.trajectory_samples, 2);
   if (!check.Report(error)) return false;
   std::string solver_error;

@@ -68,8 +68,12 @@ WalkingStepProblem::WalkingStepProblem(const WalkingStepOptions& options,
   AddNodeBlocks();
   AddBoundaryBlocks();
   AddJointLimitBlocks();
+  nlp_->AddObjectiveTerm<1>(
+      walking::ElasticPenalty{options_.contact.complementarity_penalty},
+      {slack_index_});
   nlp_->Finalize();
-  const std::vector<double> guess = InitialGuess();
+  std::vector<double> guess = InitialGuess();
+  guess[slack_index_] = ComplementarityResidual(guess);
   for (int j = 0; j < static_cast<int>(guess.size()); ++j) {
     nlp_->SetStartingPoint(j, guess[j]);
   }
@@ -106,6 +110,7 @@ void WalkingStepProblem::AddVariables() {
   sl_lower_ = std::max(task.min_speed * task.period, kMinHalfStep);
   sl_index_ = nlp_->AddVariables(1, sl_lower_, kInf,
                                  std::max(task.sl_guess, sl_lower_), "sl");
+  slack_index_ = nlp_->AddVariables(1, 0.0, kInf, 0.0, "complementarity_slack");
 }
 
 // The node's control points, lambda and sl, padded with sl's index (the
@@ -121,6 +126,7 @@ std::vector<int> WalkingStepProblem::NodeInputs(int node) const {
   inputs.push_back(node == 0 ? sl_index_ : lambda_x_index(node));
   inputs.push_back(node == 0 ? sl_index_ : lambda_y_index(node));
   inputs.push_back(sl_index_);
+  inputs.push_back(slack_index_);
   inputs.resize(walking::NodeBlockSize(num_joints_), sl_index_);
   return inputs;
 }
@@ -189,24 +195,30 @@ void WalkingStepProblem::AddNodeBlocks() {
     const std::vector<int> inputs = NodeInputs(h);
     BlockRequest request;
     if (h == 0) {
-      request = Request(BlockKind::kFirstNode, node, inputs, {0.0, 0.0},
-                        {kInf, kInf});
+      request = Request(BlockKind::kFirstNode, node, inputs, {0.0, 0.0, 0.0},
+                        {kInf, kInf, kInf});
       request.family = "stance_contact";
-      AppendRows({"stance_unilateral", "stance_friction_cone"});
+      AppendRows({"stance_unilateral", "stance_friction_cone",
+                  "stance_friction_cone"});
     } else if (h < last) {
       request = Request(BlockKind::kInteriorNode, node, inputs,
-                        {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
-                        {0.0, 0.0, 0.0, kInf, kInf, kInf, kInf});
+                        {-kInf, 0.0, -kInf, 0.0, -kInf, 0.0, 0.0, 0.0, 0.0,
+                         0.0, 0.0, 0.0},
+                        {0.0, kInf, 0.0, kInf, 0.0, kInf, kInf, kInf, kInf,
+                         kInf, kInf, kInf});
       request.family = "node_contact";
-      AppendRows({"normal_force", "friction", "sliding_avoidance",
-                  "swing_friction_cone", "stance_unilateral",
+      AppendRows({"normal_force", "normal_force", "friction", "friction",
+                  "sliding_avoidance", "sliding_avoidance",
+                  "swing_friction_cone", "swing_friction_cone",
+                  "stance_unilateral", "stance_friction_cone",
                   "stance_friction_cone", "clearance"});
     } else {
       request = Request(BlockKind::kLastNode, node, inputs,
-                        {0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
-                        {0.0, 0.0, kInf, 0.0, 0.0, 0.0});
+                        {-kInf, 0.0, -kInf, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+                        {0.0, kInf, 0.0, kInf, kInf, kInf, 0.0, 0.0, 0.0});
       request.family = "final_contact";
-      AppendRows({"normal_force", "friction", "swing_friction_cone",
+      AppendRows({"normal_force", "normal_force", "friction", "friction",
+                  "swing_friction_cone", "swing_friction_cone",
                   "final_unloading", "final_unloading", "final_unloading"});
     }
     AddRequest(request, num_joints_, nlp_.get());
@@ -377,8 +389,23 @@ double WalkingStepProblem::CostOfTransport(const std::vector<double>& x) const {
   return integral / (mass * g * x[sl_index_]);
 }
 
+double WalkingStepProblem::ComplementarityResidual(std::vector<double> x) {
+  x[slack_index_] = 0.0;
+  std::vector<double> c(nlp_->num_constraints());
+  if (!nlp_->EvalConstraints(x.data(), c.data())) return 0.0;
+  double worst = 0.0;
+  for (size_t i = 0; i < c.size(); ++i) {
+    const std::string& f = row_families_[i];
+    if (f == "normal_force" || f == "friction" || f == "sliding_avoidance") {
+      worst = std::max(worst, std::abs(c[i]));
+    }
+  }
+  return worst;
+}
+
 std::vector<ConstraintFamilyViolation> WalkingStepProblem::Violations(
-    const std::vector<double>& x) {
+    std::vector<double> x) {
+  x[slack_index_] = 0.0;  // the violations of the unrelaxed rows
   const int m = nlp_->num_constraints();
   const int n = nlp_->num_variables();
   std::vector<double> xl(n), xu(n), cl(m), cu(m), c(m);

@@ -72,7 +72,15 @@ class SqpSolver {
     // keep it when it is optimal for the full QP (one factorization).
     bool qp_active_set_shortcut = true;
 
-    // --- Elastic l1 penalty and merit function ----------------------------
+    // --- Globalization -----------------------------------------------------
+    // Accept steps by a filter (Waechter & Biegler 2006) rather than by the
+    // l1 merit function: the merit function's penalty must exceed every
+    // multiplier and then rejects steps that trade a little violation for a
+    // large decrease of the objective, which on curved degenerate
+    // constraints (complementarity) makes the iterates crawl.
+    bool filter_line_search = true;
+    // The elastic l1 penalty rho (the QP's relaxation of inconsistent
+    // linearizations, and the merit function when the filter is off).
     double initial_penalty = 10.0;  // rho, scaled units
     double max_penalty = 1e8;       // beyond it: locally infeasible
     double armijo = 1e-4;           // sufficient decrease of the merit

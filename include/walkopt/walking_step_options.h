@@ -33,6 +33,11 @@ struct ContactParameters {
   double contact_sharpness = 1e5;    // a in f1(y) = exp(-a y^2), 1/m^2 (> 0)
   double sliding_sharpness = 100.0;  // b in f2(xd) = -tanh(b xd), s/m (> 0)
   double contact_threshold = 0.1;    // lambda_y above which t_c is read, N
+  // pi of the elastic complementarity: rows (6), (7), (8) are relaxed to
+  // |r| <= s with one slack s >= 0 and pi s is added to the cost (an exact
+  // penalty: s = 0 at a solution once pi exceeds the sum of the rows'
+  // multipliers; docs/formulation.md, "Elastic complementarity"). > 0.
+  double complementarity_penalty = 1000.0;
 };
 
 // Continuation on (a, b): `stages` solves from (a_start, b_start) to the
@@ -41,6 +46,13 @@ struct ContinuationOptions {
   int stages = 3;  // >= 1; 1 = no continuation
   double contact_sharpness_start = 1e3;
   double sliding_sharpness_start = 20.0;
+  // Iteration limit of every stage but the last (which has
+  // solver.max_iterations): the intermediate stages only bring the warm
+  // start near the sharper problem. >= 1.
+  int stage_max_iterations = 200;
+  // Restarts of a failed last stage from its final point with the
+  // multipliers reset (each kept in WalkingStepResult::stages). >= 0.
+  int restarts = 2;
 };
 
 struct OutputOptions {

@@ -59,6 +59,7 @@ class WalkingStepProblem {
   int lambda_x_index(int node) const;
   int lambda_y_index(int node) const;
   int sl_index() const { return sl_index_; }
+  int slack_index() const { return slack_index_; }
   double sl_lower() const { return sl_lower_; }
 
   // The automatic initial guess (docs/formulation.md): symmetric start and
@@ -82,8 +83,10 @@ class WalkingStepProblem {
   const std::string& row_family(int i) const { return row_families_[i]; }
 
   // The worst violation of each constraint family (and "bounds") at x.
-  std::vector<ConstraintFamilyViolation> Violations(
-      const std::vector<double>& x);
+  std::vector<ConstraintFamilyViolation> Violations(std::vector<double> x);
+
+  // max |r| over the complementarity rows (6), (7), (8) at x, unrelaxed.
+  double ComplementarityResidual(std::vector<double> x);
 
  private:
   void AddVariables();
@@ -101,6 +104,7 @@ class WalkingStepProblem {
   int num_control_points_;
   int lambda_offset_ = 0;
   int sl_index_ = 0;
+  int slack_index_ = 0;
   double sl_lower_ = 0.0;  // max(v_min T, 1 mm)
   std::unique_ptr<AutoDiffNlp> nlp_;
   std::vector<std::string> row_families_;  // the family of every row
