@@ -175,23 +175,39 @@ void AutoDiffNlp::AddTerm(std::unique_ptr<internal::AutoDiffBlock> function,
   terms_.push_back(std::move(block));
 }
 
+int AutoDiffNlp::AddResidual(std::unique_ptr<internal::AutoDiffBlock> function,
+                             std::vector<int> inputs) {
+  const std::string what = "AutoDiffNlp::AddResidualTerm";
+  CheckNotFinalized(what.c_str());
+  CheckInputs(what, *function, inputs);
+  Block block;
+  block.function = std::move(function);
+  block.inputs = std::move(inputs);
+  block.first_row = num_residuals_;
+  num_residuals_ += block.function->num_outputs();
+  residuals_.push_back(std::move(block));
+  return residuals_.back().first_row;
+}
+
 // ---- Finalize: patterns built once --------------------------------------
 
 void AutoDiffNlp::EnsureFinalized() const {
   if (finalized_) return;
   BuildJacobianPattern();
+  BuildResidualPattern();
   BuildHessianPattern();
   SizeScratch();
   finalized_ = true;
 }
 
-void AutoDiffNlp::BuildJacobianPattern() const {
-  block_layouts_.assign(blocks_.size(), BlockLayout());
-  term_layouts_.assign(terms_.size(), BlockLayout());
-  int nonzeros = 0;
-  for (size_t b = 0; b < blocks_.size(); ++b) {
-    const Block& block = blocks_[b];
-    BlockLayout& layout = block_layouts_[b];
+void AutoDiffNlp::LayOutRowBlocks(const std::vector<Block>& blocks,
+                                  std::vector<BlockLayout>* layouts,
+                                  std::vector<int>* rows,
+                                  std::vector<int>* cols) {
+  layouts->assign(blocks.size(), BlockLayout());
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const Block& block = blocks[b];
+    BlockLayout& layout = (*layouts)[b];
     // Repeated inputs share one column: the first occurrence's.
     std::vector<int> unique_inputs;
     layout.unique_position.resize(block.inputs.size());
@@ -202,15 +218,24 @@ void AutoDiffNlp::BuildJacobianPattern() const {
       if (it == unique_inputs.end()) unique_inputs.push_back(block.inputs[k]);
     }
     layout.num_unique_inputs = static_cast<int>(unique_inputs.size());
-    layout.jacobian_offset = nonzeros;
+    layout.jacobian_offset = static_cast<int>(rows->size());
     for (int r = 0; r < block.function->num_outputs(); ++r) {
       for (int column : unique_inputs) {
-        jacobian_rows_.push_back(block.first_row + r);
-        jacobian_cols_.push_back(column);
+        rows->push_back(block.first_row + r);
+        cols->push_back(column);
       }
     }
-    nonzeros += block.function->num_outputs() * layout.num_unique_inputs;
   }
+}
+
+void AutoDiffNlp::BuildJacobianPattern() const {
+  term_layouts_.assign(terms_.size(), BlockLayout());
+  LayOutRowBlocks(blocks_, &block_layouts_, &jacobian_rows_, &jacobian_cols_);
+}
+
+void AutoDiffNlp::BuildResidualPattern() const {
+  LayOutRowBlocks(residuals_, &residual_layouts_, &residual_rows_,
+                  &residual_cols_);
 }
 
 void AutoDiffNlp::BuildHessianPattern() const {
@@ -232,6 +257,7 @@ void AutoDiffNlp::BuildHessianPattern() const {
   };
   for (const Block& block : blocks_) collect(block);
   for (const Block& block : terms_) collect(block);
+  for (const Block& block : residuals_) collect(block);
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
 
@@ -256,6 +282,9 @@ void AutoDiffNlp::BuildHessianPattern() const {
   for (size_t t = 0; t < terms_.size(); ++t) {
     assign_slots(terms_[t], &term_layouts_[t]);
   }
+  for (size_t t = 0; t < residuals_.size(); ++t) {
+    assign_slots(residuals_[t], &residual_layouts_[t]);
+  }
 }
 
 void AutoDiffNlp::SizeScratch() const {
@@ -267,8 +296,10 @@ void AutoDiffNlp::SizeScratch() const {
   };
   for (const Block& block : blocks_) grow(block);
   for (const Block& block : terms_) grow(block);
+  for (const Block& block : residuals_) grow(block);
   local_inputs_.assign(max_inputs, 0.0);
   local_outputs_.assign(max_outputs, 0.0);
+  local_weights_.assign(max_outputs, 0.0);
   local_jacobian_.assign(max_inputs * max_outputs, 0.0);
   local_hessian_.assign(max_inputs * (max_inputs + 1) / 2, 0.0);
 }
@@ -307,6 +338,17 @@ void AutoDiffNlp::GetHessianStructure(int* rows, int* cols) const {
   EnsureFinalized();
   std::copy(hessian_rows_.begin(), hessian_rows_.end(), rows);
   std::copy(hessian_cols_.begin(), hessian_cols_.end(), cols);
+}
+
+int AutoDiffNlp::num_residual_jacobian_nonzeros() const {
+  EnsureFinalized();
+  return static_cast<int>(residual_rows_.size());
+}
+
+void AutoDiffNlp::GetResidualJacobianStructure(int* rows, int* cols) const {
+  EnsureFinalized();
+  std::copy(residual_rows_.begin(), residual_rows_.end(), rows);
+  std::copy(residual_cols_.begin(), residual_cols_.end(), cols);
 }
 
 std::string AutoDiffNlp::constraint_family(int i) const {
@@ -355,8 +397,33 @@ bool AutoDiffNlp::ComputeObjective(const double* x, double* f) {
     }
     sum += local_outputs_[0];
   }
+  if (!AddResidualObjective(x, &sum, nullptr)) return false;
   *f = sum;
   return std::isfinite(sum);
+}
+
+bool AutoDiffNlp::AddResidualObjective(const double* x, double* f,
+                                       double* gradient) {
+  for (const Block& term : residuals_) {
+    const int m = term.function->num_outputs();
+    const int num_inputs = static_cast<int>(term.inputs.size());
+    const double* u = Gather(term, x);
+    const bool ok = gradient == nullptr
+                        ? term.function->Evaluate(u, local_outputs_.data())
+                        : term.function->EvaluateJacobian(
+                              u, local_outputs_.data(), local_jacobian_.data());
+    if (!ok) return false;
+    for (int r = 0; r < m; ++r) {
+      const double residual = local_outputs_[r];
+      *f += 0.5 * residual * residual;
+      if (gradient == nullptr) continue;
+      const double* row = local_jacobian_.data() + r * num_inputs;
+      for (int k = 0; k < num_inputs; ++k) {
+        gradient[term.inputs[k]] += row[k] * residual;
+      }
+    }
+  }
+  return true;
 }
 
 bool AutoDiffNlp::ComputeObjectiveAndGradient(const double* x, double* f,
@@ -373,6 +440,7 @@ bool AutoDiffNlp::ComputeObjectiveAndGradient(const double* x, double* f,
       gradient[term.inputs[k]] += local_jacobian_[k];
     }
   }
+  if (!AddResidualObjective(x, &sum, gradient)) return false;
   *f = sum;
   return std::isfinite(sum);
 }
@@ -396,17 +464,22 @@ bool AutoDiffNlp::ComputeConstraintsAndJacobian(const double* x, double* c,
                                           local_jacobian_.data())) {
       return false;
     }
-    const int num_inputs = static_cast<int>(block.inputs.size());
-    for (int r = 0; r < block.function->num_outputs(); ++r) {
-      double* row =
-          values + layout.jacobian_offset + r * layout.num_unique_inputs;
-      const double* local_row = local_jacobian_.data() + r * num_inputs;
-      for (int k = 0; k < num_inputs; ++k) {
-        row[layout.unique_position[k]] += local_row[k];
-      }
-    }
+    ScatterJacobian(block, layout, values);
   }
   return true;
+}
+
+void AutoDiffNlp::ScatterJacobian(const Block& block, const BlockLayout& layout,
+                                  double* values) const {
+  const int num_inputs = static_cast<int>(block.inputs.size());
+  for (int r = 0; r < block.function->num_outputs(); ++r) {
+    double* row =
+        values + layout.jacobian_offset + r * layout.num_unique_inputs;
+    const double* local_row = local_jacobian_.data() + r * num_inputs;
+    for (int k = 0; k < num_inputs; ++k) {
+      row[layout.unique_position[k]] += local_row[k];
+    }
+  }
 }
 
 bool AutoDiffNlp::EvalObjective(const double* x, double* f) {
@@ -471,23 +544,114 @@ bool AutoDiffNlp::EvalJacobian(const double* x, double* values) {
   return true;
 }
 
+bool AutoDiffNlp::EvalResiduals(const double* x, double* residuals) {
+  EnsureFinalized();
+  if (Cached(residual_cache_, x)) {
+    std::copy(residual_cache_.values.begin(), residual_cache_.values.end(),
+              residuals);
+    return true;
+  }
+  residual_cache_.valid = false;
+  for (const Block& term : residuals_) {
+    if (!term.function->Evaluate(Gather(term, x), residuals + term.first_row)) {
+      return false;
+    }
+  }
+  Store(&residual_cache_, x, residuals, num_residuals_);
+  return true;
+}
+
+bool AutoDiffNlp::EvalResidualJacobian(const double* x, double* values) {
+  EnsureFinalized();
+  const int nonzeros = static_cast<int>(residual_rows_.size());
+  if (Cached(residual_jacobian_cache_, x)) {
+    std::copy(residual_jacobian_cache_.values.begin(),
+              residual_jacobian_cache_.values.end(), values);
+    return true;
+  }
+  residual_jacobian_cache_.valid = false;
+  residual_cache_.valid = false;
+  residual_cache_.values.resize(num_residuals_);
+  std::fill(values, values + nonzeros, 0.0);
+  for (size_t t = 0; t < residuals_.size(); ++t) {
+    const Block& term = residuals_[t];
+    if (!term.function->EvaluateJacobian(
+            Gather(term, x), residual_cache_.values.data() + term.first_row,
+            local_jacobian_.data())) {
+      return false;
+    }
+    ScatterJacobian(term, residual_layouts_[t], values);
+  }
+  residual_cache_.x.assign(x, x + num_variables());
+  residual_cache_.valid = true;
+  Store(&residual_jacobian_cache_, x, values, nonzeros);
+  return true;
+}
+
+// Adds one block's packed lower triangle (local_hessian_); an input repeated
+// at local positions i != j is the same variable, so its mixed entry H_ij
+// counts twice on that variable's diagonal (H_ij and H_ji).
+void AutoDiffNlp::ScatterHessian(const Block& block, const BlockLayout& layout,
+                                 double* values) const {
+  const std::vector<int>& u = block.inputs;
+  int p = 0;
+  for (size_t i = 0; i < u.size(); ++i) {
+    for (size_t j = 0; j <= i; ++j, ++p) {
+      const double h = local_hessian_[p];
+      values[layout.hessian_slots[p]] += (i != j && u[i] == u[j]) ? 2.0 * h : h;
+    }
+  }
+}
+
+// Hessian of 1/2 r'r over one term's inputs: J'J + sum_k r_k Hess r_k, the
+// second part from the nested Jets with weights r_k (skipped where r = 0).
+bool AutoDiffNlp::AddResidualHessian(const double* x, double sigma,
+                                     double* values) {
+  for (size_t t = 0; t < residuals_.size(); ++t) {
+    const Block& term = residuals_[t];
+    const int m = term.function->num_outputs();
+    const int num_inputs = static_cast<int>(term.inputs.size());
+    const double* u = Gather(term, x);
+    if (!term.function->EvaluateJacobian(u, local_outputs_.data(),
+                                         local_jacobian_.data())) {
+      return false;
+    }
+    bool curved = false;
+    for (int r = 0; r < m; ++r) {
+      local_weights_[r] = sigma * local_outputs_[r];
+      curved = curved || local_weights_[r] != 0.0;
+    }
+    const int packed = num_inputs * (num_inputs + 1) / 2;
+    if (curved) {
+      if (!term.function->EvaluateHessian(u, local_weights_.data(),
+                                          local_hessian_.data())) {
+        return false;
+      }
+    } else {
+      std::fill(local_hessian_.begin(), local_hessian_.begin() + packed, 0.0);
+    }
+    const double* jac = local_jacobian_.data();
+    int p = 0;
+    for (int i = 0; i < num_inputs; ++i) {
+      for (int j = 0; j <= i; ++j, ++p) {
+        double jtj = 0.0;
+        for (int r = 0; r < m; ++r) {
+          jtj += jac[r * num_inputs + i] * jac[r * num_inputs + j];
+        }
+        local_hessian_[p] += sigma * jtj;
+      }
+    }
+    ScatterHessian(term, residual_layouts_[t], values);
+  }
+  return true;
+}
+
 bool AutoDiffNlp::EvalHessian(const double* x, double objective_factor,
                               const double* multipliers, double* values) {
   EnsureFinalized();
   std::fill(values, values + hessian_rows_.size(), 0.0);
-  // Adds one block's packed lower triangle; an input repeated at local
-  // positions i != j is the same variable, so its mixed entry H_ij counts
-  // twice on that variable's diagonal (H_ij and H_ji).
   auto scatter = [&](const Block& block, const BlockLayout& layout) {
-    const std::vector<int>& u = block.inputs;
-    int p = 0;
-    for (size_t i = 0; i < u.size(); ++i) {
-      for (size_t j = 0; j <= i; ++j, ++p) {
-        const double h = local_hessian_[p];
-        values[layout.hessian_slots[p]] +=
-            (i != j && u[i] == u[j]) ? 2.0 * h : h;
-      }
-    }
+    ScatterHessian(block, layout, values);
   };
   if (objective_factor != 0.0) {
     for (size_t t = 0; t < terms_.size(); ++t) {
@@ -497,6 +661,7 @@ bool AutoDiffNlp::EvalHessian(const double* x, double objective_factor,
       }
       scatter(terms_[t], term_layouts_[t]);
     }
+    if (!AddResidualHessian(x, objective_factor, values)) return false;
   }
   for (size_t b = 0; b < blocks_.size(); ++b) {
     const Block& block = blocks_[b];

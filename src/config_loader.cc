@@ -884,6 +884,18 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
             " < solver.tolerance = " + FormatDouble(o.solver.tolerance),
         "a number >= solver.tolerance");
   }
+  // Gauss-Newton needs a least-squares objective declared through its
+  // residuals (Nlp::has_residuals()); the walking step's torque cost is
+  // added as an ordinary objective term, so every case would stop with
+  // invalid_input. Caught here, before any case runs.
+  if (o.solver.hessian == HessianApproximation::kGaussNewton) {
+    throw ConfigError(
+        OriginOf(build, {"solver.hessian"}, file), "solver.hessian",
+        "not available for the walking step" + in_case,
+        "'gauss_newton' (the walking-step objective is not declared as "
+        "least-squares residuals)",
+        "exact | quasi_newton");
+  }
   if (!IsBackendAvailable(o.solver.backend)) {
     throw ConfigError(OriginOf(build, {"solver.backend"}, file),
                       "solver.backend", "backend not available" + in_case,

@@ -99,6 +99,8 @@ const char* HessianApproximationToString(HessianApproximation h) {
       return "exact";
     case HessianApproximation::kQuasiNewton:
       return "quasi_newton";
+    case HessianApproximation::kGaussNewton:
+      return "gauss_newton";
   }
   return "unknown";
 }
@@ -109,6 +111,8 @@ bool StringToHessianApproximation(const std::string& name,
     *h = HessianApproximation::kExact;
   } else if (name == "quasi_newton") {
     *h = HessianApproximation::kQuasiNewton;
+  } else if (name == "gauss_newton") {
+    *h = HessianApproximation::kGaussNewton;
   } else {
     return false;
   }
@@ -128,8 +132,10 @@ bool NlpSolverOptions::IsValid(std::string* error) const {
                 error);
   }
   if (hessian != HessianApproximation::kExact &&
-      hessian != HessianApproximation::kQuasiNewton) {
-    return Fail("solver.hessian must be exact or quasi_newton", error);
+      hessian != HessianApproximation::kQuasiNewton &&
+      hessian != HessianApproximation::kGaussNewton) {
+    return Fail("solver.hessian must be exact, quasi_newton or gauss_newton",
+                error);
   }
   if (!IsPositiveFinite(tolerance)) {
     return Fail("solver.tolerance must be finite and > 0, got " +

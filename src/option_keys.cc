@@ -146,7 +146,8 @@ std::vector<OptionKey> MakeOptionKeys() {
   keys.push_back(Choice<HessianApproximation>(
       "solver", "hessian",
       {{"exact", HessianApproximation::kExact},
-       {"quasi_newton", HessianApproximation::kQuasiNewton}},
+       {"quasi_newton", HessianApproximation::kQuasiNewton},
+       {"gauss_newton", HessianApproximation::kGaussNewton}},
       "Hessian of the Lagrangian",
       [](O& o) -> HessianApproximation& { return o.solver.hessian; }));
   keys.push_back(Number("solver", "tolerance", "", Above(0),

@@ -81,11 +81,16 @@ bool IsSuccess(TerminationType type) {
 
 std::string SolverSummary::BriefReport() const {
   const std::string name = backend.empty() ? "solver" : backend;
+  const std::string factorizations =
+      num_factorizations < 0
+          ? std::string("factorizations n/a")
+          : std::to_string(num_factorizations) + " factorizations";
   return Format(
       "walkopt %s: %s, objective %.10e, max violation %.2e, %d iterations, "
-      "%.3f s",
+      "%s, %.3f s",
       name.c_str(), TerminationTypeToString(termination_type), objective,
-      max_constraint_violation, num_iterations, total_seconds);
+      max_constraint_violation, num_iterations, factorizations.c_str(),
+      total_seconds);
 }
 
 std::string SolverSummary::FullReport() const {

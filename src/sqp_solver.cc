@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <sstream>
 
+#include "gauss_newton_nlp.h"
 #include "sqp_convergence.h"
 #include "sqp_hessian.h"
 #include "sqp_kkt_system.h"
@@ -98,6 +100,8 @@ class Minimizer {
   SqpLog log_;
   Clock::time_point start_time_;
 
+  // The NLP seen through its Gauss-Newton Hessian (kGaussNewton only).
+  std::unique_ptr<GaussNewtonNlp> gauss_newton_;
   SqpProblem problem_;
   SqpKktSystem kkt_;
   SqpHessian hessian_;
@@ -130,6 +134,15 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
   if (!options_.IsValid(&error)) {
     Finish(TerminationType::kInvalidInput, "invalid options: " + error);
     return false;
+  }
+  if (nlp != nullptr &&
+      options_.hessian == HessianApproximation::kGaussNewton) {
+    gauss_newton_ = std::make_unique<GaussNewtonNlp>(nlp);
+    if (!gauss_newton_->Initialize(&error)) {
+      Finish(TerminationType::kInvalidInput, error);
+      return false;
+    }
+    nlp = gauss_newton_.get();
   }
   if (!problem_.Initialize(nlp, &error)) {
     Finish(TerminationType::kInvalidInput, error);
@@ -164,6 +177,11 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
     }
     point_.x[j] = std::min(std::max(point_.x[j], problem_.x_lower()[j]),
                            problem_.x_upper()[j]);
+  }
+  if (gauss_newton_ != nullptr &&
+      !gauss_newton_->CheckResiduals(point_.x.data(), &error)) {
+    Finish(TerminationType::kInvalidInput, error);
+    return false;
   }
   if (!problem_.ComputeScaling(point_.x.data(), options_.scaling,
                                options_.scaling_max_gradient) ||
@@ -222,7 +240,8 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
   banner << "walkopt SQP: " << n << " variables, " << m << " constraints, "
          << problem_.jacobian_rows().size() << " Jacobian and "
          << hessian_.rows().size() << " Hessian nonzeros ("
-         << (kind == SqpHessian::Kind::kExact       ? "exact Hessian"
+         << (gauss_newton_ != nullptr               ? "Gauss-Newton Hessian"
+             : kind == SqpHessian::Kind::kExact     ? "exact Hessian"
              : kind == SqpHessian::Kind::kDenseBfgs ? "dense damped BFGS"
                                                     : "diagonal damped BFGS")
          << "), objective scale " << sf << "\n";
@@ -689,6 +708,11 @@ bool SqpSolver::Options::IsValid(std::string* error) const {
     if (error != nullptr) *error = text;
     return false;
   };
+  if (hessian != HessianApproximation::kExact &&
+      hessian != HessianApproximation::kQuasiNewton &&
+      hessian != HessianApproximation::kGaussNewton) {
+    return fail("hessian must be exact, quasi_newton or gauss_newton");
+  }
   if (!Positive(tolerance)) return fail("tolerance must be positive");
   if (!Positive(constraint_tolerance)) {
     return fail("constraint_tolerance must be positive");

@@ -251,6 +251,112 @@ TEST_P(CollectionDerivativeTest, ProblemDataIsConsistent) {
 INSTANTIATE_TEST_SUITE_P(AllProblems, CollectionDerivativeTest,
                          ::testing::ValuesIn(hs::AllProblems()),
                          hs::TestProblemName());
+// Residual terms: f = 1/2 ||r||^2, its gradient and exact Hessian.
+INSTANTIATE_TEST_SUITE_P(LeastSquares, CollectionDerivativeTest,
+                         ::testing::ValuesIn(hs::LeastSquaresProblems()),
+                         hs::TestProblemName());
+
+// The declared residuals: r against f, the residual Jacobian against
+// differences of r, in a fixed pattern.
+class ResidualTest : public ::testing::TestWithParam<hs::TestProblem> {};
+
+TEST_P(ResidualTest, ResidualsAndTheirJacobianMatchTheObjective) {
+  const hs::TestProblem& problem = GetParam();
+  std::unique_ptr<AutoDiffNlp> nlp = problem.make();
+  std::unique_ptr<AutoDiffNlp> reference = problem.make();
+  ASSERT_TRUE(nlp->has_residuals());
+  EXPECT_GT(nlp->num_residual_terms(), 0);
+  const int n = nlp->num_variables(), k = nlp->num_residuals();
+  ASSERT_GT(k, 0);
+  const int nnz = nlp->num_residual_jacobian_nonzeros();
+  std::vector<int> rows(nnz), cols(nnz);
+  nlp->GetResidualJacobianStructure(rows.data(), cols.data());
+  std::set<std::pair<int, int>> seen;
+  for (int e = 0; e < nnz; ++e) {
+    ASSERT_GE(rows[e], 0);
+    ASSERT_LT(rows[e], k);
+    ASSERT_GE(cols[e], 0);
+    ASSERT_LT(cols[e], n);
+    EXPECT_TRUE(seen.insert({rows[e], cols[e]}).second) << "duplicate";
+  }
+  std::mt19937 rng(20240502);
+  for (int trial = 0; trial < 3; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const std::vector<double> x = RandomPointNearStart(*nlp, &rng);
+    std::vector<double> r(k + 1, kSentinel);
+    ASSERT_TRUE(nlp->EvalResiduals(x.data(), r.data()));
+    EXPECT_EQ(r[k], kSentinel);
+    r.pop_back();
+    double f = 0.0, half_rr = 0.0;
+    ASSERT_TRUE(reference->EvalObjective(x.data(), &f));
+    for (double v : r) half_rr += 0.5 * v * v;
+    EXPECT_NEAR(f, half_rr, 1e-12 * std::max(1.0, std::abs(f)));
+
+    std::vector<double> values(nnz + 1, kSentinel);
+    ASSERT_TRUE(nlp->EvalResidualJacobian(x.data(), values.data()));
+    EXPECT_EQ(values[nnz], kSentinel);
+    values.pop_back();
+    const Matrix fd = CentralDifferences(
+        [&](const double* z, double* out) {
+          return reference->EvalResiduals(z, out);
+        },
+        x, k);
+    ExpectMatricesNear(Densify(rows, cols, values, k, n, false), fd, 1e-6,
+                       "residual Jacobian");
+    // The residuals cached by the Jacobian evaluation are the fresh ones.
+    std::vector<double> again(k), fresh(k);
+    ASSERT_TRUE(nlp->EvalResiduals(x.data(), again.data()));
+    ASSERT_TRUE(reference->EvalResiduals(x.data(), fresh.data()));
+    for (int i = 0; i < k; ++i) EXPECT_DOUBLE_EQ(again[i], fresh[i]);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(LeastSquares, ResidualTest,
+                         ::testing::ValuesIn(hs::LeastSquaresProblems()),
+                         hs::TestProblemName());
+
+TEST(AutoDiffNlpTest, ResidualsAreDeclaredOnlyWithoutOtherObjectiveTerms) {
+  AutoDiffNlp plain;
+  plain.AddVariables(1, -kInfinity(), kInfinity(), 0.0);
+  plain.AddObjectiveTerm<1>(Identity(), {0});
+  EXPECT_FALSE(plain.has_residuals());
+
+  // A residual term (x1) and a term of two residuals (x0 x1, x0).
+  auto product_and_first = [](const auto* u, auto* r) {
+    r[0] = u[0] * u[1];
+    r[1] = u[0];
+    return true;
+  };
+  AutoDiffNlp residuals;
+  residuals.AddVariables(2, -kInfinity(), kInfinity(), 3.0);
+  const int first = residuals.AddResidualTerm<1, 1>(Identity(), {1});
+  const int second = residuals.AddResidualTerm<2, 2>(product_and_first, {0, 1});
+  EXPECT_EQ(first, 0);
+  EXPECT_EQ(second, 1);
+  EXPECT_TRUE((residuals.has_residuals()));
+  EXPECT_EQ(residuals.num_residuals(), 3);
+  EXPECT_EQ(residuals.num_residual_terms(), 2);
+  EXPECT_THROW((residuals.AddResidualTerm<1, 1>(Identity(), {2})),
+               std::invalid_argument);
+  const std::vector<double> x = {2.0, 3.0};
+  std::vector<double> r(3);
+  ASSERT_TRUE(residuals.EvalResiduals(x.data(), r.data()));
+  EXPECT_EQ(r, (std::vector<double>{3.0, 6.0, 2.0}));
+  double f = 0.0;
+  ASSERT_TRUE(residuals.EvalObjective(x.data(), &f));
+  EXPECT_DOUBLE_EQ(f, 0.5 * (9.0 + 36.0 + 4.0));
+  EXPECT_THROW((residuals.AddResidualTerm<1, 1>(Identity(), {0})),
+               std::logic_error);
+
+  // One ordinary term makes the objective no longer a sum of squares.
+  AutoDiffNlp mixed;
+  mixed.AddVariables(2, -kInfinity(), kInfinity(), 3.0);
+  mixed.AddResidualTerm<2, 2>(product_and_first, {0, 1});
+  mixed.AddObjectiveTerm<1>(Identity(), {0});
+  EXPECT_FALSE(mixed.has_residuals());
+  ASSERT_TRUE(mixed.EvalObjective(x.data(), &f));
+  EXPECT_DOUBLE_EQ(f, 0.5 * (36.0 + 4.0) + 2.0);
+}
 
 // ---- Assembly details
 // --------------------------------------------------------

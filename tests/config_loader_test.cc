@@ -119,6 +119,13 @@ const BadConfig kBadConfigs[] = {
     {"bad enum", "solver:\n  backend: sqpp\n",
      "test.yaml:2:12: solver.backend: value not allowed: found 'sqpp'; "
      "allowed: sqp | ipopt (did you mean 'sqp'?)"},
+    {"bad hessian", "solver:\n  hessian: gauss\n",
+     "test.yaml:2:12: solver.hessian: value not allowed: found 'gauss'; "
+     "allowed: exact | quasi_newton | gauss_newton"},
+    {"gauss-newton for the walking step", "solver:\n  hessian: gauss_newton\n",
+     "test.yaml:2:12: solver.hessian: not available for the walking step: "
+     "found 'gauss_newton' (the walking-step objective is not declared as "
+     "least-squares residuals); allowed: exact | quasi_newton"},
     {"bad bool", "task:\n  joint_limits: maybe\n",
      "test.yaml:2:17: task.joint_limits: wrong type: found 'maybe'; allowed: "
      "true or false"},

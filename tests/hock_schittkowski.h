@@ -634,18 +634,8 @@ inline std::unique_ptr<AutoDiffNlp> Hs078() {
   return nlp;
 }
 
-inline std::unique_ptr<AutoDiffNlp> Hs079() {
-  auto nlp = Free({2.0, 2.0, 2.0, 2.0, 2.0});
-  nlp->AddObjectiveTerm<1>(SquaredDistanceToOne(), {0});
-  nlp->AddObjectiveTerm<2>(SquaredDifference(), {0, 1});
-  nlp->AddObjectiveTerm<2>(SquaredDifference(), {1, 2});
-  auto quartic_difference = [](const auto* u, auto* f) {
-    const auto d = u[0] - u[1];
-    f[0] = d * d * d * d;
-    return true;
-  };
-  nlp->AddObjectiveTerm<2>(quartic_difference, {2, 3});
-  nlp->AddObjectiveTerm<2>(quartic_difference, {3, 4});
+// HS079's three nonlinear equalities (shared with its least-squares form).
+inline void AddHs079Constraints(AutoDiffNlp* nlp) {
   nlp->AddConstraintBlock<3, 1>("c1",
                                 [](const auto* x, auto* c) {
                                   using T = ScalarOf<decltype(x)>;
@@ -670,6 +660,21 @@ inline std::unique_ptr<AutoDiffNlp> Hs079() {
                                   return true;
                                 },
                                 {0, 4}, {0.0}, {0.0});
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs079() {
+  auto nlp = Free({2.0, 2.0, 2.0, 2.0, 2.0});
+  nlp->AddObjectiveTerm<1>(SquaredDistanceToOne(), {0});
+  nlp->AddObjectiveTerm<2>(SquaredDifference(), {0, 1});
+  nlp->AddObjectiveTerm<2>(SquaredDifference(), {1, 2});
+  auto quartic_difference = [](const auto* u, auto* f) {
+    const auto d = u[0] - u[1];
+    f[0] = d * d * d * d;
+    return true;
+  };
+  nlp->AddObjectiveTerm<2>(quartic_difference, {2, 3});
+  nlp->AddObjectiveTerm<2>(quartic_difference, {3, 4});
+  AddHs079Constraints(nlp.get());
   nlp->Finalize();
   return nlp;
 }
@@ -722,6 +727,229 @@ inline std::unique_ptr<AutoDiffNlp> Hs100() {
         return true;
       },
       {0, 1, 2, 5, 6}, {0.0, 0.0}, {kInf, kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+// ---- Least-squares forms ----------------------------------------------------
+//
+// Hock-Schittkowski problems whose objective is a sum of squares, written
+// with AddResidualTerm as f = 1/2 ||r||^2 with r = sqrt(2) (the squared
+// bases), so that f is the published objective and x*, f* the published
+// optimum. Zero residual at x* (HS001, HS006, HS028, HS048, HS051), linear
+// residuals with a nonzero optimum (HS014, HS042), a residual that is
+// linear where it is nonzero at x* (HS027), and curved residuals nonzero at
+// x* (HS079: Gauss-Newton converges only linearly there).
+
+constexpr double kSqrt2 = 1.4142135623730951;
+
+// r = sqrt(2) (u0 - target).
+struct ScaledOffset {
+  double target = 0.0;
+  template <class T>
+  bool operator()(const T* u, T* r) const {
+    r[0] = C<T>(kSqrt2) * (u[0] - C<T>(target));
+    return true;
+  }
+};
+// r = sqrt(2) (u0 - u1).
+struct ScaledDifference {
+  template <class T>
+  bool operator()(const T* u, T* r) const {
+    r[0] = C<T>(kSqrt2) * (u[0] - u[1]);
+    return true;
+  }
+};
+// r = sqrt(2) (u0 - u1)^2: a quartic term (u0 - u1)^4 of f.
+struct ScaledSquaredDifference {
+  template <class T>
+  bool operator()(const T* u, T* r) const {
+    const T d = u[0] - u[1];
+    r[0] = C<T>(kSqrt2) * d * d;
+    return true;
+  }
+};
+
+inline std::unique_ptr<AutoDiffNlp> Hs001LeastSquares() {
+  auto nlp = WithVariables({-2.0, 1.0}, {-kInf, -1.5}, {kInf, kInf});
+  nlp->AddResidualTerm<2, 2>(
+      [](const auto* x, auto* r) {
+        using T = ScalarOf<decltype(x)>;
+        r[0] = C<T>(10.0 * kSqrt2) * (x[1] - x[0] * x[0]);
+        r[1] = C<T>(kSqrt2) * (C<T>(1.0) - x[0]);
+        return true;
+      },
+      {0, 1});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs006LeastSquares() {
+  auto nlp = Free({-1.2, 1.0});
+  nlp->AddResidualTerm<1, 1>(ScaledOffset{1.0}, {0});
+  nlp->AddConstraintBlock<2, 1>("parabola",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = C<T>(10.0) * (x[1] - x[0] * x[0]);
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs014LeastSquares() {
+  auto nlp = Free({2.0, 2.0});
+  nlp->AddResidualTerm<1, 1>(ScaledOffset{2.0}, {0});
+  nlp->AddResidualTerm<1, 1>(ScaledOffset{1.0}, {1});
+  nlp->AddConstraintBlock<2, 2>("line_and_ellipse",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] - C<T>(2.0) * x[1] + C<T>(1.0);
+                                  c[1] = C<T>(-0.25) * x[0] * x[0] -
+                                         x[1] * x[1] + C<T>(1.0);
+                                  return true;
+                                },
+                                {0, 1}, {0.0, 0.0}, {0.0, kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs027LeastSquares() {
+  auto nlp = Free({2.0, 2.0, 2.0});
+  nlp->AddResidualTerm<2, 2>(
+      [](const auto* x, auto* r) {
+        using T = ScalarOf<decltype(x)>;
+        r[0] = C<T>(0.1 * kSqrt2) * (x[0] - C<T>(1.0));
+        r[1] = C<T>(kSqrt2) * (x[1] - x[0] * x[0]);
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 1>("curve",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] + x[1] * x[1] + C<T>(1.0);
+                                  return true;
+                                },
+                                {0, 2}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs028LeastSquares() {
+  auto nlp = Free({-4.0, 1.0, 1.0});
+  nlp->AddResidualTerm<3, 2>(
+      [](const auto* x, auto* r) {
+        using T = ScalarOf<decltype(x)>;
+        r[0] = C<T>(kSqrt2) * (x[0] + x[1]);
+        r[1] = C<T>(kSqrt2) * (x[1] + x[2]);
+        return true;
+      },
+      {0, 1, 2});
+  nlp->AddConstraintBlock<3, 1>("linear",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] + C<T>(2.0) * x[1] +
+                                         C<T>(3.0) * x[2] - C<T>(1.0);
+                                  return true;
+                                },
+                                {0, 1, 2}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs042LeastSquares() {
+  auto nlp = Free({1.0, 1.0, 1.0, 1.0});
+  nlp->AddResidualTerm<4, 4>(
+      [](const auto* x, auto* r) {
+        using T = ScalarOf<decltype(x)>;
+        for (int i = 0; i < 4; ++i) {
+          r[i] = C<T>(kSqrt2) * (x[i] - C<T>(i + 1.0));
+        }
+        return true;
+      },
+      {0, 1, 2, 3});
+  nlp->AddConstraintBlock<3, 2>("line_and_circle",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] - C<T>(2.0);
+                                  c[1] = x[1] * x[1] + x[2] * x[2] - C<T>(2.0);
+                                  return true;
+                                },
+                                {0, 2, 3}, {0.0, 0.0}, {0.0, 0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs048LeastSquares() {
+  auto nlp = Free({3.0, 5.0, -3.0, 2.0, -2.0});
+  nlp->AddResidualTerm<1, 1>(ScaledOffset{1.0}, {0});
+  nlp->AddResidualTerm<2, 1>(ScaledDifference(), {1, 2});
+  nlp->AddResidualTerm<2, 1>(ScaledDifference(), {3, 4});
+  nlp->AddConstraintBlock<5, 2>(
+      "linear",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        c[0] = x[0] + x[1] + x[2] + x[3] + x[4] - C<T>(5.0);
+        c[1] = x[2] - C<T>(2.0) * (x[3] + x[4]) + C<T>(3.0);
+        return true;
+      },
+      {0, 1, 2, 3, 4}, {0.0, 0.0}, {0.0, 0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs051LeastSquares() {
+  auto nlp = Free({2.5, 0.5, 2.0, -1.0, 0.5});
+  nlp->AddResidualTerm<2, 1>(ScaledDifference(), {0, 1});
+  nlp->AddResidualTerm<2, 1>(
+      [](const auto* x, auto* r) {
+        using T = ScalarOf<decltype(x)>;
+        r[0] = C<T>(kSqrt2) * (x[0] + x[1] - C<T>(2.0));
+        return true;
+      },
+      {1, 2});
+  // One term over two variables with two residuals, one input repeated.
+  nlp->AddResidualTerm<3, 2>(
+      [](const auto* x, auto* r) {
+        using T = ScalarOf<decltype(x)>;
+        r[0] = C<T>(kSqrt2) * (x[0] - C<T>(1.0));
+        r[1] = C<T>(0.5 * kSqrt2) * (x[1] + x[2] - C<T>(2.0));
+        return true;
+      },
+      {3, 4, 4});
+  nlp->AddConstraintBlock<2, 1>("row1",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] + C<T>(3.0) * x[1] - C<T>(4.0);
+                                  return true;
+                                },
+                                {0, 1}, {0.0}, {0.0});
+  nlp->AddConstraintBlock<3, 1>("row2",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] + x[1] - C<T>(2.0) * x[2];
+                                  return true;
+                                },
+                                {2, 3, 4}, {0.0}, {0.0});
+  nlp->AddConstraintBlock<2, 1>("row3",
+                                [](const auto* x, auto* c) {
+                                  c[0] = x[0] - x[1];
+                                  return true;
+                                },
+                                {1, 4}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+inline std::unique_ptr<AutoDiffNlp> Hs079LeastSquares() {
+  auto nlp = Free({2.0, 2.0, 2.0, 2.0, 2.0});
+  nlp->AddResidualTerm<1, 1>(ScaledOffset{1.0}, {0});
+  nlp->AddResidualTerm<2, 1>(ScaledDifference(), {0, 1});
+  nlp->AddResidualTerm<2, 1>(ScaledDifference(), {1, 2});
+  nlp->AddResidualTerm<2, 1>(ScaledSquaredDifference(), {2, 3});
+  nlp->AddResidualTerm<2, 1>(ScaledSquaredDifference(), {3, 4});
+  AddHs079Constraints(nlp.get());
   nlp->Finalize();
   return nlp;
 }
@@ -960,7 +1188,46 @@ inline std::vector<TestProblem> MakeAllProblems() {
   return all;
 }
 
+inline std::vector<TestProblem> MakeLeastSquaresProblems() {
+  const double sqrt2 = std::sqrt(2.0), sqrt7 = std::sqrt(7.0);
+  return {
+      Optimum("hs001_ls", Hs001LeastSquares, {1.0, 1.0}, 0.0,
+              "Rosenbrock as two residuals; zero residual at x*"),
+      Optimum("hs006_ls", Hs006LeastSquares, {1.0, 1.0}, 0.0,
+              "one residual, one nonlinear equality: the constraint "
+              "curvature is all the curvature there is"),
+      Optimum("hs014_ls", Hs014LeastSquares,
+              {0.5 * (sqrt7 - 1.0), 0.25 * (sqrt7 + 1.0)},
+              9.0 - 23.0 * sqrt7 / 8.0,
+              "linear residuals, nonzero at x*; an equality and an active "
+              "inequality"),
+      Optimum("hs027_ls", Hs027LeastSquares, {-1.0, 1.0, 0.0}, 0.04,
+              "f* = 0.04 from the linear residual; the curved one is zero"),
+      Optimum("hs028_ls", Hs028LeastSquares, {0.5, -0.5, 0.5}, 0.0,
+              "linear residuals and equality"),
+      Optimum("hs042_ls", Hs042LeastSquares,
+              {2.0, 2.0, 0.6 * sqrt2, 0.8 * sqrt2}, 28.0 - 10.0 * sqrt2,
+              "linear residuals, nonzero at x*; a circle equality"),
+      Optimum("hs048_ls", Hs048LeastSquares, {1.0, 1.0, 1.0, 1.0, 1.0}, 0.0,
+              "three residual terms, linear equalities"),
+      Optimum("hs051_ls", Hs051LeastSquares, {1.0, 1.0, 1.0, 1.0, 1.0}, 0.0,
+              "sparse residual terms, one repeating an input"),
+      Optimum("hs079_ls", Hs079LeastSquares,
+              {1.191127, 1.362603, 1.472818, 1.635017, 1.679081}, 0.0787768209,
+              "curved residuals nonzero at x* (linear convergence), 7-digit "
+              "literature values"),
+  };
+}
+
 }  // namespace internal
+
+// The least-squares forms (f = 1/2 ||r||^2 through AddResidualTerm), for
+// the Gauss-Newton Hessian, in a fixed order.
+inline const std::vector<TestProblem>& LeastSquaresProblems() {
+  static const std::vector<TestProblem> all =
+      internal::MakeLeastSquaresProblems();
+  return all;
+}
 
 // Every problem, in a fixed order.
 inline const std::vector<TestProblem>& AllProblems() {

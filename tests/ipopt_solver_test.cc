@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "walkopt/autodiff_nlp.h"
 #include "walkopt/nlp_solver.h"
 #include "walkopt/solver_summary.h"
+#include "walkopt/sqp_solver.h"
 #ifdef WALKOPT_WITH_IPOPT
 #include "walkopt/ipopt_solver.h"
 #endif
@@ -437,6 +439,94 @@ TEST(IpoptSolverTest, SolveNlpMapsTheCommonOptions) {
   options.hessian = HessianApproximation::kQuasiNewton;
   ASSERT_TRUE(SolveNlp(nlp.get(), options, WarmStart(), &summary));
   EXPECT_EQ(summary.num_hessian_evaluations, 0);
+}
+
+// ---- Gauss-Newton Hessian
+// ----------------------------------------------------
+
+// IPOPT runs the Gauss-Newton matrix as its "exact" Hessian: the known
+// optimum, and the SQP's point with the same Hessian.
+class IpoptGaussNewtonTest : public ::testing::TestWithParam<hs::TestProblem> {
+};
+
+TEST_P(IpoptGaussNewtonTest, ReachesKnownOptimumAsTheSqpDoes) {
+  const hs::TestProblem& problem = GetParam();
+  std::unique_ptr<AutoDiffNlp> nlp = problem.make();
+  IpoptSolver::Options options;
+  options.hessian = HessianApproximation::kGaussNewton;
+  SolverSummary summary;
+  ASSERT_TRUE(IpoptSolver(options).Solve(nlp.get(), WarmStart(), &summary))
+      << summary.FullReport();
+  EXPECT_EQ(summary.termination_type, TerminationType::kConverged);
+  EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
+  EXPECT_LE(summary.max_constraint_violation, 1e-6);
+  EXPECT_GT(summary.num_hessian_evaluations, 0);
+  EXPECT_LE(StationarityResidual(nlp.get(), summary), 1e-6);
+  ExpectConsistentSummary(nlp.get(), summary);
+
+  std::unique_ptr<AutoDiffNlp> sqp_nlp = problem.make();
+  SqpSolver::Options sqp_options;
+  sqp_options.hessian = HessianApproximation::kGaussNewton;
+  SolverSummary sqp;
+  ASSERT_TRUE(SqpSolver(sqp_options).Solve(sqp_nlp.get(), WarmStart(), &sqp))
+      << sqp.FullReport();
+  hs::TestProblem at_ipopt = problem;
+  at_ipopt.x_star = summary.x;
+  at_ipopt.f_star = summary.objective;
+  EXPECT_EQ(hs::OptimumMismatch(at_ipopt, sqp.x, sqp.objective), "");
+}
+
+INSTANTIATE_TEST_SUITE_P(LeastSquares, IpoptGaussNewtonTest,
+                         ::testing::ValuesIn(hs::LeastSquaresProblems()),
+                         hs::TestProblemName());
+
+TEST(IpoptSolverTest, GaussNewtonWithoutResidualsIsInvalidInput) {
+  std::unique_ptr<AutoDiffNlp> nlp = hs::ProblemNamed("hs071").make();
+  NlpSolverOptions options;
+  options.backend = SolverBackend::kIpopt;
+  options.hessian = HessianApproximation::kGaussNewton;
+  ASSERT_TRUE(options.IsValid(nullptr));
+  SolverSummary summary;
+  EXPECT_FALSE(SolveNlp(nlp.get(), options, WarmStart(), &summary));
+  EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput);
+  EXPECT_EQ(summary.backend, "ipopt");
+  EXPECT_NE(summary.message.find("gauss_newton"), std::string::npos)
+      << summary.message;
+  EXPECT_EQ(summary.num_iterations, 0);
+}
+
+// ---- Threads
+// -------------------------------------------------------------------
+
+// IPOPT 3.11 with sequential MUMPS keeps global state: concurrent solves
+// crashed (segfault) before the adapter serialized them. Four threads solve
+// HS071 at once, several times each; every result must be the optimum.
+TEST(IpoptSolverTest, ConcurrentSolvesAreSerializedAndCorrect) {
+  const hs::TestProblem& problem = hs::ProblemNamed("hs071");
+  constexpr int kThreads = 4;
+  constexpr int kSolvesPerThread = 5;
+  std::vector<SolverSummary> results(kThreads * kSolvesPerThread);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&problem, &results, t] {
+      for (int s = 0; s < kSolvesPerThread; ++s) {
+        std::unique_ptr<AutoDiffNlp> nlp = problem.make();
+        IpoptSolver().Solve(nlp.get(), WarmStart(),
+                            &results[t * kSolvesPerThread + s]);
+      }
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  for (size_t r = 0; r < results.size(); ++r) {
+    SCOPED_TRACE("solve " + std::to_string(r));
+    EXPECT_EQ(results[r].termination_type, TerminationType::kConverged)
+        << results[r].message;
+    EXPECT_EQ(hs::OptimumMismatch(problem, results[r].x, results[r].objective),
+              "");
+    // Each summary counts only its own solve's iterations.
+    EXPECT_EQ(results[r].num_iterations, results[0].num_iterations);
+    EXPECT_EQ(results[r].x, results[0].x);
+  }
 }
 
 #endif  // WALKOPT_WITH_IPOPT

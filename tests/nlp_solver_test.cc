@@ -82,6 +82,11 @@ TEST(HessianApproximationTest, NamesRoundTrip) {
   EXPECT_EQ(h, HessianApproximation::kExact);
   EXPECT_STREQ(HessianApproximationToString(HessianApproximation::kQuasiNewton),
                "quasi_newton");
+  ASSERT_TRUE(StringToHessianApproximation("gauss_newton", &h));
+  EXPECT_EQ(h, HessianApproximation::kGaussNewton);
+  EXPECT_STREQ(HessianApproximationToString(HessianApproximation::kGaussNewton),
+               "gauss_newton");
+  ASSERT_TRUE(StringToHessianApproximation("exact", &h));
   EXPECT_FALSE(StringToHessianApproximation("bfgs", &h));
   EXPECT_EQ(h, HessianApproximation::kExact);
 }
@@ -152,6 +157,39 @@ TEST(SolveNlpTest, DefaultBackendSolvesHs071) {
   EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
 }
 
+// The Hessian choice reaches every backend: Gauss-Newton on HS042's
+// least-squares form reaches the published optimum (28 - 10 sqrt 2) and
+// evaluates its Gauss-Newton matrix; on HS071 it is invalid input.
+TEST(SolveNlpTest, GaussNewtonReachesEveryBackend) {
+  std::vector<SolverBackend> backends = {SolverBackend::kSqp};
+  if (IsBackendAvailable(SolverBackend::kIpopt)) {
+    backends.push_back(SolverBackend::kIpopt);
+  }
+  const hs::TestProblem* problem = nullptr;
+  for (const hs::TestProblem& p : hs::LeastSquaresProblems()) {
+    if (p.name == "hs042_ls") problem = &p;
+  }
+  ASSERT_NE(problem, nullptr);
+  for (SolverBackend backend : backends) {
+    SCOPED_TRACE(SolverBackendToString(backend));
+    NlpSolverOptions options;
+    options.backend = backend;
+    options.hessian = HessianApproximation::kGaussNewton;
+    std::unique_ptr<AutoDiffNlp> nlp = problem->make();
+    SolverSummary summary;
+    ASSERT_TRUE(SolveNlp(nlp.get(), options, WarmStart(), &summary))
+        << summary.FullReport();
+    EXPECT_EQ(hs::OptimumMismatch(*problem, summary.x, summary.objective), "");
+    EXPECT_GT(summary.num_hessian_evaluations, 0);
+
+    std::unique_ptr<AutoDiffNlp> hs071 = hs::ProblemNamed("hs071").make();
+    EXPECT_FALSE(SolveNlp(hs071.get(), options, WarmStart(), &summary));
+    EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput);
+    EXPECT_NE(summary.message.find("residuals"), std::string::npos)
+        << summary.message;
+  }
+}
+
 // A functor that throws: SolveNlp reports it, whichever backend runs.
 struct Throwing {
   template <class T>
@@ -215,6 +253,7 @@ TEST(SolverSummaryTest, BriefReportIsOneLineWithTheEssentials) {
   EXPECT_NE(brief.find("converged"), std::string::npos);
   EXPECT_NE(brief.find("1.7014017140e+01"), std::string::npos) << brief;
   EXPECT_NE(brief.find("8 iterations"), std::string::npos);
+  EXPECT_NE(brief.find("11 factorizations"), std::string::npos) << brief;
 }
 
 TEST(SolverSummaryTest, FullReportHasCountsTimesAndExitLine) {
@@ -248,9 +287,14 @@ TEST(SolverSummaryTest, EveryTerminationHasItsOwnExitLine) {
 TEST(SolverSummaryTest, UnreportedCountsShowAsNotAvailable) {
   SolverSummary summary = ExampleSummary();
   summary.num_factorizations = -1;
-  EXPECT_NE(summary.FullReport().find(
-                "Number of KKT factorizations                         = n/a"),
-            std::string::npos);
+  const std::string full = summary.FullReport();
+  EXPECT_NE(
+      full.find("Number of KKT factorizations                         = n/a"),
+      std::string::npos);
+  EXPECT_EQ(full.find("= -1"), std::string::npos) << full;
+  const std::string brief = summary.BriefReport();
+  EXPECT_NE(brief.find("factorizations n/a"), std::string::npos) << brief;
+  EXPECT_EQ(brief.find("-1 factorizations"), std::string::npos) << brief;
 }
 
 }  // namespace

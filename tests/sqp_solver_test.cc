@@ -722,3 +722,207 @@ TEST(SqpSolver, MaratosExampleTakesCorrectedFullSteps) {
 
 }  // namespace
 }  // namespace walkopt
+
+// ---- Gauss-Newton Hessian
+// -----------------------------------------------------
+
+namespace walkopt {
+namespace {
+
+class SqpGaussNewton : public ::testing::TestWithParam<hs::TestProblem> {};
+
+TEST_P(SqpGaussNewton, ReachesTheKnownOptimum) {
+  const hs::TestProblem& problem = GetParam();
+  auto nlp = problem.make();
+  ASSERT_TRUE(nlp->has_residuals());
+  std::ostringstream log;
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kGaussNewton);
+  options.log = &log;
+  SolverSummary summary;
+  SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
+  SCOPED_TRACE(log.str());
+  ExpectOptimum(problem, summary);
+  EXPECT_NE(log.str().find("Gauss-Newton Hessian"), std::string::npos);
+  EXPECT_GT(summary.num_hessian_evaluations, 0);
+}
+
+// The same problems with the exact Hessian of 1/2 ||r||^2 (J'J plus the
+// residuals' curvature, from AddResidualTerm) and with quasi-Newton.
+TEST_P(SqpGaussNewton, ExactAndQuasiNewtonReachTheSameOptimum) {
+  const hs::TestProblem& problem = GetParam();
+  for (HessianApproximation h :
+       {HessianApproximation::kExact, HessianApproximation::kQuasiNewton}) {
+    SCOPED_TRACE(HessianApproximationToString(h));
+    auto nlp = problem.make();
+    SolverSummary summary;
+    SqpSolver(OptionsWith(h)).Solve(nlp.get(), WarmStart(), &summary);
+    ExpectOptimum(problem, summary);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(LeastSquares, SqpGaussNewton,
+                         ::testing::ValuesIn(hs::LeastSquaresProblems()),
+                         hs::TestProblemName());
+
+// Zero residual at x*: the Gauss-Newton matrix is the exact Hessian there,
+// so convergence is as fast as with the exact Hessian (a few iterations on
+// Rosenbrock, where the far start costs most of them).
+TEST(SqpSolver, GaussNewtonIsFastAtZeroResidual) {
+  for (const char* name : {"hs001_ls", "hs006_ls", "hs028_ls", "hs048_ls"}) {
+    SCOPED_TRACE(name);
+    const hs::TestProblem* problem = nullptr;
+    for (const hs::TestProblem& p : hs::LeastSquaresProblems()) {
+      if (p.name == name) problem = &p;
+    }
+    ASSERT_NE(problem, nullptr);
+    auto gn_nlp = problem->make();
+    auto exact_nlp = problem->make();
+    SolverSummary gn, exact;
+    SqpSolver(OptionsWith(HessianApproximation::kGaussNewton))
+        .Solve(gn_nlp.get(), WarmStart(), &gn);
+    SqpSolver(OptionsWith(HessianApproximation::kExact))
+        .Solve(exact_nlp.get(), WarmStart(), &exact);
+    ASSERT_TRUE(IsSuccess(gn.termination_type)) << Describe(gn);
+    ASSERT_TRUE(IsSuccess(exact.termination_type)) << Describe(exact);
+    EXPECT_LE(gn.num_iterations, exact.num_iterations + 5);
+  }
+}
+
+// Residuals linear or zero at x*, curved constraints with nonzero
+// multipliers: with the constraints' curvature in the Gauss-Newton matrix
+// the SQP converges as Newton does (without it, HS042 took 224 iterations
+// and HS027 failed).
+TEST(SqpSolver, GaussNewtonKeepsTheConstraintCurvature) {
+  for (const char* name : {"hs027_ls", "hs042_ls"}) {
+    SCOPED_TRACE(name);
+    for (const hs::TestProblem& problem : hs::LeastSquaresProblems()) {
+      if (problem.name != name) continue;
+      auto nlp = problem.make();
+      SolverSummary summary;
+      SqpSolver(OptionsWith(HessianApproximation::kGaussNewton))
+          .Solve(nlp.get(), WarmStart(), &summary);
+      ExpectOptimum(problem, summary);
+      EXPECT_LE(summary.num_iterations, 15);
+    }
+  }
+}
+
+TEST(SqpSolver, GaussNewtonWithoutResidualsIsInvalidInput) {
+  // HS071's objective is not a sum of squares.
+  SolverSummary summary =
+      SolveNamed("hs071", OptionsWith(HessianApproximation::kGaussNewton));
+  EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput);
+  EXPECT_NE(summary.message.find("gauss_newton"), std::string::npos)
+      << summary.message;
+  EXPECT_NE(summary.message.find("residuals"), std::string::npos)
+      << summary.message;
+  EXPECT_EQ(summary.num_iterations, 0);
+
+  // An objective term next to a residual term: no least-squares objective.
+  AutoDiffNlp mixed;
+  mixed.AddVariables(2, -hs::kInf, hs::kInf, 0.5);
+  mixed.AddResidualTerm<2, 1>(
+      [](const auto* x, auto* r) {
+        r[0] = x[0] - x[1];
+        return true;
+      },
+      {0, 1});
+  mixed.AddObjectiveTerm<1>(
+      [](const auto* x, auto* f) {
+        f[0] = x[0] * x[0] * x[0] * x[0];
+        return true;
+      },
+      {0});
+  EXPECT_FALSE(mixed.has_residuals());
+  SqpSolver(OptionsWith(HessianApproximation::kGaussNewton))
+      .Solve(&mixed, WarmStart(), &summary);
+  EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput);
+  EXPECT_NE(summary.message.find("AddResidualTerm"), std::string::npos)
+      << summary.message;
+}
+
+// A hand-written NLP around HS028's least-squares form whose declared
+// residuals are wrong in one way or another.
+class WrongResiduals : public Nlp {
+ public:
+  enum class Fault { kScaledResiduals, kWrongJacobian, kBadPattern };
+  WrongResiduals(Nlp* base, Fault fault) : base_(base), fault_(fault) {}
+
+  int num_variables() const override { return base_->num_variables(); }
+  int num_constraints() const override { return base_->num_constraints(); }
+  void GetBounds(double* xl, double* xu, double* cl,
+                 double* cu) const override {
+    base_->GetBounds(xl, xu, cl, cu);
+  }
+  void GetStartingPoint(double* x) const override {
+    base_->GetStartingPoint(x);
+  }
+  bool EvalObjective(const double* x, double* f) override {
+    return base_->EvalObjective(x, f);
+  }
+  bool EvalGradient(const double* x, double* g) override {
+    return base_->EvalGradient(x, g);
+  }
+  bool EvalConstraints(const double* x, double* c) override {
+    return base_->EvalConstraints(x, c);
+  }
+  int num_jacobian_nonzeros() const override {
+    return base_->num_jacobian_nonzeros();
+  }
+  void GetJacobianStructure(int* rows, int* cols) const override {
+    base_->GetJacobianStructure(rows, cols);
+  }
+  bool EvalJacobian(const double* x, double* values) override {
+    return base_->EvalJacobian(x, values);
+  }
+  bool has_residuals() const override { return true; }
+  int num_residuals() const override { return base_->num_residuals(); }
+  int num_residual_jacobian_nonzeros() const override {
+    return base_->num_residual_jacobian_nonzeros();
+  }
+  void GetResidualJacobianStructure(int* rows, int* cols) const override {
+    base_->GetResidualJacobianStructure(rows, cols);
+    if (fault_ == Fault::kBadPattern) cols[0] = num_variables();
+  }
+  bool EvalResiduals(const double* x, double* r) override {
+    if (!base_->EvalResiduals(x, r)) return false;
+    if (fault_ == Fault::kScaledResiduals) r[0] *= 2.0;
+    return true;
+  }
+  bool EvalResidualJacobian(const double* x, double* values) override {
+    if (!base_->EvalResidualJacobian(x, values)) return false;
+    if (fault_ == Fault::kWrongJacobian) values[0] += 1.0;
+    return true;
+  }
+
+ private:
+  Nlp* base_;
+  Fault fault_;
+};
+
+TEST(SqpSolver, GaussNewtonChecksTheDeclaredResiduals) {
+  const hs::TestProblem* problem = nullptr;
+  for (const hs::TestProblem& p : hs::LeastSquaresProblems()) {
+    if (p.name == "hs028_ls") problem = &p;
+  }
+  ASSERT_NE(problem, nullptr);
+  const std::pair<WrongResiduals::Fault, const char*> cases[] = {
+      {WrongResiduals::Fault::kScaledResiduals, "is not 1/2 ||r||^2"},
+      {WrongResiduals::Fault::kWrongJacobian, "differs from J_r' r"},
+      {WrongResiduals::Fault::kBadPattern, "out of range"},
+  };
+  for (const auto& [fault, expected] : cases) {
+    auto base = problem->make();
+    WrongResiduals nlp(base.get(), fault);
+    SolverSummary summary;
+    SqpSolver(OptionsWith(HessianApproximation::kGaussNewton))
+        .Solve(&nlp, WarmStart(), &summary);
+    EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput)
+        << summary.message;
+    EXPECT_NE(summary.message.find(expected), std::string::npos)
+        << summary.message;
+  }
+}
+
+}  // namespace
+}  // namespace walkopt

@@ -33,11 +33,32 @@
 //                                {25, 40}, {inf, 40});
 //   walkopt::SolveNlp(&nlp, options, walkopt::WarmStart(), &summary);
 //
+// Least squares. AddResidualTerm<kNumInputs, kNumResiduals>(functor, inputs)
+// adds 1/2 sum_k r_k(u)^2 to the objective, r written by the functor, and
+// declares r as residuals of the NLP, so that solvers can run the
+// Gauss-Newton Hessian (HessianApproximation::kGaussNewton). Rosenbrock:
+//
+//   nlp.AddResidualTerm<2, 2>(
+//       [](const auto* x, auto* r) {
+//         using T = std::remove_cv_t<std::remove_pointer_t<decltype(x)>>;
+//         r[0] = walkopt::Constant<T>(10.0) * (x[1] - x[0] * x[0]);
+//         r[1] = walkopt::Constant<T>(1.0) - x[0];
+//         return true;
+//       },
+//       {x, x + 1});
+//
+// f, its gradient J_r' r and its exact Hessian J_r' J_r + sum_k r_k Hess r_k
+// follow from r, so exact and quasi-Newton Hessians work as for any other
+// term. The NLP declares residuals (has_residuals()) only when every
+// objective term is a residual term: one AddObjectiveTerm makes
+// gauss_newton an invalid choice (write a square term as a residual).
+//
 // Functors.
 // - A constraint block's functor has
 //     template <class T> bool operator()(const T* inputs, T* outputs) const;
 //   inputs[k] is variable input_indices[k]; it writes kNumOutputs outputs.
-//   An objective term has the same form with one output, summed into f.
+//   An objective term has the same form with one output, summed into f; a
+//   residual term writes kNumResiduals residuals.
 //   Return false when the functor cannot evaluate (outside its domain); the
 //   NLP's Eval* then return false and solvers backtrack. Outputs that are not
 //   finite are treated the same way.
@@ -269,6 +290,19 @@ class AutoDiffNlp : public Nlp {
         std::move(input_indices));
   }
 
+  // Adds 1/2 sum_k r_k(u)^2 to the objective, u_k = x[input_indices[k]],
+  // r = functor(u) with kNumResiduals outputs, and declares the r_k as
+  // residuals of the NLP (see "Least squares" above). Returns the index of
+  // the first residual; the term's residuals follow contiguously.
+  template <int kNumInputs, int kNumResiduals, class Functor>
+  int AddResidualTerm(Functor functor, std::vector<int> input_indices) {
+    return AddResidual(
+        std::make_unique<
+            internal::AutoDiffBlockImpl<kNumInputs, kNumResiduals, Functor>>(
+            std::move(functor)),
+        std::move(input_indices));
+  }
+
   // Builds the Jacobian and Hessian patterns and the scratch space.
   // Idempotent; called by the first Nlp query if not called before.
   void Finalize() { EnsureFinalized(); }
@@ -276,6 +310,7 @@ class AutoDiffNlp : public Nlp {
 
   int num_constraint_blocks() const { return static_cast<int>(blocks_.size()); }
   int num_objective_terms() const { return static_cast<int>(terms_.size()); }
+  int num_residual_terms() const { return static_cast<int>(residuals_.size()); }
 
   // ---- Nlp ----------------------------------------------------------------
 
@@ -305,6 +340,16 @@ class AutoDiffNlp : public Nlp {
 
   std::string constraint_family(int i) const override;
   std::string variable_name(int j) const override;
+
+  // True when the objective is made of residual terms only.
+  bool has_residuals() const override {
+    return !residuals_.empty() && terms_.empty();
+  }
+  int num_residuals() const override { return num_residuals_; }
+  int num_residual_jacobian_nonzeros() const override;
+  void GetResidualJacobianStructure(int* rows, int* cols) const override;
+  bool EvalResiduals(const double* x, double* residuals) override;
+  bool EvalResidualJacobian(const double* x, double* values) override;
 
  private:
   // A constraint block or objective term with its place in the NLP.
@@ -346,12 +391,30 @@ class AutoDiffNlp : public Nlp {
                std::vector<double> upper);
   void AddTerm(std::unique_ptr<internal::AutoDiffBlock> function,
                std::vector<int> inputs);
+  int AddResidual(std::unique_ptr<internal::AutoDiffBlock> function,
+                  std::vector<int> inputs);
   void CheckInputs(const std::string& what, const internal::AutoDiffBlock& f,
                    const std::vector<int>& inputs) const;
   void CheckNotFinalized(const char* what) const;
   void EnsureFinalized() const;
   void BuildJacobianPattern() const;
   void BuildHessianPattern() const;
+  void BuildResidualPattern() const;
+  // Lays out the dense row blocks of `blocks` (rows from block.first_row,
+  // one column per distinct input) and appends their triplets.
+  static void LayOutRowBlocks(const std::vector<Block>& blocks,
+                              std::vector<BlockLayout>* layouts,
+                              std::vector<int>* rows, std::vector<int>* cols);
+  // Adds the block's local Jacobian (local_jacobian_) into its slots.
+  void ScatterJacobian(const Block& block, const BlockLayout& layout,
+                       double* values) const;
+  // Adds the block's packed local Hessian (local_hessian_) into its slots.
+  void ScatterHessian(const Block& block, const BlockLayout& layout,
+                      double* values) const;
+  // The residual terms' part of f, the gradient (when not null) and of the
+  // Hessian (packed into `values`, times sigma).
+  bool AddResidualObjective(const double* x, double* f, double* gradient);
+  bool AddResidualHessian(const double* x, double sigma, double* values);
   void SizeScratch() const;
 
   const double* Gather(const Block& block, const double* x);
@@ -369,8 +432,10 @@ class AutoDiffNlp : public Nlp {
   std::vector<double> c_lower_, c_upper_;
   std::vector<int> row_family_;  // index into families_, per constraint row
   std::vector<std::string> families_;
-  std::vector<Block> blocks_;  // constraint blocks, in row order
-  std::vector<Block> terms_;   // objective terms
+  std::vector<Block> blocks_;     // constraint blocks, in row order
+  std::vector<Block> terms_;      // objective terms
+  std::vector<Block> residuals_;  // residual terms, first_row = residual
+  int num_residuals_ = 0;
 
   // Patterns, layouts and scratch, built once by Finalize(). They are
   // mutable because the const Nlp queries finalize lazily.
@@ -378,10 +443,14 @@ class AutoDiffNlp : public Nlp {
   mutable std::vector<int> jacobian_rows_, jacobian_cols_;
   mutable std::vector<int> hessian_rows_, hessian_cols_;
   mutable std::vector<BlockLayout> block_layouts_, term_layouts_;
+  mutable std::vector<int> residual_rows_, residual_cols_;
+  mutable std::vector<BlockLayout> residual_layouts_;
+  mutable std::vector<double> local_weights_;
   mutable std::vector<double> local_inputs_, local_outputs_, local_jacobian_,
       local_hessian_;
 
   Cache objective_cache_, gradient_cache_, constraint_cache_, jacobian_cache_;
+  Cache residual_cache_, residual_jacobian_cache_;
 };
 
 }  // namespace walkopt

@@ -25,11 +25,22 @@
 // - max_seconds is wall time, checked after every iteration (IPOPT 3.11 only
 //   knows CPU time, which is also set to the same limit).
 // - hessian kExact uses the NLP's Hessian; an NLP without one (or
-//   kQuasiNewton) runs IPOPT's limited-memory BFGS.
+//   kQuasiNewton) runs IPOPT's limited-memory BFGS. kGaussNewton gives IPOPT
+//   the same Gauss-Newton matrix as SqpSolver (sigma J_r' J_r plus the
+//   constraints' part of the NLP's Hessian) as its "exact" Hessian, so both
+//   backends compare on identical derivatives; an NLP without residuals is
+//   kInvalidInput, as in SqpSolver.
 // - IPOPT never reads an options file: `option_file_name` is set to "", so a
 //   stray ./ipopt.opt cannot change a run.
 //
 // Pitfalls:
+// - IPOPT solves run one at a time. IPOPT 3.11 with the sequential MUMPS 4
+//   of Debian keeps global state, and two solves at once in one process
+//   crash, so Solve holds a process-wide lock for the whole IPOPT solve:
+//   calling it from several threads is safe and gives the same results as
+//   serial calls, but no speed-up (run separate processes for that). The
+//   summary's times and max_seconds count from the moment the lock is held,
+//   not including the wait.
 // - IPOPT does not report how many KKT factorizations it made:
 //   SolverSummary::num_factorizations and IterationSummary::factorizations
 //   are -1 ("n/a" in the reports). IterationSummary::primal_infeasibility

@@ -19,8 +19,18 @@
 // Inf, a model outside its domain); solvers then backtrack or report an
 // evaluation error. They never throw for such a point.
 //
+// A least-squares objective f(x) = 1/2 sum_k r_k(x)^2 may also be declared
+// through its residuals r (has_residuals() and the residual functions, all
+// optional): solvers then offer the Gauss-Newton Hessian
+// (HessianApproximation::kGaussNewton), which replaces the objective's part
+// of the Hessian by J_r' J_r. EvalObjective and EvalGradient must still be
+// given and agree with r (f = 1/2 r'r, grad f = J_r' r); solvers check f
+// against the residuals at the starting point. The residual Jacobian has a
+// fixed triplet pattern, as the constraint Jacobian.
+//
 // Most users do not implement Nlp by hand: AutoDiffNlp (autodiff_nlp.h)
-// builds one from templated functors with exact derivatives.
+// builds one from templated functors with exact derivatives, residuals
+// included (AutoDiffNlp::AddResidualTerm).
 #ifndef WALKOPT_NLP_H_
 #define WALKOPT_NLP_H_
 
@@ -59,6 +69,23 @@ class Nlp {
   virtual void GetHessianStructure(int* /*rows*/, int* /*cols*/) const {}
   virtual bool EvalHessian(const double* /*x*/, double /*objective_factor*/,
                            const double* /*multipliers*/, double* /*values*/) {
+    return false;
+  }
+
+  // The residuals of a least-squares objective f = 1/2 ||r(x)||^2. An NLP
+  // whose objective has another form (or a part that is not a square)
+  // returns false from has_residuals(); the other functions are then never
+  // called.
+  virtual bool has_residuals() const { return false; }
+  virtual int num_residuals() const { return 0; }
+  // The residual Jacobian dr/dx in triplet form (rows index residuals).
+  virtual int num_residual_jacobian_nonzeros() const { return 0; }
+  virtual void GetResidualJacobianStructure(int* /*rows*/,
+                                            int* /*cols*/) const {}
+  virtual bool EvalResiduals(const double* /*x*/, double* /*residuals*/) {
+    return false;
+  }
+  virtual bool EvalResidualJacobian(const double* /*x*/, double* /*values*/) {
     return false;
   }
 

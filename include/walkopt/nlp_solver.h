@@ -32,9 +32,15 @@ bool IsBackendAvailable(SolverBackend backend);
 enum class HessianApproximation {
   kExact,  // the NLP's Hessian of the Lagrangian (default when it has one)
   kQuasiNewton,  // damped BFGS (SQP) / limited-memory BFGS (IPOPT)
+  // sigma J_r' J_r for a least-squares objective f = 1/2 ||r||^2 (the NLP
+  // must declare its residuals, Nlp::has_residuals()), plus the constraints'
+  // part of the NLP's Hessian when it has one. Both backends use the same
+  // matrix. Best when the residuals are small at the solution; an NLP
+  // without residuals is kInvalidInput.
+  kGaussNewton,
 };
 const char* HessianApproximationToString(
-    HessianApproximation h);  // "exact", "quasi_newton"
+    HessianApproximation h);  // "exact", "quasi_newton", "gauss_newton"
 bool StringToHessianApproximation(const std::string& name,
                                   HessianApproximation* h);
 

@@ -50,8 +50,10 @@ struct IterationSummary {
   double regularization = 0.0;  // Hessian shift of the inertia fix
   double penalty = 0.0;         // merit-function penalty parameter
   int line_search_trials = 0;
-  int factorizations = 0;  // KKT factorizations this iteration
-  std::string note;        // e.g. "soc", "elastic", "restore"
+  // KKT factorizations this iteration; -1 when the backend does not report
+  // them (IPOPT).
+  int factorizations = 0;
+  std::string note;  // e.g. "soc", "elastic", "restore"
 };
 
 struct SolverSummary {
@@ -77,7 +79,12 @@ struct SolverSummary {
   int num_gradient_evaluations = 0;
   int num_constraint_evaluations = 0;
   int num_jacobian_evaluations = 0;
-  int num_hessian_evaluations = 0;
+  int num_hessian_evaluations = 0;  // Gauss-Newton: builds of J_r' J_r + ...
+  // KKT factorizations. -1 means "not reported by the backend": IPOPT 3.11
+  // does not count its factorizations (inertia-correction retries
+  // included), so IpoptSolver sets -1, and the reports print "n/a". Check
+  // for a negative value before summing or comparing counts across
+  // backends.
   int num_factorizations = 0;
 
   // Wall time, split by phase; total = evaluation + linear_solver + other.
@@ -88,9 +95,11 @@ struct SolverSummary {
 
   std::vector<IterationSummary> iterations;
 
-  // One line: status, objective, violation, iterations, time.
+  // One line: status, objective, violation, iterations, factorizations
+  // ("factorizations n/a" when not reported), time.
   std::string BriefReport() const;
-  // Several lines: every field above but the vectors, IPOPT-like.
+  // Several lines: every field above but the vectors, IPOPT-like; counts
+  // that were not reported (negative) print as "n/a".
   std::string FullReport() const;
 };
 

@@ -21,8 +21,13 @@
 // - The quasi-Newton Hessian is a dense damped BFGS matrix only up to
 //   dense_bfgs_max_variables; above that it is a diagonal damped BFGS, much
 //   weaker: provide exact second derivatives for large problems.
+// - hessian kGaussNewton needs an NLP with a least-squares objective
+//   declared through its residuals (Nlp::has_residuals()); otherwise Solve
+//   reports kInvalidInput. It converges fast where the residuals vanish at
+//   the solution, only linearly where they are large and curved there.
 // - The solver is deterministic: the same NLP, options and start give
-//   bitwise the same iterates. It is not thread-safe on one Nlp object.
+//   bitwise the same iterates. It is not thread-safe on one Nlp object;
+//   solves of different Nlp objects may run in parallel threads.
 #ifndef WALKOPT_SQP_SOLVER_H_
 #define WALKOPT_SQP_SOLVER_H_
 

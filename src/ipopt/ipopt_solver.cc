@@ -14,12 +14,25 @@
 #include <coin/IpTimingStatistics.hpp>
 #include <exception>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "gauss_newton_nlp.h"
+
 namespace walkopt {
 namespace {
+
+// IPOPT 3.11 with MUMPS 4 (sequential, Debian's build) keeps global state:
+// two IpoptApplications solving at once in one process crash (a segfault
+// in `walkopt run -j3 --set solver.backend=ipopt`). Every IPOPT solve in
+// the process holds this lock for the application's whole lifetime.
+std::mutex& IpoptMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
 
 using Clock = std::chrono::steady_clock;
 using Ipopt::Index;
@@ -416,8 +429,9 @@ bool IpoptSolver::Options::IsValid(std::string* error) const {
     return std::isfinite(value) && value > 0.0;
   };
   if (hessian != HessianApproximation::kExact &&
-      hessian != HessianApproximation::kQuasiNewton) {
-    return fail("hessian must be exact or quasi_newton");
+      hessian != HessianApproximation::kQuasiNewton &&
+      hessian != HessianApproximation::kGaussNewton) {
+    return fail("hessian must be exact, quasi_newton or gauss_newton");
   }
   if (!positive(tolerance)) return fail("tolerance must be finite and > 0");
   if (!positive(constraint_tolerance)) {
@@ -466,10 +480,33 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
   if (!CheckStart(*nlp, start, &error)) return Reject(error, summary);
 
   try {
-    const bool exact =
-        options_.hessian == HessianApproximation::kExact && nlp->has_hessian();
+    // Gauss-Newton: IPOPT gets the same matrix as the SQP, as its "exact"
+    // Hessian (positive semidefinite in the objective part; IPOPT's own
+    // inertia correction handles the constraint curvature).
+    std::unique_ptr<GaussNewtonNlp> gauss_newton;
+    if (options_.hessian == HessianApproximation::kGaussNewton) {
+      gauss_newton = std::make_unique<GaussNewtonNlp>(nlp);
+      std::vector<double> x0 = start.x;
+      if (x0.empty()) {
+        x0.resize(nlp->num_variables());
+        nlp->GetStartingPoint(x0.data());
+      }
+      if (!gauss_newton->Initialize(&error) ||
+          !gauss_newton->CheckResiduals(x0.data(), &error)) {
+        return Reject(error, summary);
+      }
+      nlp = gauss_newton.get();
+    }
+    const bool exact = options_.hessian != HessianApproximation::kQuasiNewton &&
+                       nlp->has_hessian();
+    // One IPOPT solve at a time in the process: held to the end of this
+    // block, so app and adapter (declared after it) are destroyed first.
+    // Times and the time limit count from the moment the lock is held, so
+    // a solve that waited for another is not charged for the wait.
+    std::lock_guard<std::mutex> ipopt_lock(IpoptMutex());
+    const Clock::time_point solve_start = Clock::now();
     Ipopt::SmartPtr<TnlpAdapter> adapter = new TnlpAdapter(
-        nlp, start, exact, options_.max_seconds, start_time, summary);
+        nlp, start, exact, options_.max_seconds, solve_start, summary);
 
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
         new Ipopt::IpoptApplication(/*create_console_out=*/options_.verbose);
@@ -535,7 +572,7 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
       summary->max_constraint_violation =
           std::numeric_limits<double>::infinity();
     }
-    ReadTimes(*app, SecondsSince(start_time), adapter->evaluation_seconds(),
+    ReadTimes(*app, SecondsSince(solve_start), adapter->evaluation_seconds(),
               summary);
   } catch (const std::exception& e) {
     summary->termination_type = TerminationType::kNumericalFailure;
