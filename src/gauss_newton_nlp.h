@@ -34,10 +34,10 @@ class GaussNewtonNlp final : public Nlp {
   // Checks that the NLP declares residuals with a valid pattern and builds
   // the Hessian pattern. False with a message for the user otherwise.
   bool Initialize(std::string* error);
-  // Checks f = 1/2 r'r and grad f = J_r' r at x (relative 1e-8), so that an
-  // objective with a part that is not a residual is caught before it
-  // silently loses its curvature. True when they agree or when x cannot be
-  // evaluated (the solver then reports that itself).
+  // After Initialize: checks f = 1/2 r'r and grad f = J_r' r at x (relative
+  // 1e-8), so that an objective with a part that is not a residual is
+  // caught before it silently loses its curvature. True when they agree or
+  // when x cannot be evaluated (the solver then reports that itself).
   bool CheckResiduals(const double* x, std::string* error);
 
   int num_variables() const override { return nlp_->num_variables(); }

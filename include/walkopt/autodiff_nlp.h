@@ -92,7 +92,11 @@
 // its Jacobian, ~360 us for its Hessian). Evaluations do not allocate: scratch
 // is sized at Finalize() (nested-Jet scratch once per thread and block size).
 // f, the gradient, c and the Jacobian are cached at the last point, so asking
-// for f after the gradient at the same x (or c after the Jacobian) is free.
+// for f after the gradient at the same x (or c after the Jacobian) is free;
+// so are the residuals and their Jacobian. A residual term's Hessian costs
+// its Jacobian plus, where a residual is nonzero, one nested-Jet evaluation
+// (its J'J part needs no second derivatives); the Gauss-Newton Hessian
+// needs only the Jacobian.
 //
 // Errors. Building with bad arguments (an index out of range, sizes that do
 // not match the template arguments, lower > upper, a NaN bound) throws
