@@ -134,12 +134,13 @@ void AutoDiffNlp::CheckInputs(const std::string& what,
 int AutoDiffNlp::AddBlock(const std::string& family,
                           std::unique_ptr<internal::AutoDiffBlock> function,
                           std::vector<int> inputs, std::vector<double> lower,
-                          std::vector<double> upper) {
+                          std::vector<double> upper, bool has_objective) {
   const std::string what =
       "AutoDiffNlp::AddConstraintBlock(\"" + family + "\")";
   CheckNotFinalized(what.c_str());
   CheckInputs(what, *function, inputs);
-  const int m = function->num_outputs();
+  // The objective term, when there is one, is the last output.
+  const int m = function->num_outputs() - (has_objective ? 1 : 0);
   if (static_cast<int>(lower.size()) != m ||
       static_cast<int>(upper.size()) != m) {
     throw std::invalid_argument(
@@ -157,11 +158,31 @@ int AutoDiffNlp::AddBlock(const std::string& family,
   block.function = std::move(function);
   block.inputs = std::move(inputs);
   block.first_row = num_constraints();
+  block.num_rows = m;
+  block.has_objective = has_objective;
   c_lower_.insert(c_lower_.end(), lower.begin(), lower.end());
   c_upper_.insert(c_upper_.end(), upper.begin(), upper.end());
   row_family_.insert(row_family_.end(), m, family_index);
   blocks_.push_back(std::move(block));
   return blocks_.back().first_row;
+}
+
+void AutoDiffNlp::CheckStateMap(const StateBlockOptions& options,
+                                int num_inputs, int num_state) const {
+  const std::string what =
+      "AutoDiffNlp::AddStateBlock(\"" + options.family + "\")";
+  const size_t size = static_cast<size_t>(num_inputs) * num_state;
+  if (options.state_map.size() != size) {
+    throw std::invalid_argument(
+        what +
+        ": state_map needs kNumState x kNumInputs = " + std::to_string(size) +
+        " entries, got " + std::to_string(options.state_map.size()));
+  }
+  for (double a : options.state_map) {
+    if (!std::isfinite(a)) {
+      throw std::invalid_argument(what + ": state_map is not finite");
+    }
+  }
 }
 
 void AutoDiffNlp::AddTerm(std::unique_ptr<internal::AutoDiffBlock> function,
@@ -203,13 +224,13 @@ void AutoDiffNlp::BuildJacobianPattern() const {
     }
     layout.num_unique_inputs = static_cast<int>(unique_inputs.size());
     layout.jacobian_offset = nonzeros;
-    for (int r = 0; r < block.function->num_outputs(); ++r) {
+    for (int r = 0; r < block.num_rows; ++r) {
       for (int column : unique_inputs) {
         jacobian_rows_.push_back(block.first_row + r);
         jacobian_cols_.push_back(column);
       }
     }
-    nonzeros += block.function->num_outputs() * layout.num_unique_inputs;
+    nonzeros += block.num_rows * layout.num_unique_inputs;
   }
 }
 
@@ -271,6 +292,7 @@ void AutoDiffNlp::SizeScratch() const {
   local_outputs_.assign(max_outputs, 0.0);
   local_jacobian_.assign(max_inputs * max_outputs, 0.0);
   local_hessian_.assign(max_inputs * (max_inputs + 1) / 2, 0.0);
+  local_weights_.assign(max_outputs, 0.0);
 }
 
 // ---- Nlp: sizes, bounds, structure ------------------------------------------
@@ -355,6 +377,13 @@ bool AutoDiffNlp::ComputeObjective(const double* x, double* f) {
     }
     sum += local_outputs_[0];
   }
+  for (const Block& block : blocks_) {
+    if (!block.has_objective) continue;
+    if (!block.function->Evaluate(Gather(block, x), local_outputs_.data())) {
+      return false;
+    }
+    sum += local_outputs_[block.num_rows];
+  }
   *f = sum;
   return std::isfinite(sum);
 }
@@ -373,14 +402,31 @@ bool AutoDiffNlp::ComputeObjectiveAndGradient(const double* x, double* f,
       gradient[term.inputs[k]] += local_jacobian_[k];
     }
   }
+  for (const Block& block : blocks_) {
+    if (!block.has_objective) continue;
+    if (!block.function->EvaluateJacobian(
+            Gather(block, x), local_outputs_.data(), local_jacobian_.data())) {
+      return false;
+    }
+    const size_t num_inputs = block.inputs.size();
+    sum += local_outputs_[block.num_rows];
+    const double* row = local_jacobian_.data() + block.num_rows * num_inputs;
+    for (size_t k = 0; k < num_inputs; ++k) {
+      gradient[block.inputs[k]] += row[k];
+    }
+  }
   *f = sum;
   return std::isfinite(sum);
 }
 
 bool AutoDiffNlp::ComputeConstraints(const double* x, double* c) {
   for (const Block& block : blocks_) {
-    if (!block.function->Evaluate(Gather(block, x), c + block.first_row)) {
-      return false;
+    // A block with an objective term writes one output past its rows.
+    double* out =
+        block.has_objective ? local_outputs_.data() : c + block.first_row;
+    if (!block.function->Evaluate(Gather(block, x), out)) return false;
+    if (block.has_objective) {
+      std::copy(out, out + block.num_rows, c + block.first_row);
     }
   }
   return true;
@@ -392,12 +438,17 @@ bool AutoDiffNlp::ComputeConstraintsAndJacobian(const double* x, double* c,
   for (size_t b = 0; b < blocks_.size(); ++b) {
     const Block& block = blocks_[b];
     const BlockLayout& layout = block_layouts_[b];
-    if (!block.function->EvaluateJacobian(Gather(block, x), c + block.first_row,
+    double* out =
+        block.has_objective ? local_outputs_.data() : c + block.first_row;
+    if (!block.function->EvaluateJacobian(Gather(block, x), out,
                                           local_jacobian_.data())) {
       return false;
     }
+    if (block.has_objective) {
+      std::copy(out, out + block.num_rows, c + block.first_row);
+    }
     const int num_inputs = static_cast<int>(block.inputs.size());
-    for (int r = 0; r < block.function->num_outputs(); ++r) {
+    for (int r = 0; r < block.num_rows; ++r) {
       double* row =
           values + layout.jacobian_offset + r * layout.num_unique_inputs;
       const double* local_row = local_jacobian_.data() + r * num_inputs;
@@ -502,6 +553,12 @@ bool AutoDiffNlp::EvalHessian(const double* x, double objective_factor,
     const Block& block = blocks_[b];
     const double* weights = multipliers + block.first_row;
     const int m = block.function->num_outputs();
+    if (block.has_objective) {
+      // The rows' multipliers, then the objective term's factor.
+      std::copy(weights, weights + block.num_rows, local_weights_.begin());
+      local_weights_[block.num_rows] = objective_factor;
+      weights = local_weights_.data();
+    }
     if (std::all_of(weights, weights + m, [](double w) { return w == 0.0; })) {
       continue;  // inactive rows: no second derivatives needed
     }

@@ -10,28 +10,33 @@ namespace walking {
 
 template <int kNodeInputs>
 int AddNodeBlock(const BlockRequest& r, AutoDiffNlp* nlp) {
+  constexpr int kState = NodeStateSize(kNodeInputs);
+  StateBlockOptions block;
+  block.family = r.family;
+  block.inputs = r.inputs;
+  block.state_map = NodeStateMap(r.node, kNodeInputs, kState);
+  block.lower = r.lower;
+  block.upper = r.upper;
+  block.adds_objective = r.kind != BlockKind::kTipPlacement;
   switch (r.kind) {
-    case BlockKind::kFirstNode:
-      return nlp
-          ->AddConstraintBlock<kNodeInputs, FirstNodeConstraints::kNumOutputs>(
-              r.family, FirstNodeConstraints{r.node}, r.inputs, r.lower,
-              r.upper);
-    case BlockKind::kInteriorNode:
-      return nlp->AddConstraintBlock<kNodeInputs,
-                                     InteriorNodeConstraints::kNumOutputs>(
-          r.family, InteriorNodeConstraints{r.node}, r.inputs, r.lower,
-          r.upper);
-    case BlockKind::kLastNode:
-      return nlp
-          ->AddConstraintBlock<kNodeInputs, LastNodeConstraints::kNumOutputs>(
-              r.family, LastNodeConstraints{r.node}, r.inputs, r.lower,
-              r.upper);
+    case BlockKind::kFirstNode: {
+      using F = WithTorqueCost<FirstNodeConstraints>;
+      return nlp->AddStateBlock<kNodeInputs, kState, F::kNumOutputs>(block,
+                                                                     F{r.node});
+    }
+    case BlockKind::kInteriorNode: {
+      using F = WithTorqueCost<InteriorNodeConstraints>;
+      return nlp->AddStateBlock<kNodeInputs, kState, F::kNumOutputs>(block,
+                                                                     F{r.node});
+    }
+    case BlockKind::kLastNode: {
+      using F = WithTorqueCost<LastNodeConstraints>;
+      return nlp->AddStateBlock<kNodeInputs, kState, F::kNumOutputs>(block,
+                                                                     F{r.node});
+    }
     case BlockKind::kTipPlacement:
-      return nlp->AddConstraintBlock<kNodeInputs, TipPlacement::kNumOutputs>(
-          r.family, TipPlacement{r.node, r.sign}, r.inputs, r.lower, r.upper);
-    case BlockKind::kTorqueCost:
-      nlp->AddObjectiveTerm<kNodeInputs>(NodeTorqueCost{r.node}, r.inputs);
-      return -1;
+      return nlp->AddStateBlock<kNodeInputs, kState, TipPlacement::kNumOutputs>(
+          block, TipPlacement{r.node, r.sign});
   }
   return -1;
 }

@@ -14,10 +14,28 @@ int NumOutputs(BlockKind kind) {
       return LastNodeConstraints::kNumOutputs;
     case BlockKind::kTipPlacement:
       return TipPlacement::kNumOutputs;
-    case BlockKind::kTorqueCost:
-      return 0;
   }
   return 0;
+}
+
+std::vector<double> NodeStateMap(const NodeContext& node, int num_inputs,
+                                 int num_state) {
+  const int n = node.num_links();
+  std::vector<double> a(static_cast<size_t>(num_state) * num_inputs, 0.0);
+  auto at = [&](int state, int input) -> double& {
+    return a[static_cast<size_t>(state) * num_inputs + input];
+  };
+  for (int j = 0; j < n; ++j) {
+    for (int d = 0; d < 3; ++d) {
+      for (int k = 0; k < 4; ++k) at(d * n + j, 4 * j + k) = node.weights[d][k];
+    }
+  }
+  if (node.lambda_is_variable) {
+    at(3 * n, 4 * n) = 1.0;
+    at(3 * n + 1, 4 * n + 1) = 1.0;
+  }
+  at(3 * n + 2, 4 * n + 2) = 1.0;
+  return a;
 }
 
 int NodeBlockSize(int num_links) {

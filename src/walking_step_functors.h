@@ -10,6 +10,17 @@
 //   inputs[4 n + 3 ...]             padding up to the block size (ignored)
 // At node 0 lambda is fixed at 0 and its slots are padding too.
 //
+// Node state layout. The node functors read the node's intrinsic state
+// z = A u rather than the inputs u: the joints enter only through
+// q, qd, qdd = basis weights times 4 control points, so the blocks are
+// differentiated over 3 n + 3 values instead of 4 n + 3 (AddStateBlock,
+// autodiff_nlp.h; A is NodeStateMap in walking_step_blocks.h):
+//   z[j], z[n + j], z[2 n + j]      q, qd, qdd of joint j
+//   z[3 n], z[3 n + 1]              lambda_x, lambda_y (units of M g; 0 at
+//                                   node 0, where A has no entries for them)
+//   z[3 n + 2]                      sl
+//   z[3 n + 3 ...]                  padding up to the state size (ignored)
+//
 // Scaling. lambda is a variable in units of the body weight M g, and every
 // row is written dimensionless (forces over M g, lengths over the leg length
 // L, velocities over L / T), so that all variables and rows are O(1): the
@@ -54,37 +65,48 @@ struct NodeState {
   T sl;
 };
 
-// q, qd, qdd of the node from its control points; the root held at 0.
+// The node state z from the node's inputs u (both layouts above): what
+// the state map A computes, written out. The blocks use A; this is for code
+// that evaluates the functors on the input layout (NodeLayout).
 template <typename T>
-void GatherJoints(const NodeContext& node, const T* in, NodeState<T>* s) {
-  for (int i = 0; i < kRoot; ++i) {
-    s->q[i] = s->qd[i] = s->qdd[i] = Constant<T>(0.0);
-  }
-  for (int j = 0; j < node.num_links(); ++j) {
-    T* out[3] = {&s->q[kRoot + j], &s->qd[kRoot + j], &s->qdd[kRoot + j]};
+void StateFromInputs(const NodeContext& node, const T* in, T* z) {
+  const int n = node.num_links();
+  for (int j = 0; j < n; ++j) {
     for (int d = 0; d < 3; ++d) {
       T sum = Constant<T>(node.weights[d][0]) * in[4 * j];
       for (int k = 1; k < 4; ++k) {
         sum += Constant<T>(node.weights[d][k]) * in[4 * j + k];
       }
-      *out[d] = sum;
+      z[d * n + j] = sum;
     }
   }
+  const T zero = Constant<T>(0.0);
+  z[3 * n] = node.lambda_is_variable ? in[4 * n] : zero;
+  z[3 * n + 1] = node.lambda_is_variable ? in[4 * n + 1] : zero;
+  z[3 * n + 2] = in[4 * n + 2];
 }
 
-// The whole node state: joints, lambda (0 at node 0) and sl.
+// The whole node state from z: joints (the root held at 0), lambda in N
+// (0 at node 0) and sl.
 template <typename T>
-void GatherState(const NodeContext& node, const T* in, NodeState<T>* s) {
-  GatherJoints(node, in, s);
+void GatherState(const NodeContext& node, const T* z, NodeState<T>* s) {
   const int n = node.num_links();
+  for (int i = 0; i < kRoot; ++i) {
+    s->q[i] = s->qd[i] = s->qdd[i] = Constant<T>(0.0);
+  }
+  for (int j = 0; j < n; ++j) {
+    s->q[kRoot + j] = z[j];
+    s->qd[kRoot + j] = z[n + j];
+    s->qdd[kRoot + j] = z[2 * n + j];
+  }
   if (node.lambda_is_variable) {
     const T weight = Constant<T>(node.weight);
-    s->lambda[0] = weight * in[4 * n];
-    s->lambda[1] = weight * in[4 * n + 1];
+    s->lambda[0] = weight * z[3 * n];
+    s->lambda[1] = weight * z[3 * n + 1];
   } else {
     s->lambda[0] = s->lambda[1] = Constant<T>(0.0);
   }
-  s->sl = in[4 * n + 2];
+  s->sl = z[3 * n + 2];
 }
 
 // phi_i(0) - phi_m(T) for a symmetric gait: 0 for a link that is its own
@@ -106,9 +128,10 @@ struct NodeDynamics {
   KinematicsData<T> kinematics;
   T tau[kMaxCoordinates];
 
-  static NodeDynamics& Evaluate(const NodeContext& node, const T* in) {
+  // `z` is the node state (layout above).
+  static NodeDynamics& Evaluate(const NodeContext& node, const T* z) {
     static thread_local NodeDynamics scratch;
-    GatherState(node, in, &scratch.state);
+    GatherState(node, z, &scratch.state);
     ComputeKinematics(*node.model, scratch.state.q, scratch.state.qd,
                       scratch.state.qdd, &scratch.kinematics);
     InverseDynamics(*node.model, scratch.kinematics, scratch.state.lambda,
@@ -153,16 +176,21 @@ ContactTerms<T> ScaledContactTerms(const NodeContext& node,
 
 // Node 0: the stance foot's unilateral contact and friction cone, (4)-(5).
 // lambda(0) = 0 makes every swing-foot term vanish identically there.
+// Each node functor reads the node state z; Rows() writes its rows from the
+// node's dynamics so that WithTorqueCost can share them.
 struct FirstNodeConstraints {
   static constexpr int kNumOutputs = 2;
   NodeContext node;
   template <typename T>
-  bool operator()(const T* in, T* out) const {
-    const ContactTerms<T> terms =
-        ScaledContactTerms(node, NodeDynamics<T>::Evaluate(node, in));
+  bool operator()(const T* z, T* out) const {
+    Rows(node, NodeDynamics<T>::Evaluate(node, z), out);
+    return true;
+  }
+  template <typename T>
+  static void Rows(const NodeContext& node, const NodeDynamics<T>& d, T* out) {
+    const ContactTerms<T> terms = ScaledContactTerms(node, d);
     out[0] = terms.stance_normal;
     out[1] = terms.stance_cone;
-    return true;
   }
 };
 
@@ -172,8 +200,12 @@ struct InteriorNodeConstraints {
   static constexpr int kNumOutputs = 7;
   NodeContext node;
   template <typename T>
-  bool operator()(const T* in, T* out) const {
-    const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
+  bool operator()(const T* z, T* out) const {
+    Rows(node, NodeDynamics<T>::Evaluate(node, z), out);
+    return true;
+  }
+  template <typename T>
+  static void Rows(const NodeContext& node, const NodeDynamics<T>& d, T* out) {
     const ContactTerms<T> terms = ScaledContactTerms(node, d);
     out[0] = terms.normal_force;
     out[1] = terms.friction;
@@ -183,7 +215,6 @@ struct InteriorNodeConstraints {
     out[5] = terms.stance_cone;
     out[6] = (Tip(node, d.kinematics).y - Constant<T>(node.clearance)) *
              Scales<T>(node).length;
-    return true;
   }
 };
 
@@ -194,8 +225,12 @@ struct LastNodeConstraints {
   static constexpr int kNumOutputs = 6;
   NodeContext node;
   template <typename T>
-  bool operator()(const T* in, T* out) const {
-    const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
+  bool operator()(const T* z, T* out) const {
+    Rows(node, NodeDynamics<T>::Evaluate(node, z), out);
+    return true;
+  }
+  template <typename T>
+  static void Rows(const NodeContext& node, const NodeDynamics<T>& d, T* out) {
     const ContactTerms<T> terms = ScaledContactTerms(node, d);
     const Scales<T> u(node);
     out[0] = terms.normal_force;
@@ -204,7 +239,6 @@ struct LastNodeConstraints {
     out[3] = d.tau[0] * u.force;
     out[4] = d.tau[1] * u.force;
     out[5] = d.tau[2] * u.moment;
-    return true;
   }
 };
 
@@ -214,9 +248,9 @@ struct TipPlacement {
   NodeContext node;
   double sign = 1.0;
   template <typename T>
-  bool operator()(const T* in, T* out) const {
+  bool operator()(const T* z, T* out) const {
     static thread_local NodeState<T> s;  // large for nested Jets
-    GatherState(node, in, &s);
+    GatherState(node, z, &s);
     T tip[2];
     TipPosition(*node.model, s.q, tip);
     const T inverse_length = Constant<T>(1.0 / node.length);
@@ -229,12 +263,17 @@ struct TipPlacement {
 // The node's share of f0 = int sum_i tau_i^2 dt / (M^2 g^1.5 sl^2.5): the
 // quadrature weight and M^2 g^1.5 are folded into node.cost_weight.
 struct NodeTorqueCost {
+  static constexpr int kNumOutputs = 1;
   NodeContext node;
   template <typename T>
-  bool operator()(const T* in, T* value) const {
-    using std::pow;
+  bool operator()(const T* z, T* value) const {
+    return Cost(node, NodeDynamics<T>::Evaluate(node, z), value);
+  }
+  // False where sl <= 0 (outside the cost's domain).
+  template <typename T>
+  static bool Cost(const NodeContext& node, const NodeDynamics<T>& d,
+                   T* value) {
     using std::sqrt;
-    const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, in);
     T sum = Constant<T>(0.0);
     for (int j = 0; j < node.num_links(); ++j) {
       sum += d.tau[kRoot + j] * d.tau[kRoot + j];
@@ -243,6 +282,35 @@ struct NodeTorqueCost {
     if (!(ValueOf(sl) > 0.0)) return false;
     *value = Constant<T>(node.cost_weight) * sum / (sl * sl * sqrt(sl));
     return true;
+  }
+};
+
+// A node's constraint rows and its share of f0 in one functor (outputs: the
+// rows, then the cost), so that the node's dynamics are evaluated, and
+// differentiated, once for both.
+template <class Constraints>
+struct WithTorqueCost {
+  static constexpr int kNumOutputs = Constraints::kNumOutputs + 1;
+  NodeContext node;
+  template <typename T>
+  bool operator()(const T* z, T* out) const {
+    const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, z);
+    Constraints::Rows(node, d, out);
+    return NodeTorqueCost::Cost(node, d, out + Constraints::kNumOutputs);
+  }
+};
+
+// A node functor evaluated on the node's inputs u instead of its state:
+// z = StateFromInputs(u) in T, then the functor. Differentiating this over
+// u is what the blocks avoid; the micro-benchmarks measure the difference.
+template <class Functor>
+struct NodeLayout {
+  Functor functor;
+  template <typename T>
+  bool operator()(const T* in, T* out) const {
+    T z[3 * PlanarModel::kMaxLinks + 3];
+    StateFromInputs(functor.node, in, z);
+    return functor(z, out);
   }
 };
 

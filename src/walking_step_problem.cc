@@ -186,6 +186,8 @@ void WalkingStepProblem::AddNodeBlocks() {
   for (int h = 0; h <= last; ++h) {
     NodeContext node = MakeContext(options_, spline_, contact_sharpness_,
                                    sliding_sharpness_, node_time(h), h > 0);
+    // The node's share of f0 rides on its constraint block.
+    node.cost_weight = TrapezoidWeight(options_.task, h) / normalization;
     const std::vector<int> inputs = NodeInputs(h);
     BlockRequest request;
     if (h == 0) {
@@ -210,10 +212,6 @@ void WalkingStepProblem::AddNodeBlocks() {
                   "final_unloading", "final_unloading", "final_unloading"});
     }
     AddRequest(request, num_joints_, nlp_.get());
-
-    node.cost_weight = TrapezoidWeight(options_.task, h) / normalization;
-    AddRequest(Request(BlockKind::kTorqueCost, node, inputs, {}, {}),
-               num_joints_, nlp_.get());
   }
 }
 

@@ -73,6 +73,26 @@
 // f, the gradient, c and the Jacobian are cached at the last point, so asking
 // for f after the gradient at the same x (or c after the Jacobian) is free.
 //
+// Blocks over a reduced state. Many functors read their inputs only through
+// a fixed linear map: a trajectory node sees its B-spline control points
+// only as q, qd, qdd = fixed basis weights times those points. Second
+// derivatives cost the square of the number of differentiated values, so
+// AddStateBlock differentiates the functor over the state z = A u instead
+// (kNumState values) and maps back exactly by the chain rule:
+// J_u = J_z A, H_u = A^T H_z A. The same block may also add one term to the
+// objective (`adds_objective`): its functor then writes one more output, the
+// last, summed into f; the Hessian evaluates the shared work (a node's
+// dynamics) once for its constraints and its cost.
+//
+//   walkopt::StateBlockOptions block;
+//   block.family = "dynamics";
+//   block.inputs = {...};            // kNumInputs variable indices
+//   block.state_map = {...};         // kNumState x kNumInputs, row-major
+//   block.lower = {...};             // one per constraint row
+//   block.upper = {...};
+//   block.adds_objective = true;     // outputs: the rows, then the cost
+//   nlp.AddStateBlock<19, 15, 8>(block, NodeFunctor{...});
+//
 // Errors. Building with bad arguments (an index out of range, sizes that do
 // not match the template arguments, lower > upper, a NaN bound) throws
 // std::invalid_argument with a message naming the block; adding after
@@ -94,6 +114,7 @@
 
 #include <ceres/jet.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -151,6 +172,114 @@ inline bool AllFinite(const double* values, int count) {
   }
   return true;
 }
+
+// A functor over the state z = A u of the block's inputs u (AddStateBlock);
+// derivatives are taken over z and mapped back to u with the fixed A.
+template <int kNumInputs, int kNumState, int kNumOutputs, class Functor>
+class StateBlockImpl final : public AutoDiffBlock {
+  static_assert(kNumState > 0, "a state block needs at least one state");
+  static_assert(kNumOutputs > 0, "a block needs at least one output");
+
+ public:
+  // `map` is kNumState x kNumInputs, row-major; its nonzeros are kept per
+  // row and per column, since a typical map is mostly zeros.
+  StateBlockImpl(Functor functor, const std::vector<double>& map)
+      : functor_(std::move(functor)) {
+    for (int s = 0; s < kNumState; ++s) {
+      for (int k = 0; k < kNumInputs; ++k) {
+        const double a = map[s * kNumInputs + k];
+        if (a != 0.0) entries_.push_back({s, k, a});
+      }
+    }
+  }
+
+  int num_inputs() const override { return kNumInputs; }
+  int num_outputs() const override { return kNumOutputs; }
+
+  bool Evaluate(const double* inputs, double* outputs) const override {
+    double z[kNumState];
+    MapInputs(inputs, z);
+    return functor_(z, outputs) && AllFinite(outputs, kNumOutputs);
+  }
+
+  bool EvaluateJacobian(const double* inputs, double* outputs,
+                        double* jacobian) const override {
+    using Jet = ceres::Jet<double, kNumState>;
+    double z[kNumState];
+    MapInputs(inputs, z);
+    std::array<Jet, kNumState> u;
+    std::array<Jet, kNumOutputs> y;
+    for (int s = 0; s < kNumState; ++s) u[s] = Jet(z[s], s);
+    if (!functor_(u.data(), y.data())) return false;
+    std::fill(jacobian, jacobian + kNumOutputs * kNumInputs, 0.0);
+    for (int r = 0; r < kNumOutputs; ++r) {
+      outputs[r] = y[r].a;
+      double* row = jacobian + r * kNumInputs;
+      for (const Entry& e : entries_) row[e.input] += y[r].v[e.state] * e.a;
+    }
+    return AllFinite(outputs, kNumOutputs) &&
+           AllFinite(jacobian, kNumOutputs * kNumInputs);
+  }
+
+  bool EvaluateHessian(const double* inputs, const double* weights,
+                       double* hessian) const override {
+    using Scratch = NestedJetScratch<kNumState, kNumOutputs>;
+    using Inner = typename Scratch::Inner;
+    using Outer = typename Scratch::Outer;
+    Scratch& scratch = Scratch::ForThisThread();
+    double z[kNumState];
+    MapInputs(inputs, z);
+    for (int s = 0; s < kNumState; ++s) {
+      scratch.inputs[s] = Outer(Inner(z[s], s), s);
+    }
+    if (!functor_(scratch.inputs.data(), scratch.outputs.data())) {
+      return false;
+    }
+    for (int r = 0; r < kNumOutputs; ++r) {
+      if (weights[r] != 0.0 && !std::isfinite(scratch.outputs[r].a.a)) {
+        return false;
+      }
+    }
+    // H_z (full, symmetric), then B = H_z A and H_u = A^T B over the
+    // nonzeros of A only.
+    double hz[kNumState][kNumState];
+    for (int i = 0; i < kNumState; ++i) {
+      for (int j = 0; j <= i; ++j) {
+        double h = 0.0;
+        for (int r = 0; r < kNumOutputs; ++r) {
+          if (weights[r] != 0.0) h += weights[r] * scratch.outputs[r].v[i].v[j];
+        }
+        hz[i][j] = hz[j][i] = h;
+      }
+    }
+    double b[kNumState][kNumInputs] = {};
+    for (int i = 0; i < kNumState; ++i) {
+      for (const Entry& e : entries_) b[i][e.input] += hz[i][e.state] * e.a;
+    }
+    std::fill(hessian, hessian + kNumInputs * (kNumInputs + 1) / 2, 0.0);
+    for (const Entry& e : entries_) {
+      const double* row = b[e.state];
+      double* packed = hessian + e.input * (e.input + 1) / 2;
+      for (int j = 0; j <= e.input; ++j) packed[j] += e.a * row[j];
+    }
+    return AllFinite(hessian, kNumInputs * (kNumInputs + 1) / 2);
+  }
+
+ private:
+  struct Entry {
+    int state;
+    int input;
+    double a;
+  };
+
+  void MapInputs(const double* inputs, double* z) const {
+    for (int s = 0; s < kNumState; ++s) z[s] = 0.0;
+    for (const Entry& e : entries_) z[e.state] += e.a * inputs[e.input];
+  }
+
+  Functor functor_;
+  std::vector<Entry> entries_;  // the nonzeros of A, row by row
+};
 
 template <int kNumInputs, int kNumOutputs, class Functor>
 class AutoDiffBlockImpl final : public AutoDiffBlock {
@@ -219,6 +348,19 @@ class AutoDiffBlockImpl final : public AutoDiffBlock {
 
 }  // namespace internal
 
+// A block of AddStateBlock: where it reads, how, and its rows' bounds.
+struct StateBlockOptions {
+  std::string family = "c";  // names the rows in reports
+  std::vector<int> inputs;   // kNumInputs variable indices (may repeat)
+  // A, kNumState x kNumInputs, row-major: the functor reads z = A u. Columns
+  // of zeros are inputs the functor ignores (padding).
+  std::vector<double> state_map;
+  // One bound per constraint row: kNumOutputs, or kNumOutputs - 1 when the
+  // last output is an objective term.
+  std::vector<double> lower, upper;
+  bool adds_objective = false;
+};
+
 class AutoDiffNlp : public Nlp {
  public:
   AutoDiffNlp();
@@ -269,6 +411,22 @@ class AutoDiffNlp : public Nlp {
         std::move(input_indices));
   }
 
+  // Appends a block whose functor reads z = A u (see "Blocks over a reduced
+  // state" above): `functor` has kNumState inputs and kNumOutputs outputs,
+  // the last of which is added to the objective when
+  // options.adds_objective. Returns the index of the first constraint row
+  // (num_constraints() before the call when the block has no rows).
+  template <int kNumInputs, int kNumState, int kNumOutputs, class Functor>
+  int AddStateBlock(const StateBlockOptions& options, Functor functor) {
+    CheckStateMap(options, kNumInputs, kNumState);
+    return AddBlock(
+        options.family,
+        std::make_unique<internal::StateBlockImpl<kNumInputs, kNumState,
+                                                  kNumOutputs, Functor>>(
+            std::move(functor), options.state_map),
+        options.inputs, options.lower, options.upper, options.adds_objective);
+  }
+
   // Builds the Jacobian and Hessian patterns and the scratch space.
   // Idempotent; called by the first Nlp query if not called before.
   void Finalize() { EnsureFinalized(); }
@@ -308,10 +466,14 @@ class AutoDiffNlp : public Nlp {
 
  private:
   // A constraint block or objective term with its place in the NLP.
+  // A constraint block's outputs are its rows, then (has_objective) one
+  // objective term.
   struct Block {
     std::unique_ptr<internal::AutoDiffBlock> function;
     std::vector<int> inputs;
     int first_row = 0;  // constraint blocks only
+    int num_rows = 0;
+    bool has_objective = false;
   };
 
   // Where a block's derivatives go, filled by Finalize(). The Jacobian block
@@ -343,7 +505,9 @@ class AutoDiffNlp : public Nlp {
   int AddBlock(const std::string& family,
                std::unique_ptr<internal::AutoDiffBlock> function,
                std::vector<int> inputs, std::vector<double> lower,
-               std::vector<double> upper);
+               std::vector<double> upper, bool has_objective = false);
+  void CheckStateMap(const StateBlockOptions& options, int num_inputs,
+                     int num_state) const;
   void AddTerm(std::unique_ptr<internal::AutoDiffBlock> function,
                std::vector<int> inputs);
   void CheckInputs(const std::string& what, const internal::AutoDiffBlock& f,
@@ -379,7 +543,7 @@ class AutoDiffNlp : public Nlp {
   mutable std::vector<int> hessian_rows_, hessian_cols_;
   mutable std::vector<BlockLayout> block_layouts_, term_layouts_;
   mutable std::vector<double> local_inputs_, local_outputs_, local_jacobian_,
-      local_hessian_;
+      local_hessian_, local_weights_;
 
   Cache objective_cache_, gradient_cache_, constraint_cache_, jacobian_cache_;
 };

@@ -1,7 +1,7 @@
 // Micro-benchmarks of the walking-step problem's building blocks, for grids
 // of N = 19 .. 2000 nodes (control points growing with N):
-//   - one interior node's constraint functor: double, Jet (Jacobian) and
-//     nested Jet (Hessian);
+//   - one interior node's constraint block: values, Jacobian (Jet) and
+//     Hessian (nested Jet), over its inputs and over its state;
 //   - the assembled NLP's constraints, Jacobian and Hessian of the
 //     Lagrangian;
 //   - one KKT factorization and solve (CHOLMOD simplicial LDL') of the
@@ -45,23 +45,40 @@ void GridArguments(benchmark::internal::Benchmark* b) {
 }
 
 // ---- One node --------------------------------------------------------------
+//
+// One interior node, evaluated the way the NLP does (AutoDiffBlock), in two
+// forms: "Inputs" differentiates the node functor over its 19 inputs and
+// its torque cost separately (as walkopt did before docs/performance.md's
+// change), "State" over the node's 15 state values z = A u and maps back
+// (AddStateBlock), "Merged" also carries the torque cost as one more
+// output of the constraint block, so the dynamics are differentiated once.
 
 constexpr int kInputs = walking::kBipedNodeInputs;
+constexpr int kState = walking::NodeStateSize(kInputs);
+using Interior = walking::InteriorNodeConstraints;
+using Cost = walking::NodeTorqueCost;
+using Merged = walking::WithTorqueCost<Interior>;
 
 struct NodeFixture {
   WalkingStepOptions options;
-  walking::InteriorNodeConstraints functor;
+  walking::NodeContext node;
   double inputs[kInputs];
+  double weights[Merged::kNumOutputs];
+  std::vector<double> hessian =
+      std::vector<double>(kInputs * (kInputs + 1) / 2);
+  std::vector<double> outputs = std::vector<double>(Merged::kNumOutputs);
+  std::vector<double> jacobian =
+      std::vector<double>(Merged::kNumOutputs * kInputs);
 
   NodeFixture() {
     const double T = options.task.period;
     CubicBSpline spline(options.task.num_control_points, T);
-    walking::NodeContext& node = functor.node;
     node.model = &options.model;
     spline.Basis(0.3 * T, node.weights[0], node.weights[1], node.weights[2]);
     node.weight = options.model.total_mass() * options.model.gravity();
     node.length = 0.8;
     node.period = T;
+    node.cost_weight = 1e-4;
     WalkingStepProblem problem(options, 1e5, 100.0);
     const std::vector<double> x = problem.InitialGuess();
     const int first = spline.FirstControlPoint(0.3 * T);
@@ -73,45 +90,97 @@ struct NodeFixture {
     inputs[16] = 0.05;
     inputs[17] = 0.3;
     inputs[18] = x[problem.sl_index()];
+    for (int r = 0; r < Merged::kNumOutputs; ++r) weights[r] = 0.1 * (r + 1);
+  }
+
+  template <class F>
+  auto InputsBlock(const F& f) const {
+    using Layout = walking::NodeLayout<F>;
+    constexpr int m = F::kNumOutputs;
+    return internal::AutoDiffBlockImpl<kInputs, m, Layout>(Layout{f});
+  }
+  template <class F>
+  auto StateBlock(const F& f) const {
+    constexpr int m = F::kNumOutputs;
+    return internal::StateBlockImpl<kInputs, kState, m, F>(
+        f, walking::NodeStateMap(node, kInputs, kState));
   }
 };
 
-void BM_NodeDouble(benchmark::State& state) {
+void BM_NodeDouble_Inputs(benchmark::State& state) {
   NodeFixture f;
-  double out[walking::InteriorNodeConstraints::kNumOutputs];
+  const auto block = f.InputsBlock(Interior{f.node});
   for (auto _ : state) {
-    f.functor(f.inputs, out);
-    benchmark::DoNotOptimize(out);
+    benchmark::DoNotOptimize(block.Evaluate(f.inputs, f.outputs.data()));
   }
 }
-BENCHMARK(BM_NodeDouble);
+BENCHMARK(BM_NodeDouble_Inputs);
 
-void BM_NodeJet(benchmark::State& state) {
-  using Jet = ceres::Jet<double, kInputs>;
+void BM_NodeDouble_State(benchmark::State& state) {
   NodeFixture f;
-  std::vector<Jet> in(kInputs),
-      out(walking::InteriorNodeConstraints::kNumOutputs);
-  for (int k = 0; k < kInputs; ++k) in[k] = Jet(f.inputs[k], k);
+  const auto block = f.StateBlock(Interior{f.node});
   for (auto _ : state) {
-    f.functor(in.data(), out.data());
-    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(block.Evaluate(f.inputs, f.outputs.data()));
   }
 }
-BENCHMARK(BM_NodeJet);
+BENCHMARK(BM_NodeDouble_State);
 
-void BM_NodeNestedJet(benchmark::State& state) {
-  using Inner = ceres::Jet<double, kInputs>;
-  using Outer = ceres::Jet<Inner, kInputs>;
+void BM_NodeJacobian_Inputs(benchmark::State& state) {
   NodeFixture f;
-  std::vector<Outer> in(kInputs),
-      out(walking::InteriorNodeConstraints::kNumOutputs);
-  for (int k = 0; k < kInputs; ++k) in[k] = Outer(Inner(f.inputs[k], k), k);
+  const auto block = f.InputsBlock(Interior{f.node});
   for (auto _ : state) {
-    f.functor(in.data(), out.data());
-    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(
+        block.EvaluateJacobian(f.inputs, f.outputs.data(), f.jacobian.data()));
   }
 }
-BENCHMARK(BM_NodeNestedJet);
+BENCHMARK(BM_NodeJacobian_Inputs);
+
+void BM_NodeJacobian_State(benchmark::State& state) {
+  NodeFixture f;
+  const auto block = f.StateBlock(Interior{f.node});
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        block.EvaluateJacobian(f.inputs, f.outputs.data(), f.jacobian.data()));
+  }
+}
+BENCHMARK(BM_NodeJacobian_State);
+
+// The node's constraints and cost term: both Hessians, as the NLP adds them.
+void BM_NodeHessian_Inputs(benchmark::State& state) {
+  NodeFixture f;
+  const auto rows = f.InputsBlock(Interior{f.node});
+  const auto cost = f.InputsBlock(Cost{f.node});
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        rows.EvaluateHessian(f.inputs, f.weights, f.hessian.data()));
+    benchmark::DoNotOptimize(cost.EvaluateHessian(
+        f.inputs, f.weights + Interior::kNumOutputs, f.hessian.data()));
+  }
+}
+BENCHMARK(BM_NodeHessian_Inputs)->Unit(benchmark::kMicrosecond);
+
+void BM_NodeHessian_State(benchmark::State& state) {
+  NodeFixture f;
+  const auto rows = f.StateBlock(Interior{f.node});
+  const auto cost = f.StateBlock(Cost{f.node});
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        rows.EvaluateHessian(f.inputs, f.weights, f.hessian.data()));
+    benchmark::DoNotOptimize(cost.EvaluateHessian(
+        f.inputs, f.weights + Interior::kNumOutputs, f.hessian.data()));
+  }
+}
+BENCHMARK(BM_NodeHessian_State)->Unit(benchmark::kMicrosecond);
+
+void BM_NodeHessian_Merged(benchmark::State& state) {
+  NodeFixture f;
+  const auto block = f.StateBlock(Merged{f.node});
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        block.EvaluateHessian(f.inputs, f.weights, f.hessian.data()));
+  }
+}
+BENCHMARK(BM_NodeHessian_Merged)->Unit(benchmark::kMicrosecond);
 
 // ---- The assembled NLP -----------------------------------------------------
 
