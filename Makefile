@@ -6,7 +6,8 @@
 #                   default configuration (configs/table1.yaml)
 #   make test       deps + Release build with assertions + every test (ctest)
 #   make sanitize   the same tests under ASan + UBSan in build-sanitize/
-#   make bench      the Google Benchmark micro-benchmarks (tests/benchmarks/)
+#   make bench      the micro-benchmarks (tests/benchmarks/) and walkopt bench
+#                   on configs/table1.yaml (docs/performance.md)
 #   make fuzz       libFuzzer target for the config loader, in build-fuzz/
 #   make install PREFIX=/opt/walkopt
 #   make format     clang-format every source file
@@ -74,8 +75,13 @@ sanitize: deps
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  $(CTEST) --output-on-failure -j $(JOBS)
 
+# The micro-benchmarks, then walkopt's SQP against IPOPT on Table 1
+# (docs/performance.md); on one thread. walkopt bench exits 1 while some
+# solve does not converge; its tables are written either way.
 bench: build
-	$(BUILD_DIR)/bin/walkopt_benchmarks
+	OMP_NUM_THREADS=1 $(BUILD_DIR)/bin/walkopt_benchmarks
+	OMP_NUM_THREADS=1 $(BUILD_DIR)/bin/walkopt bench configs/table1.yaml \
+	  || [ $$? -eq 1 ]
 
 fuzz: deps
 	CXX=clang++ $(CMAKE) -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -587,6 +587,158 @@ TEST(CliRunTest, ReportIsWrittenByRunAndRegeneratedIdentically) {
   EXPECT_EQ(not_results.exit_code, 3) << not_results.err;
 }
 
+// ---------------------------------------------------------------------------
+// walkopt bench.
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream stream(line);
+  std::string field;
+  while (std::getline(stream, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.push_back("");
+  return fields;
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream stream(text);
+  std::string line;
+  while (std::getline(stream, line)) lines.push_back(line);
+  return lines;
+}
+
+TEST(CliBenchTest, WritesOneRowPerCaseAndBackend) {
+  const std::string dir = Scratch("bench");
+  const Outcome outcome =
+      Walkopt({"bench", SmallStudy(), "--repeats", "1", "-o", dir});
+  EXPECT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1)
+      << outcome.exit_code << "\n"
+      << outcome.err;
+  const std::vector<std::string> lines = Lines(ReadFile(dir + "/bench.csv"));
+  ASSERT_FALSE(lines.empty());
+  const std::vector<std::string> header = SplitCsvLine(lines[0]);
+  const std::vector<std::string> expected_header = {
+      "case",
+      "backend",
+      "status",
+      "converged",
+      "variables",
+      "repeats",
+      "iterations",
+      "factorizations",
+      "objective_evaluations",
+      "constraint_evaluations",
+      "gradient_evaluations",
+      "jacobian_evaluations",
+      "hessian_evaluations",
+      "median_seconds",
+      "min_seconds",
+      "max_seconds",
+      "median_case_seconds",
+      "seconds_per_iteration",
+      "evaluation_seconds",
+      "linear_solver_seconds",
+      "other_seconds",
+      "peak_heap_bytes",
+      "objective",
+      "max_violation",
+      "objective_relative_difference",
+      "time_ratio_ipopt_over_sqp"};
+  EXPECT_EQ(header, expected_header);
+
+#ifdef WALKOPT_WITH_IPOPT
+  const std::vector<std::string> backends = {"sqp", "ipopt"};
+#else
+  const std::vector<std::string> backends = {"sqp"};
+#endif
+  std::vector<std::string> expected_keys, keys;
+  for (const char* id : {"A", "B", "C"}) {
+    for (const std::string& backend : backends) {
+      expected_keys.push_back(std::string(id) + "/" + backend);
+    }
+  }
+  bool all_converged = true;
+  for (size_t k = 1; k < lines.size(); ++k) {
+    const std::vector<std::string> row = SplitCsvLine(lines[k]);
+    ASSERT_EQ(row.size(), header.size()) << lines[k];
+    keys.push_back(row[0] + "/" + row[1]);
+    EXPECT_EQ(row[5], "1") << lines[k];              // repeats
+    EXPECT_GT(std::stod(row[6]), 0) << lines[k];     // iterations
+    EXPECT_GT(std::stod(row[13]), 0.0) << lines[k];  // median_seconds
+    EXPECT_EQ(row[13], row[14]) << "one repeat: median = min";
+    EXPECT_EQ(row[13], row[15]) << "one repeat: median = max";
+    all_converged &= row[3] == "true";
+    // The time split adds up to the total.
+    const double split =
+        std::stod(row[18]) + std::stod(row[19]) + std::stod(row[20]);
+    EXPECT_NEAR(split, std::stod(row[13]), 1e-6 + 1e-6 * std::stod(row[13]));
+    if (backends.size() == 2) {
+      EXPECT_FALSE(row[24].empty()) << "relative objective difference";
+      EXPECT_FALSE(row[25].empty()) << "time ratio";
+    }
+  }
+  EXPECT_EQ(keys, expected_keys);
+  EXPECT_EQ(outcome.exit_code, all_converged ? 0 : 1);
+  const std::string md = ReadFile(dir + "/bench.md");
+  EXPECT_NE(md.find("| case | backend | status |"), std::string::npos) << md;
+  EXPECT_NE(outcome.out.find("| case | backend | status |"), std::string::npos);
+  EXPECT_FALSE(HasTemporaries(dir));
+}
+
+TEST(CliBenchTest, HelpListsTheOptions) {
+  const Outcome help = Walkopt({"bench", "--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* text : {"--repeats", "--backends", "--out", "--set",
+                           "--throughput", "one thread", "Exit codes:"}) {
+    EXPECT_NE(help.out.find(text), std::string::npos) << text;
+  }
+  EXPECT_NE(Walkopt({"--help"}).out.find("bench"), std::string::npos);
+}
+
+TEST(CliBenchTest, BadArgumentsExitWithTwo) {
+  const std::string dir = Scratch("bench_bad");
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{
+           {"bench", SmallStudy(), "--repeats", "0", "-o", dir},
+           {"bench", SmallStudy(), "--backends", "snopt", "-o", dir},
+           {"bench", SmallStudy(), "--set", "task.num_nodes=1", "-o", dir},
+           {"bench"}}) {
+    const Outcome outcome = Walkopt(args);
+    EXPECT_EQ(outcome.exit_code, 2) << args.back() << "\n" << outcome.err;
+    EXPECT_FALSE(outcome.err.empty());
+  }
+  EXPECT_FALSE(fs::exists(dir + "/bench.csv"));
+}
+
+TEST(CliBenchTest, UnwritableFolderExitsWithThree) {
+  const std::string file = Scratch("bench_not_a_folder");
+  WriteFile(file, "a file, not a folder\n");
+  const Outcome outcome = Walkopt({"bench", SmallStudy(), "--repeats", "1",
+                                   "--backends", "sqp", "-o", file + "/bench"});
+  EXPECT_EQ(outcome.exit_code, 3) << outcome.err;
+  EXPECT_EQ(outcome.err.rfind("walkopt: error: ", 0), 0u) << outcome.err;
+}
+
+TEST(CliBenchTest, ThroughputComparesOneAndTwoThreads) {
+  const std::string dir = Scratch("bench_throughput");
+  const Outcome outcome =
+      Walkopt({"bench", SmallStudy(), "--repeats", "1", "--backends", "sqp",
+               "--throughput", "--quiet", "-o", dir});
+  EXPECT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.err;
+  EXPECT_TRUE(outcome.out.empty()) << "--quiet prints nothing on stdout";
+  const std::vector<std::string> lines =
+      Lines(ReadFile(dir + "/throughput.csv"));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "threads,cases,failed,seconds,cases_per_second");
+  EXPECT_EQ(lines[1].rfind("1,3,", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[2].rfind("2,3,", 0), 0u) << lines[2];
+  EXPECT_NE(ReadFile(dir + "/bench.md").find("Throughput ratio"),
+            std::string::npos);
+  // Both runs are ordinary results folders of the study runner.
+  EXPECT_TRUE(fs::exists(dir + "/throughput-1/summary.csv"));
+  EXPECT_TRUE(fs::exists(dir + "/throughput-2/summary.csv"));
+}
+
 TEST(CliRunTest, CheckGradientsReportsEveryFamily) {
   const Outcome outcome = Walkopt(
       {"check-gradients", SmallStudy(), "--case", "B", "--points", "1"});

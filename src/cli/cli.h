@@ -50,6 +50,18 @@ struct GradientArguments {
 };
 int CheckGradientsCommand(const GradientArguments& arguments);
 
+struct BenchArguments {
+  std::string config;
+  std::vector<std::string> overrides;
+  std::string output_dir;             // empty: <output.dir>-bench
+  int repeats = 5;                    // >= 1
+  std::vector<std::string> backends;  // empty: sqp, and ipopt when built
+  bool throughput = false;
+  bool quiet = false;
+};
+// `walkopt bench CONFIG`: every case with every backend, `repeats` times.
+int BenchCommand(const BenchArguments& arguments);
+
 // "walkopt: error: ..." on stderr.
 void PrintError(const std::string& message);
 

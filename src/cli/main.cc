@@ -2,6 +2,7 @@
 // See docs/cli.md, or `walkopt --help` and `walkopt <command> --help`.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
 #include "cli/cli.h"
 #include "walkopt/version.h"
@@ -143,6 +144,44 @@ int main(int argc, char** argv) {
       "  1  some family above it, or a problem could not be checked\n"
       "  2  bad usage or bad config\n");
 
+  cli::BenchArguments bench;
+  CLI::App* bench_command = app.add_subcommand(
+      "bench",
+      "Solve every case with each backend on the identical NLP, several "
+      "times on one thread; print and write the median times, counts, "
+      "time split, peak memory and the backends' objectives side by side");
+  bench_command->add_option("config", bench.config, "Study config (YAML)")
+      ->required()
+      ->type_name("CONFIG");
+  bench_command
+      ->add_option("--out,-o", bench.output_dir,
+                   "Folder for bench.csv and bench.md (default: the "
+                   "config's output.dir followed by -bench)")
+      ->type_name("DIR");
+  bench_command
+      ->add_option("--repeats", bench.repeats,
+                   "Solves of each case and backend; the median is reported")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str()
+      ->type_name("N");
+  bench_command
+      ->add_option("--backends", bench.backends,
+                   "Comma-separated backends (default: sqp, and ipopt when "
+                   "walkopt was built with it)")
+      ->delimiter(',')
+      ->type_name("LIST");
+  bench_command->add_flag(
+      "--throughput", bench.throughput,
+      "Also run the whole study with the study runner on 1 and on 2 "
+      "threads and report cases per second and their ratio");
+  AddOverrides(bench_command, &bench.overrides);
+  bench_command->add_flag("--quiet,-q", bench.quiet,
+                          "Print errors only (no progress, no table)");
+  bench_command->footer(
+      "Timings run on one thread (OpenMP limited to 1) except the 2-thread "
+      "half of --throughput.\n" +
+      std::string(ExitCodeHelp()));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -162,6 +201,7 @@ int main(int argc, char** argv) {
                                 print_config);
   }
   if (report_command->parsed()) return cli::ReportCommand(report_folder);
+  if (bench_command->parsed()) return cli::BenchCommand(bench);
   if (merge_command->parsed()) {
     return cli::MergeCommand(merge_inputs, merge_output, merge_quiet);
   }

@@ -1,0 +1,217 @@
+#include "cli/bench_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "number_format.h"
+
+namespace walkopt {
+namespace cli {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+const BenchRow* FindRow(const std::vector<BenchRow>& rows,
+                        const std::string& case_id,
+                        const std::string& backend) {
+  for (const BenchRow& row : rows) {
+    if (row.case_id == case_id && row.backend == backend) return &row;
+  }
+  return nullptr;
+}
+
+// A fixed number of significant digits for the tables (the CSV keeps every
+// digit).
+std::string Short(double value, int digits = 3) {
+  if (std::isnan(value)) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.*g", digits, value);
+  return text;
+}
+
+std::string Percent(double part, double whole) {
+  if (!(whole > 0.0)) return "n/a";
+  char text[16];
+  std::snprintf(text, sizeof(text), "%.0f", 100.0 * part / whole);
+  return text;
+}
+
+std::string Mebibytes(int64_t bytes) {
+  if (bytes < 0) return "n/a";
+  return Short(static_cast<double>(bytes) / (1024.0 * 1024.0));
+}
+
+// CSV: empty where a value is not available.
+std::string CsvNumber(double value) {
+  return std::isnan(value) ? "" : FormatDouble(value);
+}
+std::string CsvCount(int64_t value) {
+  return value < 0 ? "" : std::to_string(value);
+}
+
+double SecondsPerIteration(const BenchRow& row) {
+  return row.iterations > 0 ? row.median.solver_seconds / row.iterations : kNan;
+}
+
+}  // namespace
+
+void CompareBackends(std::vector<BenchRow>* rows) {
+  for (BenchRow& row : *rows) {
+    row.objective_relative_difference = kNan;
+    row.time_ratio_ipopt_over_sqp = kNan;
+    const BenchRow* sqp = FindRow(*rows, row.case_id, "sqp");
+    const BenchRow* ipopt = FindRow(*rows, row.case_id, "ipopt");
+    if (sqp == nullptr || ipopt == nullptr) continue;
+    const double scale =
+        std::max(std::abs(sqp->objective), std::abs(ipopt->objective));
+    row.objective_relative_difference =
+        scale > 0.0 ? std::abs(sqp->objective - ipopt->objective) / scale : 0.0;
+    if (sqp->median.solver_seconds > 0.0) {
+      row.time_ratio_ipopt_over_sqp =
+          ipopt->median.solver_seconds / sqp->median.solver_seconds;
+    }
+  }
+}
+
+const std::vector<std::string>& BenchColumns() {
+  static const std::vector<std::string> columns = {
+      "case",
+      "backend",
+      "status",
+      "converged",
+      "variables",
+      "repeats",
+      "iterations",
+      "factorizations",
+      "objective_evaluations",
+      "constraint_evaluations",
+      "gradient_evaluations",
+      "jacobian_evaluations",
+      "hessian_evaluations",
+      "median_seconds",
+      "min_seconds",
+      "max_seconds",
+      "median_case_seconds",
+      "seconds_per_iteration",
+      "evaluation_seconds",
+      "linear_solver_seconds",
+      "other_seconds",
+      "peak_heap_bytes",
+      "objective",
+      "max_violation",
+      "objective_relative_difference",
+      "time_ratio_ipopt_over_sqp",
+  };
+  return columns;
+}
+
+std::string BenchCsv(const std::vector<BenchRow>& rows) {
+  std::ostringstream out;
+  const std::vector<std::string>& columns = BenchColumns();
+  for (size_t k = 0; k < columns.size(); ++k) {
+    out << (k == 0 ? "" : ",") << columns[k];
+  }
+  out << "\n";
+  for (const BenchRow& r : rows) {
+    out << r.case_id << "," << r.backend << "," << r.status << ","
+        << (r.converged ? "true" : "false") << "," << r.num_variables << ","
+        << r.repeats << "," << r.iterations << "," << CsvCount(r.factorizations)
+        << "," << r.objective_evaluations << "," << r.constraint_evaluations
+        << "," << r.gradient_evaluations << "," << r.jacobian_evaluations << ","
+        << r.hessian_evaluations << "," << FormatDouble(r.median.solver_seconds)
+        << "," << FormatDouble(r.min_seconds) << ","
+        << FormatDouble(r.max_seconds) << ","
+        << FormatDouble(r.median.case_seconds) << ","
+        << CsvNumber(SecondsPerIteration(r)) << ","
+        << FormatDouble(r.median.evaluation_seconds) << ","
+        << FormatDouble(r.median.linear_solver_seconds) << ","
+        << FormatDouble(r.median.other_seconds) << ","
+        << CsvCount(r.peak_heap_bytes) << "," << FormatDouble(r.objective)
+        << "," << FormatDouble(r.max_violation) << ","
+        << CsvNumber(r.objective_relative_difference) << ","
+        << CsvNumber(r.time_ratio_ipopt_over_sqp) << "\n";
+  }
+  return out.str();
+}
+
+std::string BenchMarkdownTable(const std::vector<BenchRow>& rows) {
+  std::ostringstream out;
+  out << "| case | backend | status | n | iter | fact | f+c evals | "
+         "derivative evals (g/J/H) | median s (min-max) | ms/iter | "
+         "eval/LA/rest % | peak heap MiB | objective | max violation | "
+         "rel. obj. diff | IPOPT/SQP time |\n"
+      << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+         "---:|---:|---:|\n";
+  for (const BenchRow& r : rows) {
+    const BenchSample& m = r.median;
+    out << "| " << r.case_id << " | " << r.backend << " | " << r.status << " | "
+        << r.num_variables << " | " << r.iterations << " | "
+        << (r.factorizations < 0 ? "n/a" : std::to_string(r.factorizations))
+        << " | " << r.objective_evaluations + r.constraint_evaluations << " | "
+        << r.gradient_evaluations << "/" << r.jacobian_evaluations << "/"
+        << r.hessian_evaluations << " | " << Short(m.solver_seconds) << " ("
+        << Short(r.min_seconds) << "-" << Short(r.max_seconds) << ") | "
+        << Short(1e3 * SecondsPerIteration(r)) << " | "
+        << Percent(m.evaluation_seconds, m.solver_seconds) << "/"
+        << Percent(m.linear_solver_seconds, m.solver_seconds) << "/"
+        << Percent(m.other_seconds, m.solver_seconds) << " | "
+        << Mebibytes(r.peak_heap_bytes) << " | " << Short(r.objective, 7)
+        << " | " << Short(r.max_violation, 2) << " | "
+        << Short(r.objective_relative_difference, 2) << " | "
+        << Short(r.time_ratio_ipopt_over_sqp) << " |\n";
+  }
+  return out.str();
+}
+
+std::string ThroughputCsv(const ThroughputResult& t) {
+  std::ostringstream out;
+  out << "threads,cases,failed,seconds,cases_per_second\n";
+  out << "1," << t.cases << "," << t.failed_one_thread << ","
+      << FormatDouble(t.seconds_one_thread) << ","
+      << FormatDouble(t.cases / t.seconds_one_thread) << "\n";
+  out << "2," << t.cases << "," << t.failed_two_threads << ","
+      << FormatDouble(t.seconds_two_threads) << ","
+      << FormatDouble(t.cases / t.seconds_two_threads) << "\n";
+  return out.str();
+}
+
+std::string ThroughputMarkdown(const ThroughputResult& t) {
+  const double one = t.cases / t.seconds_one_thread;
+  const double two = t.cases / t.seconds_two_threads;
+  std::ostringstream out;
+  out << "| threads | cases | not converged | wall s | cases/s |\n"
+      << "|---:|---:|---:|---:|---:|\n"
+      << "| 1 | " << t.cases << " | " << t.failed_one_thread << " | "
+      << Short(t.seconds_one_thread) << " | " << Short(one) << " |\n"
+      << "| 2 | " << t.cases << " | " << t.failed_two_threads << " | "
+      << Short(t.seconds_two_threads) << " | " << Short(two) << " |\n\n"
+      << "Throughput ratio (2 threads / 1 thread): " << Short(two / one)
+      << " (target >= 1.8).\n";
+  return out.str();
+}
+
+std::string BenchMarkdown(const std::string& preamble,
+                          const std::vector<BenchRow>& rows,
+                          const ThroughputResult* throughput) {
+  std::ostringstream out;
+  out << preamble << "\n" << BenchMarkdownTable(rows);
+  int failed = 0;
+  for (const BenchRow& row : rows) failed += !row.converged;
+  if (failed > 0) {
+    out << "\n"
+        << failed << " of " << rows.size()
+        << " solves did not converge: their times, objectives and "
+           "violations are those of the point where the solver stopped "
+           "(status column), not of an optimum.\n";
+  }
+  if (throughput != nullptr) {
+    out << "\n## Batch throughput\n\n" << ThroughputMarkdown(*throughput);
+  }
+  return out.str();
+}
+
+}  // namespace cli
+}  // namespace walkopt

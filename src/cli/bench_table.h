@@ -1,0 +1,77 @@
+// The results of `walkopt bench`: one row per case and backend, written as
+// bench.csv and bench.md and printed as a table (docs/cli.md lists the
+// columns).
+#ifndef WALKOPT_SRC_CLI_BENCH_TABLE_H_
+#define WALKOPT_SRC_CLI_BENCH_TABLE_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace walkopt {
+namespace cli {
+
+// One repeat of one solve (the whole continuation).
+struct BenchSample {
+  double solver_seconds = 0.0;  // summed over the stages' SolverSummary
+  double case_seconds = 0.0;    // SolveWalkingStep, setup and results too
+  double evaluation_seconds = 0.0;
+  double linear_solver_seconds = 0.0;
+  double other_seconds = 0.0;
+  int64_t peak_heap_bytes = -1;  // -1: not measured
+};
+
+struct BenchRow {
+  std::string case_id;
+  std::string backend;  // "sqp", "ipopt"
+  std::string status;   // TerminationTypeToString of the last stage
+  bool converged = false;
+  int num_variables = 0;
+  int repeats = 0;
+  // Over every continuation stage.
+  int iterations = 0;
+  int factorizations = -1;  // -1: not reported (IPOPT)
+  int objective_evaluations = 0;
+  int constraint_evaluations = 0;
+  int gradient_evaluations = 0;
+  int jacobian_evaluations = 0;
+  int hessian_evaluations = 0;
+  // The median repeat's (the lower middle one for an even count) times.
+  BenchSample median;
+  double min_seconds = 0.0;  // solver seconds over the repeats
+  double max_seconds = 0.0;
+  int64_t peak_heap_bytes = -1;  // the largest over the repeats
+  double objective = 0.0;        // of the last stage
+  double max_violation = 0.0;    // of the last stage, unscaled
+  // Against the case's other backend (NaN with only one): |f_a - f_b| /
+  // max(|f_a|, |f_b|), and median time IPOPT / median time walkopt's SQP.
+  double objective_relative_difference = 0.0;
+  double time_ratio_ipopt_over_sqp = 0.0;
+};
+
+// Fills objective_relative_difference and time_ratio_ipopt_over_sqp of
+// every row from the rows of the same case.
+void CompareBackends(std::vector<BenchRow>* rows);
+
+// The batch throughput run (--throughput).
+struct ThroughputResult {
+  int cases = 0;
+  int failed_one_thread = 0, failed_two_threads = 0;
+  double seconds_one_thread = 0.0, seconds_two_threads = 0.0;
+};
+
+const std::vector<std::string>& BenchColumns();
+std::string BenchCsv(const std::vector<BenchRow>& rows);
+// The table alone (printed), and the whole bench.md: `preamble` (prose,
+// Markdown) before the table, the throughput section when `throughput`.
+std::string BenchMarkdownTable(const std::vector<BenchRow>& rows);
+std::string BenchMarkdown(const std::string& preamble,
+                          const std::vector<BenchRow>& rows,
+                          const ThroughputResult* throughput);
+std::string ThroughputCsv(const ThroughputResult& throughput);
+std::string ThroughputMarkdown(const ThroughputResult& throughput);
+
+}  // namespace cli
+}  // namespace walkopt
+
+#endif  // WALKOPT_SRC_CLI_BENCH_TABLE_H_
