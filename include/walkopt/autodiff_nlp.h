@@ -67,8 +67,10 @@
 // evaluation with Jet<double, kNumInputs>; the Hessian one evaluation with
 // nested Jets, for every block with a nonzero multiplier. The nested Jet
 // costs about kNumInputs times the Jacobian (measured: a block of 19 inputs
-// and 15 outputs with ~300 operations takes ~2 us for values, ~10 us for
-// its Jacobian, ~360 us for its Hessian). Evaluations do not allocate: scratch
+// and 7 outputs with ~300 operations takes ~0.2 us for values, ~10 us for
+// its Jacobian, ~560 us for its Hessian); a state block pays for kNumState
+// instead (the same functor over 15 states: ~7 us and ~200 us, its cost
+// term included; docs/performance.md). Evaluations do not allocate: scratch
 // is sized at Finalize() (nested-Jet scratch once per thread and block size).
 // f, the gradient, c and the Jacobian are cached at the last point, so asking
 // for f after the gradient at the same x (or c after the Jacobian) is free.
