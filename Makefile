@@ -58,10 +58,9 @@ $(BUILD_DIR)/CMakeCache.txt:
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	$(CMAKE) --build $(BUILD_DIR) -j $(JOBS)
 
-# walkopt exits 1 when some case did not converge; its results and reasons
-# are still written and printed, which is what the demo shows.
+# The exit code is walkopt's: 0 when every case converged (docs/cli.md).
 demo: build
-	$(BUILD_DIR)/bin/walkopt run configs/table1.yaml || [ $$? -eq 1 ]
+	$(BUILD_DIR)/bin/walkopt run configs/table1.yaml
 
 test: build
 	cd $(BUILD_DIR) && $(CTEST) --output-on-failure -j $(JOBS)

@@ -1,11 +1,128 @@
-// SolveWalkingStep's contract for bad input: a reported status and message,
-// never an exception.
+// A Table 1 case solved end to end, and its optimum checked for physics
+// with code independent of the transcription: the Lagrangian mass matrix and
+// bias forces of forward_dynamics.h reproduce the written torques, the
+// contact forces obey the unilateral and friction laws, and the swing foot
+// carries load only on the ground, without sliding. Also the contract for
+// bad input: a reported status and message, never an exception.
 #include "walkopt/walking_step.h"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "walkopt/forward_dynamics.h"
+#include "walkopt/kinematics.h"
+
 namespace walkopt {
 namespace {
+
+// Slack for inequalities that hold to the solver's constraint tolerance.
+constexpr double kFeasibility = 1e-6;
+
+WalkingStepOptions TableOneCaseB() {
+  WalkingStepOptions options;
+  options.task.period = 0.5;
+  options.task.sl_guess = 0.4;
+  options.task.min_speed = 0.5;
+  return options;
+}
+
+class TableOneCaseBTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    options_ = new WalkingStepOptions(TableOneCaseB());
+    result_ = new WalkingStepResult();
+    SolveWalkingStep(*options_, nullptr, result_);
+  }
+  static void TearDownTestSuite() {
+    delete options_;
+    delete result_;
+  }
+  static WalkingStepOptions* options_;
+  static WalkingStepResult* result_;
+};
+
+WalkingStepOptions* TableOneCaseBTest::options_ = nullptr;
+WalkingStepResult* TableOneCaseBTest::result_ = nullptr;
+
+TEST_F(TableOneCaseBTest, ConvergesToACertifiedKktPoint) {
+  ASSERT_TRUE(result_->converged())
+      << TerminationTypeToString(result_->termination_type) << ": "
+      << result_->message;
+  // Every stage ran (a failed last stage may add its restarts).
+  EXPECT_GE(result_->stages.size(),
+            static_cast<size_t>(options_->continuation.stages));
+  EXPECT_LT(result_->max_violation, 1e-6);
+  EXPECT_GE(result_->sl, result_->sl_lower - kFeasibility);
+  EXPECT_NEAR(result_->speed, result_->sl / options_->task.period, 1e-12);
+  EXPECT_GT(result_->f0, 0.0);
+  EXPECT_GT(result_->cot, 0.0);
+}
+
+TEST_F(TableOneCaseBTest, TorquesMatchIndependentLagrangianDynamics) {
+  ASSERT_FALSE(result_->nodes.empty());
+  const PlanarModel& model = options_->model;
+  const int nc = model.num_coordinates();
+  for (const TrajectorySample& s : result_->nodes) {
+    Eigen::MatrixXd M;
+    Eigen::VectorXd bias;
+    MassMatrix(model, s.q.data(), &M);
+    BiasForces(model, s.q.data(), s.qd.data(), &bias);
+    std::vector<double> jacobian(2 * nc);
+    TipJacobian(model, s.q.data(), jacobian.data());
+    const Eigen::Map<const Eigen::VectorXd> qdd(s.qdd.data(), nc);
+    Eigen::VectorXd tau = M * qdd + bias;
+    for (int k = 0; k < nc; ++k) {
+      tau[k] -= jacobian[k] * s.lambda_x + jacobian[nc + k] * s.lambda_y;
+    }
+    for (int k = 0; k < nc; ++k) {
+      EXPECT_NEAR(s.tau[k], tau[k], 1e-8 * (1.0 + std::abs(tau[k])))
+          << "t = " << s.t << ", coordinate " << k;
+    }
+  }
+}
+
+TEST_F(TableOneCaseBTest, ContactForcesObeyTheContactLaws) {
+  ASSERT_FALSE(result_->nodes.empty());
+  const double mu = options_->contact.mu_static;
+  // Above this height f1 < exp(-9): the foot is off the contact band.
+  const double band = 3.0 / std::sqrt(options_->contact.contact_sharpness);
+  for (const TrajectorySample& s : result_->nodes) {
+    const double normal = s.tau[1], tangential = s.tau[0];
+    EXPECT_GE(s.lambda_y, -kFeasibility) << "t = " << s.t;
+    if (s.t < options_->task.period) {
+      EXPECT_GE(normal, -kFeasibility) << "t = " << s.t;
+      EXPECT_GE(mu * mu * normal * normal - tangential * tangential,
+                -kFeasibility * (1.0 + normal * normal))
+          << "t = " << s.t;
+    }
+    EXPECT_GE(mu * mu * s.lambda_y * s.lambda_y - s.lambda_x * s.lambda_x,
+              -kFeasibility * (1.0 + s.lambda_y * s.lambda_y))
+        << "t = " << s.t;
+    EXPECT_GE(s.foot_y, s.clearance - kFeasibility) << "t = " << s.t;
+    if (s.foot_y > band) {
+      EXPECT_LT(s.lambda_y, options_->contact.contact_threshold)
+          << "load on a foot in the air at t = " << s.t;
+    }
+    if (s.lambda_y > options_->contact.contact_threshold) {
+      EXPECT_NEAR(s.foot_x, result_->sl, 1e-5)
+          << "a loaded foot slides at t = " << s.t;
+    }
+  }
+}
+
+TEST_F(TableOneCaseBTest, PredictsAContactTimeAndUnloadsTheStanceFoot) {
+  ASSERT_FALSE(result_->nodes.empty());
+  ASSERT_FALSE(std::isnan(result_->contact_time)) << "no contact predicted";
+  EXPECT_GT(result_->contact_time_percent, 0.0);
+  EXPECT_LE(result_->contact_time_percent, 100.0);
+  const TrajectorySample& end = result_->nodes.back();
+  const double weight = options_->model.total_mass() * options_->model.gravity();
+  EXPECT_NEAR(end.tau[1], 0.0, 1e-5 * weight);
+  EXPECT_NEAR(end.foot_x, result_->sl, 1e-6);
+  EXPECT_NEAR(end.foot_y, 0.0, 1e-6);
+}
 
 TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
   WalkingStepOptions options;
