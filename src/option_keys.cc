@@ -146,10 +146,10 @@ std::vector<OptionKey> MakeOptionKeys() {
       "continuation", "stage_max_iterations", Between(1, 1000000),
       "iteration limit of every stage but the last",
       [](O& o) -> int& { return o.continuation.stage_max_iterations; }));
-  keys.push_back(Integer(
-      "continuation", "restarts", Between(0, 100),
-      "restarts of a failed last stage with the multipliers reset",
-      [](O& o) -> int& { return o.continuation.restarts; }));
+  keys.push_back(
+      Integer("continuation", "restarts", Between(0, 100),
+              "restarts of a failed last stage with the multipliers reset",
+              [](O& o) -> int& { return o.continuation.restarts; }));
   // solver
   keys.push_back(Choice<SolverBackend>(
       "solver", "backend",

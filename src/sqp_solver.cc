@@ -12,10 +12,10 @@
 
 #include "gauss_newton_nlp.h"
 #include "sqp_convergence.h"
+#include "sqp_filter.h"
 #include "sqp_hessian.h"
 #include "sqp_kkt_system.h"
 #include "sqp_log.h"
-#include "sqp_filter.h"
 #include "sqp_merit.h"
 #include "sqp_problem.h"
 #include "sqp_qp_solver.h"
@@ -95,6 +95,8 @@ class Minimizer {
   bool CheckTermination(const KktErrors& errors);
   bool ComputeHessian();
   bool SolveQp(const KktErrors& errors, QpSolution* qp);
+  bool SearchStep(const QpSolution& qp, SqpPoint* trial, double* alpha,
+                  int* trials, bool* soc);
   bool LineSearch(const QpSolution& qp, SqpPoint* trial, double* alpha,
                   int* trials, bool* soc);
   bool IsElastic(const QpSolution& qp, double violation) const;
@@ -128,7 +130,7 @@ class Minimizer {
   double theta_ = 0.0;
   double gradient_step_ = 0.0;
   bool f_type_ = false;
-  bool filter_active_ = false;  // false while the merit function decides
+  bool filter_active_ = false;  // the filter decides (else the merit function)
   double theta0_ = 0.0;         // violation at the start (the filter's scale)
   int iteration_ = 0;
   int acceptable_count_ = 0;
@@ -608,6 +610,24 @@ void Minimizer::AcceptStep(const QpSolution& qp, SqpPoint* trial) {
   have_multipliers_ = true;
 }
 
+// The filter decides the step when it is on and the QP converged (an
+// inexact QP's step is no Newton step it could trust); the l1 merit function
+// otherwise, and as the filter's restoration when it finds no step: its
+// penalty steers towards feasibility and detects infeasibility. After a
+// merit step the filter starts afresh.
+bool Minimizer::SearchStep(const QpSolution& qp, SqpPoint* trial, double* alpha,
+                           int* trials, bool* soc) {
+  filter_active_ = options_.filter_line_search && qp.converged;
+  if (filter_active_ && LineSearch(qp, trial, alpha, trials, soc)) {
+    if (!f_type_) filter_.Add(theta_, point_.f);
+    return true;
+  }
+  filter_active_ = false;
+  const bool moved = LineSearch(qp, trial, alpha, trials, soc);
+  if (moved && options_.filter_line_search) filter_.Reset(theta0_);
+  return moved;
+}
+
 // One major iteration: Hessian, QP, line search, step. False when the
 // solve has finished (its status set).
 bool Minimizer::Iterate() {
@@ -620,27 +640,10 @@ bool Minimizer::Iterate() {
   double alpha = 0.0;
   int trials = 0;
   bool soc = false;
-  // An inexact QP's step is no Newton step the filter could trust: the
-  // merit function decides it.
-  filter_active_ = options_.filter_line_search && qp.converged;
-  bool moved = LineSearch(qp, &trial, &alpha, &trials, &soc);
-  if (!moved && filter_active_) {
-    // The filter's restoration: the l1 merit function decides this step
-    // (its penalty steers towards feasibility and detects infeasibility),
-    // and the filter starts afresh from the point it reaches.
-    filter_active_ = false;
-    moved = LineSearch(qp, &trial, &alpha, &trials, &soc);
-    filter_active_ = true;
-    if (moved) {
-      filter_.Reset(theta0_);
-      f_type_ = true;
-    }
-  }
+  const bool moved = SearchStep(qp, &trial, &alpha, &trials, &soc);
   DescribeStep(qp, alpha, trials, soc);
   if (!moved) return HandleLineSearchFailure();
   AdaptProximal(alpha);
-  if (filter_active_ && !f_type_) filter_.Add(theta_, point_.f);
-  if (options_.filter_line_search && !filter_active_) filter_.Reset(theta0_);
   bfgs_reset_ = false;
   const double moved_by = alpha * current_.step_norm;
   tiny_steps_ =

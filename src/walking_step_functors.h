@@ -241,8 +241,8 @@ struct InteriorNodeConstraints {
     out[8] = d.tau[1] * u.force;
     ConeFaces(d.tau[1] * u.force, d.tau[0] * u.force, node.contact.mu_static,
               out + 9);
-    out[11] = (Tip(node, d.kinematics).y - Constant<T>(node.clearance)) *
-              u.length;
+    out[11] =
+        (Tip(node, d.kinematics).y - Constant<T>(node.clearance)) * u.length;
   }
 };
 

@@ -203,11 +203,11 @@ void WalkingStepProblem::AddNodeBlocks() {
       AppendRows({"stance_unilateral", "stance_friction_cone",
                   "stance_friction_cone"});
     } else if (h < last) {
-      request = Request(BlockKind::kInteriorNode, node, inputs,
-                        {-kInf, 0.0, -kInf, 0.0, -kInf, 0.0, 0.0, 0.0, 0.0,
-                         0.0, 0.0, 0.0},
-                        {0.0, kInf, 0.0, kInf, 0.0, kInf, kInf, kInf, kInf,
-                         kInf, kInf, kInf});
+      request = Request(
+          BlockKind::kInteriorNode, node, inputs,
+          {-kInf, 0.0, -kInf, 0.0, -kInf, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+          {0.0, kInf, 0.0, kInf, 0.0, kInf, kInf, kInf, kInf, kInf, kInf,
+           kInf});
       request.family = "node_contact";
       AppendRows({"normal_force", "normal_force", "friction", "friction",
                   "sliding_avoidance", "sliding_avoidance",

@@ -118,7 +118,8 @@ TEST_F(TableOneCaseBTest, PredictsAContactTimeAndUnloadsTheStanceFoot) {
   EXPECT_GT(result_->contact_time_percent, 0.0);
   EXPECT_LE(result_->contact_time_percent, 100.0);
   const TrajectorySample& end = result_->nodes.back();
-  const double weight = options_->model.total_mass() * options_->model.gravity();
+  const double weight =
+      options_->model.total_mass() * options_->model.gravity();
   EXPECT_NEAR(end.tau[1], 0.0, 1e-5 * weight);
   EXPECT_NEAR(end.foot_x, result_->sl, 1e-6);
   EXPECT_NEAR(end.foot_y, 0.0, 1e-6);
