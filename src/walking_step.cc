@@ -57,6 +57,34 @@ void EvaluateResult(WalkingStepProblem* problem, const std::vector<double>& x,
   }
 }
 
+// Stage `stage` of the continuation, appended to result->stages. Every stage
+// but the last is capped at continuation.stage_max_iterations; a failed last
+// stage is restarted from its final point with fresh multipliers, each
+// restart appended too: on these degenerate rows a failure is typically the
+// multipliers of redundant rows drifting large, which inflates the
+// constraint curvature in the Hessian and shortens every step.
+void SolveStage(WalkingStepProblem* problem, const WalkingStepOptions& options,
+                bool last, const WarmStart& start, ContinuationStage stage,
+                WalkingStepResult* result) {
+  NlpSolverOptions solver = options.solver;
+  if (!last) {
+    solver.max_iterations = std::min(solver.max_iterations,
+                                     options.continuation.stage_max_iterations);
+  }
+  SolveNlp(&problem->nlp(), solver, start, &stage.summary);
+  for (int r = 0;
+       last && r < options.continuation.restarts &&
+       !IsSuccess(stage.summary.termination_type) && !stage.summary.x.empty();
+       ++r) {
+    result->stages.push_back(stage);
+    stage.summary = SolverSummary();
+    SolveNlp(&problem->nlp(), solver,
+             WarmStart{result->stages.back().summary.x, {}, {}},
+             &stage.summary);
+  }
+  result->stages.push_back(stage);
+}
+
 }  // namespace
 
 bool SolveWalkingStep(const WalkingStepOptions& options,
@@ -89,27 +117,7 @@ bool SolveWalkingStep(const WalkingStepOptions& options,
       ContinuationStage stage;
       stage.contact_sharpness = a;
       stage.sliding_sharpness = b;
-      NlpSolverOptions solver = options.solver;
-      if (k + 1 < stages) {
-        solver.max_iterations = std::min(
-            solver.max_iterations, options.continuation.stage_max_iterations);
-      }
-      SolveNlp(&problem->nlp(), solver, start, &stage.summary);
-      // A failed last stage is restarted from its final point with fresh
-      // multipliers: on these degenerate rows a failure is typically the
-      // multipliers of redundant rows drifting large, which inflates the
-      // constraint curvature in the Hessian and shortens every step.
-      for (int r = 0; k + 1 == stages && r < options.continuation.restarts &&
-                      !IsSuccess(stage.summary.termination_type) &&
-                      !stage.summary.x.empty();
-           ++r) {
-        result->stages.push_back(stage);
-        stage.summary = SolverSummary();
-        SolveNlp(&problem->nlp(), solver,
-                 WarmStart{result->stages.back().summary.x, {}, {}},
-                 &stage.summary);
-      }
-      result->stages.push_back(stage);
+      SolveStage(problem.get(), options, k + 1 == stages, start, stage, result);
       const SolverSummary& summary = result->stages.back().summary;
       if (summary.x.empty()) break;  // nothing to continue from
       start.x = summary.x;
@@ -118,8 +126,13 @@ bool SolveWalkingStep(const WalkingStepOptions& options,
     }
     const SolverSummary& last = result->stages.back().summary;
     result->termination_type = last.termination_type;
-    result->message = "stage " + std::to_string(result->stages.size()) + "/" +
-                      std::to_string(stages) + ": " + last.message;
+    const int solves = static_cast<int>(result->stages.size());
+    result->message =
+        "stage " + std::to_string(std::min(solves, stages)) + "/" +
+        std::to_string(stages) +
+        (solves > stages ? " (restart " + std::to_string(solves - stages) + ")"
+                         : "") +
+        ": " + last.message;
     if (!last.x.empty()) EvaluateResult(problem.get(), last.x, result);
     if (result->converged() &&
         result->max_violation > options.solver.constraint_tolerance) {

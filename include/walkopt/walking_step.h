@@ -64,7 +64,9 @@ struct WalkingStepResult {
   double max_violation = 0.0;         // over every constraint family
   std::vector<ConstraintFamilyViolation> violations;
 
-  std::vector<ContinuationStage> stages;     // the last one is the answer
+  // One entry per solve: each continuation stage, then any restart of the
+  // last stage (continuation.restarts); the last entry is the answer.
+  std::vector<ContinuationStage> stages;
   std::vector<TrajectorySample> nodes;       // at the N optimization nodes
   std::vector<TrajectorySample> trajectory;  // on the fine uniform grid
   std::vector<double> x;  // the final decision vector, for warm starts
