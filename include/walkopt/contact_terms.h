@@ -26,8 +26,11 @@
 //    With tau_3F from the same inverse dynamics, the bracket equals
 //    x4 lambda_y - y4 lambda_x exactly (MomentBalanceBracket), so r7 is the
 //    smoothed complementarity x4 lambda_y (1 - f1) + y4 lambda_x f1.
-//  - Friction cones are squared, mu_S^2 N^2 - F^2 >= 0, which is smooth but
-//    also admits N < 0: keep the unilateral terms N >= 0 alongside.
+//  - Friction cones are squared, mu_S^2 N^2 - F^2 >= 0 (the seed's form),
+//    which is smooth but also admits N < 0: keep the unilateral terms N >= 0
+//    alongside. Its gradient vanishes at N = F = 0, so the walking-step
+//    transcription imposes the cone's two faces mu_S N -+ F >= 0 instead
+//    (docs/formulation.md); these terms remain for analysis and tests.
 #ifndef WALKOPT_CONTACT_TERMS_H_
 #define WALKOPT_CONTACT_TERMS_H_
 
