@@ -161,7 +161,8 @@ Point2<T> Tip(const NodeContext& node, const KinematicsData<T>& k) {
   return Difference(k.P[node.model->tip_link() + 1], k.P[0]);
 }
 
-// Every contact term of the node, dimensionless (see Scaling above).
+// The node's complementarity terms (6)-(8), dimensionless (see Scaling
+// above); the cones are written as faces below, not from these terms.
 template <typename T>
 ContactTerms<T> ScaledContactTerms(const NodeContext& node,
                                    const NodeDynamics<T>& d) {
@@ -172,10 +173,6 @@ ContactTerms<T> ScaledContactTerms(const NodeContext& node,
   t.normal_force *= u.moment;
   t.friction *= u.power;
   t.sliding_avoidance *= u.moment;
-  t.stance_normal *= u.force;
-  t.swing_normal *= u.force;
-  t.stance_cone *= u.force * u.force;
-  t.swing_cone *= u.force * u.force;
   return t;
 }
 
@@ -197,6 +194,24 @@ void Elastic(const T& residual, const T& slack, T* out) {
   out[1] = residual + slack;
 }
 
+// The stance foot's unilateral contact (4) and friction cone faces (5):
+// three rows.
+template <typename T>
+void StanceRows(const NodeContext& node, const NodeDynamics<T>& d, T* out) {
+  const Scales<T> u(node);
+  out[0] = d.tau[1] * u.force;
+  ConeFaces(d.tau[1] * u.force, d.tau[0] * u.force, node.contact.mu_static,
+            out + 1);
+}
+
+// The swing foot's friction cone faces (5): two rows.
+template <typename T>
+void SwingConeRows(const NodeContext& node, const NodeDynamics<T>& d, T* out) {
+  const Scales<T> u(node);
+  ConeFaces(d.state.lambda[1] * u.force, d.state.lambda[0] * u.force,
+            node.contact.mu_static, out);
+}
+
 // Node 0: the stance foot's unilateral contact and friction cone, (4)-(5).
 // lambda(0) = 0 makes every swing-foot term vanish identically there.
 // Each node functor reads the node state z; Rows() writes its rows from the
@@ -211,15 +226,13 @@ struct FirstNodeConstraints {
   }
   template <typename T>
   static void Rows(const NodeContext& node, const NodeDynamics<T>& d, T* out) {
-    const Scales<T> u(node);
-    out[0] = d.tau[1] * u.force;
-    ConeFaces(d.tau[1] * u.force, d.tau[0] * u.force, node.contact.mu_static,
-              out + 1);
+    StanceRows(node, d, out);
   }
 };
 
-// Interior nodes: (7), (8), (6) = 0; swing cone (5), stance unilateral (4)
-// and cone (5), swing-foot clearance (2) >= 0.
+// Interior nodes: (7), (8), (6) elastic, |r| <= s (two rows each); swing
+// cone faces (5), stance unilateral (4) and cone faces (5), swing-foot
+// clearance (2) >= 0.
 struct InteriorNodeConstraints {
   static constexpr int kNumOutputs = 12;
   NodeContext node;
@@ -231,22 +244,19 @@ struct InteriorNodeConstraints {
   template <typename T>
   static void Rows(const NodeContext& node, const NodeDynamics<T>& d, T* out) {
     const ContactTerms<T> terms = ScaledContactTerms(node, d);
-    const Scales<T> u(node);
     const T& s = d.state.slack;
     Elastic(terms.normal_force, s, out);
     Elastic(terms.friction, s, out + 2);
     Elastic(terms.sliding_avoidance, s, out + 4);
-    ConeFaces(d.state.lambda[1] * u.force, d.state.lambda[0] * u.force,
-              node.contact.mu_static, out + 6);
-    out[8] = d.tau[1] * u.force;
-    ConeFaces(d.tau[1] * u.force, d.tau[0] * u.force, node.contact.mu_static,
-              out + 9);
-    out[11] =
-        (Tip(node, d.kinematics).y - Constant<T>(node.clearance)) * u.length;
+    SwingConeRows(node, d, out + 6);
+    StanceRows(node, d, out + 8);
+    out[11] = (Tip(node, d.kinematics).y - Constant<T>(node.clearance)) *
+              Scales<T>(node).length;
   }
 };
 
-// Node N-1: (7), (8), swing cone (5), and the unloaded stance foot (3):
+// Node N-1: (7), (8) elastic, swing cone faces (5), and the unloaded
+// stance foot (3):
 // tau_F(T) = 0. Clearance and sliding avoidance are implied there by
 // P4(T) = (sl, 0) and are left out.
 struct LastNodeConstraints {
@@ -263,8 +273,7 @@ struct LastNodeConstraints {
     const Scales<T> u(node);
     Elastic(terms.normal_force, d.state.slack, out);
     Elastic(terms.friction, d.state.slack, out + 2);
-    ConeFaces(d.state.lambda[1] * u.force, d.state.lambda[0] * u.force,
-              node.contact.mu_static, out + 4);
+    SwingConeRows(node, d, out + 4);
     out[6] = d.tau[0] * u.force;
     out[7] = d.tau[1] * u.force;
     out[8] = d.tau[2] * u.moment;
