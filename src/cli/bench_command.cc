@@ -244,15 +244,7 @@ int Bench(const BenchArguments& arguments) {
 }  // namespace
 
 int BenchCommand(const BenchArguments& arguments) {
-  try {
-    return Bench(arguments);
-  } catch (const ConfigError& error) {
-    PrintError(error.what());
-    return kExitUsage;
-  } catch (const IoError& error) {
-    PrintError(error.what());
-    return kExitIo;
-  }
+  return ExitCodeOf([&] { return Bench(arguments); });
 }
 
 }  // namespace cli

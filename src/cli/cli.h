@@ -3,6 +3,7 @@
 #ifndef WALKOPT_SRC_CLI_CLI_H_
 #define WALKOPT_SRC_CLI_CLI_H_
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,10 @@ int BenchCommand(const BenchArguments& arguments);
 
 // "walkopt: error: ..." on stderr.
 void PrintError(const std::string& message);
+
+// Runs a command and maps what it throws to the documented exit codes: a
+// ConfigError to kExitUsage, an IoError to kExitIo (each printed).
+int ExitCodeOf(const std::function<int()>& command);
 
 }  // namespace cli
 }  // namespace walkopt

@@ -84,8 +84,20 @@ void PrintFinalLine(const RunReport& report, const std::string& folder) {
 
 }  // namespace
 
-int RunCommand(const RunArguments& arguments) {
+int ExitCodeOf(const std::function<int()>& command) {
   try {
+    return command();
+  } catch (const ConfigError& error) {
+    PrintError(error.what());
+    return kExitUsage;
+  } catch (const IoError& error) {
+    PrintError(error.what());
+    return kExitIo;
+  }
+}
+
+int RunCommand(const RunArguments& arguments) {
+  return ExitCodeOf([&]() -> int {
     const Study study = LoadStudy(arguments.config, arguments.overrides);
     RunOptions options;
     if (!ResolveShard(arguments.shard, &options.shard)) return kExitUsage;
@@ -104,13 +116,7 @@ int RunCommand(const RunArguments& arguments) {
     }
     if (!WriteReport(options.output_dir, arguments.quiet)) return kExitIo;
     return report.num_failed == 0 ? kExitSuccess : kExitNotConverged;
-  } catch (const ConfigError& error) {
-    PrintError(error.what());
-    return kExitUsage;
-  } catch (const IoError& error) {
-    PrintError(error.what());
-    return kExitIo;
-  }
+  });
 }
 
 int ValidateCommand(const std::string& config,
@@ -147,7 +153,7 @@ int ValidateCommand(const std::string& config,
 
 int MergeCommand(const std::vector<std::string>& inputs,
                  const std::string& output_dir, bool quiet) {
-  try {
+  return ExitCodeOf([&]() -> int {
     const std::vector<SummaryRow> rows = MergeRuns(inputs, output_dir);
     int failed = 0;
     for (const SummaryRow& row : rows) failed += !row.success;
@@ -158,13 +164,7 @@ int MergeCommand(const std::vector<std::string>& inputs,
     }
     if (!WriteReport(output_dir, quiet)) return kExitIo;
     return failed == 0 ? kExitSuccess : kExitNotConverged;
-  } catch (const ConfigError& error) {
-    PrintError(error.what());
-    return kExitUsage;
-  } catch (const IoError& error) {
-    PrintError(error.what());
-    return kExitIo;
-  }
+  });
 }
 
 int ReportCommand(const std::string& folder) {
