@@ -76,10 +76,9 @@ void StateFromInputs(const NodeContext& node, const T* in, T* z) {
   const int n = node.num_links();
   for (int j = 0; j < n; ++j) {
     for (int d = 0; d < 3; ++d) {
-      T sum = Constant<T>(node.weights[d][0]) * in[4 * j];
-      for (int k = 1; k < 4; ++k) {
-        sum += Constant<T>(node.weights[d][k]) * in[4 * j + k];
-      }
+      T sum = Scale(node.weights[d][0], in[4 * j]);
+      for (int k = 1; k < 4; ++k)
+        sum += Scale(node.weights[d][k], in[4 * j + k]);
       z[d * n + j] = sum;
     }
   }
@@ -104,9 +103,8 @@ void GatherState(const NodeContext& node, const T* z, NodeState<T>* s) {
     s->qdd[kRoot + j] = z[2 * n + j];
   }
   if (node.lambda_is_variable) {
-    const T weight = Constant<T>(node.weight);
-    s->lambda[0] = weight * z[3 * n];
-    s->lambda[1] = weight * z[3 * n + 1];
+    s->lambda[0] = Scale(node.weight, z[3 * n]);
+    s->lambda[1] = Scale(node.weight, z[3 * n + 1]);
   } else {
     s->lambda[0] = s->lambda[1] = Constant<T>(0.0);
   }
@@ -145,15 +143,15 @@ struct NodeDynamics {
   }
 };
 
-// The reciprocals of the units that make each row dimensionless.
-template <typename T>
+// The reciprocals of the units that make each row dimensionless, applied
+// with Scale (scalar.h).
 struct Scales {
   explicit Scales(const NodeContext& node)
-      : force(Constant<T>(1.0 / node.weight)),
-        length(Constant<T>(1.0 / node.length)),
-        moment(Constant<T>(1.0 / (node.weight * node.length))),
-        power(Constant<T>(node.period / (node.weight * node.length))) {}
-  T force, length, moment, power;
+      : force(1.0 / node.weight),
+        length(1.0 / node.length),
+        moment(1.0 / (node.weight * node.length)),
+        power(node.period / (node.weight * node.length)) {}
+  double force, length, moment, power;
 };
 
 template <typename T>
@@ -169,10 +167,10 @@ ContactTerms<T> ScaledContactTerms(const NodeContext& node,
   ContactTerms<T> t;
   EvaluateContactTerms(*node.model, node.contact, d.kinematics, d.tau,
                        d.state.lambda, d.state.sl, &t);
-  const Scales<T> u(node);
-  t.normal_force *= u.moment;
-  t.friction *= u.power;
-  t.sliding_avoidance *= u.moment;
+  const Scales u(node);
+  t.normal_force = Scale(u.moment, t.normal_force);
+  t.friction = Scale(u.power, t.friction);
+  t.sliding_avoidance = Scale(u.moment, t.sliding_avoidance);
   return t;
 }
 
@@ -181,9 +179,9 @@ ContactTerms<T> ScaledContactTerms(const NodeContext& node,
 // vanish at N = F = 0 as those of the squared form mu^2 N^2 - F^2 do.
 template <typename T>
 void ConeFaces(const T& normal, const T& tangential, double mu, T* out) {
-  const T m = Constant<T>(mu);
-  out[0] = m * normal - tangential;
-  out[1] = m * normal + tangential;
+  const T normal_limit = Scale(mu, normal);
+  out[0] = normal_limit - tangential;
+  out[1] = normal_limit + tangential;
 }
 
 // A complementarity residual r relaxed by the elastic slack s >= 0 as
@@ -198,18 +196,17 @@ void Elastic(const T& residual, const T& slack, T* out) {
 // three rows.
 template <typename T>
 void StanceRows(const NodeContext& node, const NodeDynamics<T>& d, T* out) {
-  const Scales<T> u(node);
-  out[0] = d.tau[1] * u.force;
-  ConeFaces(d.tau[1] * u.force, d.tau[0] * u.force, node.contact.mu_static,
-            out + 1);
+  const Scales u(node);
+  out[0] = Scale(u.force, d.tau[1]);
+  ConeFaces(out[0], Scale(u.force, d.tau[0]), node.contact.mu_static, out + 1);
 }
 
 // The swing foot's friction cone faces (5): two rows.
 template <typename T>
 void SwingConeRows(const NodeContext& node, const NodeDynamics<T>& d, T* out) {
-  const Scales<T> u(node);
-  ConeFaces(d.state.lambda[1] * u.force, d.state.lambda[0] * u.force,
-            node.contact.mu_static, out);
+  const Scales u(node);
+  ConeFaces(Scale(u.force, d.state.lambda[1]),
+            Scale(u.force, d.state.lambda[0]), node.contact.mu_static, out);
 }
 
 // Node 0: the stance foot's unilateral contact and friction cone, (4)-(5).
@@ -250,8 +247,8 @@ struct InteriorNodeConstraints {
     Elastic(terms.sliding_avoidance, s, out + 4);
     SwingConeRows(node, d, out + 6);
     StanceRows(node, d, out + 8);
-    out[11] = (Tip(node, d.kinematics).y - Constant<T>(node.clearance)) *
-              Scales<T>(node).length;
+    out[11] = Scale(Scales(node).length,
+                    Tip(node, d.kinematics).y - Constant<T>(node.clearance));
   }
 };
 
@@ -270,13 +267,13 @@ struct LastNodeConstraints {
   template <typename T>
   static void Rows(const NodeContext& node, const NodeDynamics<T>& d, T* out) {
     const ContactTerms<T> terms = ScaledContactTerms(node, d);
-    const Scales<T> u(node);
+    const Scales u(node);
     Elastic(terms.normal_force, d.state.slack, out);
     Elastic(terms.friction, d.state.slack, out + 2);
     SwingConeRows(node, d, out + 4);
-    out[6] = d.tau[0] * u.force;
-    out[7] = d.tau[1] * u.force;
-    out[8] = d.tau[2] * u.moment;
+    out[6] = Scale(u.force, d.tau[0]);
+    out[7] = Scale(u.force, d.tau[1]);
+    out[8] = Scale(u.moment, d.tau[2]);
   }
 };
 
@@ -291,9 +288,9 @@ struct TipPlacement {
     GatherState(node, z, &s);
     T tip[2];
     TipPosition(*node.model, s.q, tip);
-    const T inverse_length = Constant<T>(1.0 / node.length);
-    out[0] = (tip[0] - Constant<T>(sign) * s.sl) * inverse_length;
-    out[1] = tip[1] * inverse_length;
+    const double inverse_length = 1.0 / node.length;
+    out[0] = Scale(inverse_length, tip[0] - Scale(sign, s.sl));
+    out[1] = Scale(inverse_length, tip[1]);
     return true;
   }
 };
@@ -318,7 +315,7 @@ struct NodeTorqueCost {
     }
     const T& sl = d.state.sl;
     if (!(ValueOf(sl) > 0.0)) return false;
-    *value = Constant<T>(node.cost_weight) * sum / (sl * sl * sqrt(sl));
+    *value = Scale(node.cost_weight, sum) / (sl * sl * sqrt(sl));
     return true;
   }
 };
@@ -355,7 +352,8 @@ struct NodeLayout {
 // Symmetric gait for one link i: phi_i(0) = phi_m(T) + MirrorShift(i) and
 // phidot_i(0) = phidot_m(T), m the link's mirror. Inputs: node 0's control
 // points of every joint, then node N-1's, in the node layout (4 per joint),
-// then padding. The rows are linear in the control points.
+// then padding. The rows are linear in the control points (the problem
+// adds them with AddLinearConstraintBlock).
 struct SymmetryConstraints {
   static constexpr int kNumOutputs = 2;
   NodeContext first;
@@ -378,38 +376,38 @@ struct SymmetryConstraints {
  private:
   // phi_i (derivative 0) or its rate (1): the relative angles summed along
   // the path from the root, rot0 being held at 0. Written without a
-  // NodeState: for the nested Jets of this wide block it would be megabytes.
+  // NodeState, which for the Jets of this wide block would be large.
   template <typename T>
   static T AbsoluteAngle(const NodeContext& node, const T* in, int i,
                          int derivative) {
     T sum = Constant<T>(0.0);
     for (int k = i; k >= 0; k = node.model->links()[k].parent) {
       for (int c = 0; c < 4; ++c) {
-        sum += Constant<T>(node.weights[derivative][c]) * in[4 * k + c];
+        sum += Scale(node.weights[derivative][c], in[4 * k + c]);
       }
     }
     return sum;
   }
 };
 
-// A joint angle q[3 + j] at a node, for its limits: inputs are joint j's four
-// control points.
-// The elastic penalty pi s on the complementarity slack.
+// The elastic penalty pi s on the complementarity slack (linear).
 struct ElasticPenalty {
   double penalty = 0.0;
   template <typename T>
   bool operator()(const T* in, T* value) const {
-    *value = Constant<T>(penalty) * in[0];
+    *value = Scale(penalty, in[0]);
     return true;
   }
 };
 
+// A joint angle q[3 + j] at a node, for its limits: inputs are joint j's four
+// control points (linear).
 struct JointAngle {
   double weights[4] = {};
   template <typename T>
   bool operator()(const T* in, T* out) const {
-    T sum = Constant<T>(weights[0]) * in[0];
-    for (int k = 1; k < 4; ++k) sum += Constant<T>(weights[k]) * in[k];
+    T sum = Scale(weights[0], in[0]);
+    for (int k = 1; k < 4; ++k) sum += Scale(weights[k], in[k]);
     out[0] = sum;
     return true;
   }

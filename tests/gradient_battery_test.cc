@@ -11,7 +11,9 @@
 //    first-order ones, and its Hessian matches central differences of the
 //    Jet gradient and is symmetric.
 // The worst relative errors are printed and recorded as test properties.
-// Adding a functor is one line in AllCases().
+// Adding a functor is one line in AllCases(). The functors scale by model
+// constants with Scale (scalar.h); a test below holds it to the product
+// with Constant<T> that it replaces.
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
@@ -33,6 +35,7 @@
 #include "walkopt/inverse_dynamics.h"
 #include "walkopt/kinematics.h"
 #include "walkopt/planar_model.h"
+#include "walkopt/scalar.h"
 
 namespace walkopt {
 namespace {
@@ -548,6 +551,41 @@ TEST_P(GradientBattery, JetsMatchDoublesAndFiniteDifferences) {
   std::cout << "[battery] " << report.str() << "\n";
   RecordProperty("max_relative_error_jacobian", std::to_string(worst_jacobian));
   RecordProperty("max_relative_error_hessian", std::to_string(worst_hessian));
+}
+
+// Scale(c, x) is Constant<T>(c) * x without the product rule: the same
+// value and derivative parts, bit for bit, at every nesting depth.
+TEST(ScaleTest, EqualsTheProductWithAConstant) {
+  using Jet = ceres::Jet<double, kSmallJet>;
+  using Nested = ceres::Jet<Jet, kSmallJet>;
+  std::mt19937 rng(4242);
+  auto random = [&rng] { return Uniform(&rng, -3.0, 3.0); };
+  auto random_jet = [&random] {
+    Jet jet(random());
+    for (int k = 0; k < kSmallJet; ++k) jet.v[k] = random();
+    return jet;
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    const double c = trial == 0 ? 0.0 : random();
+    const double x = random();
+    EXPECT_EQ(Scale(c, x), Constant<double>(c) * x);
+
+    const Jet jet = random_jet();
+    const Jet scaled = Scale(c, jet), product = Constant<Jet>(c) * jet;
+    EXPECT_EQ(scaled.a, product.a);
+    EXPECT_TRUE(scaled.v == product.v) << scaled << " " << product;
+
+    Nested nested(random_jet());
+    for (int k = 0; k < kSmallJet; ++k) nested.v[k] = random_jet();
+    const Nested nested_scaled = Scale(c, nested);
+    const Nested nested_product = Constant<Nested>(c) * nested;
+    EXPECT_EQ(nested_scaled.a.a, nested_product.a.a);
+    EXPECT_TRUE(nested_scaled.a.v == nested_product.a.v);
+    for (int k = 0; k < kSmallJet; ++k) {
+      EXPECT_EQ(nested_scaled.v[k].a, nested_product.v[k].a) << k;
+      EXPECT_TRUE(nested_scaled.v[k].v == nested_product.v[k].v) << k;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(PhysicsCore, GradientBattery,

@@ -76,14 +76,14 @@ struct ContactCoefficients {
 template <typename T>
 T ContactGate(const T& y, double a) {
   using std::exp;
-  return exp(-Constant<T>(a) * y * y);
+  return exp(Scale(-a, y) * y);
 }
 
 // f2(xd) = -tanh(b xd): the direction of friction against sliding at xd.
 template <typename T>
 T SlidingDirection(const T& xd, double b) {
   using std::tanh;
-  return -tanh(Constant<T>(b) * xd);
+  return -tanh(Scale(b, xd));
 }
 
 // Hd_G + x_G M (ydd_G + g) - y_G M xdd_G - tau_3F, positions relative to P0:
@@ -92,11 +92,11 @@ T SlidingDirection(const T& xd, double b) {
 template <typename T>
 T MomentBalanceBracket(const PlanarModel& model, const KinematicsData<T>& data,
                        const T& tau_3F) {
-  const T mass = Constant<T>(model.total_mass());
+  const double mass = model.total_mass();
   const T g = Constant<T>(model.gravity());
   const Point2<T> G = Difference(data.G, data.P[0]);
-  return data.Hd_G + G.x * mass * (data.Gdd.y + g) - G.y * mass * data.Gdd.x -
-         tau_3F;
+  return data.Hd_G + Scale(mass, G.x) * (data.Gdd.y + g) -
+         Scale(mass, G.y) * data.Gdd.x - tau_3F;
 }
 
 // r7 = x4 lambda_y - f1(y4) * MomentBalanceBracket: eq. (7) times x4.
@@ -111,15 +111,15 @@ T NormalForceResidual(const PlanarModel& model, const KinematicsData<T>& data,
 // r8 = xd4 (lambda_x - mu_D lambda_y f2(xd4)): eq. (8).
 template <typename T>
 T FrictionResidual(const T& xd4, const T* lambda, double mu_dynamic, double b) {
-  return xd4 * (lambda[0] -
-                Constant<T>(mu_dynamic) * lambda[1] * SlidingDirection(xd4, b));
+  return xd4 *
+         (lambda[0] - Scale(mu_dynamic, lambda[1]) * SlidingDirection(xd4, b));
 }
 
 // mu_S^2 N^2 - F^2: eq. (5), >= 0 inside the cone.
 template <typename T>
 T FrictionConeMargin(const T& normal, const T& tangential, double mu_static) {
-  const T mu = Constant<T>(mu_static);
-  return mu * mu * normal * normal - tangential * tangential;
+  return Scale(mu_static * mu_static, normal) * normal -
+         tangential * tangential;
 }
 
 // lambda_y (x4 - sl): eq. (6), zero once the foot is loaded at x4 = sl.

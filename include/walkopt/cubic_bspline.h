@@ -98,8 +98,8 @@ class CubicBSpline {
  private:
   template <typename T>
   static T Combine(const double weights[kOrder], const T* x) {
-    T sum = Constant<T>(weights[0]) * x[0];
-    for (int k = 1; k < kOrder; ++k) sum += Constant<T>(weights[k]) * x[k];
+    T sum = Scale(weights[0], x[0]);
+    for (int k = 1; k < kOrder; ++k) sum += Scale(weights[k], x[k]);
     return sum;
   }
 

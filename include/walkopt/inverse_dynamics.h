@@ -54,10 +54,10 @@ void InverseDynamics(const PlanarModel& model, const KinematicsData<T>& data,
   const Point2<T>& p0 = data.P[0];
   for (int i = 0; i < n; ++i) {
     const Link& link = model.links()[i];
-    const T m = Constant<T>(link.mass);
-    force[i] = {m * data.Cdd[i].x, m * (data.Cdd[i].y + g)};
+    force[i] = {Scale(link.mass, data.Cdd[i].x),
+                Scale(link.mass, data.Cdd[i].y + g)};
     moment[i] = Cross(Difference(data.C[i], p0), force[i]) +
-                Constant<T>(link.inertia) * data.phidd[i];
+                Scale(link.inertia, data.phidd[i]);
   }
   if (lambda != nullptr) {
     const int tip = model.tip_link();

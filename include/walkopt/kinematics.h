@@ -80,19 +80,20 @@ template <typename T>
 inline void PropagateAlongLink(const KinematicsData<T>& data, int i, int a,
                                double distance, Point2<T>* position,
                                Point2<T>* velocity, Point2<T>* acceleration) {
-  const T d = Constant<T>(distance);
+  const double d = distance;
   const T& c = data.cos_phi[i];
   const T& s = data.sin_phi[i];
   const T& w = data.phid[i];
   const T& wd = data.phidd[i];
   const T w2 = w * w;
-  position->x = data.P[a].x + d * c;
-  position->y = data.P[a].y + d * s;
+  const T dw = Scale(d, w);
+  position->x = data.P[a].x + Scale(d, c);
+  position->y = data.P[a].y + Scale(d, s);
   // d/dt (c, s) = w (-s, c); d2/dt2 (c, s) = wd (-s, c) - w^2 (c, s).
-  velocity->x = data.Pd[a].x - d * w * s;
-  velocity->y = data.Pd[a].y + d * w * c;
-  acceleration->x = data.Pdd[a].x - d * (wd * s + w2 * c);
-  acceleration->y = data.Pdd[a].y + d * (wd * c - w2 * s);
+  velocity->x = data.Pd[a].x - dw * s;
+  velocity->y = data.Pd[a].y + dw * c;
+  acceleration->x = data.Pdd[a].x - Scale(d, wd * s + w2 * c);
+  acceleration->y = data.Pdd[a].y + Scale(d, wd * c - w2 * s);
 }
 
 template <typename T>
@@ -135,18 +136,18 @@ inline void ComputeCentreOfMass(const PlanarModel& model,
                                 KinematicsData<T>* data) {
   Point2<T> g{T(), T()}, gd{T(), T()}, gdd{T(), T()};
   for (int i = 0; i < model.num_links(); ++i) {
-    const T m = Constant<T>(model.links()[i].mass);
-    g.x += m * data->C[i].x;
-    g.y += m * data->C[i].y;
-    gd.x += m * data->Cd[i].x;
-    gd.y += m * data->Cd[i].y;
-    gdd.x += m * data->Cdd[i].x;
-    gdd.y += m * data->Cdd[i].y;
+    const double m = model.links()[i].mass;
+    g.x += Scale(m, data->C[i].x);
+    g.y += Scale(m, data->C[i].y);
+    gd.x += Scale(m, data->Cd[i].x);
+    gd.y += Scale(m, data->Cd[i].y);
+    gdd.x += Scale(m, data->Cdd[i].x);
+    gdd.y += Scale(m, data->Cdd[i].y);
   }
-  const T inverse_mass = Constant<T>(1.0 / model.total_mass());
-  data->G = {g.x * inverse_mass, g.y * inverse_mass};
-  data->Gd = {gd.x * inverse_mass, gd.y * inverse_mass};
-  data->Gdd = {gdd.x * inverse_mass, gdd.y * inverse_mass};
+  const double inverse_mass = 1.0 / model.total_mass();
+  data->G = {Scale(inverse_mass, g.x), Scale(inverse_mass, g.y)};
+  data->Gd = {Scale(inverse_mass, gd.x), Scale(inverse_mass, gd.y)};
+  data->Gdd = {Scale(inverse_mass, gdd.x), Scale(inverse_mass, gdd.y)};
 }
 
 // H_G = sum m (r - G) x v + I phid. Its derivative needs no velocity terms:
@@ -157,11 +158,11 @@ inline void ComputeAngularMomentum(const PlanarModel& model,
   T h = T(), hd = T();
   for (int i = 0; i < model.num_links(); ++i) {
     const Link& link = model.links()[i];
-    const T m = Constant<T>(link.mass);
-    const T inertia = Constant<T>(link.inertia);
     const Point2<T> r = Difference(data->C[i], data->G);
-    h += m * Cross(r, data->Cd[i]) + inertia * data->phid[i];
-    hd += m * Cross(r, data->Cdd[i]) + inertia * data->phidd[i];
+    h += Scale(link.mass, Cross(r, data->Cd[i])) +
+         Scale(link.inertia, data->phid[i]);
+    hd += Scale(link.mass, Cross(r, data->Cdd[i])) +
+          Scale(link.inertia, data->phidd[i]);
   }
   data->H_G = h;
   data->Hd_G = hd;
@@ -200,9 +201,9 @@ inline bool ComputeJointPositions(const PlanarModel& model, const T* q,
   for (int i = 0; i < model.num_links(); ++i) {
     const Link& link = model.links()[i];
     phi[i] = (link.parent < 0 ? q[2] : phi[link.parent]) + q[kRoot + i];
-    const T length = Constant<T>(link.length);
     const Point2<T>& a = points[model.proximal_point(i)];
-    points[i + 1] = {a.x + length * cos(phi[i]), a.y + length * sin(phi[i])};
+    points[i + 1] = {a.x + Scale(link.length, cos(phi[i])),
+                     a.y + Scale(link.length, sin(phi[i]))};
   }
   return true;
 }

@@ -6,9 +6,16 @@
 // so `T(2.0)` and `x * 2.0` do not compile for it. Write
 //
 //   const T two = Constant<T>(2.0);
+//   T scaled = Scale(m, x);     // m x for a plain double m (a mass)
 //   double plain = ValueOf(x);  // the value part, at any nesting depth
 //
 // instead. Everything below is header-only and costs nothing for double.
+//
+// Prefer Scale(c, x) to Constant<T>(c) * x wherever c is a plain number (a
+// model parameter, a unit, a basis weight): both give the same result, but
+// the product of two Jets costs a full product rule (for the nested Jet
+// over N inputs about 4 N^2 multiplications and additions, most of them with
+// the constant's zero derivative parts), the scaling N^2 multiplications.
 #ifndef WALKOPT_SCALAR_H_
 #define WALKOPT_SCALAR_H_
 
@@ -42,6 +49,22 @@ inline T Constant(double x) {
 template <typename T>
 inline double ValueOf(const T& x) {
   return ScalarTraits<T>::Value(x);
+}
+
+// c x, with every derivative part of x multiplied by c too (at any nesting
+// depth): Constant<T>(c) * x without the product rule.
+inline double Scale(double c, double x) { return c * x; }
+
+template <int N>
+inline ceres::Jet<double, N> Scale(double c, const ceres::Jet<double, N>& x) {
+  return ceres::Jet<double, N>(c * x.a, c * x.v);
+}
+
+template <typename T, int N>
+inline ceres::Jet<T, N> Scale(double c, const ceres::Jet<T, N>& x) {
+  return ceres::Jet<T, N>(Scale(c, x.a), x.v.unaryExpr([c](const T& part) {
+    return Scale(c, part);
+  }));
 }
 
 // A point or vector of the sagittal plane.
