@@ -129,6 +129,10 @@ void AutoDiffNlp::CheckInputs(const std::string& what,
                                   std::to_string(num_variables()) + ")");
     }
   }
+  const std::string linearity = f.linearity_error();
+  if (!linearity.empty()) {
+    throw std::invalid_argument(what + ": declared linear, but " + linearity);
+  }
 }
 
 int AutoDiffNlp::AddBlock(const std::string& family,
@@ -155,6 +159,7 @@ int AutoDiffNlp::AddBlock(const std::string& family,
   if (family_it == families_.end()) families_.push_back(family);
 
   Block block;
+  block.linear = function->is_linear();
   block.function = std::move(function);
   block.inputs = std::move(inputs);
   block.first_row = num_constraints();
@@ -191,6 +196,7 @@ void AutoDiffNlp::AddTerm(std::unique_ptr<internal::AutoDiffBlock> function,
   CheckNotFinalized(what.c_str());
   CheckInputs(what, *function, inputs);
   Block block;
+  block.linear = function->is_linear();
   block.function = std::move(function);
   block.inputs = std::move(inputs);
   terms_.push_back(std::move(block));
@@ -263,6 +269,9 @@ void AutoDiffNlp::BuildResidualPattern() const {
 void AutoDiffNlp::BuildHessianPattern() const {
   const int n = num_variables();
   // Every (row >= col) pair any block touches, then merged across blocks.
+  // A linear block's pairs are kept although they stay zero: the pattern,
+  // and with it the KKT matrix's ordering and rounding, is then the same
+  // as for an ordinary block, so solvers take exactly the same steps.
   auto for_each_pair = [](const Block& block, auto&& visit) {
     const std::vector<int>& u = block.inputs;
     for (size_t i = 0; i < u.size(); ++i) {
@@ -706,6 +715,7 @@ bool AutoDiffNlp::EvalHessian(const double* x, double objective_factor,
   };
   if (objective_factor != 0.0) {
     for (size_t t = 0; t < terms_.size(); ++t) {
+      if (terms_[t].linear) continue;
       if (!terms_[t].function->EvaluateHessian(
               Gather(terms_[t], x), &objective_factor, local_hessian_.data())) {
         return false;
@@ -716,6 +726,7 @@ bool AutoDiffNlp::EvalHessian(const double* x, double objective_factor,
   }
   for (size_t b = 0; b < blocks_.size(); ++b) {
     const Block& block = blocks_[b];
+    if (block.linear) continue;
     const double* weights = multipliers + block.first_row;
     const int m = block.function->num_outputs();
     if (block.has_objective) {

@@ -1,6 +1,7 @@
 // AutoDiffNlp: derivatives of every problem of the shared test collection
-// against central finite differences, the fixed sparsity patterns, the
-// building errors, evaluation failures and the evaluation cache.
+// against central finite differences, the fixed sparsity patterns, linear
+// blocks against the same functors as ordinary blocks, the building errors,
+// evaluation failures and the evaluation cache.
 #include "walkopt/autodiff_nlp.h"
 
 #include <gtest/gtest.h>
@@ -17,6 +18,9 @@
 #include <vector>
 
 #include "hock_schittkowski.h"
+#include "walking_step_functors.h"
+#include "walkopt/cubic_bspline.h"
+#include "walkopt/planar_model.h"
 
 namespace walkopt {
 namespace {
@@ -529,6 +533,250 @@ TEST(AutoDiffNlpTest, NamesAndIndices) {
   EXPECT_EQ(xu[0], 1.0);
   EXPECT_EQ(xl[3], 0.2);
   EXPECT_EQ(cu, (std::vector<double>{0.0, 0.0, 1.0, 1.0, 0.0, 0.0}));
+}
+
+// ---- Linear blocks
+// -------------------------------------------------------------
+
+// 2 u0 - 3 u1 + u2 / 2 + 1, added over {v, w, v}: a repeated input.
+struct AffineWithRepeat {
+  template <class T>
+  bool operator()(const T* u, T* c) const {
+    c[0] = Scale(2.0, u[0]) - Scale(3.0, u[1]) + Scale(0.5, u[2]) +
+           Constant<T>(1.0);
+    return true;
+  }
+};
+
+// Nonlinear partners that share variables (and so Hessian slots) with the
+// linear blocks.
+struct CurvedRow {
+  template <class T>
+  bool operator()(const T* u, T* c) const {
+    using std::sin;
+    c[0] = sin(u[0]) * u[1] + u[2] * u[2];
+    return true;
+  }
+};
+
+struct SquaredSum {
+  template <class T>
+  bool operator()(const T* u, T* f) const {
+    f[0] = u[0] * u[0] + u[1] * u[2] + u[3] * u[3] * u[0];
+    return true;
+  }
+};
+
+// The walking problem's linear blocks (its four symmetry blocks of 32
+// inputs, joint-angle limits, the elastic penalty) beside nonlinear ones,
+// every linear one declared linear or added as an ordinary block.
+std::unique_ptr<AutoDiffNlp> LinearMix(bool declare_linear) {
+  static const PlanarModel model = PlanarModel::SeedBiped();
+  const CubicBSpline spline(9, 0.5);
+  walking::NodeContext first, last;
+  first.model = last.model = &model;
+  spline.Basis(0.0, first.weights[0], first.weights[1], first.weights[2]);
+  spline.Basis(0.5, last.weights[0], last.weights[1], last.weights[2]);
+
+  auto nlp = std::make_unique<AutoDiffNlp>();
+  nlp->AddVariables(35, -kInfinity(), kInfinity(), 0.1, "x");
+  const int slack = nlp->AddVariables(1, 0.0, kInfinity(), 0.2, "slack");
+  std::vector<int> boundary(32);
+  for (int k = 0; k < 32; ++k) boundary[k] = (3 * k + 2) % 35;  // scattered
+  for (int link = 0; link < 4; ++link) {
+    const walking::SymmetryConstraints symmetry{first, last, link};
+    if (declare_linear) {
+      nlp->AddLinearConstraintBlock<32, 2>("symmetry", symmetry, boundary,
+                                           {0.0, 0.0}, {0.0, 0.0});
+    } else {
+      nlp->AddConstraintBlock<32, 2>("symmetry", symmetry, boundary, {0.0, 0.0},
+                                     {0.0, 0.0});
+    }
+  }
+  walking::JointAngle angle;
+  double rate[4], accel[4];
+  spline.Basis(0.2, angle.weights, rate, accel);
+  const std::vector<int> joint = {4, 9, 14, 19};
+  const std::vector<int> repeat = {33, 34, 33};
+  const walking::ElasticPenalty penalty{7.0};
+  if (declare_linear) {
+    nlp->AddLinearConstraintBlock<4, 1>("joint_limits", angle, joint, {-1.0},
+                                        {1.0});
+    nlp->AddLinearConstraintBlock<3, 1>("affine", AffineWithRepeat(), repeat,
+                                        {0.0}, {0.0});
+    nlp->AddLinearObjectiveTerm<1>(penalty, {slack});
+  } else {
+    nlp->AddConstraintBlock<4, 1>("joint_limits", angle, joint, {-1.0}, {1.0});
+    nlp->AddConstraintBlock<3, 1>("affine", AffineWithRepeat(), repeat, {0.0},
+                                  {0.0});
+    nlp->AddObjectiveTerm<1>(penalty, {slack});
+  }
+  nlp->AddConstraintBlock<3, 1>("curved", CurvedRow(), {2, 33, 34}, {0.0},
+                                {1.0});
+  nlp->AddObjectiveTerm<4>(SquaredSum(), {4, 9, 33, slack});
+  return nlp;
+}
+
+TEST(AutoDiffNlpTest, LinearBlocksGiveTheDerivativesOfOrdinaryBlocks) {
+  std::unique_ptr<AutoDiffNlp> linear = LinearMix(true);
+  std::unique_ptr<AutoDiffNlp> plain = LinearMix(false);
+  std::unique_ptr<AutoDiffNlp> reference = LinearMix(false);
+  const int n = linear->num_variables(), m = linear->num_constraints();
+  ASSERT_EQ(plain->num_variables(), n);
+  ASSERT_EQ(plain->num_constraints(), m);
+  // The same patterns: a solver sees the same matrices, entry for entry.
+  const Patterns p = GetCheckedPatterns(*linear);
+  const Patterns q = GetCheckedPatterns(*plain);
+  EXPECT_EQ(p.jacobian_rows, q.jacobian_rows);
+  EXPECT_EQ(p.jacobian_cols, q.jacobian_cols);
+  EXPECT_EQ(p.hessian_rows, q.hessian_rows);
+  EXPECT_EQ(p.hessian_cols, q.hessian_cols);
+  EXPECT_GE(q.hessian_rows.size(), 528u);
+
+  const int nnz_j = static_cast<int>(p.jacobian_rows.size());
+  std::mt19937 rng(20240613);
+  std::uniform_real_distribution<double> weight(-2.0, 2.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const std::vector<double> x = RandomPointNearStart(*linear, &rng);
+    double f = 0.0, f_plain = 0.0;
+    std::vector<double> g(n), g_plain(n), c(m), c_plain(m);
+    std::vector<double> jacobian(nnz_j), jacobian_plain(nnz_j);
+    // Derivatives first, then values: both paths of each NLP are compared.
+    ASSERT_TRUE(linear->EvalJacobian(x.data(), jacobian.data()));
+    ASSERT_TRUE(plain->EvalJacobian(x.data(), jacobian_plain.data()));
+    EXPECT_EQ(jacobian, jacobian_plain);
+    ASSERT_TRUE(linear->EvalConstraints(x.data(), c.data()));
+    ASSERT_TRUE(plain->EvalConstraints(x.data(), c_plain.data()));
+    EXPECT_EQ(c, c_plain);
+    ASSERT_TRUE(linear->EvalGradient(x.data(), g.data()));
+    ASSERT_TRUE(plain->EvalGradient(x.data(), g_plain.data()));
+    EXPECT_EQ(g, g_plain);
+    ASSERT_TRUE(linear->EvalObjective(x.data(), &f));
+    ASSERT_TRUE(plain->EvalObjective(x.data(), &f_plain));
+    EXPECT_EQ(f, f_plain);
+
+    const double sigma = weight(rng);
+    std::vector<double> y(m);
+    for (double& value : y) value = weight(rng);
+    std::vector<double> h(p.hessian_rows.size() + 1, kSentinel);
+    std::vector<double> h_plain(q.hessian_rows.size());
+    ASSERT_TRUE(linear->EvalHessian(x.data(), sigma, y.data(), h.data()));
+    EXPECT_EQ(h.back(), kSentinel);
+    h.pop_back();
+    ASSERT_TRUE(plain->EvalHessian(x.data(), sigma, y.data(), h_plain.data()));
+    EXPECT_EQ(h, h_plain);
+    // The symmetry blocks' 528 pairs are zero but where the nonlinear
+    // blocks share them (15 pairs at most).
+    const int zeros = static_cast<int>(std::count(h.begin(), h.end(), 0.0));
+    EXPECT_GE(zeros, 528 - 15);
+    const Matrix dense = Densify(p.hessian_rows, p.hessian_cols, h, n, n, true);
+
+    // And against differences of the Lagrangian's gradient.
+    std::vector<double> values(nnz_j);
+    const Matrix fd_hessian = CentralDifferences(
+        [&](const double* z, double* lagrangian_gradient) {
+          if (!reference->EvalGradient(z, lagrangian_gradient) ||
+              !reference->EvalJacobian(z, values.data())) {
+            return false;
+          }
+          for (int i = 0; i < n; ++i) lagrangian_gradient[i] *= sigma;
+          for (int k = 0; k < nnz_j; ++k) {
+            lagrangian_gradient[q.jacobian_cols[k]] +=
+                y[q.jacobian_rows[k]] * values[k];
+          }
+          return true;
+        },
+        x, n);
+    ExpectMatricesNear(dense, fd_hessian, 1e-5, "Hessian of the Lagrangian");
+  }
+}
+
+TEST(AutoDiffNlpTest, NonlinearFunctorsDeclaredLinearThrow) {
+  AutoDiffNlp nlp;
+  nlp.AddVariables(2, -kInfinity(), kInfinity(), 0.0);
+  auto expect_rejected = [&](auto add, const std::string& reason) {
+    try {
+      add();
+      ADD_FAILURE() << "no exception for " << reason;
+    } catch (const std::invalid_argument& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("\"bent\""), std::string::npos) << message;
+      EXPECT_NE(message.find("declared linear"), std::string::npos) << message;
+      EXPECT_NE(message.find(reason), std::string::npos) << message;
+    }
+  };
+  expect_rejected(
+      [&] {
+        nlp.AddLinearConstraintBlock<1, 1>("bent",
+                                           [](const auto* u, auto* c) {
+                                             using std::sin;
+                                             c[0] = sin(u[0]);
+                                             return true;
+                                           },
+                                           {0}, {0.0}, {0.0});
+      },
+      "Jacobian is not constant");
+  expect_rejected(
+      [&] {
+        nlp.AddLinearConstraintBlock<2, 2>("bent",
+                                           [](const auto* u, auto* c) {
+                                             c[0] = u[0] + u[1];
+                                             c[1] = u[0] * u[1];
+                                             return true;
+                                           },
+                                           {0, 1}, {0.0, 0.0}, {0.0, 0.0});
+      },
+      "output 1");
+  // A jump: the slope is 1 on both sides, the values are not affine.
+  expect_rejected(
+      [&] {
+        nlp.AddLinearConstraintBlock<1, 1>(
+            "bent",
+            [](const auto* u, auto* c) {
+              using T = hs::internal::ScalarOf<decltype(u)>;
+              c[0] = u[0] > Constant<T>(0.0) ? u[0] + Constant<T>(1.0) : u[0];
+              return true;
+            },
+            {0}, {0.0}, {0.0});
+      },
+      "not affine");
+  expect_rejected(
+      [&] {
+        nlp.AddLinearConstraintBlock<1, 1>("bent",
+                                           [](const auto* u, auto* c) {
+                                             c[0] = u[0];
+                                             return ValueOf(u[0]) > 0.0;
+                                           },
+                                           {0}, {0.0}, {0.0});
+      },
+      "fails");
+  EXPECT_THROW(nlp.AddLinearObjectiveTerm<2>(
+                   [](const auto* u, auto* f) {
+                     f[0] = u[0] * u[0] + u[1];
+                     return true;
+                   },
+                   {0, 1}),
+               std::invalid_argument);
+  EXPECT_EQ(nlp.num_constraints(), 0);
+  EXPECT_EQ(nlp.num_objective_terms(), 0);
+  // Bad indices are reported for linear blocks as for any other.
+  EXPECT_THROW((nlp.AddLinearConstraintBlock<1, 1>("line", Identity(), {2},
+                                                   {0.0}, {0.0})),
+               std::invalid_argument);
+  EXPECT_EQ((nlp.AddLinearConstraintBlock<1, 1>("line", Identity(), {1}, {0.0},
+                                                {0.0})),
+            0);
+  // Its Hessian is zero, in the one slot of an ordinary block's pattern.
+  ASSERT_EQ(nlp.num_hessian_nonzeros(), 1);
+  const std::vector<double> x = {0.3, -0.4};
+  double y = 2.0, hessian = 1.0, c = 0.0, jacobian = 0.0;
+  ASSERT_TRUE(nlp.EvalHessian(x.data(), 1.0, &y, &hessian));
+  EXPECT_EQ(hessian, 0.0);
+  ASSERT_TRUE(nlp.EvalJacobian(x.data(), &jacobian));
+  ASSERT_TRUE(nlp.EvalConstraints(x.data(), &c));
+  EXPECT_EQ(jacobian, 1.0);
+  EXPECT_EQ(c, -0.4);
 }
 
 // ---- Errors

@@ -120,6 +120,30 @@
 //   block.adds_objective = true;     // outputs: the rows, then the cost
 //   nlp.AddStateBlock<19, 15, 8>(block, NodeFunctor{...});
 //
+// Linear blocks. A block whose functor is affine in its inputs (a boundary
+// condition on spline control points, a joint angle at a node, a linear
+// penalty) has a constant Jacobian and a zero Hessian; declared with
+// AddLinearConstraintBlock (or AddLinearObjectiveTerm for a term) it costs
+// one double evaluation for its values and Jacobian together (the Jacobian
+// is taken once, when the block is added) and nothing for the Hessian: it
+// is never evaluated with nested Jets. Its pairs of inputs stay in the
+// Hessian's pattern, as zeros, so that the pattern (and a solver's KKT
+// matrix, its fill-reducing ordering and rounding) is that of an ordinary
+// block: the results are those of AddConstraintBlock with the same functor,
+// bit for bit. (Dropping them would change the ordering, and with it the
+// rounding of every step; an SQP path on a hard problem can diverge from
+// that.) Adding the block evaluates the functor at two points
+// and throws std::invalid_argument when it is visibly not affine there (a
+// non-constant Jacobian, or values off the plane through them).
+//
+//   nlp.AddLinearConstraintBlock<2, 1>(
+//       "sum", [](const auto* u, auto* c) {
+//         using T = std::remove_cv_t<std::remove_pointer_t<decltype(u)>>;
+//         c[0] = walkopt::Scale(2.0, u[0]) + u[1] - walkopt::Constant<T>(1.0);
+//         return true;
+//       },
+//       {x, x + 1}, {0.0}, {0.0});
+//
 // Errors. Building with bad arguments (an index out of range, sizes that do
 // not match the template arguments, lower > upper, a NaN bound) throws
 // std::invalid_argument with a message naming the block; adding after
@@ -135,7 +159,12 @@
 // - The NLP is not thread-safe: one solver at a time.
 // - Model parameters used inside functors (lengths, masses) must be
 //   converted with Constant<T> too, so templated model code called from a
-//   functor must do the same.
+//   functor must do the same. To multiply by one, write Scale(c, x)
+//   (scalar.h) rather than Constant<T>(c) * x: the same result at a
+//   fraction of a nested-Jet product's cost.
+// - A block declared linear whose functor is affine only in the region the
+//   check samples (a branch on an input) gets a wrong, constant Jacobian:
+//   declare only functors that are affine everywhere.
 #ifndef WALKOPT_AUTODIFF_NLP_H_
 #define WALKOPT_AUTODIFF_NLP_H_
 
@@ -175,6 +204,11 @@ class AutoDiffBlock {
   // zero weight are skipped, even if they are not finite.
   virtual bool EvaluateHessian(const double* inputs, const double* weights,
                                double* hessian) const = 0;
+  // A linear (affine) block has a constant Jacobian and a zero Hessian: the
+  // NLP never evaluates its Hessian.
+  virtual bool is_linear() const { return false; }
+  // Empty unless the block is declared linear and its functor is not.
+  virtual std::string linearity_error() const { return std::string(); }
 };
 
 // Per-thread nested-Jet inputs and outputs, shared by every block of the
@@ -308,6 +342,26 @@ class StateBlockImpl final : public AutoDiffBlock {
   std::vector<Entry> entries_;  // the nonzeros of A, row by row
 };
 
+// Values and the row-major Jacobian of `functor` at `inputs`, by Jets over
+// every input.
+template <int kNumInputs, int kNumOutputs, class Functor>
+bool JetJacobian(const Functor& functor, const double* inputs, double* outputs,
+                 double* jacobian) {
+  using Jet = ceres::Jet<double, kNumInputs>;
+  std::array<Jet, kNumInputs> u;
+  std::array<Jet, kNumOutputs> y;
+  for (int k = 0; k < kNumInputs; ++k) u[k] = Jet(inputs[k], k);
+  if (!functor(u.data(), y.data())) return false;
+  for (int r = 0; r < kNumOutputs; ++r) {
+    outputs[r] = y[r].a;
+    for (int k = 0; k < kNumInputs; ++k) {
+      jacobian[r * kNumInputs + k] = y[r].v[k];
+    }
+  }
+  return AllFinite(outputs, kNumOutputs) &&
+         AllFinite(jacobian, kNumOutputs * kNumInputs);
+}
+
 template <int kNumInputs, int kNumOutputs, class Functor>
 class AutoDiffBlockImpl final : public AutoDiffBlock {
   static_assert(kNumInputs > 0, "a block needs at least one input");
@@ -325,19 +379,8 @@ class AutoDiffBlockImpl final : public AutoDiffBlock {
 
   bool EvaluateJacobian(const double* inputs, double* outputs,
                         double* jacobian) const override {
-    using Jet = ceres::Jet<double, kNumInputs>;
-    std::array<Jet, kNumInputs> u;
-    std::array<Jet, kNumOutputs> y;
-    for (int k = 0; k < kNumInputs; ++k) u[k] = Jet(inputs[k], k);
-    if (!functor_(u.data(), y.data())) return false;
-    for (int r = 0; r < kNumOutputs; ++r) {
-      outputs[r] = y[r].a;
-      for (int k = 0; k < kNumInputs; ++k) {
-        jacobian[r * kNumInputs + k] = y[r].v[k];
-      }
-    }
-    return AllFinite(outputs, kNumOutputs) &&
-           AllFinite(jacobian, kNumOutputs * kNumInputs);
+    return JetJacobian<kNumInputs, kNumOutputs>(functor_, inputs, outputs,
+                                                jacobian);
   }
 
   bool EvaluateHessian(const double* inputs, const double* weights,
@@ -371,6 +414,92 @@ class AutoDiffBlockImpl final : public AutoDiffBlock {
 
  private:
   Functor functor_;
+};
+
+// A functor declared affine in its inputs (AddLinearConstraintBlock,
+// AddLinearObjectiveTerm). Its Jacobian is taken once, by Jets at u = 0;
+// values cost one double evaluation and the Hessian is zero, so no nested
+// Jet is ever instantiated. The declaration is checked once, at a second,
+// generic point u = p: the Jacobian there must be the same and the values
+// must be f(0) + J p. A functor that is not affine fails that check (not a
+// proof: it could in principle be affine at exactly these two points).
+template <int kNumInputs, int kNumOutputs, class Functor>
+class LinearBlockImpl final : public AutoDiffBlock {
+  static_assert(kNumInputs > 0, "a block needs at least one input");
+  static_assert(kNumOutputs > 0, "a block needs at least one output");
+
+ public:
+  explicit LinearBlockImpl(Functor functor) : functor_(std::move(functor)) {
+    double zero[kNumInputs] = {};
+    double offset[kNumOutputs];
+    if (!JetJacobian<kNumInputs, kNumOutputs>(functor_, zero, offset,
+                                              jacobian_.data())) {
+      error_ = "its functor fails or is not finite at u = 0";
+      return;
+    }
+    double probe[kNumInputs], values[kNumOutputs];
+    std::array<double, kNumOutputs * kNumInputs> slopes;
+    for (int k = 0; k < kNumInputs; ++k) probe[k] = ProbeInput(k);
+    if (!JetJacobian<kNumInputs, kNumOutputs>(functor_, probe, values,
+                                              slopes.data())) {
+      error_ = "its functor fails or is not finite at a test point";
+      return;
+    }
+    for (int r = 0; r < kNumOutputs; ++r) {
+      double affine = offset[r], scale = std::abs(offset[r]);
+      for (int k = 0; k < kNumInputs; ++k) {
+        const double a = jacobian_[r * kNumInputs + k];
+        const double b = slopes[r * kNumInputs + k];
+        if (std::abs(a - b) > kTolerance * std::max(1.0, std::abs(a))) {
+          error_ = "its Jacobian is not constant (output " + std::to_string(r) +
+                   ", input " + std::to_string(k) + ")";
+          return;
+        }
+        affine += a * probe[k];
+        scale += std::abs(a * probe[k]);
+      }
+      if (std::abs(values[r] - affine) > kTolerance * std::max(1.0, scale)) {
+        error_ = "its value is not affine (output " + std::to_string(r) + ")";
+        return;
+      }
+    }
+  }
+
+  int num_inputs() const override { return kNumInputs; }
+  int num_outputs() const override { return kNumOutputs; }
+  bool is_linear() const override { return true; }
+  std::string linearity_error() const override { return error_; }
+
+  bool Evaluate(const double* inputs, double* outputs) const override {
+    return functor_(inputs, outputs) && AllFinite(outputs, kNumOutputs);
+  }
+
+  bool EvaluateJacobian(const double* inputs, double* outputs,
+                        double* jacobian) const override {
+    if (!Evaluate(inputs, outputs)) return false;
+    std::copy(jacobian_.begin(), jacobian_.end(), jacobian);
+    return true;
+  }
+
+  bool EvaluateHessian(const double*, const double*,
+                       double* hessian) const override {
+    std::fill(hessian, hessian + kNumInputs * (kNumInputs + 1) / 2, 0.0);
+    return true;
+  }
+
+ private:
+  // Relative: an affine functor's Jet derivatives do not depend on the
+  // point at all, and its values differ from f(0) + J p by rounding only.
+  static constexpr double kTolerance = 1e-10;
+
+  // A generic point, O(1) and different in every entry.
+  static double ProbeInput(int k) {
+    return (k % 2 == 0 ? 0.5 : -0.7) + 0.0371 * k;
+  }
+
+  Functor functor_;
+  std::array<double, kNumOutputs* kNumInputs> jacobian_ = {};
+  std::string error_;
 };
 
 }  // namespace internal
@@ -428,6 +557,23 @@ class AutoDiffNlp : public Nlp {
         std::move(input_indices), std::move(lower), std::move(upper));
   }
 
+  // AddConstraintBlock for a functor that is affine in its inputs (see
+  // "Linear blocks" above): the same rows, with a constant Jacobian taken
+  // once and no Hessian entries. Throws std::invalid_argument, naming the
+  // block, when the functor fails a linearity check.
+  template <int kNumInputs, int kNumOutputs, class Functor>
+  int AddLinearConstraintBlock(const std::string& family, Functor functor,
+                               std::vector<int> input_indices,
+                               std::vector<double> lower,
+                               std::vector<double> upper) {
+    return AddBlock(
+        family,
+        std::make_unique<
+            internal::LinearBlockImpl<kNumInputs, kNumOutputs, Functor>>(
+            std::move(functor)),
+        std::move(input_indices), std::move(lower), std::move(upper));
+  }
+
   // Adds functor(u) to the objective, u_k = x[input_indices[k]]; the
   // functor writes one value. Terms are summed; with none, f = 0.
   template <int kNumInputs, class Functor>
@@ -436,6 +582,15 @@ class AutoDiffNlp : public Nlp {
         std::make_unique<internal::AutoDiffBlockImpl<kNumInputs, 1, Functor>>(
             std::move(functor)),
         std::move(input_indices));
+  }
+
+  // AddObjectiveTerm for a functor affine in its inputs (a constant
+  // gradient, no Hessian entries); checked like AddLinearConstraintBlock.
+  template <int kNumInputs, class Functor>
+  void AddLinearObjectiveTerm(Functor functor, std::vector<int> input_indices) {
+    AddTerm(std::make_unique<internal::LinearBlockImpl<kNumInputs, 1, Functor>>(
+                std::move(functor)),
+            std::move(input_indices));
   }
 
   // Adds 1/2 sum_k r_k(u)^2 to the objective, u_k = x[input_indices[k]],
@@ -525,6 +680,7 @@ class AutoDiffNlp : public Nlp {
     int first_row = 0;  // constraint blocks only
     int num_rows = 0;
     bool has_objective = false;
+    bool linear = false;  // skipped by EvalHessian (its slots stay zero)
   };
 
   // Where a block's derivatives go, filled by Finalize(). The Jacobian block
@@ -563,6 +719,7 @@ class AutoDiffNlp : public Nlp {
                std::vector<int> inputs);
   int AddResidual(std::unique_ptr<internal::AutoDiffBlock> function,
                   std::vector<int> inputs);
+  // Also rejects a block declared linear whose functor is not.
   void CheckInputs(const std::string& what, const internal::AutoDiffBlock& f,
                    const std::vector<int>& inputs) const;
   void CheckNotFinalized(const char* what) const;
