@@ -68,7 +68,7 @@ WalkingStepProblem::WalkingStepProblem(const WalkingStepOptions& options,
   AddNodeBlocks();
   AddBoundaryBlocks();
   AddJointLimitBlocks();
-  nlp_->AddObjectiveTerm<1>(
+  nlp_->AddLinearObjectiveTerm<1>(
       walking::ElasticPenalty{options_.contact.complementarity_penalty},
       {slack_index_});
   nlp_->Finalize();
@@ -264,7 +264,9 @@ void WalkingStepProblem::AddBoundaryBlocks() {
     AppendRows({"foot_placement", "foot_placement"});
   }
 
-  // Symmetry: both boundary nodes' control points, 4 per joint each.
+  // Symmetry: both boundary nodes' control points, 4 per joint each. The
+  // rows are linear in them: no Hessian, a Jacobian taken once.
+  // (TipPlacement is not linear: the tip depends on the angles by cos, sin.)
   std::vector<int> inputs;
   for (int node : {0, last}) {
     const int first = spline_.FirstControlPoint(node_time(node));
@@ -277,12 +279,12 @@ void WalkingStepProblem::AddBoundaryBlocks() {
   for (int i = 0; i < num_joints_; ++i) {
     walking::SymmetryConstraints symmetry{first_node, last_node, i};
     if (num_joints_ == 4) {
-      nlp_->AddConstraintBlock<kBipedSymmetryInputs, 2>(
+      nlp_->AddLinearConstraintBlock<kBipedSymmetryInputs, 2>(
           "symmetry", symmetry, inputs, {0.0, 0.0}, {0.0, 0.0});
     } else {
       std::vector<int> padded = inputs;
       padded.resize(kPaddedSymmetryInputs, inputs.back());
-      nlp_->AddConstraintBlock<kPaddedSymmetryInputs, 2>(
+      nlp_->AddLinearConstraintBlock<kPaddedSymmetryInputs, 2>(
           "symmetry", symmetry, padded, {0.0, 0.0}, {0.0, 0.0});
     }
     AppendRows({"symmetry_posture", "symmetry_velocity"});
@@ -306,8 +308,8 @@ void WalkingStepProblem::AddJointLimitBlocks() {
       for (int k = 0; k < 4; ++k) {
         inputs.push_back(control_point_index(j, first + k));
       }
-      nlp_->AddConstraintBlock<4, 1>("joint_limits", angle, inputs,
-                                     {link.joint_min}, {link.joint_max});
+      nlp_->AddLinearConstraintBlock<4, 1>("joint_limits", angle, inputs,
+                                           {link.joint_min}, {link.joint_max});
       AppendRows({"joint_limits"});
     }
   }
