@@ -77,8 +77,9 @@ void StateFromInputs(const NodeContext& node, const T* in, T* z) {
   for (int j = 0; j < n; ++j) {
     for (int d = 0; d < 3; ++d) {
       T sum = Scale(node.weights[d][0], in[4 * j]);
-      for (int k = 1; k < 4; ++k)
+      for (int k = 1; k < 4; ++k) {
         sum += Scale(node.weights[d][k], in[4 * j + k]);
+      }
       z[d * n + j] = sum;
     }
   }

@@ -429,41 +429,8 @@ class LinearBlockImpl final : public AutoDiffBlock {
   static_assert(kNumOutputs > 0, "a block needs at least one output");
 
  public:
-  explicit LinearBlockImpl(Functor functor) : functor_(std::move(functor)) {
-    double zero[kNumInputs] = {};
-    double offset[kNumOutputs];
-    if (!JetJacobian<kNumInputs, kNumOutputs>(functor_, zero, offset,
-                                              jacobian_.data())) {
-      error_ = "its functor fails or is not finite at u = 0";
-      return;
-    }
-    double probe[kNumInputs], values[kNumOutputs];
-    std::array<double, kNumOutputs * kNumInputs> slopes;
-    for (int k = 0; k < kNumInputs; ++k) probe[k] = ProbeInput(k);
-    if (!JetJacobian<kNumInputs, kNumOutputs>(functor_, probe, values,
-                                              slopes.data())) {
-      error_ = "its functor fails or is not finite at a test point";
-      return;
-    }
-    for (int r = 0; r < kNumOutputs; ++r) {
-      double affine = offset[r], scale = std::abs(offset[r]);
-      for (int k = 0; k < kNumInputs; ++k) {
-        const double a = jacobian_[r * kNumInputs + k];
-        const double b = slopes[r * kNumInputs + k];
-        if (std::abs(a - b) > kTolerance * std::max(1.0, std::abs(a))) {
-          error_ = "its Jacobian is not constant (output " + std::to_string(r) +
-                   ", input " + std::to_string(k) + ")";
-          return;
-        }
-        affine += a * probe[k];
-        scale += std::abs(a * probe[k]);
-      }
-      if (std::abs(values[r] - affine) > kTolerance * std::max(1.0, scale)) {
-        error_ = "its value is not affine (output " + std::to_string(r) + ")";
-        return;
-      }
-    }
-  }
+  explicit LinearBlockImpl(Functor functor)
+      : functor_(std::move(functor)), error_(TakeJacobianAndCheck()) {}
 
   int num_inputs() const override { return kNumInputs; }
   int num_outputs() const override { return kNumOutputs; }
@@ -497,7 +464,52 @@ class LinearBlockImpl final : public AutoDiffBlock {
     return (k % 2 == 0 ? 0.5 : -0.7) + 0.0371 * k;
   }
 
+  // Takes jacobian_ at u = 0 and compares the functor at the probe point
+  // with the plane through f(0); returns why it is not affine, or "".
+  std::string TakeJacobianAndCheck() {
+    double zero[kNumInputs] = {}, offset[kNumOutputs];
+    if (!JetJacobian<kNumInputs, kNumOutputs>(functor_, zero, offset,
+                                              jacobian_.data())) {
+      return "its functor fails or is not finite at u = 0";
+    }
+    double probe[kNumInputs], values[kNumOutputs];
+    std::array<double, kNumOutputs * kNumInputs> slopes;
+    for (int k = 0; k < kNumInputs; ++k) probe[k] = ProbeInput(k);
+    if (!JetJacobian<kNumInputs, kNumOutputs>(functor_, probe, values,
+                                              slopes.data())) {
+      return "its functor fails or is not finite at a test point";
+    }
+    for (int r = 0; r < kNumOutputs; ++r) {
+      const std::string error =
+          CheckRow(r, offset[r], probe, values[r], slopes.data());
+      if (!error.empty()) return error;
+    }
+    return std::string();
+  }
+
+  // Row r at the probe point: the same slopes, and the value on the plane.
+  std::string CheckRow(int r, double offset, const double* probe, double value,
+                       const double* slopes) const {
+    const std::string row = "output " + std::to_string(r);
+    double plane = offset, scale = std::abs(offset);
+    for (int k = 0; k < kNumInputs; ++k) {
+      const double a = jacobian_[r * kNumInputs + k];
+      const double b = slopes[r * kNumInputs + k];
+      if (std::abs(a - b) > kTolerance * std::max(1.0, std::abs(a))) {
+        return "its Jacobian is not constant (" + row + ", input " +
+               std::to_string(k) + ")";
+      }
+      plane += a * probe[k];
+      scale += std::abs(a * probe[k]);
+    }
+    if (std::abs(value - plane) > kTolerance * std::max(1.0, scale)) {
+      return "its value is not affine (" + row + ")";
+    }
+    return std::string();
+  }
+
   Functor functor_;
+  // Declared before error_, whose initializer fills it.
   std::array<double, kNumOutputs* kNumInputs> jacobian_ = {};
   std::string error_;
 };
