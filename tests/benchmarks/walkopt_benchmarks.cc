@@ -275,11 +275,18 @@ void BM_SqpIteration(benchmark::State& state) {
   options.max_iterations = 1;
   SqpSolver solver(options);
   const WarmStart start{problem->InitialGuess(), {}, {}};
+  SolverSummary summary;
   for (auto _ : state) {
-    SolverSummary summary;
+    summary = SolverSummary();
     solver.Solve(&problem->nlp(), start, &summary);
     benchmark::DoNotOptimize(summary.objective);
   }
+  // The QP's factorization count can change with N; time per
+  // factorization separates that from the cost of each one.
+  state.counters["factorizations"] = summary.num_factorizations;
+  state.counters["per_factorization"] = benchmark::Counter(
+      summary.num_factorizations, benchmark::Counter::kIsIterationInvariantRate |
+                                      benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SqpIteration)->Apply(GridArguments);
 
