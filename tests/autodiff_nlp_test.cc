@@ -121,6 +121,29 @@ Matrix Densify(const std::vector<int>& rows, const std::vector<int>& cols,
   return dense;
 }
 
+// The Hessian of the Lagrangian sigma f + y'c by central differences of its
+// gradient sigma grad f + J' y, from `nlp`'s own gradient and Jacobian.
+Matrix LagrangianHessianByDifferences(Nlp* nlp, const Patterns& p, double sigma,
+                                      const std::vector<double>& y,
+                                      const std::vector<double>& x) {
+  const int n = nlp->num_variables();
+  std::vector<double> values(p.jacobian_rows.size());
+  return CentralDifferences(
+      [&](const double* z, double* lagrangian_gradient) {
+        if (!nlp->EvalGradient(z, lagrangian_gradient) ||
+            !nlp->EvalJacobian(z, values.data())) {
+          return false;
+        }
+        for (int i = 0; i < n; ++i) lagrangian_gradient[i] *= sigma;
+        for (size_t k = 0; k < values.size(); ++k) {
+          lagrangian_gradient[p.jacobian_cols[k]] +=
+              y[p.jacobian_rows[k]] * values[k];
+        }
+        return true;
+      },
+      x, n);
+}
+
 // Values written into a buffer one entry longer than the pattern: the last
 // entry must stay untouched, so the evaluation writes exactly nnz values.
 constexpr double kSentinel = -12345.678;
@@ -191,21 +214,8 @@ TEST_P(CollectionDerivativeTest, MatchFiniteDifferencesAtRandomPoints) {
     ASSERT_TRUE(nlp->EvalHessian(x.data(), sigma, y.data(), hessian.data()));
     EXPECT_EQ(hessian[nnz_h], kSentinel);
     hessian.pop_back();
-    std::vector<double> values(nnz_j);
-    const Matrix fd_hessian = CentralDifferences(
-        [&](const double* z, double* lagrangian_gradient) {
-          if (!reference->EvalGradient(z, lagrangian_gradient) ||
-              !reference->EvalJacobian(z, values.data())) {
-            return false;
-          }
-          for (int i = 0; i < n; ++i) lagrangian_gradient[i] *= sigma;
-          for (int k = 0; k < nnz_j; ++k) {
-            lagrangian_gradient[p.jacobian_cols[k]] +=
-                y[p.jacobian_rows[k]] * values[k];
-          }
-          return true;
-        },
-        x, n);
+    const Matrix fd_hessian =
+        LagrangianHessianByDifferences(reference.get(), p, sigma, y, x);
     ExpectMatricesNear(
         Densify(p.hessian_rows, p.hessian_cols, hessian, n, n, true),
         fd_hessian, 1e-5, "Hessian of the Lagrangian");
@@ -673,21 +683,8 @@ TEST(AutoDiffNlpTest, LinearBlocksGiveTheDerivativesOfOrdinaryBlocks) {
     const Matrix dense = Densify(p.hessian_rows, p.hessian_cols, h, n, n, true);
 
     // And against differences of the Lagrangian's gradient.
-    std::vector<double> values(nnz_j);
-    const Matrix fd_hessian = CentralDifferences(
-        [&](const double* z, double* lagrangian_gradient) {
-          if (!reference->EvalGradient(z, lagrangian_gradient) ||
-              !reference->EvalJacobian(z, values.data())) {
-            return false;
-          }
-          for (int i = 0; i < n; ++i) lagrangian_gradient[i] *= sigma;
-          for (int k = 0; k < nnz_j; ++k) {
-            lagrangian_gradient[q.jacobian_cols[k]] +=
-                y[q.jacobian_rows[k]] * values[k];
-          }
-          return true;
-        },
-        x, n);
+    const Matrix fd_hessian =
+        LagrangianHessianByDifferences(reference.get(), q, sigma, y, x);
     ExpectMatricesNear(dense, fd_hessian, 1e-5, "Hessian of the Lagrangian");
   }
 }
