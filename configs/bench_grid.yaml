@@ -4,14 +4,16 @@
 # about two nodes, as 9 do on 19), and the five-link biped of
 # configs/five_link.yaml on the same step.
 #
-#   walkopt bench configs/bench_grid.yaml              # 5 repeats per solve
+#   walkopt bench configs/bench_grid.yaml --repeats 1   # about 2 hours
 #   walkopt bench configs/bench_grid.yaml --repeats 1 --backends sqp
 #
 # solver.max_iterations caps every continuation stage at 100 iterations so
-# that the grid runs in bounded time (about an hour with 5 repeats and both
-# backends) while the cases do not converge yet; time per iteration, the
-# time split and memory are meaningful either way. Raise it
-# (--set solver.max_iterations=3000) once they converge.
+# that the grid runs in bounded time: with --repeats 1 and both backends
+# about 2 hours on one core, half of it N = 2000 (5 repeats take five
+# times as long). Within the cap most cases do not converge;
+# time per iteration, the time split and memory are meaningful either way.
+# One case without the cap (the default 3000), e.g. N = 50:
+#   walkopt run configs/bench_grid.yaml --shard 2/8 --set solver.max_iterations=3000
 name: bench_grid
 description: "Table 1 step (T = 0.5 s) on N = 19..2000 nodes, and the five-link biped"
 
