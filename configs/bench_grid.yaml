@@ -4,14 +4,16 @@
 # about two nodes, as 9 do on 19), and the five-link biped of
 # configs/five_link.yaml on the same step.
 #
-#   walkopt bench configs/bench_grid.yaml --repeats 1   # about 2 hours
+#   walkopt bench configs/bench_grid.yaml --repeats 1   # hours: see below
 #   walkopt bench configs/bench_grid.yaml --repeats 1 --backends sqp
 #
 # solver.max_iterations caps every continuation stage at 100 iterations so
 # that the grid runs in bounded time: with --repeats 1 and both backends
-# about 2 hours on one core, half of it N = 2000 (5 repeats take five
-# times as long). Within the cap most cases do not converge;
-# time per iteration, the time split and memory are meaningful either way.
+# more than 2.5 hours on one core, most of it N = 1000 and 2000 (IPOPT's
+# N = 2000 solve alone more than an hour; 5 repeats take five times as
+# long); with --backends sqp about 40 minutes. Within the cap most cases
+# do not converge; time per iteration, the time split and memory are
+# meaningful either way.
 # One case without the cap (the default 3000), e.g. N = 50:
 #   walkopt run configs/bench_grid.yaml --shard 2/8 --set solver.max_iterations=3000
 name: bench_grid
