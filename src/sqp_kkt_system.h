@@ -52,8 +52,6 @@ class SqpKktSystem {
     const double* dual_diagonal = nullptr;    // D, m (nullptr: zero)
     const char* fixed = nullptr;              // n flags (nullptr: none)
     const char* dropped = nullptr;            // m flags (nullptr: none)
-    // delta_c for this system; negative: the configured value.
-    double constraint_regularization = -1.0;
   };
   // Factorizes with inertia correction. False on breakdown or when
   // delta_w exceeds its maximum (the error says which).

@@ -678,16 +678,9 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
     }
     // Predictor (affine scaling, sigma = 0).
     direction(0.0, nullptr);
-    // The elastic diagonal D > 0 already makes the matrix quasi-definite;
-    // delta_c only when that fails, since delta_c >> D would stall the
-    // primal residual of rows with tiny D.
-    values.constraint_regularization = 0.0;
     if (!kkt_->Factorize(values, delta_w_)) {
-      values.constraint_regularization = -1.0;
-      if (!kkt_->Factorize(values, delta_w_)) {
-        error_ = kkt_->error();
-        return false;
-      }
+      error_ = kkt_->error();
+      return false;
     }
     if (kkt_->hessian_regularization() > delta_w_) {
       // The QP was not convex here: continue on the convexified QP.
