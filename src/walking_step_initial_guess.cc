@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "spline_fit.h"
 #include "walking_step_functors.h"
 #include "walkopt/walking_step_problem.h"
 
@@ -21,11 +22,10 @@ constexpr double kSwingThighLift = 0.3;
 constexpr double kSwingShankFlex = -0.5;
 // The guessed swing-foot load ramps up over this last fraction of T.
 constexpr double kLoadingFraction = 0.25;
-// Samples per control point of the least-squares spline fit, and the weight
-// of the boundary rows (value and rate at 0 and T), which carry the
-// symmetry conditions.
+// Samples per control point of the least-squares spline fit (SplineFit
+// weighs its end rows, value and rate at 0 and T, which carry the symmetry
+// conditions).
 constexpr int kSamplesPerControlPoint = 20;
-constexpr double kBoundaryWeight = 100.0;
 
 struct Vec2 {
   double x, y;
@@ -168,35 +168,12 @@ std::vector<double> WalkingStepProblem::InitialGuess() const {
   }
 
   // Least-squares fit of each joint's control points.
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(samples + 4, K);
-  for (int s = 0; s < samples; ++s) {
-    const double t = T * s / (samples - 1);
-    double w[4], wd[4], wdd[4];
-    spline_.Basis(t, w, wd, wdd);
-    const int first = spline_.FirstControlPoint(t);
-    for (int k = 0; k < 4; ++k) A(s, first + k) = w[k];
-  }
-  for (int end = 0; end < 2; ++end) {
-    const double t = end == 0 ? 0.0 : T;
-    double w[4], wd[4], wdd[4];
-    spline_.Basis(t, w, wd, wdd);
-    const int first = spline_.FirstControlPoint(t);
-    for (int k = 0; k < 4; ++k) {
-      A(samples + 2 * end, first + k) = kBoundaryWeight * w[k];
-      A(samples + 2 * end + 1, first + k) = kBoundaryWeight * wd[k];
-    }
-  }
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> fit(A);
-
+  const SplineFit fit(spline_, samples);
   std::vector<double> x(nlp_->num_variables(), 0.0);
   for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd b(samples + 4);
-    b.head(samples) = q[j];
-    for (int end = 0; end < 2; ++end) {
-      b[samples + 2 * end] = kBoundaryWeight * boundary_value[end][j];
-      b[samples + 2 * end + 1] = kBoundaryWeight * boundary_rate[end][j];
-    }
-    const Eigen::VectorXd c = fit.solve(b);
+    const Eigen::VectorXd c =
+        fit.Solve(q[j], {boundary_value[0][j], boundary_value[1][j]},
+                  {boundary_rate[0][j], boundary_rate[1][j]});
     for (int k = 0; k < K; ++k) x[control_point_index(j, k)] = c[k];
   }
 

@@ -13,10 +13,12 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
 #include "kkt_solver.h"
+#include "spline_fit.h"
 #include "walking_step_blocks.h"
 #include "walkopt/cubic_bspline.h"
 #include "walkopt/sqp_solver.h"
@@ -266,6 +268,34 @@ void BM_KktFactorizeAndSolve(benchmark::State& state) {
   state.counters["dimension"] = n + m;
 }
 BENCHMARK(BM_KktFactorizeAndSolve)->Apply(GridArguments);
+
+// ---- The initial guess's spline fit ----------------------------------------
+//
+// One joint's least-squares fit on the grid's control points (factorization
+// and solve), both methods side by side; SplineFit picks the dense QR up to
+// kDenseMaxControlPoints. The dense QR stops at N = 1000: at N = 2000 one
+// fit takes seconds.
+
+template <SplineFit::Method kMethod>
+void BM_SplineFit(benchmark::State& state) {
+  const WalkingStepOptions options = GridOptions(state.range(0));
+  const CubicBSpline spline(options.task.num_control_points,
+                            options.task.period);
+  const int samples = 20 * spline.num_control_points();
+  Eigen::VectorXd values(samples);
+  for (int s = 0; s < samples; ++s) values[s] = std::sin(0.01 * s);
+  for (auto _ : state) {
+    const SplineFit fit(spline, samples, kMethod);
+    benchmark::DoNotOptimize(fit.Solve(values, {0.0, 0.0}, {0.0, 0.0}));
+  }
+}
+BENCHMARK(BM_SplineFit<SplineFit::Method::kDenseQr>)
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      for (int n : {19, 50, 100, 200, 500, 1000}) b->Arg(n);
+      b->Unit(benchmark::kMicrosecond);
+    });
+BENCHMARK(BM_SplineFit<SplineFit::Method::kNormalEquations>)
+    ->Apply(GridArguments);
 
 // ---- One SQP iteration -----------------------------------------------------
 
