@@ -11,7 +11,7 @@
 # that the grid runs in bounded time: with --repeats 1 and both backends
 # more than 2.5 hours on one core, most of it N = 1000 and 2000 (IPOPT's
 # N = 2000 solve alone more than an hour; 5 repeats take five times as
-# long); with --backends sqp about 40 minutes. Within the cap most cases
+# long); with --backends sqp 25 minutes. Within the cap most cases
 # do not converge; time per iteration, the time split and memory are
 # meaningful either way.
 # One case without the cap (the default 3000), e.g. N = 50:
