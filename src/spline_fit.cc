@@ -42,10 +42,18 @@ SplineFit::SplineFit(const CubicBSpline& spline, int samples, Method method)
     method_ = k_count <= kDenseMaxControlPoints ? Method::kDenseQr
                                                 : Method::kNormalEquations;
   }
+  bool full_rank = false;
   if (method_ == Method::kDenseQr) {
     dense_.compute(Eigen::MatrixXd(a_));
+    full_rank = dense_.rank() == k_count;
   } else {
     normal_.compute(a_.transpose() * a_);
+    full_rank = normal_.info() == Eigen::Success &&
+                (normal_.vectorD().array() > 0.0).all();
+  }
+  if (!full_rank) {
+    throw std::invalid_argument(
+        "spline fit: the samples do not determine every control point");
   }
 }
 

@@ -36,8 +36,8 @@ class SplineFit {
   // Weight of the end rows against one sample's.
   static constexpr double kBoundaryWeight = 100.0;
 
-  // Needs a valid spline and samples >= its number of control points
-  // (std::invalid_argument otherwise: the fit would be rank-deficient).
+  // Needs a valid spline, samples >= its number of control points and a
+  // full-rank fit (std::invalid_argument otherwise).
   SplineFit(const CubicBSpline& spline, int samples,
             Method method = Method::kAutomatic);
 
