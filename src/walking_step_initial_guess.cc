@@ -140,10 +140,11 @@ std::vector<double> WalkingStepProblem::InitialGuess() const {
   const int K = num_control_points_;
   const int samples = kSamplesPerControlPoint * K;
   const int n = num_joints_;
+  const SplineFit fit(spline_, samples);
   std::vector<Eigen::VectorXd> q(n, Eigen::VectorXd(samples));
   std::vector<double> boundary_value[2], boundary_rate[2];
   for (int s = 0; s < samples; ++s) {
-    const double t = T * s / (samples - 1);
+    const double t = fit.SampleTime(s);
     std::vector<double> phi(n), rate(n);
     const double bump = std::pow(std::sin(M_PI * t / T), 2);
     const double bump_rate = M_PI / T * std::sin(2.0 * M_PI * t / T);
@@ -168,7 +169,6 @@ std::vector<double> WalkingStepProblem::InitialGuess() const {
   }
 
   // Least-squares fit of each joint's control points.
-  const SplineFit fit(spline_, samples);
   std::vector<double> x(nlp_->num_variables(), 0.0);
   for (int j = 0; j < n; ++j) {
     const Eigen::VectorXd c =
