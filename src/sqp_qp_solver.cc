@@ -412,7 +412,7 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   double g_norm = 1.0, c_norm = 1.0;
   for (int j = 0; j < n; ++j) g_norm = std::max(g_norm, std::abs(qp.g[j]));
   for (int i = 0; i < m; ++i) c_norm = std::max(c_norm, std::abs(qp.c[i]));
-  const double tol_primal = options_.tolerance * c_norm;
+  const double tol_primal = options_.primal_tolerance * c_norm;
 
   std::vector<double> rd(n), rs(m), rp(m), rq(m), rc(m);
   std::vector<double> hd(n), jty(n), jd(m);

@@ -60,12 +60,13 @@ struct QpSolution {
   int iterations = 0;                 // interior-point iterations
   int factorizations = 0;
   bool shortcut = false;   // solved by the equality QP
-  bool converged = false;  // to qp_tolerance (else the best iterate)
+  bool converged = false;  // to the tolerances (else the best iterate)
 };
 
 struct QpOptions {
   int max_iterations = 200;
   double tolerance = 1e-11;
+  double primal_tolerance = 1e-10;  // linearized constraints
   bool active_set_shortcut = true;
 };
 

@@ -253,6 +253,7 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
   QpOptions qp_options;
   qp_options.max_iterations = options_.qp_max_iterations;
   qp_options.tolerance = options_.qp_tolerance;
+  qp_options.primal_tolerance = options_.qp_primal_tolerance;
   qp_options.active_set_shortcut = options_.qp_active_set_shortcut;
   qp_solver_.Initialize(qp_options, &kkt_);
   d_lower_.resize(n);
@@ -809,7 +810,9 @@ bool SqpSolver::Options::IsValid(std::string* error) const {
     return fail("scaling_max_gradient must be positive");
   }
   if (qp_max_iterations < 1) return fail("qp_max_iterations must be >= 1");
-  if (!Positive(qp_tolerance)) return fail("qp_tolerance must be positive");
+  if (!Positive(qp_tolerance) || !Positive(qp_primal_tolerance)) {
+    return fail("qp_tolerance and qp_primal_tolerance must be positive");
+  }
   if (!Positive(initial_penalty) || !Positive(max_penalty) ||
       initial_penalty > max_penalty) {
     return fail("need 0 < initial_penalty <= max_penalty");

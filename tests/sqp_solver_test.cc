@@ -264,6 +264,10 @@ TEST(SqpSolver, InvalidOptionsAreReported) {
   const SolverSummary summary = SolveNamed("hs071", options);
   EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput);
   EXPECT_TRUE(SqpSolver::Options().IsValid(&error));
+  SqpSolver::Options no_primal_tolerance;
+  no_primal_tolerance.qp_primal_tolerance = 0.0;
+  EXPECT_FALSE(no_primal_tolerance.IsValid(&error));
+  EXPECT_NE(error.find("qp_primal_tolerance"), std::string::npos);
 }
 
 TEST(SqpSolver, WrongWarmStartSizeIsInvalidInput) {
