@@ -73,6 +73,10 @@ constexpr double kFirstProximal = 1e-4;
 constexpr double kMinProximal = 1e-8;
 constexpr double kMaxProximal = 1e8;
 constexpr double kProximalGrowth = 10.0;
+// A step the line search cut below this fraction of the QP's step rejects
+// the QP's model, its multipliers with it (AcceptStep). Measured against
+// 1e-1 on a 30-solve grid of steps (docs/performance.md).
+constexpr double kMinStepForMultipliers = 1e-3;
 
 class Minimizer {
  public:
@@ -586,13 +590,20 @@ bool Minimizer::EvalTrialDerivatives(SqpPoint* trial) {
                                   trial->jacobian.data());
 }
 
-// Moves to the trial point with full multiplier steps, whatever the step
-// length: with y <- y + alpha (y_qp - y) a short step leaves y, and so the
-// curvature of the constraints in the Hessian, stale, which keeps the next
-// steps long and short again.
+// Moves to the trial point with full multiplier steps unless the line
+// search all but rejected the step: with y <- y + alpha (y_qp - y) a short
+// step leaves y, and so the curvature of the constraints in the Hessian,
+// stale, which keeps the next steps long and short again. But the
+// multipliers of a model the line search cut below kMinStepForMultipliers
+// are as wrong as its step; adopting them made the next Hessian need a large inertia
+// correction, whose short step restored them, and the iterates alternated
+// between the two for thousands of iterations.
 void Minimizer::AcceptStep(const QpSolution& qp, SqpPoint* trial) {
   const int n = problem_.n();
-  std::vector<double> y_new = qp.y, z_new = qp.z;
+  const bool keep_multipliers =
+      have_multipliers_ && current_.step_length < kMinStepForMultipliers;
+  std::vector<double> y_new = keep_multipliers ? y_ : qp.y;
+  std::vector<double> z_new = keep_multipliers ? z_ : qp.z;
   if (hessian_.kind() != SqpHessian::Kind::kExact) {
     std::vector<double> s(n), r(n), jty_old(n), jty_new(n);
     problem_.JacobianTransposeTimes(point_.jacobian.data(), y_new.data(),
