@@ -595,9 +595,9 @@ bool Minimizer::EvalTrialDerivatives(SqpPoint* trial) {
 // step leaves y, and so the curvature of the constraints in the Hessian,
 // stale, which keeps the next steps long and short again. But the
 // multipliers of a model the line search cut below kMinStepForMultipliers
-// are as wrong as its step; adopting them made the next Hessian need a large inertia
-// correction, whose short step restored them, and the iterates alternated
-// between the two for thousands of iterations.
+// are as wrong as its step: adopting them made the next Hessian need a
+// large inertia correction, whose short step restored them, and the
+// iterates alternated between the two for thousands of iterations.
 void Minimizer::AcceptStep(const QpSolution& qp, SqpPoint* trial) {
   const int n = problem_.n();
   const bool keep_multipliers =

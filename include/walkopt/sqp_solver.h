@@ -75,9 +75,8 @@ class SqpSolver {
     double qp_tolerance = 1e-11;  // relative KKT residual of the QP
     // ... except its linearized constraints, relative to max(1, |c|): the
     // KKT solves regularize the constraint block by delta_c, which leaves a
-    // floor of about delta_c |dy| on dependent rows (measured up to 1e-10
-    // on the walking step); demanding more stalls the interior point there
-    // (docs/performance.md, "The QP's primal tolerance").
+    // rounding floor of about delta_c |dy| on dependent rows; demanding
+    // more stalls the interior point there (docs/solver.md, section 2).
     double qp_primal_tolerance = 1e-10;
     // Solve an equality-constrained QP on the previous active set first and
     // keep it when it is optimal for the full QP (one factorization).
