@@ -172,21 +172,47 @@ int AutoDiffNlp::AddBlock(const std::string& family,
   return blocks_.back().first_row;
 }
 
-void AutoDiffNlp::CheckStateMap(const StateBlockOptions& options,
-                                int num_inputs, int num_state) const {
+void AutoDiffNlp::CheckStateOptions(const StateBlockOptions& options,
+                                    int num_inputs, int num_state,
+                                    int num_outputs, int num_curved) const {
   const std::string what =
       "AutoDiffNlp::AddStateBlock(\"" + options.family + "\")";
+  auto fail = [&what](const std::string& message) {
+    throw std::invalid_argument(what + ": " + message);
+  };
   const size_t size = static_cast<size_t>(num_inputs) * num_state;
   if (options.state_map.size() != size) {
-    throw std::invalid_argument(
-        what +
-        ": state_map needs kNumState x kNumInputs = " + std::to_string(size) +
-        " entries, got " + std::to_string(options.state_map.size()));
+    fail("state_map needs kNumState x kNumInputs = " + std::to_string(size) +
+         " entries, got " + std::to_string(options.state_map.size()));
   }
   for (double a : options.state_map) {
-    if (!std::isfinite(a)) {
-      throw std::invalid_argument(what + ": state_map is not finite");
+    if (!std::isfinite(a)) fail("state_map is not finite");
+  }
+  const int residuals = options.objective_residuals;
+  if (residuals < 0 || residuals > num_outputs ||
+      (residuals > 0 && !options.adds_objective)) {
+    fail(
+        "objective_residuals must be 0, or between 1 and kNumOutputs with "
+        "adds_objective; got " +
+        std::to_string(residuals));
+  }
+  const std::vector<int>& curved = options.curved_states;
+  if (curved.empty() && num_curved != num_state) {
+    fail("curved_states is empty (all states) but kNumCurved = " +
+         std::to_string(num_curved) +
+         " < kNumState = " + std::to_string(num_state));
+  }
+  if (static_cast<int>(curved.size()) > num_curved) {
+    fail("curved_states has " + std::to_string(curved.size()) +
+         " states, more than kNumCurved = " + std::to_string(num_curved));
+  }
+  std::vector<char> seen(num_state, 0);
+  for (int s : curved) {
+    if (s < 0 || s >= num_state) {
+      fail("curved state " + std::to_string(s) + " is out of range [0, " +
+           std::to_string(num_state) + ")");
     }
+    if (seen[s]++) fail("curved state " + std::to_string(s) + " is repeated");
   }
 }
 

@@ -56,6 +56,9 @@ int NodeBlockSize(int num_links);
 // q, qd, qdd, ones for lambda (where it is a variable) and sl.
 std::vector<double> NodeStateMap(const NodeContext& node, int num_inputs,
                                  int num_state);
+// The node state's q, qd and sl (StateBlockOptions::curved_states): every
+// node functor is affine in qdd, lambda and the slack jointly.
+std::vector<int> NodeCurvedStates(const NodeContext& node);
 
 // Adds the block to `nlp`; returns the first row (or -1 for a cost term).
 template <int kNodeInputs>

@@ -11,32 +11,39 @@ namespace walking {
 template <int kNodeInputs>
 int AddNodeBlock(const BlockRequest& r, AutoDiffNlp* nlp) {
   constexpr int kState = NodeStateSize(kNodeInputs);
+  constexpr int kLinks = (kNodeInputs - 4) / 4;
+  constexpr int kCurved = 2 * kLinks + 1;
   StateBlockOptions block;
   block.family = r.family;
   block.inputs = r.inputs;
   block.state_map = NodeStateMap(r.node, kNodeInputs, kState);
   block.lower = r.lower;
   block.upper = r.upper;
-  block.adds_objective = r.kind != BlockKind::kTipPlacement;
+  if (r.kind == BlockKind::kTipPlacement) {
+    return nlp->AddStateBlock<kNodeInputs, kState, TipPlacement::kNumOutputs>(
+        block, TipPlacement{r.node, r.sign});
+  }
+  block.adds_objective = true;
+  block.objective_residuals = kLinks;
+  block.curved_states = NodeCurvedStates(r.node);
   switch (r.kind) {
     case BlockKind::kFirstNode: {
-      using F = WithTorqueCost<FirstNodeConstraints>;
-      return nlp->AddStateBlock<kNodeInputs, kState, F::kNumOutputs>(block,
-                                                                     F{r.node});
+      using F = WithTorqueResiduals<FirstNodeConstraints, kLinks>;
+      return nlp->AddStateBlock<kNodeInputs, kState, F::kNumOutputs, kCurved>(
+          block, F{r.node});
     }
     case BlockKind::kInteriorNode: {
-      using F = WithTorqueCost<InteriorNodeConstraints>;
-      return nlp->AddStateBlock<kNodeInputs, kState, F::kNumOutputs>(block,
-                                                                     F{r.node});
+      using F = WithTorqueResiduals<InteriorNodeConstraints, kLinks>;
+      return nlp->AddStateBlock<kNodeInputs, kState, F::kNumOutputs, kCurved>(
+          block, F{r.node});
     }
     case BlockKind::kLastNode: {
-      using F = WithTorqueCost<LastNodeConstraints>;
-      return nlp->AddStateBlock<kNodeInputs, kState, F::kNumOutputs>(block,
-                                                                     F{r.node});
+      using F = WithTorqueResiduals<LastNodeConstraints, kLinks>;
+      return nlp->AddStateBlock<kNodeInputs, kState, F::kNumOutputs, kCurved>(
+          block, F{r.node});
     }
     case BlockKind::kTipPlacement:
-      return nlp->AddStateBlock<kNodeInputs, kState, TipPlacement::kNumOutputs>(
-          block, TipPlacement{r.node, r.sign});
+      break;  // added above
   }
   return -1;
 }

@@ -39,6 +39,14 @@ std::vector<double> NodeStateMap(const NodeContext& node, int num_inputs,
   return a;
 }
 
+std::vector<int> NodeCurvedStates(const NodeContext& node) {
+  const int n = node.num_links();
+  std::vector<int> curved;
+  for (int s = 0; s < 2 * n; ++s) curved.push_back(s);
+  curved.push_back(3 * n + 2);
+  return curved;
+}
+
 int NodeBlockSize(int num_links) {
   return num_links == 4 ? kBipedNodeInputs : kPaddedNodeInputs;
 }

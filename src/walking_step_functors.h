@@ -319,6 +319,22 @@ struct NodeTorqueCost {
     *value = Scale(node.cost_weight, sum) / (sl * sl * sqrt(sl));
     return true;
   }
+  // The same share as 1/2 sum_j r_j^2, r_j = sqrt(2 w) tau_j / sl^1.25 for
+  // the n joints; slots n ... kNumResiduals - 1 (padding) are 0.
+  template <typename T, int kNumResiduals>
+  static bool Residuals(const NodeContext& node, const NodeDynamics<T>& d,
+                        T* r) {
+    using std::sqrt;
+    const T& sl = d.state.sl;
+    if (!(ValueOf(sl) > 0.0)) return false;
+    const T factor = Scale(std::sqrt(2.0 * node.cost_weight),
+                           Constant<T>(1.0) / (sl * sqrt(sqrt(sl))));
+    for (int j = 0; j < kNumResiduals; ++j) {
+      r[j] =
+          j < node.num_links() ? d.tau[kRoot + j] * factor : Constant<T>(0.0);
+    }
+    return true;
+  }
 };
 
 // A node's constraint rows and its share of f0 in one functor (outputs: the
@@ -333,6 +349,24 @@ struct WithTorqueCost {
     const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, z);
     Constraints::Rows(node, d, out);
     return NodeTorqueCost::Cost(node, d, out + Constraints::kNumOutputs);
+  }
+};
+
+// WithTorqueCost with the cost as kNumResiduals torque residuals
+// (NodeTorqueCost::Residuals), the form in which every output of a node
+// functor is affine in qdd, lambda and the slack jointly: the blocks
+// declare only q, qd and sl curved (NodeCurvedStates), which makes their
+// Hessian cheaper.
+template <class Constraints, int kNumResiduals>
+struct WithTorqueResiduals {
+  static constexpr int kNumOutputs = Constraints::kNumOutputs + kNumResiduals;
+  NodeContext node;
+  template <typename T>
+  bool operator()(const T* z, T* out) const {
+    const NodeDynamics<T>& d = NodeDynamics<T>::Evaluate(node, z);
+    Constraints::Rows(node, d, out);
+    return NodeTorqueCost::Residuals<T, kNumResiduals>(
+        node, d, out + Constraints::kNumOutputs);
   }
 };
 

@@ -2,7 +2,9 @@
 // and mapped back, with an optional objective output. Its derivatives are
 // compared with central differences of its own values, and its values and
 // derivatives with the same problem written with plain blocks (the functor
-// computing A u itself, the objective a separate term).
+// computing A u itself, the objective a separate term). A block with curved
+// states and objective residuals is compared with the same functor
+// differentiated over all states, its objective the explicit 1/2 |r|^2.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -277,6 +279,147 @@ TEST(AutoDiffStateBlockTest, BadStateMapThrowsWithTheFamily) {
   block.lower = {0.0};  // the rows are 2: the third output is the objective
   EXPECT_THROW((nlp.AddStateBlock<kInputs, kState, 3>(block, StateFunctor())),
                std::invalid_argument);
+}
+
+// ---- Curved states and objective residuals --------------------------------
+
+// Over 4 states: every output is affine in z2, z3 jointly for fixed z0, z1.
+// Outputs: two rows, then two residuals.
+struct PartlyAffineFunctor {
+  template <class T>
+  bool operator()(const T* z, T* out) const {
+    using std::cos;
+    using std::exp;
+    using std::sin;
+    out[0] = sin(z[0]) * z[2] + z[1] * z[1] * z[3] + exp(z[1]);
+    out[1] = z[0] * z[1] + cos(z[0]) * (z[2] - Scale(2.0, z[3]));
+    out[2] = z[0] * z[2] + z[1];
+    out[3] = exp(z[0]) * z[3] - z[2] * z[1];
+    return true;
+  }
+};
+
+// The same rows and the objective 1/2 (r0^2 + r1^2) written out.
+struct ExplicitObjectiveFunctor {
+  template <class T>
+  bool operator()(const T* z, T* out) const {
+    T all[4];
+    PartlyAffineFunctor()(z, all);
+    out[0] = all[0];
+    out[1] = all[1];
+    out[2] = Scale(0.5, all[2] * all[2] + all[3] * all[3]);
+    return true;
+  }
+};
+
+// z0 = u0 + u1, z1 = u1, z2 = 2 u2 - u0, z3 = u3.
+StateBlockOptions PartlyAffineBlock() {
+  StateBlockOptions block;
+  block.family = "partly_affine";
+  block.inputs = {0, 1, 2, 3};
+  block.state_map = {1.0,  1.0, 0.0, 0.0,  //
+                     0.0,  1.0, 0.0, 0.0,  //
+                     -1.0, 0.0, 2.0, 0.0,  //
+                     0.0,  0.0, 0.0, 1.0};
+  block.lower = {-1.0, 0.0};
+  block.upper = {1.0, 0.0};
+  block.adds_objective = true;
+  return block;
+}
+
+// Curved states listed out of order, with one outer slot to spare.
+void BuildCurvedProblem(AutoDiffNlp* nlp) {
+  nlp->AddVariables(4, -kInf, kInf, 0.3, "x");
+  StateBlockOptions block = PartlyAffineBlock();
+  block.curved_states = {1, 0};
+  block.objective_residuals = 2;
+  nlp->AddStateBlock<4, 4, 4, 3>(block, PartlyAffineFunctor());
+}
+
+void BuildExplicitProblem(AutoDiffNlp* nlp) {
+  nlp->AddVariables(4, -kInf, kInf, 0.3, "x");
+  nlp->AddStateBlock<4, 4, 3>(PartlyAffineBlock(), ExplicitObjectiveFunctor());
+}
+
+TEST(AutoDiffStateBlockTest, CurvedStatesAndResidualsAgreeWithTheFullForm) {
+  AutoDiffNlp curved, full;
+  BuildCurvedProblem(&curved);
+  BuildExplicitProblem(&full);
+  ASSERT_EQ(curved.num_constraints(), 2);
+  ASSERT_EQ(curved.num_hessian_nonzeros(), full.num_hessian_nonzeros());
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 5; ++trial) {
+    const std::vector<double> x = RandomPoint(&rng, 4);
+    const std::vector<double> y = RandomPoint(&rng, 2);
+    double f_curved = 0.0, f_full = 0.0;
+    ASSERT_TRUE(curved.EvalObjective(x.data(), &f_curved));
+    ASSERT_TRUE(full.EvalObjective(x.data(), &f_full));
+    EXPECT_NEAR(f_curved, f_full, 1e-14 * std::max(1.0, std::abs(f_full)));
+    std::vector<double> g_curved(4), g_full(4);
+    ASSERT_TRUE(curved.EvalGradient(x.data(), g_curved.data()));
+    ASSERT_TRUE(full.EvalGradient(x.data(), g_full.data()));
+    for (int j = 0; j < 4; ++j) EXPECT_NEAR(g_curved[j], g_full[j], 1e-13);
+    EXPECT_LT((DenseJacobian(curved, x) - DenseJacobian(full, x))
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-13);
+    for (double sigma : {0.0, 0.8}) {
+      const Eigen::MatrixXd h = DenseHessian(curved, x, sigma, y);
+      EXPECT_LT((h - DenseHessian(full, x, sigma, y)).cwiseAbs().maxCoeff(),
+                1e-12)
+          << "sigma = " << sigma;
+      // And against differences of the exact gradient of the Lagrangian.
+      auto lagrangian_gradient = [&](const Eigen::VectorXd& p) {
+        std::vector<double> point(p.data(), p.data() + p.size()), g(4);
+        EXPECT_TRUE(full.EvalGradient(point.data(), g.data()));
+        const Eigen::MatrixXd jacobian = DenseJacobian(full, point);
+        return Eigen::VectorXd(sigma * ToEigen(g) +
+                               jacobian.transpose() * ToEigen(y));
+      };
+      EXPECT_LT(numdiff::RowRelativeError(h,
+                                          numdiff::RichardsonDifferenceJacobian(
+                                              lagrangian_gradient, ToEigen(x)),
+                                          1e-8),
+                1e-8);
+    }
+  }
+}
+
+TEST(AutoDiffStateBlockTest, BadCurvedStatesOrResidualsThrow) {
+  auto add = [](const StateBlockOptions& block) {
+    AutoDiffNlp nlp;
+    nlp.AddVariables(4, -kInf, kInf, 0.3, "x");
+    nlp.AddStateBlock<4, 4, 4, 2>(block, PartlyAffineFunctor());
+  };
+  auto message = [&](const StateBlockOptions& block) {
+    try {
+      add(block);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  StateBlockOptions block = PartlyAffineBlock();
+  block.objective_residuals = 2;
+  block.curved_states = {0, 1};
+  EXPECT_NO_THROW(add(block));
+  block.curved_states = {};
+  EXPECT_NE(message(block).find("kNumCurved = 2 < kNumState = 4"),
+            std::string::npos);
+  block.curved_states = {0, 1, 2};
+  EXPECT_NE(message(block).find("more than kNumCurved"), std::string::npos);
+  block.curved_states = {0, 4};
+  EXPECT_NE(message(block).find("curved state 4 is out of range [0, 4)"),
+            std::string::npos);
+  block.curved_states = {1, 1};
+  EXPECT_NE(message(block).find("curved state 1 is repeated"),
+            std::string::npos);
+  block.curved_states = {0, 1};
+  block.objective_residuals = 5;
+  EXPECT_NE(message(block).find("objective_residuals"), std::string::npos);
+  block.objective_residuals = 2;
+  block.adds_objective = false;
+  EXPECT_NE(message(block).find("partly_affine"), std::string::npos);
 }
 
 }  // namespace

@@ -9,7 +9,10 @@
 //    length scale);
 //  - the nested Jet<Jet<double, N>, N> value and gradient equal the
 //    first-order ones, and its Hessian matches central differences of the
-//    Jet gradient and is symmetric.
+//    Jet gradient and is symmetric;
+//  - where a case declares inputs in which the functor is affine (jointly,
+//    for fixed other inputs), every second derivative between two of them
+//    is exactly zero: what AddStateBlock's curved_states rely on.
 // The worst relative errors are printed and recorded as test properties.
 // Adding a functor is one line in AllCases(). The functors scale by model
 // constants with Scale (scalar.h); a test below holds it to the product
@@ -30,6 +33,7 @@
 #include <vector>
 
 #include "finite_difference.h"
+#include "walking_step_functors.h"
 #include "walkopt/contact_terms.h"
 #include "walkopt/cubic_bspline.h"
 #include "walkopt/inverse_dynamics.h"
@@ -265,6 +269,37 @@ struct BSplineFunctor {
   }
 };
 
+// A node functor of the walking step (walking_step_functors.h) over the node
+// state z, with the torque cost as residuals: the form the NLP's blocks
+// differentiate over their curved states only.
+template <class Constraints>
+struct NodeFunctor {
+  std::shared_ptr<const PlanarModel> model;
+  bool lambda_is_variable = true;
+  static constexpr int kMaxResiduals = PlanarModel::kMaxLinks;
+  using Functor = walking::WithTorqueResiduals<Constraints, kMaxResiduals>;
+  int num_inputs() const { return 3 * model->num_links() + 4; }
+  int num_outputs() const {
+    return Constraints::kNumOutputs + model->num_links();
+  }
+  template <typename T>
+  void operator()(const T* z, T* y) const {
+    walking::NodeContext node;
+    node.model = model.get();
+    node.lambda_is_variable = lambda_is_variable;
+    node.contact.contact_sharpness = 2.0;  // mild, as for the terms above
+    node.contact.sliding_sharpness = 3.0;
+    node.clearance = 0.02;
+    node.cost_weight = 1e-3;
+    node.weight = model->total_mass() * model->gravity();
+    node.length = 0.8;
+    node.period = 0.5;
+    T all[Functor::kNumOutputs];
+    Functor{node}(z, all);
+    std::copy(all, all + num_outputs(), y);
+  }
+};
+
 // -------------------------------------------------------------- samplers --
 
 using Sampler = std::function<Vector(std::mt19937*)>;
@@ -308,6 +343,18 @@ Sampler StateSampler(const PlanarModel& model, int extra_lambda, int extra_sl) {
   return Blocks(blocks);
 }
 
+// A node state z: q, qd, qdd of the joints, lambda (units of M g), sl, the
+// elastic slack.
+Sampler NodeStateSampler(const PlanarModel& model) {
+  const int n = model.num_links();
+  return Blocks({{n, -kPi, kPi},
+                 {n, -3.0, 3.0},
+                 {n, -10.0, 10.0},
+                 {2, -1.0, 1.0},
+                 {1, 0.1, 0.6},
+                 {1, 0.0, 0.1}});
+}
+
 // --------------------------------------------------------------- battery --
 
 struct BatteryCase {
@@ -322,7 +369,21 @@ struct BatteryCase {
   // Value, gradient (Jacobian) and per-output Hessians from nested Jets.
   std::function<void(const Vector&, Vector*, Matrix*, std::vector<Matrix>*)>
       evaluate_nested;
+  std::vector<int> affine_inputs;  // the functor is affine in these jointly
 };
+
+BatteryCase Affine(BatteryCase c, int first, int count) {
+  for (int k = first; k < first + count; ++k) c.affine_inputs.push_back(k);
+  return c;
+}
+
+// qdd, lambda and the slack of a node state (NodeStateSampler).
+BatteryCase NodeAffine(BatteryCase c, const PlanarModel& model) {
+  const int n = model.num_links();
+  c = Affine(std::move(c), 2 * n, n + 2);
+  c.affine_inputs.push_back(3 * n + 3);
+  return c;
+}
 
 template <int N, class Functor>
 BatteryCase MakeCase(std::string name, Functor functor, Sampler sample,
@@ -388,6 +449,13 @@ std::vector<BatteryCase> AllCases() {
   const ContactCoefficients sharp;
   constexpr int L = kLargeJet;
   constexpr int S = kSmallJet;
+  const auto seed_ptr = std::make_shared<const PlanarModel>(seed);
+  const auto five_ptr = std::make_shared<const PlanarModel>(five);
+  const int nc_seed = seed.num_coordinates();
+  const int nc_tree = tree.num_coordinates();
+  using walking::FirstNodeConstraints;
+  using walking::InteriorNodeConstraints;
+  using walking::LastNodeConstraints;
   auto gate_sampler = [](double a) {
     const double width = 3.0 / std::sqrt(a);
     return Blocks({{1, -width, width}});
@@ -411,18 +479,24 @@ std::vector<BatteryCase> AllCases() {
                   Blocks(Configuration(tree))),
       MakeCase<L>("inverse_dynamics_pendulum", InverseDynamicsFunctor{pendulum},
                   StateSampler(pendulum, 2, 0)),
-      MakeCase<L>("inverse_dynamics_seed", InverseDynamicsFunctor{seed},
-                  StateSampler(seed, 2, 0)),
+      Affine(MakeCase<L>("inverse_dynamics_seed", InverseDynamicsFunctor{seed},
+                         StateSampler(seed, 2, 0)),
+             2 * nc_seed, nc_seed + 2),
       MakeCase<L>("inverse_dynamics_five_link", InverseDynamicsFunctor{five},
                   StateSampler(five, 2, 0)),
-      MakeCase<L>("inverse_dynamics_tree", InverseDynamicsFunctor{tree},
-                  StateSampler(tree, 2, 0)),
-      MakeCase<L>("normal_force_residual_seed",
-                  NormalForceResidualFunctor{seed, mild.contact_sharpness},
-                  StateSampler(seed, 2, 0)),
-      MakeCase<L>("normal_force_residual_tree",
-                  NormalForceResidualFunctor{tree, mild.contact_sharpness},
-                  StateSampler(tree, 2, 0)),
+      Affine(MakeCase<L>("inverse_dynamics_tree", InverseDynamicsFunctor{tree},
+                         StateSampler(tree, 2, 0)),
+             2 * nc_tree, nc_tree + 2),
+      Affine(
+          MakeCase<L>("normal_force_residual_seed",
+                      NormalForceResidualFunctor{seed, mild.contact_sharpness},
+                      StateSampler(seed, 2, 0)),
+          2 * nc_seed, nc_seed + 2),
+      Affine(
+          MakeCase<L>("normal_force_residual_tree",
+                      NormalForceResidualFunctor{tree, mild.contact_sharpness},
+                      StateSampler(tree, 2, 0)),
+          2 * nc_tree, nc_tree + 2),
       MakeCase<L>("contact_terms_seed", ContactTermsFunctor{seed, mild},
                   StateSampler(seed, 2, 1)),
       MakeCase<L>("contact_terms_five_link", ContactTermsFunctor{five, mild},
@@ -451,6 +525,22 @@ std::vector<BatteryCase> AllCases() {
                   Blocks({{9, -2.0, 2.0}})),
       MakeCase<L>("bspline_end", BSplineFunctor{CubicBSpline(6, 0.4), 0.4},
                   Blocks({{6, -2.0, 2.0}})),
+      NodeAffine(MakeCase<L>("node_first_seed",
+                             NodeFunctor<FirstNodeConstraints>{seed_ptr, false},
+                             NodeStateSampler(seed)),
+                 seed),
+      NodeAffine(MakeCase<L>("node_interior_seed",
+                             NodeFunctor<InteriorNodeConstraints>{seed_ptr},
+                             NodeStateSampler(seed)),
+                 seed),
+      NodeAffine(MakeCase<L>("node_last_seed",
+                             NodeFunctor<LastNodeConstraints>{seed_ptr},
+                             NodeStateSampler(seed)),
+                 seed),
+      NodeAffine(MakeCase<L>("node_interior_five_link",
+                             NodeFunctor<InteriorNodeConstraints>{five_ptr},
+                             NodeStateSampler(five)),
+                 five),
   };
 }
 
@@ -532,6 +622,15 @@ TEST_P(GradientBattery, JetsMatchDoublesAndFiniteDifferences) {
         StackedFiniteDifferenceHessians(c, x, static_cast<int>(value.size()));
     const double hessian_error = MixedRelativeError(stacked, fd_hessian);
     EXPECT_LT(hessian_error, kTolerance) << c.name << " sample " << sample;
+    for (size_t r = 0; r < hessians.size(); ++r) {
+      for (int i : c.affine_inputs) {
+        for (int j : c.affine_inputs) {
+          EXPECT_EQ(hessians[r](i, j), 0.0)
+              << c.name << ": output " << r << " is not affine in inputs " << i
+              << " and " << j;
+        }
+      }
+    }
     worst_hessian = std::max(worst_hessian, hessian_error);
     const double hessian_scale = std::max(
         stacked.size() == 0 ? 0.0 : stacked.cwiseAbs().maxCoeff(), 1e-300);

@@ -91,7 +91,8 @@
 // and 7 outputs with ~300 operations takes ~0.2 us for values, ~10 us for
 // its Jacobian, ~560 us for its Hessian); a state block pays for kNumState
 // instead (the same functor over 15 states: ~7 us and ~200 us, its cost
-// term included; docs/performance.md). Evaluations do not allocate: scratch
+// term included), and with curved states (below) only for those, ~100 us
+// (docs/performance.md). Evaluations do not allocate: scratch
 // is sized at Finalize() (nested-Jet scratch once per thread and block size).
 // f, the gradient, c and the Jacobian are cached at the last point, so asking
 // for f after the gradient at the same x (or c after the Jacobian) is free;
@@ -119,6 +120,29 @@
 //   block.upper = {...};
 //   block.adds_objective = true;     // outputs: the rows, then the cost
 //   nlp.AddStateBlock<19, 15, 8>(block, NodeFunctor{...});
+//
+// Curved states. A functor is often affine in part of its state: inverse
+// dynamics in the accelerations and contact forces, jointly, for fixed
+// positions and velocities. Second derivatives between two such states
+// vanish, so the nested Jet needs outer derivatives over the others only:
+// list them in `curved_states` and give their number as the fourth template
+// argument (its inner Jet stays over every state). Every output must then
+// be affine in the remaining states, the objective included; a sum of
+// squares is not, but its residuals are: with `objective_residuals` = R the
+// functor's last R outputs are residuals r and the block's objective term
+// is 1/2 |r|^2, whose Hessian J_r' J_r + sum_k r_k H_rk needs second
+// derivatives of r only over the curved states. A walking node (16 states,
+// 9 curved, 4 torque residuals) costs ~100 us instead of ~200 us
+// (docs/performance.md). Nothing checks the list at run time: a wrong one
+// gives wrong second derivatives. Compare the Hessian with differences of
+// the gradient when declaring one, as the tests do for the node functors
+// (tests/walking_step_problem_test.cc; tests/gradient_battery_test.cc
+// checks that their second derivatives between affine states vanish).
+//
+//   block.adds_objective = true;
+//   block.objective_residuals = 4;            // the last 4 outputs
+//   block.curved_states = {0, ..., 7, 14};    // q, qd, sl
+//   nlp.AddStateBlock<20, 16, 16, 9>(block, NodeResidualsFunctor{...});
 //
 // Linear blocks. A block whose functor is affine in its inputs (a boundary
 // condition on spline control points, a joint angle at a node, a linear
@@ -214,10 +238,8 @@ class AutoDiffBlock {
 // Per-thread nested-Jet inputs and outputs, shared by every block of the
 // same size: they are large (kNumInputs^2 doubles each) and would otherwise
 // sit on the stack or be allocated per evaluation.
-template <int kNumInputs, int kNumOutputs>
+template <class Outer, int kNumInputs, int kNumOutputs>
 struct NestedJetScratch {
-  using Inner = ceres::Jet<double, kNumInputs>;
-  using Outer = ceres::Jet<Inner, kNumInputs>;
   std::vector<Outer> inputs = std::vector<Outer>(kNumInputs);
   std::vector<Outer> outputs = std::vector<Outer>(kNumOutputs);
 
@@ -236,31 +258,60 @@ inline bool AllFinite(const double* values, int count) {
 
 // A functor over the state z = A u of the block's inputs u (AddStateBlock);
 // derivatives are taken over z and mapped back to u with the fixed A.
-template <int kNumInputs, int kNumState, int kNumOutputs, class Functor>
+//
+// The nested Jet's outer derivatives run over the curved states only (all
+// states unless StateBlockOptions::curved_states says otherwise): every
+// output is affine in the other states jointly, so d2/dz_a dz_b = 0 for two
+// affine states and the rows of the curved states give the whole H_z.
+// When the objective is written as residuals (objective_residuals = R),
+// the functor's last R outputs are r and the block's last output is
+// 1/2 |r|^2, whose Hessian J_r' J_r + sum_k r_k H_rk needs second
+// derivatives of r only where r is curved.
+template <int kNumInputs, int kNumState, int kNumOutputs, int kNumCurved,
+          class Functor>
 class StateBlockImpl final : public AutoDiffBlock {
   static_assert(kNumState > 0, "a state block needs at least one state");
   static_assert(kNumOutputs > 0, "a block needs at least one output");
+  static_assert(kNumCurved > 0 && kNumCurved <= kNumState,
+                "need 0 < kNumCurved <= kNumState");
+  using Inner = ceres::Jet<double, kNumState>;
+  using Outer = ceres::Jet<Inner, kNumCurved>;  // over the curved states
 
  public:
   // `map` is kNumState x kNumInputs, row-major; its nonzeros are kept per
-  // row and per column, since a typical map is mostly zeros.
-  StateBlockImpl(Functor functor, const std::vector<double>& map)
-      : functor_(std::move(functor)) {
+  // row and per column, since a typical map is mostly zeros. `curved` lists
+  // at most kNumCurved distinct states (empty: all, if kNumCurved ==
+  // kNumState); `residuals` is R.
+  StateBlockImpl(Functor functor, const std::vector<double>& map,
+                 const std::vector<int>& curved, int residuals)
+      : functor_(std::move(functor)),
+        num_rows_(kNumOutputs - residuals),
+        num_residuals_(residuals) {
     for (int s = 0; s < kNumState; ++s) {
       for (int k = 0; k < kNumInputs; ++k) {
         const double a = map[s * kNumInputs + k];
         if (a != 0.0) entries_.push_back({s, k, a});
       }
     }
+    if (curved.empty()) {
+      for (int s = 0; s < kNumState; ++s) curved_.push_back(s);
+    } else {
+      curved_ = curved;
+    }
   }
 
   int num_inputs() const override { return kNumInputs; }
-  int num_outputs() const override { return kNumOutputs; }
+  int num_outputs() const override {
+    return num_rows_ + (num_residuals_ > 0 ? 1 : 0);
+  }
 
   bool Evaluate(const double* inputs, double* outputs) const override {
-    double z[kNumState];
+    double z[kNumState], y[kNumOutputs];
     MapInputs(inputs, z);
-    return functor_(z, outputs) && AllFinite(outputs, kNumOutputs);
+    if (!functor_(z, y) || !AllFinite(y, kNumOutputs)) return false;
+    std::copy(y, y + num_rows_, outputs);
+    if (num_residuals_ > 0) outputs[num_rows_] = HalfSquaredNorm(y);
+    return true;
   }
 
   bool EvaluateJacobian(const double* inputs, double* outputs,
@@ -272,47 +323,55 @@ class StateBlockImpl final : public AutoDiffBlock {
     std::array<Jet, kNumOutputs> y;
     for (int s = 0; s < kNumState; ++s) u[s] = Jet(z[s], s);
     if (!functor_(u.data(), y.data())) return false;
-    std::fill(jacobian, jacobian + kNumOutputs * kNumInputs, 0.0);
-    for (int r = 0; r < kNumOutputs; ++r) {
+    if (num_residuals_ > 0) {
+      // The objective's row: sum_k r_k dr_k/dz, as a Jet.
+      Jet objective(0.0);
+      for (int k = num_rows_; k < kNumOutputs; ++k) {
+        objective.a += 0.5 * y[k].a * y[k].a;
+        objective.v += y[k].a * y[k].v;
+      }
+      y[num_rows_] = objective;
+    }
+    const int outputs_here = num_outputs();
+    std::fill(jacobian, jacobian + outputs_here * kNumInputs, 0.0);
+    for (int r = 0; r < outputs_here; ++r) {
       outputs[r] = y[r].a;
       double* row = jacobian + r * kNumInputs;
       for (const Entry& e : entries_) row[e.input] += y[r].v[e.state] * e.a;
     }
-    return AllFinite(outputs, kNumOutputs) &&
-           AllFinite(jacobian, kNumOutputs * kNumInputs);
+    return AllFinite(outputs, outputs_here) &&
+           AllFinite(jacobian, outputs_here * kNumInputs);
   }
 
   bool EvaluateHessian(const double* inputs, const double* weights,
                        double* hessian) const override {
-    using Scratch = NestedJetScratch<kNumState, kNumOutputs>;
-    using Inner = typename Scratch::Inner;
-    using Outer = typename Scratch::Outer;
-    Scratch& scratch = Scratch::ForThisThread();
+    auto& scratch =
+        NestedJetScratch<Outer, kNumState, kNumOutputs>::ForThisThread();
     double z[kNumState];
     MapInputs(inputs, z);
-    for (int s = 0; s < kNumState; ++s) {
-      scratch.inputs[s] = Outer(Inner(z[s], s), s);
+    for (int s = 0; s < kNumState; ++s)
+      scratch.inputs[s] = Outer(Inner(z[s], s));
+    for (size_t p = 0; p < curved_.size(); ++p) {
+      scratch.inputs[curved_[p]].v[p] = Inner(1.0);
     }
     if (!functor_(scratch.inputs.data(), scratch.outputs.data())) {
       return false;
     }
+    // Per output, the weight of its second derivatives: y_r for a row,
+    // sigma r_k for a residual (whose J'J part follows below).
+    double w[kNumOutputs];
     for (int r = 0; r < kNumOutputs; ++r) {
-      if (weights[r] != 0.0 && !std::isfinite(scratch.outputs[r].a.a)) {
-        return false;
-      }
+      const double value = scratch.outputs[r].a.a;
+      const double weight = r < num_rows_ ? weights[r] : weights[num_rows_];
+      if (weight != 0.0 && !std::isfinite(value)) return false;
+      w[r] = r < num_rows_ ? weight : weight * value;
     }
-    // H_z (full, symmetric), then B = H_z A and H_u = A^T B over the
-    // nonzeros of A only.
-    double hz[kNumState][kNumState];
-    for (int i = 0; i < kNumState; ++i) {
-      for (int j = 0; j <= i; ++j) {
-        double h = 0.0;
-        for (int r = 0; r < kNumOutputs; ++r) {
-          if (weights[r] != 0.0) h += weights[r] * scratch.outputs[r].v[i].v[j];
-        }
-        hz[i][j] = hz[j][i] = h;
-      }
+    double hz[kNumState][kNumState] = {};
+    WeightedSecondDerivatives(scratch.outputs, w, hz);
+    if (num_residuals_ > 0 && weights[num_rows_] != 0.0) {
+      AddGaussNewton(scratch.outputs, weights[num_rows_], hz);
     }
+    // B = H_z A and H_u = A^T B over the nonzeros of A only.
     double b[kNumState][kNumInputs] = {};
     for (int i = 0; i < kNumState; ++i) {
       for (const Entry& e : entries_) b[i][e.input] += hz[i][e.state] * e.a;
@@ -338,8 +397,53 @@ class StateBlockImpl final : public AutoDiffBlock {
     for (const Entry& e : entries_) z[e.state] += e.a * inputs[e.input];
   }
 
+  double HalfSquaredNorm(const double* y) const {
+    double sum = 0.0;
+    for (int k = num_rows_; k < kNumOutputs; ++k) sum += 0.5 * y[k] * y[k];
+    return sum;
+  }
+
+  // hz = sum_r w_r d2 y_r / dz2 from the curved states' rows: the entries
+  // between two curved states from the lower triangle of theirs, those
+  // between a curved and an affine state mirrored, the rest zero.
+  void WeightedSecondDerivatives(const std::vector<Outer>& out, const double* w,
+                                 double (*hz)[kNumState]) const {
+    std::array<int, kNumState> position;
+    position.fill(-1);
+    for (size_t p = 0; p < curved_.size(); ++p) {
+      position[curved_[p]] = static_cast<int>(p);
+    }
+    for (size_t p = 0; p < curved_.size(); ++p) {
+      const int i = curved_[p];
+      for (int j = 0; j < kNumState; ++j) {
+        const int q = position[j];
+        if (q > static_cast<int>(p)) continue;  // its own row writes (j, i)
+        double h = 0.0;
+        for (int r = 0; r < kNumOutputs; ++r) {
+          if (w[r] != 0.0) h += w[r] * out[r].v[p].v[j];
+        }
+        hz[i][j] = hz[j][i] = h;
+      }
+    }
+  }
+
+  // sigma J_r' J_r over z, the first derivatives of the residuals.
+  void AddGaussNewton(const std::vector<Outer>& out, double sigma,
+                      double (*hz)[kNumState]) const {
+    for (int k = num_rows_; k < kNumOutputs; ++k) {
+      const auto& g = out[k].a.v;
+      for (int i = 0; i < kNumState; ++i) {
+        if (g[i] == 0.0) continue;
+        for (int j = 0; j < kNumState; ++j) hz[i][j] += sigma * g[i] * g[j];
+      }
+    }
+  }
+
   Functor functor_;
   std::vector<Entry> entries_;  // the nonzeros of A, row by row
+  std::vector<int> curved_;     // outer derivative p is state curved_[p]
+  int num_rows_;                // constraint rows, then num_residuals_
+  int num_residuals_;
 };
 
 // Values and the row-major Jacobian of `functor` at `inputs`, by Jets over
@@ -385,10 +489,9 @@ class AutoDiffBlockImpl final : public AutoDiffBlock {
 
   bool EvaluateHessian(const double* inputs, const double* weights,
                        double* hessian) const override {
-    using Scratch = NestedJetScratch<kNumInputs, kNumOutputs>;
-    using Inner = typename Scratch::Inner;
-    using Outer = typename Scratch::Outer;
-    Scratch& s = Scratch::ForThisThread();
+    using Inner = ceres::Jet<double, kNumInputs>;
+    using Outer = ceres::Jet<Inner, kNumInputs>;
+    auto& s = NestedJetScratch<Outer, kNumInputs, kNumOutputs>::ForThisThread();
     // Outer derivative k of the inner derivative k' is d2/du_k du_k'.
     for (int k = 0; k < kNumInputs; ++k) {
       s.inputs[k] = Outer(Inner(inputs[k], k), k);
@@ -523,10 +626,20 @@ struct StateBlockOptions {
   // A, kNumState x kNumInputs, row-major: the functor reads z = A u. Columns
   // of zeros are inputs the functor ignores (padding).
   std::vector<double> state_map;
-  // One bound per constraint row: kNumOutputs, or kNumOutputs - 1 when the
-  // last output is an objective term.
+  // One bound per constraint row: kNumOutputs, minus the outputs that make
+  // the objective term (1, or objective_residuals).
   std::vector<double> lower, upper;
   bool adds_objective = false;
+  // With adds_objective: the objective term is 1/2 sum_k r_k^2 of the
+  // functor's last `objective_residuals` outputs r (0: the last output
+  // itself). The block then has one objective output, that sum.
+  int objective_residuals = 0;
+  // The states in which the functor may be nonlinear, at most kNumCurved
+  // distinct ones (empty: all; kNumCurved is kNumState by default). Every
+  // output, rows and residuals, must be affine in the other states jointly
+  // for fixed curved states; the Hessian then differentiates twice over
+  // the curved states only. Not checked ("Curved states" above).
+  std::vector<int> curved_states;
 };
 
 class AutoDiffNlp : public Nlp {
@@ -621,16 +734,20 @@ class AutoDiffNlp : public Nlp {
   // Appends a block whose functor reads z = A u (see "Blocks over a reduced
   // state" above): `functor` has kNumState inputs and kNumOutputs outputs,
   // the last of which is added to the objective when
-  // options.adds_objective. Returns the index of the first constraint row
+  // options.adds_objective (the last objective_residuals, as 1/2 |r|^2);
+  // second derivatives run over kNumCurved curved states ("Curved
+  // states"). Returns the index of the first constraint row
   // (num_constraints() before the call when the block has no rows).
-  template <int kNumInputs, int kNumState, int kNumOutputs, class Functor>
+  template <int kNumInputs, int kNumState, int kNumOutputs,
+            int kNumCurved = kNumState, class Functor>
   int AddStateBlock(const StateBlockOptions& options, Functor functor) {
-    CheckStateMap(options, kNumInputs, kNumState);
+    CheckStateOptions(options, kNumInputs, kNumState, kNumOutputs, kNumCurved);
     return AddBlock(
         options.family,
-        std::make_unique<internal::StateBlockImpl<kNumInputs, kNumState,
-                                                  kNumOutputs, Functor>>(
-            std::move(functor), options.state_map),
+        std::make_unique<internal::StateBlockImpl<
+            kNumInputs, kNumState, kNumOutputs, kNumCurved, Functor>>(
+            std::move(functor), options.state_map, options.curved_states,
+            options.objective_residuals),
         options.inputs, options.lower, options.upper, options.adds_objective);
   }
 
@@ -725,8 +842,8 @@ class AutoDiffNlp : public Nlp {
                std::unique_ptr<internal::AutoDiffBlock> function,
                std::vector<int> inputs, std::vector<double> lower,
                std::vector<double> upper, bool has_objective = false);
-  void CheckStateMap(const StateBlockOptions& options, int num_inputs,
-                     int num_state) const;
+  void CheckStateOptions(const StateBlockOptions& options, int num_inputs,
+                         int num_state, int num_outputs, int num_curved) const;
   void AddTerm(std::unique_ptr<internal::AutoDiffBlock> function,
                std::vector<int> inputs);
   int AddResidual(std::unique_ptr<internal::AutoDiffBlock> function,

@@ -53,13 +53,17 @@ void GridArguments(benchmark::internal::Benchmark* b) {
 // its torque cost separately (as walkopt did before docs/performance.md's
 // change), "State" over the node's 15 state values z = A u and maps back
 // (AddStateBlock), "Merged" also carries the torque cost as one more
-// output of the constraint block, so the dynamics are differentiated once.
+// output of the constraint block, so the dynamics are differentiated once,
+// "Curved" (what the NLP runs) writes that cost as torque residuals and
+// differentiates twice over the 9 curved states q, qd, sl only.
 
 constexpr int kInputs = walking::kBipedNodeInputs;
 constexpr int kState = walking::NodeStateSize(kInputs);
 using Interior = walking::InteriorNodeConstraints;
 using Cost = walking::NodeTorqueCost;
 using Merged = walking::WithTorqueCost<Interior>;
+constexpr int kLinks = 4;
+using Residuals = walking::WithTorqueResiduals<Interior, kLinks>;
 
 struct NodeFixture {
   WalkingStepOptions options;
@@ -104,8 +108,15 @@ struct NodeFixture {
   template <class F>
   auto StateBlock(const F& f) const {
     constexpr int m = F::kNumOutputs;
-    return internal::StateBlockImpl<kInputs, kState, m, F>(
-        f, walking::NodeStateMap(node, kInputs, kState));
+    return internal::StateBlockImpl<kInputs, kState, m, kState, F>(
+        f, walking::NodeStateMap(node, kInputs, kState), {}, 0);
+  }
+  auto CurvedBlock() const {
+    constexpr int m = Residuals::kNumOutputs;
+    return internal::StateBlockImpl<kInputs, kState, m, 2 * kLinks + 1,
+                                    Residuals>(
+        Residuals{node}, walking::NodeStateMap(node, kInputs, kState),
+        walking::NodeCurvedStates(node), kLinks);
   }
 };
 
@@ -183,6 +194,16 @@ void BM_NodeHessian_Merged(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_NodeHessian_Merged)->Unit(benchmark::kMicrosecond);
+
+void BM_NodeHessian_Curved(benchmark::State& state) {
+  NodeFixture f;
+  const auto block = f.CurvedBlock();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        block.EvaluateHessian(f.inputs, f.weights, f.hessian.data()));
+  }
+}
+BENCHMARK(BM_NodeHessian_Curved)->Unit(benchmark::kMicrosecond);
 
 // ---- The assembled NLP -----------------------------------------------------
 
