@@ -339,7 +339,8 @@ struct NodeTorqueCost {
 
 // A node's constraint rows and its share of f0 in one functor (outputs: the
 // rows, then the cost), so that the node's dynamics are evaluated, and
-// differentiated, once for both.
+// differentiated, once for both. The blocks use WithTorqueResiduals below;
+// the micro-benchmarks keep this form as their reference.
 template <class Constraints>
 struct WithTorqueCost {
   static constexpr int kNumOutputs = Constraints::kNumOutputs + 1;
