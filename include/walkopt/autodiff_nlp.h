@@ -298,6 +298,10 @@ class StateBlockImpl final : public AutoDiffBlock {
     } else {
       curved_ = curved;
     }
+    position_.fill(-1);
+    for (size_t p = 0; p < curved_.size(); ++p) {
+      position_[curved_[p]] = static_cast<int>(p);
+    }
   }
 
   int num_inputs() const override { return kNumInputs; }
@@ -408,15 +412,10 @@ class StateBlockImpl final : public AutoDiffBlock {
   // between a curved and an affine state mirrored, the rest zero.
   void WeightedSecondDerivatives(const std::vector<Outer>& out, const double* w,
                                  double (*hz)[kNumState]) const {
-    std::array<int, kNumState> position;
-    position.fill(-1);
-    for (size_t p = 0; p < curved_.size(); ++p) {
-      position[curved_[p]] = static_cast<int>(p);
-    }
     for (size_t p = 0; p < curved_.size(); ++p) {
       const int i = curved_[p];
       for (int j = 0; j < kNumState; ++j) {
-        const int q = position[j];
+        const int q = position_[j];
         if (q > static_cast<int>(p)) continue;  // its own row writes (j, i)
         double h = 0.0;
         for (int r = 0; r < kNumOutputs; ++r) {
@@ -442,7 +441,8 @@ class StateBlockImpl final : public AutoDiffBlock {
   Functor functor_;
   std::vector<Entry> entries_;  // the nonzeros of A, row by row
   std::vector<int> curved_;     // outer derivative p is state curved_[p]
-  int num_rows_;                // constraint rows, then num_residuals_
+  std::array<int, kNumState> position_;  // p of each state, -1 if affine
+  int num_rows_;                         // constraint rows, then num_residuals_
   int num_residuals_;
 };
 
