@@ -174,30 +174,71 @@ void QpSolver::Finish(const QpProblem& qp, QpSolution* solution) {
 bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
   last_was_shortcut_ = false;
   last_was_interior_point_ = false;
-  // Without a previous QP, predict: equalities active, nothing else.
-  std::vector<char> fixed(n_, 0), dropped(m_, 0);
-  std::vector<double> d_fixed(n_, 0.0), y_base(m_, 0.0), target(m_, 0.0);
+  const std::vector<char> var_state = var_state_, row_state = row_state_;
+  const bool had_active_set = have_active_set_;
+  double delta_w = qp.proximal;
+  int last_changes = std::numeric_limits<int>::max();
+  for (int repair = 0;; ++repair) {
+    int changes = 0;
+    const EqpOutcome outcome = SolveEqualityQp(qp, delta_w, solution, &changes);
+    if (outcome == EqpOutcome::kOptimal) break;
+    if (outcome == EqpOutcome::kFailed ||
+        repair == options_.max_shortcut_repairs || changes > last_changes) {
+      var_state_ = var_state;
+      row_state_ = row_state;
+      have_active_set_ = had_active_set;
+      return false;
+    }
+    delta_w = delta_w_;
+    last_changes = changes;
+  }
+  std::vector<double>& d = solution->d;
   for (int j = 0; j < n_; ++j) {
-    const char state = have_active_set_ || var_state_[j] == kFixed
-                           ? var_state_[j]
-                           : char(kInactive);
-    if (state == kInactive) continue;
-    fixed[j] = 1;
-    d_fixed[j] = state == kUpper ? qp.d_upper[j] : qp.d_lower[j];
-    if (!std::isfinite(d_fixed[j])) return false;
+    d[j] = std::min(std::max(d[j], qp.d_lower[j]), qp.d_upper[j]);
+  }
+  solution->required_penalty = NormInf(solution->y);
+  solution->shortcut = true;
+  solution->converged = true;
+  last_was_shortcut_ = true;
+  return true;
+}
+
+// Without a previous QP the prediction is: equalities active, nothing else.
+void QpSolver::ShortcutActiveSet(std::vector<char>* fixed,
+                                 std::vector<char>* dropped) const {
+  for (int j = 0; j < n_; ++j) {
+    (*fixed)[j] = var_state_[j] == kFixed ||
+                  (have_active_set_ && var_state_[j] != kInactive);
   }
   for (int i = 0; i < m_; ++i) {
-    char state = kInactive;
-    if (row_type_[i] == kEquality) {
-      state = kLower;
-    } else if (row_type_[i] == kInequality && have_active_set_) {
-      state = row_state_[i];
-    }
-    if (state == kInactive) {
-      dropped[i] = 1;
-      continue;
-    }
-    target[i] = state == kUpper ? qp.c_upper[i] : qp.c_lower[i];
+    (*dropped)[i] = row_type_[i] == kFree ||
+                    (row_type_[i] == kInequality &&
+                     (!have_active_set_ || row_state_[i] == kInactive));
+  }
+}
+
+// One equality QP on the predicted active set. When its solution is not
+// optimal for the full QP, the prediction is repaired where it failed
+// (a primal-dual active-set step: violated bounds and rows join, held ones
+// whose multipliers have the wrong sign leave) and kRepaired returned;
+// kFailed when the solve broke down or a multiplier exceeds what the
+// penalty allows (an elastic QP, for the interior point).
+QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
+                                               double delta_w,
+                                               QpSolution* solution,
+                                               int* changes) {
+  std::vector<char> fixed(n_, 0), dropped(m_, 0);
+  ShortcutActiveSet(&fixed, &dropped);
+  std::vector<double> d_fixed(n_, 0.0), y_base(m_, 0.0), target(m_, 0.0);
+  for (int j = 0; j < n_; ++j) {
+    if (!fixed[j]) continue;
+    d_fixed[j] = var_state_[j] == kUpper ? qp.d_upper[j] : qp.d_lower[j];
+    if (!std::isfinite(d_fixed[j])) return EqpOutcome::kFailed;
+  }
+  for (int i = 0; i < m_; ++i) {
+    if (dropped[i]) continue;
+    const bool upper = row_type_[i] == kInequality && row_state_[i] == kUpper;
+    target[i] = upper ? qp.c_upper[i] : qp.c_lower[i];
     y_base[i] = qp.y[i];
   }
 
@@ -206,9 +247,9 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
   values.jacobian = qp.jacobian;
   values.fixed = fixed.data();
   values.dropped = dropped.data();
-  if (!kkt_->Factorize(values, qp.proximal)) {
+  if (!kkt_->Factorize(values, delta_w)) {
     error_ = kkt_->error();
-    return false;
+    return EqpOutcome::kFailed;
   }
   delta_w_ = kkt_->hessian_regularization();
 
@@ -222,7 +263,7 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
   for (int i = 0; i < m_; ++i) {
     rhs[n_ + i] = dropped[i] ? 0.0 : -(qp.c[i] + jd[i] - target[i]);
   }
-  if (!kkt_->Solve(rhs.data(), sol.data())) return false;
+  if (!kkt_->Solve(rhs.data(), sol.data())) return EqpOutcome::kFailed;
 
   std::vector<double>& d = solution->d;
   std::vector<double>& y = solution->y;
@@ -237,53 +278,71 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
   for (int j = 0; j < n_; ++j) {
     z[j] = fixed[j] ? qp.g[j] + hd[j] + jty[j] : 0.0;
   }
+  JacobianTimes(qp.jacobian, d.data(), jd.data());
+  for (int i = 0; i < m_; ++i) {
+    if (std::abs(y[i]) > std::max(qp.penalty, qp.max_shortcut_penalty)) {
+      return EqpOutcome::kFailed;
+    }
+  }
+  *changes = Repair(qp, fixed, dropped, jd, scale, *solution);
+  return *changes > 0 ? EqpOutcome::kRepaired : EqpOutcome::kOptimal;
+}
 
-  // Optimal for the full QP? Primal feasibility of what was dropped, signs
-  // of the multipliers of what was held, and |y| <= rho (no elastic
-  // variable would be active) or, up to max_shortcut_penalty, for the
-  // larger penalty max |y| that the caller then adopts (the multipliers of
-  // rows that were inconsistent in the previous, elastic QP start on the
-  // box |y| = rho and may move just beyond it).
+// Optimal for the full QP? Primal feasibility of what was dropped and
+// signs of the multipliers of what was held; |y| <= rho or, up to
+// max_shortcut_penalty, the larger penalty max |y| that the caller then
+// adopts (the multipliers of rows that were inconsistent in the previous,
+// elastic QP start on the box |y| = rho and may move just beyond it).
+// Where not, the prediction is changed there; true when it was.
+int QpSolver::Repair(const QpProblem& qp, const std::vector<char>& fixed,
+                     const std::vector<char>& dropped,
+                     const std::vector<double>& jd, double scale,
+                     const QpSolution& solution) {
+  const std::vector<double>& d = solution.d;
+  const std::vector<double>& y = solution.y;
+  const std::vector<double>& z = solution.z;
+  std::vector<char> var_state = var_state_, row_state = row_state_;
+  if (!have_active_set_) {
+    for (int j = 0; j < n_; ++j) {
+      if (var_state[j] != kFixed) var_state[j] = kInactive;
+    }
+    row_state.assign(m_, kInactive);
+  }
+  int changes = 0;
+  auto change = [&changes](char* state, char value) {
+    *state = value;
+    ++changes;
+  };
   const double dual_tol = 1e-9 * scale;
   for (int j = 0; j < n_; ++j) {
     const double tol = 1e-10 * (1.0 + std::abs(d[j]));
     if (!fixed[j]) {
-      if (d[j] < qp.d_lower[j] - tol || d[j] > qp.d_upper[j] + tol) {
-        return false;
-      }
-    } else if (var_state_[j] == kLower && z[j] < -dual_tol) {
-      return false;
-    } else if (var_state_[j] == kUpper && z[j] > dual_tol) {
-      return false;
+      if (d[j] < qp.d_lower[j] - tol) change(&var_state[j], kLower);
+      if (d[j] > qp.d_upper[j] + tol) change(&var_state[j], kUpper);
+    } else if ((var_state[j] == kLower && z[j] < -dual_tol) ||
+               (var_state[j] == kUpper && z[j] > dual_tol)) {
+      change(&var_state[j], kInactive);
     }
   }
-  JacobianTimes(qp.jacobian, d.data(), jd.data());
   for (int i = 0; i < m_; ++i) {
-    if (std::abs(y[i]) > std::max(qp.penalty, qp.max_shortcut_penalty)) {
-      return false;
-    }
     if (row_type_[i] != kInequality) continue;
     const double value = qp.c[i] + jd[i];
     if (dropped[i]) {
       const double tol_lo = 1e-9 * std::max(1.0, std::abs(qp.c_lower[i]));
       const double tol_up = 1e-9 * std::max(1.0, std::abs(qp.c_upper[i]));
-      if (value < qp.c_lower[i] - tol_lo || value > qp.c_upper[i] + tol_up) {
-        return false;
-      }
-    } else if (row_state_[i] == kLower && y[i] > dual_tol) {
-      return false;
-    } else if (row_state_[i] == kUpper && y[i] < -dual_tol) {
-      return false;
+      if (value < qp.c_lower[i] - tol_lo) change(&row_state[i], kLower);
+      if (value > qp.c_upper[i] + tol_up) change(&row_state[i], kUpper);
+    } else if ((row_state[i] == kLower && y[i] > dual_tol) ||
+               (row_state[i] == kUpper && y[i] < -dual_tol)) {
+      change(&row_state[i], kInactive);
     }
   }
-  for (int j = 0; j < n_; ++j) {
-    d[j] = std::min(std::max(d[j], qp.d_lower[j]), qp.d_upper[j]);
+  if (changes > 0) {
+    var_state_ = var_state;
+    row_state_ = row_state;
+    have_active_set_ = true;
   }
-  solution->required_penalty = NormInf(y);
-  solution->shortcut = true;
-  solution->converged = true;
-  last_was_shortcut_ = true;
-  return true;
+  return changes;
 }
 
 bool QpSolver::FactorizeOnPredictedActiveSet(const QpProblem& qp) {

@@ -13,7 +13,10 @@
 //   the previous QP) held as equalities, the others dropped, elastic
 //   variables at zero; one factorization. Kept only when the result is
 //   optimal for the full QP (primal feasible, multiplier signs right,
-//   |y| <= rho); otherwise
+//   |y| <= rho). Where it is not, the prediction is repaired there and the
+//   equality QP solved again (primal-dual active-set steps, up to
+//   max_shortcut_repairs, while the number of changes does not grow);
+//   otherwise
 // - a primal-dual interior-point method (Mehrotra predictor-corrector, one
 //   factorization and two solves per iteration, s, p, q and all bound
 //   multipliers eliminated into diagonals of the KKT matrix).
@@ -68,6 +71,7 @@ struct QpOptions {
   double tolerance = 1e-11;
   double primal_tolerance = 1e-10;  // linearized constraints
   bool active_set_shortcut = true;
+  int max_shortcut_repairs = 12;
 };
 
 class QpSolver {
@@ -123,7 +127,17 @@ class QpSolver {
   enum RowType : char { kFree, kEquality, kInequality };
 
   void Classify(const QpProblem& qp);
+  enum class EqpOutcome { kOptimal, kRepaired, kFailed };
   bool SolveShortcut(const QpProblem& qp, QpSolution* solution);
+  // The shortcut's fixed variables and dropped rows.
+  void ShortcutActiveSet(std::vector<char>* fixed,
+                         std::vector<char>* dropped) const;
+  EqpOutcome SolveEqualityQp(const QpProblem& qp, double delta_w,
+                             QpSolution* solution, int* changes);
+  // The number of changes to the predicted active set.
+  int Repair(const QpProblem& qp, const std::vector<char>& fixed,
+             const std::vector<char>& dropped, const std::vector<double>& jd,
+             double scale, const QpSolution& solution);
   bool SolveInteriorPoint(const QpProblem& qp, QpSolution* solution);
   void Finish(const QpProblem& qp, QpSolution* solution);
   bool FactorizeOnPredictedActiveSet(const QpProblem& qp);

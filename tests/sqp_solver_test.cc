@@ -268,6 +268,36 @@ TEST(SqpSolver, InvalidOptionsAreReported) {
   no_primal_tolerance.qp_primal_tolerance = 0.0;
   EXPECT_FALSE(no_primal_tolerance.IsValid(&error));
   EXPECT_NE(error.find("qp_primal_tolerance"), std::string::npos);
+  SqpSolver::Options negative_repairs;
+  negative_repairs.qp_shortcut_repairs = -1;
+  EXPECT_FALSE(negative_repairs.IsValid(&error));
+  EXPECT_NE(error.find("qp_shortcut_repairs"), std::string::npos);
+}
+
+// The first QP of a convex QP is the problem itself, and the shortcut's
+// first prediction (nothing active) is wrong at every one of these optima,
+// which hold bounds and rows active. Its repairs must find the active set:
+// the first QP is then solved as an equality QP, with fewer factorizations
+// than the interior point takes for it, and the known optimum is reached.
+TEST(SqpSolver, ShortcutRepairsFindTheActiveSetOfConvexQps) {
+  for (const std::string name : {"hs021", "hs035", "hs076"}) {
+    SCOPED_TRACE(name);
+    const hs::TestProblem& problem = hs::ProblemNamed(name);
+    SqpSolver::Options interior_point =
+        OptionsWith(HessianApproximation::kExact);
+    interior_point.qp_shortcut_repairs = 0;
+    const SolverSummary repaired =
+        SolveNamed(name, OptionsWith(HessianApproximation::kExact));
+    const SolverSummary unrepaired = SolveNamed(name, interior_point);
+    ExpectOptimum(problem, repaired);
+    ExpectOptimum(problem, unrepaired);
+    ASSERT_GE(repaired.iterations.size(), 2u);
+    ASSERT_GE(unrepaired.iterations.size(), 2u);
+    const IterationSummary& first = repaired.iterations[1];
+    EXPECT_NE(first.note.find("eqp"), std::string::npos) << first.note;
+    EXPECT_EQ(unrepaired.iterations[1].note.find("eqp"), std::string::npos);
+    EXPECT_LT(first.factorizations, unrepaired.iterations[1].factorizations);
+  }
 }
 
 TEST(SqpSolver, WrongWarmStartSizeIsInvalidInput) {

@@ -81,6 +81,10 @@ class SqpSolver {
     // Solve an equality-constrained QP on the previous active set first and
     // keep it when it is optimal for the full QP (one factorization).
     bool qp_active_set_shortcut = true;
+    // Where that solution is not optimal, change the active set there and
+    // solve again, up to this many times (one factorization each), while the
+    // number of changes does not grow; then the interior point takes over.
+    int qp_shortcut_repairs = 12;
 
     // --- Globalization -----------------------------------------------------
     // Accept steps by a filter (Waechter & Biegler 2006) rather than by the
