@@ -133,6 +133,7 @@ bool QpSolver::Solve(const QpProblem& qp, QpSolution* solution) {
   solution->y.assign(m_, 0.0);
   solution->z.assign(n_, 0.0);
   solution->iterations = 0;
+  solution->repairs = 0;
   solution->factorizations = 0;
   solution->shortcut = false;
   solution->converged = false;
@@ -178,7 +179,8 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
   const bool had_active_set = have_active_set_;
   double delta_w = qp.proximal;
   int last_changes = std::numeric_limits<int>::max();
-  for (int repair = 0;; ++repair) {
+  int repair = 0;
+  for (;; ++repair) {
     int changes = 0;
     const EqpOutcome outcome = SolveEqualityQp(qp, delta_w, solution, &changes);
     if (outcome == EqpOutcome::kOptimal) break;
@@ -197,6 +199,7 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
     d[j] = std::min(std::max(d[j], qp.d_lower[j]), qp.d_upper[j]);
   }
   solution->required_penalty = NormInf(solution->y);
+  solution->repairs = repair;
   solution->shortcut = true;
   solution->converged = true;
   last_was_shortcut_ = true;

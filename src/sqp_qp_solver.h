@@ -61,6 +61,7 @@ struct QpSolution {
   double regularization = 0.0;        // delta_w
   double required_penalty = 0.0;      // shortcut: max |y| (rho must exceed)
   int iterations = 0;                 // interior-point iterations
+  int repairs = 0;                    // of the shortcut's active set
   int factorizations = 0;
   bool shortcut = false;   // solved by the equality QP
   bool converged = false;  // to the tolerances (else the best iterate)

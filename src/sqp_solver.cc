@@ -673,6 +673,9 @@ void Minimizer::DescribeStep(const QpSolution& qp, double alpha, int trials,
   current_.line_search_trials = trials;
   current_.factorizations = qp.factorizations;
   current_.note = soc ? "soc" : (qp.shortcut ? "eqp" : "");
+  if (qp.shortcut && !soc && qp.repairs > 0) {
+    current_.note += "+" + std::to_string(qp.repairs);
+  }
   if (IsElastic(
           qp, L1Violation(point_.c, problem_.c_lower(), problem_.c_upper()))) {
     current_.note += " elastic";
