@@ -446,9 +446,18 @@ int ReadLinkReference(const Context& context, const Entry& entry,
 }
 
 const std::vector<std::string>& LinkKeys() {
-  static const std::vector<std::string>* keys = new std::vector<std::string>{
-      "name",    "parent",    "length",    "mass",   "mass_position",
-      "inertia", "joint_min", "joint_max", "mirror", "mirror_reversed"};
+  static const std::vector<std::string>* keys =
+      new std::vector<std::string>{"name",
+                                   "parent",
+                                   "length",
+                                   "mass",
+                                   "mass_position",
+                                   "inertia",
+                                   "joint_min",
+                                   "joint_max",
+                                   "mirror",
+                                   "mirror_reversed",
+                                   "attach_to_parent_proximal"};
   return *keys;
 }
 
@@ -558,6 +567,9 @@ void ReadLink(const Context& context, const YAML::Node& item,
       refs->push_back({index, entry});
     } else if (entry.key == "mirror_reversed") {
       link.mirror_reversed =
+          ReadBool(context, entry.value, WhereOf(entry), field_path);
+    } else if (entry.key == "attach_to_parent_proximal") {
+      link.attach_to_parent_proximal =
           ReadBool(context, entry.value, WhereOf(entry), field_path);
     } else {
       SetLinkNumber(context, entry.value, WhereOf(entry), field_path, entry.key,

@@ -136,6 +136,8 @@ void WriteModelYaml(const PlanarModel& model, std::ostringstream& out) {
     out << "      mirror: " << LinkName(model, link.mirror, "none") << "\n";
     out << "      mirror_reversed: "
         << (link.mirror_reversed ? "true" : "false") << "\n";
+    out << "      attach_to_parent_proximal: "
+        << (link.attach_to_parent_proximal ? "true" : "false") << "\n";
   }
 }
 
@@ -160,6 +162,7 @@ void WriteModelJson(const PlanarModel& model, JsonWriter* json) {
     json->Field("joint_max", link.joint_max);
     json->Field("mirror", LinkName(model, link.mirror, "none"));
     json->Field("mirror_reversed", link.mirror_reversed);
+    json->Field("attach_to_parent_proximal", link.attach_to_parent_proximal);
     json->EndObject();
   }
   json->EndArray();

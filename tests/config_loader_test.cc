@@ -479,6 +479,19 @@ TEST(ConfigLoaderTest, ResolvedCaseConfigReloadsToTheSameCase) {
     EXPECT_EQ(again.cases[0].id, c.id);
     EXPECT_EQ(again.name, study.name);
     EXPECT_EQ(CaseConfigJson(again.cases[0]), CaseConfigJson(c)) << yaml;
+    // The five-link biped's swing thigh hangs from the hip, the trunk's
+    // proximal joint: the reloaded model must say so too.
+    const std::vector<Link>& links = c.options.model.links();
+    const std::vector<Link>& reloaded = again.cases[0].options.model.links();
+    ASSERT_EQ(reloaded.size(), links.size());
+    int attached = 0;
+    for (size_t i = 0; i < links.size(); ++i) {
+      EXPECT_EQ(reloaded[i].attach_to_parent_proximal,
+                links[i].attach_to_parent_proximal)
+          << links[i].name;
+      attached += links[i].attach_to_parent_proximal ? 1 : 0;
+    }
+    EXPECT_EQ(attached, 1);
   }
 }
 
