@@ -296,7 +296,8 @@ QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
 // max_shortcut_penalty, the larger penalty max |y| that the caller then
 // adopts (the multipliers of rows that were inconsistent in the previous,
 // elastic QP start on the box |y| = rho and may move just beyond it).
-// Where not, the prediction is changed there; true when it was.
+// Where not, the prediction is changed there; returns the number of
+// changes (0: optimal).
 int QpSolver::Repair(const QpProblem& qp, const std::vector<char>& fixed,
                      const std::vector<char>& dropped,
                      const std::vector<double>& jd, double scale,

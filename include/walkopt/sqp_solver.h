@@ -82,8 +82,9 @@ class SqpSolver {
     // keep it when it is optimal for the full QP (one factorization).
     bool qp_active_set_shortcut = true;
     // Where that solution is not optimal, change the active set there and
-    // solve again, up to this many times (one factorization each), while the
-    // number of changes does not grow; then the interior point takes over.
+    // solve again, up to this many times (one factorization each, unless the
+    // inertia needs correcting), while the number of changes does not grow;
+    // then the interior point takes over. 0: no repairs.
     int qp_shortcut_repairs = 12;
 
     // --- Globalization -----------------------------------------------------
