@@ -282,6 +282,10 @@ QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
     z[j] = fixed[j] ? qp.g[j] + hd[j] + jty[j] : 0.0;
   }
   JacobianTimes(qp.jacobian, d.data(), jd.data());
+  // |y| <= rho or, up to max_shortcut_penalty, the larger penalty max |y|
+  // that the caller then adopts (the multipliers of rows that were
+  // inconsistent in the previous, elastic QP start on the box |y| = rho and
+  // may move just beyond it); no repair can fix a larger multiplier.
   for (int i = 0; i < m_; ++i) {
     if (std::abs(y[i]) > std::max(qp.penalty, qp.max_shortcut_penalty)) {
       return EqpOutcome::kFailed;
@@ -291,12 +295,9 @@ QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
   return *changes > 0 ? EqpOutcome::kRepaired : EqpOutcome::kOptimal;
 }
 
-// Optimal for the full QP? Primal feasibility of what was dropped and
-// signs of the multipliers of what was held; |y| <= rho or, up to
-// max_shortcut_penalty, the larger penalty max |y| that the caller then
-// adopts (the multipliers of rows that were inconsistent in the previous,
-// elastic QP start on the box |y| = rho and may move just beyond it).
-// Where not, the prediction is changed there; returns the number of
+// Optimal for the full QP, given |y| within the penalty? Primal
+// feasibility of what was dropped and signs of the multipliers of what was
+// held. Where not, the prediction is changed there; returns the number of
 // changes (0: optimal).
 int QpSolver::Repair(const QpProblem& qp, const std::vector<char>& fixed,
                      const std::vector<char>& dropped,
