@@ -97,22 +97,26 @@ class CholmodKktSolver : public KktSolver {
     std::fill_n(x, n, 0.0);
     std::copy_n(rhs, n, residual_.begin());
     double norm_b = 0.0;
-    for (int i = 0; i < n; ++i) norm_b = std::max(norm_b, std::abs(rhs[i]));
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(rhs[i])) return Fail("non-finite right-hand side");
+      norm_b = std::max(norm_b, std::abs(rhs[i]));
+    }
     double ratio = norm_b > 0.0 ? 1.0 : 0.0;
     for (int step = 0; step <= kMaxRefinementSteps && ratio > 0.0; ++step) {
       if (!SolveOnce(residual_.data(), correction_.data())) return false;
       for (int i = 0; i < n; ++i) x[i] += correction_[i];
       pattern_.Multiply(slots, x, product_.data());
       double norm_r = 0.0, norm_x = 0.0;
+      bool finite = true;  // std::max skips NaN: test every entry
       for (int i = 0; i < n; ++i) {
         residual_[i] = rhs[i] - product_[i];
+        finite = finite && std::isfinite(residual_[i]);
         norm_r = std::max(norm_r, std::abs(residual_[i]));
         norm_x = std::max(norm_x, std::abs(x[i]));
       }
       const double new_ratio = norm_r / (norm_a_ * norm_x + norm_b);
-      if (!std::isfinite(new_ratio)) {
-        error_ = "non-finite solution";
-        return false;
+      if (!finite || !std::isfinite(new_ratio)) {
+        return Fail("non-finite solution");
       }
       if (step > 0 && new_ratio > 0.5 * ratio) {
         // Refinement stagnates: undo the last correction if it hurt.

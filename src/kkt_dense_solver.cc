@@ -81,7 +81,11 @@ class DenseKktSolver : public KktSolver {
           denominator > 0 ? (b - ax).lpNorm<Eigen::Infinity>() / denominator
                           : 0.0;
     }
-    return sol.allFinite();
+    if (!sol.allFinite()) {
+      error_ = "non-finite solution";
+      return false;
+    }
+    return true;
   }
 
   int dimension() const override { return pattern_.dimension; }

@@ -55,7 +55,7 @@ class KktSolver {
   virtual Inertia inertia() const = 0;
   // Solves A x = rhs with the last factorization, refining iteratively until
   // the residual is small. Returns false when the system is singular or the
-  // solution is not finite. `relative_residual`, when given, receives
+  // right-hand side or the solution is not finite. `relative_residual`, when given, receives
   // ||rhs - A x||_inf / (||A||_inf ||x||_inf + ||rhs||_inf).
   virtual bool Solve(const double* rhs, double* x,
                      double* relative_residual = nullptr) = 0;

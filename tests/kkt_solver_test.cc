@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace walkopt {
@@ -188,6 +190,28 @@ TEST(KktSolver, SingularMatrixReportsZeroPivotAndRefusesToSolve) {
     const double rhs[2] = {1.0, 2.0};
     double x[2];
     EXPECT_FALSE(solver->Solve(rhs, x));
+  }
+}
+
+// A NaN must not pass the residual test: std::max skips it, so a refinement
+// that takes the largest residual entry would call a NaN solution exact.
+TEST(KktSolver, NonFiniteRightHandSideIsRefused) {
+  std::mt19937 rng(7);
+  const Triplets t = QuasiDefinite(5, 3, 1e-8, &rng);
+  for (KktBackend backend : {KktBackend::kCholmod, KktBackend::kDense}) {
+    auto solver = CreateKktSolver(backend);
+    ASSERT_TRUE(solver->Analyze(t.n, t.rows, t.cols));
+    ASSERT_TRUE(solver->Factorize(t.values.data()));
+    std::vector<double> x(t.n);
+    for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+      std::vector<double> rhs(t.n, 1.0);
+      rhs[2] = bad;
+      EXPECT_FALSE(solver->Solve(rhs.data(), x.data()));
+      EXPECT_NE(solver->error().find("non-finite"), std::string::npos)
+          << solver->error();
+    }
+    const std::vector<double> rhs(t.n, 1.0);
+    EXPECT_TRUE(solver->Solve(rhs.data(), x.data())) << solver->error();
   }
 }
 
