@@ -55,8 +55,8 @@ class KktSolver {
   virtual Inertia inertia() const = 0;
   // Solves A x = rhs with the last factorization, refining iteratively until
   // the residual is small. Returns false when the system is singular or the
-  // right-hand side or the solution is not finite. `relative_residual`, when given, receives
-  // ||rhs - A x||_inf / (||A||_inf ||x||_inf + ||rhs||_inf).
+  // right-hand side or the solution is not finite. `relative_residual`, when
+  // given, receives ||rhs - A x||_inf / (||A||_inf ||x||_inf + ||rhs||_inf).
   virtual bool Solve(const double* rhs, double* x,
                      double* relative_residual = nullptr) = 0;
 
