@@ -2,7 +2,8 @@
 # configs/table1.yaml) for N = 19 ... 45 nodes, uncapped (the default 3000
 # iterations per stage), the control points growing as max(9, N/2) as in
 # configs/bench_grid.yaml. It shows on which grids each backend converges
-# (docs/performance.md, "Open"). A few minutes per backend on two threads:
+# (docs/performance.md, "The grid and the five-link biped"). A few minutes
+# per backend on two threads:
 #
 #   walkopt run configs/node_sweep.yaml
 #   walkopt run configs/node_sweep.yaml --set solver.backend=ipopt
