@@ -71,6 +71,9 @@ class SqpKktSystem {
   const std::vector<int>& jacobian_cols() const { return jacobian_cols_; }
 
   double hessian_regularization() const { return delta_w_; }
+  double constraint_regularization() const {
+    return regularization_.constraint;
+  }
   int num_factorizations() const { return num_factorizations_; }
   double seconds() const { return seconds_; }
   const std::string& error() const { return error_; }

@@ -178,21 +178,18 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
   const std::vector<char> var_state = var_state_, row_state = row_state_;
   const bool had_active_set = have_active_set_;
   double delta_w = qp.proximal;
-  int last_changes = std::numeric_limits<int>::max();
   int repair = 0;
   for (;; ++repair) {
-    int changes = 0;
-    const EqpOutcome outcome = SolveEqualityQp(qp, delta_w, solution, &changes);
+    const EqpOutcome outcome = SolveEqualityQp(qp, delta_w, solution);
     if (outcome == EqpOutcome::kOptimal) break;
     if (outcome == EqpOutcome::kFailed ||
-        repair == options_.max_shortcut_repairs || changes > last_changes) {
+        repair == options_.max_shortcut_repairs) {
       var_state_ = var_state;
       row_state_ = row_state;
       have_active_set_ = had_active_set;
       return false;
     }
     delta_w = delta_w_;
-    last_changes = changes;
   }
   std::vector<double>& d = solution->d;
   for (int j = 0; j < n_; ++j) {
@@ -228,8 +225,7 @@ void QpSolver::ShortcutActiveSet(std::vector<char>* fixed,
 // penalty allows (an elastic QP, for the interior point).
 QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
                                                double delta_w,
-                                               QpSolution* solution,
-                                               int* changes) {
+                                               QpSolution* solution) {
   std::vector<char> fixed(n_, 0), dropped(m_, 0);
   ShortcutActiveSet(&fixed, &dropped);
   std::vector<double> d_fixed(n_, 0.0), y_base(m_, 0.0), target(m_, 0.0);
@@ -291,8 +287,8 @@ QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
       return EqpOutcome::kFailed;
     }
   }
-  *changes = Repair(qp, fixed, dropped, jd, scale, *solution);
-  return *changes > 0 ? EqpOutcome::kRepaired : EqpOutcome::kOptimal;
+  const int changes = Repair(qp, fixed, dropped, jd, scale, *solution);
+  return changes > 0 ? EqpOutcome::kRepaired : EqpOutcome::kOptimal;
 }
 
 // Optimal for the full QP, given |y| within the penalty? Primal
@@ -486,6 +482,11 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   std::vector<double> bp(m), bq(m), bs(m);
   std::vector<double> sig_p(m), sig_q(m), sig_s(m);
 
+  // On dependent active rows, whose diagonal D falls far below delta_c, a
+  // residual without the center's term would leave delta_c |dy| behind at
+  // every iteration, and the multipliers would drift instead of the
+  // residual vanishing.
+  const double delta_c = kkt_->constraint_regularization();
   auto residuals = [&](double* mu) {
     HessianTimes(qp.hessian, x.d.data(), hd.data());
     JacobianTransposeTimes(qp.jacobian, x.y.data(), jty.data());
@@ -506,7 +507,8 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
       if (!active_row(i)) continue;
       rp[i] = rho - x.y[i] - x.zp[i];
       rq[i] = rho + x.y[i] - x.zq[i];
-      rc[i] = qp.c[i] + jd[i] - x.p[i] + x.q[i] - x.s[i];
+      rc[i] = qp.c[i] + jd[i] - x.p[i] + x.q[i] - x.s[i] -
+              delta_c * (x.y[i] - qp.y[i]);
       sum += x.p[i] * x.zp[i] + x.q[i] * x.zq[i];
       pairs += 2;
       if (has_s(i)) {
@@ -721,11 +723,16 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   for (; iteration < options_.max_iterations; ++iteration) {
     double mu = 0.0;
     const int pairs = residuals(&mu);
-    const double err_dual =
-        std::max({NormInf(rd), NormInf(rs), NormInf(rp), NormInf(rq)});
     const double err_primal = NormInf(rc);
-    // Multipliers near rho (elastic rows) carry rho's rounding errors.
-    const double tol_dual = options_.tolerance * std::max(g_norm, NormInf(x.y));
+    const double y_norm = NormInf(x.y);
+    const double tol_dual = options_.tolerance * std::max(g_norm, y_norm);
+    // rho - y - z_p and rho + y - z_q carry rho's rounding errors: their
+    // test is relative to rho, which may be orders above |y| (up to 1e8).
+    const double elastic_scale =
+        std::max(g_norm, y_norm) / std::max({g_norm, y_norm, rho});
+    const double err_dual =
+        std::max({NormInf(rd), NormInf(rs), elastic_scale * NormInf(rp),
+                  elastic_scale * NormInf(rq)});
     const double tol_mu = tol_dual;
     if (err_dual <= tol_dual && err_primal <= tol_primal && mu <= tol_mu) {
       converged = true;

@@ -15,15 +15,18 @@
 //   optimal for the full QP (primal feasible, multiplier signs right,
 //   |y| <= rho). Where it is not, the prediction is repaired there and the
 //   equality QP solved again (primal-dual active-set steps, up to
-//   max_shortcut_repairs, while the number of changes does not grow);
-//   otherwise
+//   max_shortcut_repairs); otherwise
 // - a primal-dual interior-point method (Mehrotra predictor-corrector, one
 //   factorization and two solves per iteration, s, p, q and all bound
 //   multipliers eliminated into diagonals of the KKT matrix).
 //
 // delta_w is the inertia correction: the QP actually solved is convex.
 // The KKT systems are solved for the multiplier step, so the constraint
-// regularization delta_c never shifts the solution of the shortcut.
+// regularization delta_c never shifts the solution of the shortcut. In the
+// interior point delta_c regularizes about a fixed center, the SQP's
+// multipliers: its primal residual is c + J d - p + q - s - delta_c (y - y0),
+// so that the factorized matrix is the exact Newton matrix of the problem
+// the interior point solves (docs/solver.md, section 2).
 #ifndef WALKOPT_SQP_QP_SOLVER_H_
 #define WALKOPT_SQP_QP_SOLVER_H_
 
@@ -134,7 +137,7 @@ class QpSolver {
   void ShortcutActiveSet(std::vector<char>* fixed,
                          std::vector<char>* dropped) const;
   EqpOutcome SolveEqualityQp(const QpProblem& qp, double delta_w,
-                             QpSolution* solution, int* changes);
+                             QpSolution* solution);
   // The number of changes to the predicted active set.
   int Repair(const QpProblem& qp, const std::vector<char>& fixed,
              const std::vector<char>& dropped, const std::vector<double>& jd,
