@@ -73,18 +73,18 @@ class SqpSolver {
     // --- QP subproblem (primal-dual interior point, Mehrotra) -------------
     int qp_max_iterations = 200;
     double qp_tolerance = 1e-11;  // relative KKT residual of the QP
-    // ... except its linearized constraints, relative to max(1, |c|): the
-    // KKT solves regularize the constraint block by delta_c, which leaves a
-    // rounding floor of about delta_c |dy| on dependent rows; demanding
-    // more stalls the interior point there (docs/solver.md, section 2).
+    // ... except its linearized constraints, relative to max(1, |c|). The
+    // interior point regularizes the constraint block by delta_c about the
+    // SQP's multipliers y0, so they hold to this plus delta_c |y - y0|
+    // (docs/solver.md, section 2).
     double qp_primal_tolerance = 1e-10;
     // Solve an equality-constrained QP on the previous active set first and
     // keep it when it is optimal for the full QP (one factorization).
     bool qp_active_set_shortcut = true;
     // Where that solution is not optimal, change the active set there and
     // solve again, up to this many times (one factorization each, unless the
-    // inertia needs correcting), while the number of changes does not grow;
-    // then the interior point takes over. 0: no repairs.
+    // inertia needs correcting); then the interior point takes over.
+    // 0: no repairs.
     int qp_shortcut_repairs = 12;
 
     // --- Globalization -----------------------------------------------------
