@@ -40,9 +40,11 @@ void ReportInvalidInput(SolverBackend backend, const std::string& message,
 bool RunBackend(Nlp* nlp, const NlpSolverOptions& options,
                 const WarmStart& start, SolverSummary* summary) {
   switch (options.backend) {
-    case SolverBackend::kSqp:
-      return SqpSolver(MapCommonOptions<SqpSolver::Options>(options))
-          .Solve(nlp, start, summary);
+    case SolverBackend::kSqp: {
+      SqpSolver::Options sqp = MapCommonOptions<SqpSolver::Options>(options);
+      sqp.qp_tolerance_forcing = options.qp_tolerance_forcing;
+      return SqpSolver(sqp).Solve(nlp, start, summary);
+    }
     case SolverBackend::kIpopt:
 #ifdef WALKOPT_WITH_IPOPT
       return IpoptSolver(MapCommonOptions<IpoptSolver::Options>(options))
@@ -163,6 +165,11 @@ bool NlpSolverOptions::IsValid(std::string* error) const {
   if (!IsPositiveFinite(max_seconds)) {
     return Fail("solver.max_seconds must be finite and > 0, got " +
                     std::to_string(max_seconds),
+                error);
+  }
+  if (!std::isfinite(qp_tolerance_forcing) || qp_tolerance_forcing < 0.0) {
+    return Fail("solver.qp_tolerance_forcing must be finite and >= 0, got " +
+                    std::to_string(qp_tolerance_forcing),
                 error);
   }
   return true;

@@ -179,6 +179,11 @@ std::vector<OptionKey> MakeOptionKeys() {
   keys.push_back(Number("solver", "max_seconds", "s", Above(0),
                         "wall-time limit of each continuation stage",
                         [](O& o) -> double& { return o.solver.max_seconds; }));
+  keys.push_back(Number(
+      "solver", "qp_tolerance_forcing", "", AtLeast(0),
+      "SQP only: far from a solution, QPs to this times the KKT error (0: "
+      "exact)",
+      [](O& o) -> double& { return o.solver.qp_tolerance_forcing; }));
   keys.push_back(Boolean("solver", "verbose",
                          "also print the per-iteration log on stdout",
                          [](O& o) -> bool& { return o.solver.verbose; }));

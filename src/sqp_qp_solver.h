@@ -55,6 +55,10 @@ struct QpProblem {
   // A proximal term mu I added to H (the smallest delta_w of the QP): the
   // caller's trust-region control of the step length.
   double proximal = 0.0;
+  // This QP's relative tolerance of stationarity and complementarity when
+  // above QpOptions::tolerance: the caller's inexact QPs far from a
+  // solution.
+  double tolerance = 0.0;
 };
 
 struct QpSolution {

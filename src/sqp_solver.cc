@@ -128,6 +128,7 @@ class Minimizer {
   std::vector<double> d_lower_, d_upper_;
   double penalty_ = 1.0;
   double proximal_ = 0.0;  // mu
+  double qp_tolerance_ = 0.0;  // of this iteration's QPs (QpProblem)
   SqpFilter filter_;
   // Of the current line search: violation and g'd at point_, and whether
   // the last accepted trial passed the filter's f-type (Armijo) test.
@@ -397,6 +398,7 @@ QpProblem Minimizer::MakeQp() {
   qp.max_shortcut_penalty =
       std::min(kShortcutPenaltyGrowth * penalty_, options_.max_penalty);
   qp.proximal = proximal_;
+  qp.tolerance = qp_tolerance_;
   return qp;
 }
 
@@ -405,6 +407,10 @@ QpProblem Minimizer::MakeQp() {
 bool Minimizer::SolveQp(const KktErrors& errors, QpSolution* qp) {
   const double violation =
       L1Violation(point_.c, problem_.c_lower(), problem_.c_upper());
+  qp_tolerance_ =
+      std::min(options_.qp_max_tolerance,
+               options_.qp_tolerance_forcing *
+                   std::max(errors.stationarity, errors.complementarity));
   if (!qp_solver_.Solve(MakeQp(), qp)) {
     Finish(TerminationType::kNumericalFailure,
            "QP subproblem failed: " + qp_solver_.error());
@@ -828,6 +834,10 @@ bool SqpSolver::Options::IsValid(std::string* error) const {
   if (qp_shortcut_repairs < 0) return fail("qp_shortcut_repairs must be >= 0");
   if (!Positive(qp_tolerance) || !Positive(qp_primal_tolerance)) {
     return fail("qp_tolerance and qp_primal_tolerance must be positive");
+  }
+  if (!(qp_tolerance_forcing >= 0.0) || !Positive(qp_max_tolerance)) {
+    return fail(
+        "qp_tolerance_forcing must be >= 0 and qp_max_tolerance positive");
   }
   if (!Positive(initial_penalty) || !Positive(max_penalty) ||
       initial_penalty > max_penalty) {

@@ -121,6 +121,10 @@ TEST(NlpSolverOptionsTest, EachBadFieldIsNamed) {
        [](NlpSolverOptions* o, double, double i) { o->max_seconds = i; }},
       {"max_seconds",
        [](NlpSolverOptions* o, double, double) { o->max_seconds = 0; }},
+      {"qp_tolerance_forcing", [](NlpSolverOptions* o, double,
+                                  double) { o->qp_tolerance_forcing = -1; }},
+      {"qp_tolerance_forcing", [](NlpSolverOptions* o, double n,
+                                  double) { o->qp_tolerance_forcing = n; }},
   };
   for (const Case& c : cases) {
     NlpSolverOptions options;

@@ -1,6 +1,6 @@
 // The SQP's QP subproblem solver on small QPs whose solutions are known in
 // closed form: its interior point (the shortcut switched off) on dependent
-// active rows, where the multipliers are not unique.
+// active rows, where the multipliers are not unique, and its inexact solves.
 #include "sqp_qp_solver.h"
 
 #include <gtest/gtest.h>
@@ -105,6 +105,31 @@ TEST_F(DependentRowsQp, InteriorPointTakesTheMultipliersNearestTheCenter) {
   for (int k = 0; k < kRows; ++k) {
     EXPECT_NEAR(solution.y[k], y0[k] + t * (k + 1.0), 2e-2) << "row " << k;
   }
+}
+
+// A looser tolerance for one QP (the SQP's inexact QPs far from a
+// solution) stops the interior point earlier, at a solution accurate to
+// about that tolerance.
+TEST_F(DependentRowsQp, LooserToleranceStopsTheInteriorPointEarlier) {
+  const std::vector<double> y0(kRows, 0.0);
+  QpSolution exact, inexact;
+  ASSERT_TRUE(solver_.Solve(Problem(y0), &exact)) << solver_.error();
+  QpProblem loose = Problem(y0);
+  loose.tolerance = 1e-4;
+  ASSERT_TRUE(solver_.Solve(loose, &inexact)) << solver_.error();
+  ASSERT_TRUE(exact.converged);
+  ASSERT_TRUE(inexact.converged);
+  EXPECT_LT(inexact.iterations, exact.iterations);
+  EXPECT_LT(inexact.factorizations, exact.factorizations);
+  EXPECT_NEAR(inexact.d[0], 0.5, 1e-3);
+  EXPECT_NEAR(inexact.d[1], 0.5, 1e-3);
+  // A tolerance below the solver's own changes nothing.
+  QpProblem tight = Problem(y0);
+  tight.tolerance = 1e-20;
+  QpSolution same;
+  ASSERT_TRUE(solver_.Solve(tight, &same)) << solver_.error();
+  EXPECT_EQ(same.iterations, exact.iterations);
+  EXPECT_EQ(same.d, exact.d);
 }
 
 }  // namespace

@@ -58,6 +58,20 @@ TEST_P(SqpOnTable, ExactHessianReachesTheKnownOptimum) {
   ExpectOptimum(problem, summary);
 }
 
+// Inexact QPs far from the solution: the same optimum.
+TEST_P(SqpOnTable, InexactQpsReachTheKnownOptimum) {
+  const hs::TestProblem& problem = GetParam();
+  auto nlp = problem.make();
+  std::ostringstream log;
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  options.qp_tolerance_forcing = 1e-6;
+  options.log = &log;
+  SolverSummary summary;
+  SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
+  SCOPED_TRACE(log.str());
+  ExpectOptimum(problem, summary);
+}
+
 TEST_P(SqpOnTable, QuasiNewtonReachesTheKnownOptimum) {
   const hs::TestProblem& problem = GetParam();
   if (!problem.quasi_newton) return;
@@ -268,6 +282,14 @@ TEST(SqpSolver, InvalidOptionsAreReported) {
   no_primal_tolerance.qp_primal_tolerance = 0.0;
   EXPECT_FALSE(no_primal_tolerance.IsValid(&error));
   EXPECT_NE(error.find("qp_primal_tolerance"), std::string::npos);
+  SqpSolver::Options negative_forcing;
+  negative_forcing.qp_tolerance_forcing = -1e-6;
+  EXPECT_FALSE(negative_forcing.IsValid(&error));
+  EXPECT_NE(error.find("qp_tolerance_forcing"), std::string::npos);
+  SqpSolver::Options no_max_tolerance;
+  no_max_tolerance.qp_max_tolerance = 0.0;
+  EXPECT_FALSE(no_max_tolerance.IsValid(&error));
+  EXPECT_NE(error.find("qp_max_tolerance"), std::string::npos);
   SqpSolver::Options negative_repairs;
   negative_repairs.qp_shortcut_repairs = -1;
   EXPECT_FALSE(negative_repairs.IsValid(&error));

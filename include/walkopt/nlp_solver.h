@@ -64,6 +64,9 @@ struct CommonSolverOptions {
 
 struct NlpSolverOptions : CommonSolverOptions {
   SolverBackend backend = SolverBackend::kSqp;
+  // SQP backend only (IPOPT ignores it): its inexact QPs far from a
+  // solution, SqpSolver::Options::qp_tolerance_forcing. 0: off.
+  double qp_tolerance_forcing = 0.0;
 
   bool IsValid(std::string* error) const;
 };

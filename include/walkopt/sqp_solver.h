@@ -78,6 +78,17 @@ class SqpSolver {
     // SQP's multipliers y0, so they hold to this plus delta_c |y - y0|
     // (docs/solver.md, section 2).
     double qp_primal_tolerance = 1e-10;
+    // Far from a solution the QPs are solved inexactly, as in an inexact
+    // Newton method: their stationarity and complementarity to
+    // min(qp_max_tolerance, qp_tolerance_forcing E), where E is the scaled
+    // KKT error (stationarity, complementarity) of the current iterate, and
+    // never tighter than qp_tolerance. The interior point's last iterations,
+    // which only sharpen a step that the next iteration replaces, are
+    // saved (docs/solver.md, section 2). Off (0) by default: 1e-6 halves
+    // the factorizations on one NLP, but not with the continuation
+    // (docs/performance.md, "The QP: inexact far from a solution").
+    double qp_tolerance_forcing = 0.0;
+    double qp_max_tolerance = 1e-7;
     // Solve an equality-constrained QP on the previous active set first and
     // keep it when it is optimal for the full QP (one factorization).
     bool qp_active_set_shortcut = true;
