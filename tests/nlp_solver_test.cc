@@ -135,6 +135,22 @@ TEST(NlpSolverOptionsTest, EachBadFieldIsNamed) {
   }
 }
 
+// qp_tolerance_forcing reaches the SQP backend: on hs071 its inexact QPs
+// save interior-point factorizations, and the known optimum is reached.
+TEST(SolveNlpTest, QpToleranceForcingReachesTheSqpBackend) {
+  const hs::TestProblem& problem = hs::ProblemNamed("hs071");
+  SolverSummary exact, inexact;
+  for (SolverSummary* summary : {&exact, &inexact}) {
+    std::unique_ptr<AutoDiffNlp> nlp = problem.make();
+    NlpSolverOptions options;
+    options.qp_tolerance_forcing = summary == &inexact ? 1e-6 : 0.0;
+    ASSERT_TRUE(SolveNlp(nlp.get(), options, WarmStart(), summary))
+        << summary->message;
+    EXPECT_NEAR(summary->objective, problem.f_star, 1e-6 * problem.f_star);
+  }
+  EXPECT_LT(inexact.num_factorizations, exact.num_factorizations);
+}
+
 TEST(SolveNlpTest, InvalidInputIsReported) {
   std::unique_ptr<AutoDiffNlp> nlp = hs::ProblemNamed("hs071").make();
   NlpSolverOptions options;
