@@ -835,9 +835,11 @@ bool SqpSolver::Options::IsValid(std::string* error) const {
   if (!Positive(qp_tolerance) || !Positive(qp_primal_tolerance)) {
     return fail("qp_tolerance and qp_primal_tolerance must be positive");
   }
-  if (!(qp_tolerance_forcing >= 0.0) || !Positive(qp_max_tolerance)) {
+  if (!(std::isfinite(qp_tolerance_forcing) && qp_tolerance_forcing >= 0.0) ||
+      !Positive(qp_max_tolerance)) {
     return fail(
-        "qp_tolerance_forcing must be >= 0 and qp_max_tolerance positive");
+        "qp_tolerance_forcing must be finite and >= 0, qp_max_tolerance "
+        "positive");
   }
   if (!Positive(initial_penalty) || !Positive(max_penalty) ||
       initial_penalty > max_penalty) {
