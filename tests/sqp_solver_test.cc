@@ -44,45 +44,35 @@ void ExpectOptimum(const hs::TestProblem& problem,
   EXPECT_LE(summary.max_constraint_violation, 1e-6);
 }
 
-class SqpOnTable : public ::testing::TestWithParam<hs::TestProblem> {};
+class SqpOnTable : public ::testing::TestWithParam<hs::TestProblem> {
+ protected:
+  // Solves the parameter problem with `options`, its log kept for a failure.
+  void ExpectKnownOptimum(SqpSolver::Options options) {
+    const hs::TestProblem& problem = GetParam();
+    auto nlp = problem.make();
+    std::ostringstream log;
+    options.log = &log;
+    SolverSummary summary;
+    SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
+    SCOPED_TRACE(log.str());
+    ExpectOptimum(problem, summary);
+  }
+};
 
 TEST_P(SqpOnTable, ExactHessianReachesTheKnownOptimum) {
-  const hs::TestProblem& problem = GetParam();
-  auto nlp = problem.make();
-  std::ostringstream log;
-  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
-  options.log = &log;
-  SolverSummary summary;
-  SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
-  SCOPED_TRACE(log.str());
-  ExpectOptimum(problem, summary);
+  ExpectKnownOptimum(OptionsWith(HessianApproximation::kExact));
 }
 
 // Inexact QPs far from the solution: the same optimum.
 TEST_P(SqpOnTable, InexactQpsReachTheKnownOptimum) {
-  const hs::TestProblem& problem = GetParam();
-  auto nlp = problem.make();
-  std::ostringstream log;
   SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
   options.qp_tolerance_forcing = 1e-6;
-  options.log = &log;
-  SolverSummary summary;
-  SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
-  SCOPED_TRACE(log.str());
-  ExpectOptimum(problem, summary);
+  ExpectKnownOptimum(options);
 }
 
 TEST_P(SqpOnTable, QuasiNewtonReachesTheKnownOptimum) {
-  const hs::TestProblem& problem = GetParam();
-  if (!problem.quasi_newton) return;
-  auto nlp = problem.make();
-  std::ostringstream log;
-  SqpSolver::Options options = OptionsWith(HessianApproximation::kQuasiNewton);
-  options.log = &log;
-  SolverSummary summary;
-  SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
-  SCOPED_TRACE(log.str());
-  ExpectOptimum(problem, summary);
+  if (!GetParam().quasi_newton) return;
+  ExpectKnownOptimum(OptionsWith(HessianApproximation::kQuasiNewton));
 }
 
 SolverSummary SolveNamed(const std::string& name, SqpSolver::Options options,
