@@ -887,6 +887,19 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
             " > contact.mu_static = " + FormatDouble(o.contact.mu_static),
         "0 <= mu_dynamic <= mu_static");
   }
+  if (o.contact.max_complementarity_penalty <
+      o.contact.complementarity_penalty) {
+    throw ConfigError(
+        OriginOf(build,
+                 {"contact.max_complementarity_penalty",
+                  "contact.complementarity_penalty"},
+                 file),
+        "contact.max_complementarity_penalty", "value out of range" + in_case,
+        FormatDouble(o.contact.max_complementarity_penalty) +
+            " < contact.complementarity_penalty = " +
+            FormatDouble(o.contact.complementarity_penalty),
+        "a number >= contact.complementarity_penalty");
+  }
   if (o.solver.acceptable_tolerance < o.solver.tolerance) {
     throw ConfigError(
         OriginOf(build, {"solver.acceptable_tolerance", "solver.tolerance"},

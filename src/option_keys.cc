@@ -130,6 +130,11 @@ std::vector<OptionKey> MakeOptionKeys() {
       "contact", "complementarity_penalty", "", Above(0),
       "pi: cost of the elastic slack of the complementarity rows (6)-(8)",
       [](O& o) -> double& { return o.contact.complementarity_penalty; }));
+  keys.push_back(Number(
+      "contact", "max_complementarity_penalty", "", Above(0),
+      "largest pi: a solve whose slack does not vanish is repeated with pi "
+      "raised tenfold up to this value",
+      [](O& o) -> double& { return o.contact.max_complementarity_penalty; }));
   // continuation
   keys.push_back(Integer("continuation", "stages", Between(1, 100),
                          "solves from the start (a, b) to the final (a, b)",

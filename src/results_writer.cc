@@ -473,6 +473,8 @@ std::string SolutionJson(const Study& study, int case_index,
     json.BeginObject();
     json.Field("contact_sharpness", stage.contact_sharpness);
     json.Field("sliding_sharpness", stage.sliding_sharpness);
+    json.Field("complementarity_penalty", stage.complementarity_penalty);
+    json.Field("restart", stage.restart);
     json.Key("summary");
     WriteSolverSummaryJson(stage.summary, &json);
     json.EndObject();

@@ -3,9 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <memory>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "number_format.h"
 #include "walkopt/walking_step_problem.h"
 
 namespace walkopt {
@@ -15,6 +20,12 @@ namespace {
 double Geometric(double start, double end, int k, int stages) {
   if (stages == 1) return end;
   return start * std::pow(end / start, static_cast<double>(k) / (stages - 1));
+}
+
+std::string Scientific(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.2e", value);
+  return text;
 }
 
 void Fail(TerminationType type, const std::string& message,
@@ -71,6 +82,7 @@ void SolveStage(WalkingStepProblem* problem, const WalkingStepOptions& options,
     solver.max_iterations = std::min(solver.max_iterations,
                                      options.continuation.stage_max_iterations);
   }
+  stage.complementarity_penalty = options.contact.complementarity_penalty;
   SolveNlp(&problem->nlp(), solver, start, &stage.summary);
   for (int r = 0;
        last && r < options.continuation.restarts &&
@@ -78,11 +90,76 @@ void SolveStage(WalkingStepProblem* problem, const WalkingStepOptions& options,
        ++r) {
     result->stages.push_back(stage);
     stage.summary = SolverSummary();
+    stage.restart = r + 1;
     SolveNlp(&problem->nlp(), solver,
              WarmStart{result->stages.back().summary.x, {}, {}},
              &stage.summary);
   }
   result->stages.push_back(stage);
+}
+
+// The last solve's outcome, and every result figure of its point.
+void Conclude(WalkingStepProblem* problem, double initial_penalty, int stage,
+              int stages, WalkingStepResult* result) {
+  const ContinuationStage& solve = result->stages.back();
+  result->termination_type = solve.summary.termination_type;
+  std::string detail =
+      solve.restart > 0 ? "restart " + std::to_string(solve.restart) : "";
+  if (solve.complementarity_penalty != initial_penalty) {
+    detail += std::string(detail.empty() ? "" : ", ") +
+              "complementarity penalty " +
+              FormatDouble(solve.complementarity_penalty);
+  }
+  result->message = "stage " + std::to_string(stage) + "/" +
+                    std::to_string(stages) +
+                    (detail.empty() ? "" : " (" + detail + ")") + ": " +
+                    solve.summary.message;
+  if (!solve.summary.x.empty()) {
+    EvaluateResult(problem, solve.summary.x, result);
+  }
+}
+
+// A KKT point of the elastic problem whose slack did not vanish: a
+// stationary point of the penalty pi s, not a solution of the step.
+bool SlackRemains(const WalkingStepOptions& options,
+                  const WalkingStepResult& result) {
+  return result.converged() &&
+         result.max_violation > options.solver.constraint_tolerance;
+}
+
+WarmStart StartFrom(const SolverSummary& summary) {
+  return WarmStart{summary.x, summary.constraint_multipliers,
+                   summary.bound_multipliers};
+}
+
+// Anitescu's elastic mode: while the last stage ends at a KKT point of the
+// relaxed problem whose slack did not vanish, that point is solved again with
+// pi raised tenfold, up to contact.max_complementarity_penalty. Each raise's
+// solves are appended to result->stages; the last one is the answer.
+void RaisePenalty(const WalkingStepOptions& options, double a, double b,
+                  int stages, WalkingStepResult* result) {
+  WalkingStepOptions raised = options;
+  while (SlackRemains(options, *result)) {
+    const double penalty = 10.0 * raised.contact.complementarity_penalty;
+    if (penalty > options.contact.max_complementarity_penalty) break;
+    raised.contact.complementarity_penalty = penalty;
+    WalkingStepProblem problem(raised, a, b);
+    ContinuationStage stage;
+    stage.contact_sharpness = a;
+    stage.sliding_sharpness = b;
+    SolveStage(&problem, raised, true, StartFrom(result->stages.back().summary),
+               stage, result);
+    Conclude(&problem, options.contact.complementarity_penalty, stages, stages,
+             result);
+  }
+  if (SlackRemains(options, *result)) {
+    Fail(TerminationType::kLocallyInfeasible,
+         "the elastic complementarity slack did not vanish (max violation " +
+             Scientific(result->max_violation) + " at complementarity "
+             "penalty " + FormatDouble(raised.contact.complementarity_penalty) +
+             "); raise contact.max_complementarity_penalty",
+         result);
+  }
 }
 
 }  // namespace
@@ -101,49 +178,33 @@ bool SolveWalkingStep(const WalkingStepOptions& options,
   try {
     WarmStart start;
     std::unique_ptr<WalkingStepProblem> problem;
-    for (int k = 0; k < stages; ++k) {
-      const double a = Geometric(options.continuation.contact_sharpness_start,
-                                 options.contact.contact_sharpness, k, stages);
-      const double b = Geometric(options.continuation.sliding_sharpness_start,
-                                 options.contact.sliding_sharpness, k, stages);
+    double a = 0.0, b = 0.0;
+    int stage = 0;
+    while (stage < stages) {
+      a = Geometric(options.continuation.contact_sharpness_start,
+                    options.contact.contact_sharpness, stage, stages);
+      b = Geometric(options.continuation.sliding_sharpness_start,
+                    options.contact.sliding_sharpness, stage, stages);
       problem = std::make_unique<WalkingStepProblem>(options, a, b);
-      if (k == 0) {
+      if (stage == 0) {
         result->sl_lower = problem->sl_lower();
         if (warm_start != nullptr && static_cast<int>(warm_start->x.size()) ==
                                          problem->nlp().num_variables()) {
           start = *warm_start;
         }
       }
-      ContinuationStage stage;
-      stage.contact_sharpness = a;
-      stage.sliding_sharpness = b;
-      SolveStage(problem.get(), options, k + 1 == stages, start, stage, result);
+      ContinuationStage solve;
+      solve.contact_sharpness = a;
+      solve.sliding_sharpness = b;
+      ++stage;
+      SolveStage(problem.get(), options, stage == stages, start, solve, result);
       const SolverSummary& summary = result->stages.back().summary;
       if (summary.x.empty()) break;  // nothing to continue from
-      start.x = summary.x;
-      start.constraint_multipliers = summary.constraint_multipliers;
-      start.bound_multipliers = summary.bound_multipliers;
+      start = StartFrom(summary);
     }
-    const SolverSummary& last = result->stages.back().summary;
-    result->termination_type = last.termination_type;
-    const int solves = static_cast<int>(result->stages.size());
-    result->message =
-        "stage " + std::to_string(std::min(solves, stages)) + "/" +
-        std::to_string(stages) +
-        (solves > stages ? " (restart " + std::to_string(solves - stages) + ")"
-                         : "") +
-        ": " + last.message;
-    if (!last.x.empty()) EvaluateResult(problem.get(), last.x, result);
-    if (result->converged() &&
-        result->max_violation > options.solver.constraint_tolerance) {
-      // A KKT point of the elastic problem whose slack did not vanish: a
-      // stationary point of the penalty, not a solution of the step.
-      Fail(TerminationType::kLocallyInfeasible,
-           "the elastic complementarity slack did not vanish (max violation " +
-               std::to_string(result->max_violation) +
-               "); raise contact.complementarity_penalty",
-           result);
-    }
+    Conclude(problem.get(), options.contact.complementarity_penalty, stage,
+             stages, result);
+    if (stage == stages) RaisePenalty(options, a, b, stages, result);
   } catch (const std::invalid_argument& e) {
     Fail(TerminationType::kInvalidInput, e.what(), result);
   }

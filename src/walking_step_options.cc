@@ -65,6 +65,12 @@ bool WalkingStepOptions::IsValid(std::string* error) const {
   check.NonNegative("contact.contact_threshold", contact.contact_threshold);
   check.Positive("contact.complementarity_penalty",
                  contact.complementarity_penalty);
+  check.Check("contact.max_complementarity_penalty",
+              contact.max_complementarity_penalty,
+              std::isfinite(contact.max_complementarity_penalty) &&
+                  contact.max_complementarity_penalty >=
+                      contact.complementarity_penalty,
+              "a finite value >= contact.complementarity_penalty");
   check.AtLeast("continuation.stages", continuation.stages, 1);
   check.Positive("continuation.contact_sharpness_start",
                  continuation.contact_sharpness_start);

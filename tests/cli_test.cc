@@ -218,8 +218,8 @@ TEST(CliTest, BadConfigsExitWithTwoAndOneExactMessage) {
       {"typo.yaml", "contact:\n  mu_statik: 0.8\n",
        "typo.yaml:2:3: contact.mu_statik: unknown key: found 'mu_statik'; "
        "allowed: mu_static, mu_dynamic, contact_sharpness, "
-       "sliding_sharpness, contact_threshold, complementarity_penalty (did "
-       "you mean 'mu_static'?)"},
+       "sliding_sharpness, contact_threshold, complementarity_penalty, "
+       "max_complementarity_penalty (did you mean 'mu_static'?)"},
       {"duplicate.yaml", "task:\n  num_nodes: 19\n  num_nodes: 21\n",
        "duplicate.yaml:3:3: task.num_nodes: duplicate key: found 'num_nodes' "
        "again (first at line 2, column 3); allowed: each key once per map"},

@@ -111,6 +111,12 @@ const BadConfig kBadConfigs[] = {
      "contact:\n  mu_static: 0.5\n  mu_dynamic: 0.7\n",
      "test.yaml:3:15: contact.mu_dynamic: value out of range: found 0.7 > "
      "contact.mu_static = 0.5; allowed: 0 <= mu_dynamic <= mu_static"},
+    {"largest complementarity penalty below the first",
+     "contact:\n  complementarity_penalty: 1e4\n"
+     "  max_complementarity_penalty: 1e3\n",
+     "test.yaml:3:32: contact.max_complementarity_penalty: value out of "
+     "range: found 1000 < contact.complementarity_penalty = 10000; allowed: "
+     "a number >= contact.complementarity_penalty"},
     {"acceptable below tolerance",
      "solver:\n  tolerance: 1e-6\n  acceptable_tolerance: 1e-8\n",
      "test.yaml:3:25: solver.acceptable_tolerance: value out of range: found "

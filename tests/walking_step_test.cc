@@ -125,6 +125,46 @@ TEST_F(TableOneCaseBTest, PredictsAContactTimeAndUnloadsTheStanceFoot) {
   EXPECT_NEAR(end.foot_y, 0.0, 1e-6);
 }
 
+// At pi = 0.1 the slack of case B does not vanish (the torques cost more
+// than pi s): each tenfold raise solves the last stage again from the point
+// before it, until s = 0 at pi = 1.
+TEST(WalkingStepTest, RaisesTheComplementarityPenaltyUntilTheSlackVanishes) {
+  WalkingStepOptions options = TableOneCaseB();
+  options.contact.complementarity_penalty = 0.1;
+  WalkingStepResult result;
+  ASSERT_TRUE(SolveWalkingStep(options, nullptr, &result)) << result.message;
+  EXPECT_LT(result.max_violation, options.solver.constraint_tolerance);
+  const int stages = options.continuation.stages;
+  ASSERT_GT(result.stages.size(), static_cast<size_t>(stages));
+  double penalty = 0.1;
+  for (size_t k = 0; k < result.stages.size(); ++k) {
+    const ContinuationStage& stage = result.stages[k];
+    if (k >= static_cast<size_t>(stages) && stage.restart == 0) {
+      penalty *= 10.0;
+    }
+    EXPECT_DOUBLE_EQ(stage.complementarity_penalty, penalty) << "solve " << k;
+  }
+  EXPECT_LE(penalty, options.contact.max_complementarity_penalty);
+  EXPECT_NE(result.message.find("complementarity penalty"), std::string::npos)
+      << result.message;
+}
+
+TEST(WalkingStepTest, ReportsASlackThatDoesNotVanishAtTheLargestPenalty) {
+  WalkingStepOptions options = TableOneCaseB();
+  options.contact.complementarity_penalty = 0.1;
+  options.contact.max_complementarity_penalty = 0.1;
+  WalkingStepResult result;
+  EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result));
+  EXPECT_EQ(result.termination_type, TerminationType::kLocallyInfeasible);
+  EXPECT_GT(result.max_violation, options.solver.constraint_tolerance);
+  EXPECT_NE(result.message.find("raise contact.max_complementarity_penalty"),
+            std::string::npos)
+      << result.message;
+  for (const ContinuationStage& stage : result.stages) {
+    EXPECT_EQ(stage.complementarity_penalty, 0.1);
+  }
+}
+
 TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
   WalkingStepOptions options;
   options.task.period = -1.0;
@@ -139,6 +179,14 @@ TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
   EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result));
   EXPECT_EQ(result.termination_type, TerminationType::kInvalidInput);
   EXPECT_NE(result.message.find("sl_guess"), std::string::npos)
+      << result.message;
+
+  options = WalkingStepOptions();
+  options.contact.max_complementarity_penalty = 10.0;  // below the first pi
+  EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result));
+  EXPECT_EQ(result.termination_type, TerminationType::kInvalidInput);
+  EXPECT_NE(result.message.find("max_complementarity_penalty"),
+            std::string::npos)
       << result.message;
 
   options = WalkingStepOptions();

@@ -43,8 +43,10 @@ struct ConstraintFamilyViolation {
 
 // One solve of the continuation on (a, b).
 struct ContinuationStage {
-  double contact_sharpness = 0.0;  // a
-  double sliding_sharpness = 0.0;  // b
+  double contact_sharpness = 0.0;        // a
+  double sliding_sharpness = 0.0;        // b
+  double complementarity_penalty = 0.0;  // pi
+  int restart = 0;  // 0: the stage's first solve at this pi; k: its k-th restart
   SolverSummary summary;
 };
 
@@ -65,7 +67,9 @@ struct WalkingStepResult {
   std::vector<ConstraintFamilyViolation> violations;
 
   // One entry per solve: each continuation stage, then any restart of the
-  // last stage (continuation.restarts); the last entry is the answer.
+  // last stage (continuation.restarts), then any solve of the last stage at
+  // a raised complementarity penalty (contact.max_complementarity_penalty)
+  // with its restarts; the last entry is the answer.
   std::vector<ContinuationStage> stages;
   std::vector<TrajectorySample> nodes;       // at the N optimization nodes
   std::vector<TrajectorySample> trajectory;  // on the fine uniform grid

@@ -38,6 +38,12 @@ struct ContactParameters {
   // penalty: s = 0 at a solution once pi exceeds the sum of the rows'
   // multipliers; docs/formulation.md, "Elastic complementarity"). > 0.
   double complementarity_penalty = 1000.0;
+  // Largest pi: a last stage that ends at a KKT point of the relaxed problem
+  // with s > 0 (pi below the sum of the multipliers) is solved again from
+  // that point with pi raised tenfold, while it stays at most this value
+  // (Anitescu's elastic mode). Equal to complementarity_penalty: no raise.
+  // >= complementarity_penalty.
+  double max_complementarity_penalty = 1e5;
 };
 
 // Continuation on (a, b): `stages` solves from (a_start, b_start) to the
