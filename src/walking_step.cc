@@ -134,15 +134,16 @@ WarmStart StartFrom(const SolverSummary& summary) {
 
 // Anitescu's elastic mode: while the last stage ends at a KKT point of the
 // relaxed problem whose slack did not vanish, that point is solved again with
-// pi raised tenfold, up to contact.max_complementarity_penalty. Each raise's
-// solves are appended to result->stages; the last one is the answer.
+// pi raised tenfold, until it reaches contact.max_complementarity_penalty.
+// Each raise's solves are appended to result->stages; the last one is the
+// answer.
 void RaisePenalty(const WalkingStepOptions& options, double a, double b,
                   int stages, WalkingStepResult* result) {
+  const double max_penalty = options.contact.max_complementarity_penalty;
   WalkingStepOptions raised = options;
-  while (SlackRemains(options, *result)) {
-    const double penalty = 10.0 * raised.contact.complementarity_penalty;
-    if (penalty > options.contact.max_complementarity_penalty) break;
-    raised.contact.complementarity_penalty = penalty;
+  double& penalty = raised.contact.complementarity_penalty;
+  while (SlackRemains(options, *result) && penalty < max_penalty) {
+    penalty = std::min(10.0 * penalty, max_penalty);
     WalkingStepProblem problem(raised, a, b);
     ContinuationStage stage;
     stage.contact_sharpness = a;
@@ -156,7 +157,7 @@ void RaisePenalty(const WalkingStepOptions& options, double a, double b,
     Fail(TerminationType::kLocallyInfeasible,
          "the elastic complementarity slack did not vanish (max violation " +
              Scientific(result->max_violation) + " at complementarity "
-             "penalty " + FormatDouble(raised.contact.complementarity_penalty) +
+             "penalty " + FormatDouble(penalty) +
              "); raise contact.max_complementarity_penalty",
          result);
   }

@@ -149,6 +149,17 @@ TEST(WalkingStepTest, RaisesTheComplementarityPenaltyUntilTheSlackVanishes) {
       << result.message;
 }
 
+TEST(WalkingStepTest, TheLastRaiseStopsAtTheLargestPenalty) {
+  WalkingStepOptions options = TableOneCaseB();
+  options.contact.complementarity_penalty = 0.1;
+  options.contact.max_complementarity_penalty = 0.5;
+  WalkingStepResult result;
+  SolveWalkingStep(options, nullptr, &result);
+  ASSERT_GT(result.stages.size(),
+            static_cast<size_t>(options.continuation.stages));
+  EXPECT_EQ(result.stages.back().complementarity_penalty, 0.5);
+}
+
 TEST(WalkingStepTest, ReportsASlackThatDoesNotVanishAtTheLargestPenalty) {
   WalkingStepOptions options = TableOneCaseB();
   options.contact.complementarity_penalty = 0.1;

@@ -40,8 +40,9 @@ struct ContactParameters {
   double complementarity_penalty = 1000.0;
   // Largest pi: a last stage that ends at a KKT point of the relaxed problem
   // with s > 0 (pi below the sum of the multipliers) is solved again from
-  // that point with pi raised tenfold, while it stays at most this value
-  // (Anitescu's elastic mode). Equal to complementarity_penalty: no raise.
+  // that point with pi raised tenfold (capped at this value) until pi
+  // reaches this value (Anitescu's elastic mode). Equal to
+  // complementarity_penalty: no raise.
   // >= complementarity_penalty.
   double max_complementarity_penalty = 1e5;
 };
