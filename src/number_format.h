@@ -12,6 +12,9 @@ namespace walkopt {
 // "0.4", "1e-08", "-0", "nan", "inf", "-inf".
 std::string FormatDouble(double value);
 
+// `value` through a printf format with one double conversion ("%.2e").
+std::string FormatPrintf(const char* format, double value);
+
 // Strict parse of a whole string as a decimal floating-point number (no
 // leading/trailing space, no hex). NaN and Inf spellings parse to NaN/Inf;
 // callers decide whether they are allowed. False if `text` is not a number.

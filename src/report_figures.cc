@@ -1,8 +1,8 @@
 #include "report_figures.h"
 
 #include <cmath>
-#include <cstdio>
 
+#include "number_format.h"
 #include "report_style.h"
 #include "stick_figure.h"
 #include "svg_plot.h"
@@ -15,11 +15,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kWidth = 580;
 constexpr int kHeight = 360;
 
-std::string Format(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
-}
 
 // Shading of the support phases and the t_c marker: the same in every time
 // plot, so the eye finds the contact at once.
@@ -31,8 +26,8 @@ void AddSupportPhases(const CaseReportData& data, SvgPlot* plot) {
     plot->AddInterval({0.0, data.tc, kSingleSupportColour, "single support"});
     plot->AddInterval({data.tc, T, kDoubleSupportColour, "double support"});
     plot->AddMarker({data.tc,
-                     "t_c = " + Format("%.3g", data.tc) + " s (" +
-                         Format("%.3g", data.tc_percent) + " % T)",
+                     "t_c = " + FormatPrintf("%.3g", data.tc) + " s (" +
+                         FormatPrintf("%.3g", data.tc_percent) + " % T)",
                      kContactColour});
   } else {
     plot->AddInterval({0.0, T, kSingleSupportColour,
@@ -191,8 +186,8 @@ std::string ConvergenceFigure(const CaseReportData& data,
     const ReportStage& stage = data.stages[s];
     plot.AddMarker({static_cast<double>(index),
                     "stage " + std::to_string(s + 1) +
-                        ": a = " + Format("%.3g", stage.contact_sharpness) +
-                        ", b = " + Format("%.3g", stage.sliding_sharpness),
+                        ": a = " + FormatPrintf("%.3g", stage.contact_sharpness) +
+                        ", b = " + FormatPrintf("%.3g", stage.sliding_sharpness),
                     "#666666"});
     for (const ReportIteration& it : stage.iterations) {
       k.push_back(index++);

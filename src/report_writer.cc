@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "number_format.h"
 #include "report_data.h"
 #include "report_figures.h"
 #include "stick_figure.h"
@@ -33,9 +34,7 @@ bool Fail(std::string* error, const std::string& message) {
 
 std::string Format(const char* format, double value) {
   if (!std::isfinite(value)) return "\u2013";
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
+  return FormatPrintf(format, value);
 }
 
 // A temporary in the same folder, then a rename: a reader never sees half a

@@ -2,20 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "number_format.h"
 #include "report_style.h"
 #include "svg_plot.h"
 
 namespace walkopt {
 
 namespace {
-
-std::string Format(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
-}
 
 int ProximalPoint(const std::vector<ReportLink>& links, int i) {
   const ReportLink& link = links[i];
@@ -115,7 +109,7 @@ std::string SnapshotFigure(const CaseReportData& data, const std::string& id,
   plot.set_id(id);
   plot.set_title(
       "Step motion: " + std::to_string(count) + " snapshots, every " +
-      Format("%.3g", data.period / (count - 1)) + " s (light \u2192 dark)");
+      FormatPrintf("%.3g", data.period / (count - 1)) + " s (light \u2192 dark)");
   plot.set_equal_aspect(true);
   plot.x_axis().label = "x (m)";
   plot.y_axis().label = "y (m)";
@@ -178,7 +172,7 @@ std::string AnimationFigure(const CaseReportData& data, const std::string& id,
   plot.set_id(id);
   plot.set_css_class("animation");
   plot.set_title("Animation: one step, looping, " +
-                 Format("%.3g", seconds / data.period) +
+                 FormatPrintf("%.3g", seconds / data.period) +
                  "\u00d7 slower than real time");
   plot.set_equal_aspect(true);
   plot.x_axis().label = "x (m)";
@@ -235,7 +229,7 @@ std::string AnimationFigure(const CaseReportData& data, const std::string& id,
   const double gap = 0.02 * std::max(0.2, hi - lo);
   plot.AddText({lo - gap, bar_y - 0.01, "t = 0", "end"});
   plot.AddText({hi + gap, bar_y - 0.01,
-                "T = " + Format("%.3g", data.period) + " s", "start"});
+                "T = " + FormatPrintf("%.3g", data.period) + " s", "start"});
   if (std::isfinite(data.tc)) {
     const double x = lo + (hi - lo) * data.tc / data.period;
     plot.AddSeries(

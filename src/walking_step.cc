@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -20,12 +19,6 @@ namespace {
 double Geometric(double start, double end, int k, int stages) {
   if (stages == 1) return end;
   return start * std::pow(end / start, static_cast<double>(k) / (stages - 1));
-}
-
-std::string Scientific(double value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.2e", value);
-  return text;
 }
 
 void Fail(TerminationType type, const std::string& message,
@@ -156,7 +149,7 @@ void RaisePenalty(const WalkingStepOptions& options, double a, double b,
   if (SlackRemains(options, *result)) {
     Fail(TerminationType::kLocallyInfeasible,
          "the elastic complementarity slack did not vanish (max violation " +
-             Scientific(result->max_violation) + " at complementarity "
+             FormatPrintf("%.2e", result->max_violation) + " at complementarity "
              "penalty " + FormatDouble(penalty) +
              "); raise contact.max_complementarity_penalty",
          result);

@@ -42,8 +42,7 @@ struct ContactParameters {
   // with s > 0 (pi below the sum of the multipliers) is solved again from
   // that point with pi raised tenfold (capped at this value) until pi
   // reaches this value (Anitescu's elastic mode). Equal to
-  // complementarity_penalty: no raise.
-  // >= complementarity_penalty.
+  // complementarity_penalty: no raise. >= complementarity_penalty.
   double max_complementarity_penalty = 1e5;
 };
 
