@@ -13,6 +13,14 @@ constexpr double kInitialMu = 1e-1;
 constexpr double kFractionToBoundary = 0.995;
 // Interior-point iterations without halving the error before giving up.
 constexpr int kStallIterations = 10;
+// Where the previous QP held an inequality row active, the interior point
+// starts its slack this close to that bound (relative to max(1, |bound|))
+// instead of kBoundPush inside: the row's barrier term then starts stiff.
+// From kBoundPush every row starts soft, the convexification set at the
+// first iterate must cover the Hessian's indefiniteness off the rows'
+// null space (delta_w ~ 1e4 against below 1 on it, docs/performance.md),
+// and the QPs after it inherit that delta_w. 1e-5 and 1e-9 measured alike.
+constexpr double kActiveRowPush = 1e-7;
 
 double NormInf(const std::vector<double>& v) {
   double norm = 0.0;
@@ -40,6 +48,16 @@ double PushInside(double value, double lower, double upper) {
   }
   if (lo > hi) return 0.5 * (lower + upper);
   return std::min(std::max(value, lo), hi);
+}
+
+// Just inside the bound of [lower, upper] the previous QP held active
+// (kActiveRowPush); `fallback` where that point is not inside.
+double NearHeldBound(bool at_lower, double lower, double upper,
+                     double fallback) {
+  const double bound = at_lower ? lower : upper;
+  const double offset = kActiveRowPush * std::max(1.0, std::abs(bound));
+  const double s = at_lower ? bound + offset : bound - offset;
+  return s > lower && s < upper ? s : fallback;
 }
 
 // Largest step in [0, 1] keeping w + alpha dw >= (1 - tau) w, w > 0.
@@ -426,8 +444,9 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   auto has_s = [&](int i) { return row_type_[i] == kInequality; };
   auto active_row = [&](int i) { return row_type_[i] != kFree; };
 
-  // Starting point: d pushed inside its bounds, s inside the row bounds,
-  // p and q absorbing the rest so the rows start satisfied.
+  // Starting point: d pushed inside its bounds, s inside the row bounds
+  // (next to the bound of a row the previous QP held), p and q absorbing
+  // the rest so the rows start satisfied.
   IpState x, dx, aff;
   x.Resize(n, m);
   const double mu0 = kInitialMu;
@@ -452,6 +471,9 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
     double s = cl[i];
     if (has_s(i)) {
       s = PushInside(lin[i], cl[i], cu[i]);
+      if (have_active_set_ && row_state_[i] != kInactive) {
+        s = NearHeldBound(row_state_[i] == kLower, cl[i], cu[i], s);
+      }
       if (std::isfinite(cl[i])) {
         x.wsl[i] = s - cl[i];
         x.zsl[i] = mu0 / x.wsl[i];

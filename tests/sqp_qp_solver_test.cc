@@ -1,6 +1,7 @@
 // The SQP's QP subproblem solver on small QPs whose solutions are known in
 // closed form: its interior point (the shortcut switched off) on dependent
-// active rows, where the multipliers are not unique, and its inexact solves.
+// active rows, where the multipliers are not unique, its inexact solves,
+// and its start from the previous QP's active set.
 #include "sqp_qp_solver.h"
 
 #include <gtest/gtest.h>
@@ -109,13 +110,15 @@ TEST_F(DependentRowsQp, InteriorPointTakesTheMultipliersNearestTheCenter) {
 
 // A looser tolerance for one QP (the SQP's inexact QPs far from a
 // solution) stops the interior point earlier, at a solution accurate to
-// about that tolerance.
+// about that tolerance. Every solve starts without an active set, so that
+// only the tolerance differs.
 TEST_F(DependentRowsQp, LooserToleranceStopsTheInteriorPointEarlier) {
   const std::vector<double> y0(kRows, 0.0);
   QpSolution exact, inexact;
   ASSERT_TRUE(solver_.Solve(Problem(y0), &exact)) << solver_.error();
   QpProblem loose = Problem(y0);
   loose.tolerance = 1e-4;
+  solver_.ResetActiveSet();
   ASSERT_TRUE(solver_.Solve(loose, &inexact)) << solver_.error();
   ASSERT_TRUE(exact.converged);
   ASSERT_TRUE(inexact.converged);
@@ -127,9 +130,74 @@ TEST_F(DependentRowsQp, LooserToleranceStopsTheInteriorPointEarlier) {
   QpProblem tight = Problem(y0);
   tight.tolerance = 1e-20;
   QpSolution same;
+  solver_.ResetActiveSet();
   ASSERT_TRUE(solver_.Solve(tight, &same)) << solver_.error();
   EXPECT_EQ(same.iterations, exact.iterations);
   EXPECT_EQ(same.d, exact.d);
+}
+
+// min 1/2 h d^2 + g d  s.t.  -1 <= d <= 1, one inequality row. With h = -1
+// and g = 0.2 the QP is nonconvex: d = 1 is a local minimizer (the row,
+// held at its upper bound, leaves no null space), d = -1 the global one.
+class HeldRowQp : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string error;
+    ASSERT_TRUE(kkt_.Initialize(1, 1, {0}, {0}, {0}, {0}, KktRegularization(),
+                                KktBackend::kCholmod, &error))
+        << error;
+    QpOptions options;
+    options.active_set_shortcut = false;
+    solver_.Initialize(options, &kkt_);
+  }
+
+  QpSolution Solve(double h, double g) {
+    hessian_ = h;
+    g_ = g;
+    QpProblem qp;
+    qp.g = &g_;
+    qp.c = &c_;
+    qp.jacobian = &jacobian_;
+    qp.hessian = &hessian_;
+    qp.d_lower = &d_lower_;
+    qp.d_upper = &d_upper_;
+    qp.c_lower = &c_lower_;
+    qp.c_upper = &c_upper_;
+    qp.y = &y0_;
+    qp.penalty = 10.0;
+    QpSolution solution;
+    EXPECT_TRUE(solver_.Solve(qp, &solution)) << solver_.error();
+    return solution;
+  }
+
+  double hessian_ = 0.0, g_ = 0.0, c_ = 0.0, jacobian_ = 1.0, y0_ = 0.0;
+  double d_lower_ = -kInf, d_upper_ = kInf, c_lower_ = -1.0, c_upper_ = 1.0;
+  SqpKktSystem kkt_;
+  QpSolver solver_;
+};
+
+// After a QP that held the row, the interior point starts its slack at that
+// bound, where the row's barrier term makes the Newton matrix's inertia
+// right without a convexification: the nonconvex QP keeps its local
+// minimizer d = 1, with y = -(h d + g) = 0.8.
+TEST_F(HeldRowQp, InteriorPointStartsNextToTheRowThePreviousQpHeld) {
+  const QpSolution convex = Solve(1.0, -2.0);
+  ASSERT_TRUE(convex.converged);
+  ASSERT_NEAR(convex.d[0], 1.0, 1e-8);
+  const QpSolution solution = Solve(-1.0, 0.2);
+  ASSERT_TRUE(solution.converged);
+  EXPECT_EQ(solution.regularization, 0.0);
+  EXPECT_NEAR(solution.d[0], 1.0, 1e-8);
+  EXPECT_NEAR(solution.y[0], 0.8, 1e-7);
+}
+
+// Without a held row every slack starts kBoundPush inside its bounds, the
+// row's barrier term is weak, and the first iterate's convexification must
+// cover most of h = -1 (the row adds 0.2 there).
+TEST_F(HeldRowQp, WithoutAHeldRowTheFirstIterateConvexifies) {
+  const QpSolution solution = Solve(-1.0, 0.2);
+  ASSERT_TRUE(solution.converged);
+  EXPECT_GT(solution.regularization, 0.8);
 }
 
 }  // namespace
