@@ -18,7 +18,7 @@ constexpr int kStallIterations = 10;
 // instead of kBoundPush inside: the row's barrier term then starts stiff.
 // From kBoundPush every row starts soft, the convexification set at the
 // first iterate must cover the Hessian's indefiniteness off the rows'
-// null space (delta_w ~ 1e4 against below 1 on it, docs/performance.md),
+// null space (delta_w ~ 1e4 against order 1 on it, docs/performance.md),
 // and the QPs after it inherit that delta_w. 1e-5 and 1e-9 measured alike.
 constexpr double kActiveRowPush = 1e-7;
 
