@@ -15,7 +15,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kWidth = 580;
 constexpr int kHeight = 360;
 
-
 // Shading of the support phases and the t_c marker: the same in every time
 // plot, so the eye finds the contact at once.
 void AddSupportPhases(const CaseReportData& data, SvgPlot* plot) {
@@ -184,11 +183,12 @@ std::string ConvergenceFigure(const CaseReportData& data,
   int index = 0;
   for (size_t s = 0; s < data.stages.size(); ++s) {
     const ReportStage& stage = data.stages[s];
-    plot.AddMarker({static_cast<double>(index),
-                    "stage " + std::to_string(s + 1) +
-                        ": a = " + FormatPrintf("%.3g", stage.contact_sharpness) +
-                        ", b = " + FormatPrintf("%.3g", stage.sliding_sharpness),
-                    "#666666"});
+    plot.AddMarker(
+        {static_cast<double>(index),
+         "stage " + std::to_string(s + 1) +
+             ": a = " + FormatPrintf("%.3g", stage.contact_sharpness) +
+             ", b = " + FormatPrintf("%.3g", stage.sliding_sharpness),
+         "#666666"});
     for (const ReportIteration& it : stage.iterations) {
       k.push_back(index++);
       negative_objective = negative_objective || it.objective < 0.0;

@@ -107,9 +107,10 @@ std::string SnapshotFigure(const CaseReportData& data, const std::string& id,
   const int count = std::max(2, num_snapshots);
   SvgPlot plot(580, 420);
   plot.set_id(id);
-  plot.set_title(
-      "Step motion: " + std::to_string(count) + " snapshots, every " +
-      FormatPrintf("%.3g", data.period / (count - 1)) + " s (light \u2192 dark)");
+  plot.set_title("Step motion: " + std::to_string(count) +
+                 " snapshots, every " +
+                 FormatPrintf("%.3g", data.period / (count - 1)) +
+                 " s (light \u2192 dark)");
   plot.set_equal_aspect(true);
   plot.x_axis().label = "x (m)";
   plot.y_axis().label = "y (m)";

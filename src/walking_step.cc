@@ -149,8 +149,8 @@ void RaisePenalty(const WalkingStepOptions& options, double a, double b,
   if (SlackRemains(options, *result)) {
     Fail(TerminationType::kLocallyInfeasible,
          "the elastic complementarity slack did not vanish (max violation " +
-             FormatPrintf("%.2e", result->max_violation) + " at complementarity "
-             "penalty " + FormatDouble(penalty) +
+             FormatPrintf("%.2e", result->max_violation) +
+             " at complementarity penalty " + FormatDouble(penalty) +
              "); raise contact.max_complementarity_penalty",
          result);
   }
