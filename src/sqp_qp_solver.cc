@@ -444,9 +444,13 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   auto has_s = [&](int i) { return row_type_[i] == kInequality; };
   auto active_row = [&](int i) { return row_type_[i] != kFree; };
 
-  // Starting point: d pushed inside its bounds, s inside the row bounds
-  // (next to the bound of a row the previous QP held), p and q absorbing
-  // the rest so the rows start satisfied.
+  // Starting point: d pushed inside its bounds, s inside the row bounds,
+  // p and q absorbing the rest so the rows start satisfied. A row the
+  // previous QP held starts with s next to that bound and p, q at their
+  // floor instead: its residual is left to the Newton steps, which move d
+  // onto the row. Absorbed, the row's distance from the bound would start
+  // its elastic variable relaxed, the multiplier would head for the wrong
+  // end of [-rho, rho], and the steps jam against the stiff slack.
   IpState x, dx, aff;
   x.Resize(n, m);
   const double mu0 = kInitialMu;
@@ -469,11 +473,11 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
     if (!active_row(i)) continue;
     lin[i] += qp.c[i];
     double s = cl[i];
+    const bool held =
+        has_s(i) && have_active_set_ && row_state_[i] != kInactive;
     if (has_s(i)) {
       s = PushInside(lin[i], cl[i], cu[i]);
-      if (have_active_set_ && row_state_[i] != kInactive) {
-        s = NearHeldBound(row_state_[i] == kLower, cl[i], cu[i], s);
-      }
+      if (held) s = NearHeldBound(row_state_[i] == kLower, cl[i], cu[i], s);
       if (std::isfinite(cl[i])) {
         x.wsl[i] = s - cl[i];
         x.zsl[i] = mu0 / x.wsl[i];
@@ -484,7 +488,7 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
       }
     }
     x.s[i] = s;
-    const double v = lin[i] - s;
+    const double v = held ? 0.0 : lin[i] - s;
     x.p[i] = std::max(v, 0.0) + theta;
     x.q[i] = std::max(-v, 0.0) + theta;
     x.zp[i] = rho;

@@ -200,5 +200,117 @@ TEST_F(HeldRowQp, WithoutAHeldRowTheFirstIterateConvexifies) {
   EXPECT_GT(solution.regularization, 0.8);
 }
 
+// Two QPs of a seeded random battery (3 variables, 6 two-sided rows), the
+// second with g and c perturbed: the first holds rows 0 and 3 at their upper
+// bounds and row 2 at its lower one; the second's solution releases row 2
+// and adds row 4. When the interior point let p and q absorb the held rows'
+// distance from their bounds, the second QP stalled (15 iterations without
+// halving its error); started with p, q at their floor it converges.
+class WrongHeldRowsQp : public ::testing::Test {
+ protected:
+  static constexpr int kN = 3, kM = 6;
+
+  void SetUp() override {
+    std::vector<int> h_rows, j_rows, j_cols;
+    for (int j = 0; j < kN; ++j) h_rows.push_back(j);
+    for (int i = 0; i < kM; ++i) {
+      for (int j = 0; j < kN; ++j) {
+        j_rows.push_back(i);
+        j_cols.push_back(j);
+      }
+    }
+    std::string error;
+    ASSERT_TRUE(kkt_.Initialize(kN, kM, h_rows, h_rows, j_rows, j_cols,
+                                KktRegularization(), KktBackend::kCholmod,
+                                &error))
+        << error;
+    QpOptions options;
+    options.active_set_shortcut = false;
+    solver_.Initialize(options, &kkt_);
+  }
+
+  QpProblem Problem(const std::vector<double>& g, const std::vector<double>& c,
+                    const std::vector<double>& y0) const {
+    QpProblem qp;
+    qp.g = g.data();
+    qp.c = c.data();
+    qp.jacobian = jacobian_.data();
+    qp.hessian = hessian_.data();
+    qp.d_lower = d_lower_.data();
+    qp.d_upper = d_upper_.data();
+    qp.c_lower = c_lower_.data();
+    qp.c_upper = c_upper_.data();
+    qp.y = y0.data();
+    qp.penalty = 10.0;
+    return qp;
+  }
+
+  const std::vector<double> hessian_ = {
+      0.056255054551003283, 0.034623865110246434, 0.066732661936369883};
+  const std::vector<double> jacobian_ = {
+      0.54677653162432294,   0.31322194247348745,  -0.38243686579690239,
+      -0.011673151750972721, -0.63585870145723655, -0.92425421530479901,
+      -0.16240177004653999,  0.15675593194476245,  0.24278629739833679,
+      0.37685206378271152,   -0.1409475852597849,  0.3239032578011749,
+      0.2347905699244679,    -0.28947890440222779, -0.90756084534981307,
+      -0.45082780193789573,  -0.11750972762645917, 0.0063630121309223853};
+  const std::vector<double> c_lower_ = {
+      -0.37509269855802241, -0.43921721217669946, -0.3613962005035477,
+      -0.44883039597161822, -0.51011062790875106, -0.64412756542305638};
+  const std::vector<double> c_upper_ = {
+      0.41245288776989397, 0.55858548867017621, 0.57021896696421759,
+      0.66788281071183331, 0.35719081406881814, 0.52965438315403979};
+  const std::vector<double> d_lower_ = std::vector<double>(kN, -kInf);
+  const std::vector<double> d_upper_ = std::vector<double>(kN, kInf);
+  SqpKktSystem kkt_;
+  QpSolver solver_;
+};
+
+TEST_F(WrongHeldRowsQp, InteriorPointConvergesAfterThePreviousQpsRows) {
+  const std::vector<double> g1 = {-1.4811932555123217, 0.12405584802014191,
+                                  -0.45438315403982599};
+  const std::vector<double> c1 = {0.12687113756008242,  -0.27053788052185856,
+                                  -0.20154268711375603, 0.29021286335545887,
+                                  0.13076218814373999,  -0.03099565117875943};
+  QpSolution first;
+  ASSERT_TRUE(
+      solver_.Solve(Problem(g1, c1, std::vector<double>(kM, 0.0)), &first))
+      << solver_.error();
+  ASSERT_TRUE(first.converged);
+  ASSERT_GT(first.y[0], 1e-3);  // the rows the second QP starts from
+  ASSERT_LT(first.y[2], -1e-3);
+  ASSERT_GT(first.y[3], 1e-3);
+
+  const std::vector<double> g2 = {-1.6970092317082477, 0.12575722896162356,
+                                  -0.18139162279697862};
+  const std::vector<double> c2 = {0.14182574196993974,  -0.25525825894560161,
+                                  -0.19923628595407036, 0.31207370107576099,
+                                  0.16486076142519265,  -0.026165407797360173};
+  QpSolution second;
+  ASSERT_TRUE(solver_.Solve(Problem(g2, c2, first.y), &second))
+      << solver_.error();
+  ASSERT_TRUE(second.converged);
+  // The KKT conditions of the second QP: rows 0, 3 and 4 at their upper
+  // bounds, the others inside with zero multipliers, stationarity.
+  for (int i = 0; i < kM; ++i) {
+    double row = c2[i];
+    for (int j = 0; j < kN; ++j) row += jacobian_[i * kN + j] * second.d[j];
+    const bool active = i == 0 || i == 3 || i == 4;
+    if (active) {
+      EXPECT_NEAR(row, c_upper_[i], 1e-8) << "row " << i;
+      EXPECT_GT(second.y[i], 1e-3) << "row " << i;
+    } else {
+      EXPECT_GT(row, c_lower_[i]) << "row " << i;
+      EXPECT_LT(row, c_upper_[i]) << "row " << i;
+      EXPECT_NEAR(second.y[i], 0.0, 1e-8) << "row " << i;
+    }
+  }
+  for (int j = 0; j < kN; ++j) {
+    double r = g2[j] + hessian_[j] * second.d[j];
+    for (int i = 0; i < kM; ++i) r += jacobian_[i * kN + j] * second.y[i];
+    EXPECT_NEAR(r, 0.0, 1e-8) << "variable " << j;
+  }
+}
+
 }  // namespace
 }  // namespace walkopt
