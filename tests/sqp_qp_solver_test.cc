@@ -17,26 +17,21 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// min 1/2 |d|^2 - (d1 + d2)  s.t.  k (d1 + d2) <= k for k = 1 ... m:
-// m copies of one row, scaled differently. d* = (1/2, 1/2); the
-// multipliers y >= 0 need only sum_k k y_k = 1/2.
-class DependentRowsQp : public ::testing::Test {
+// A QP with a diagonal Hessian and a dense, row-major Jacobian, and the
+// interior point (the shortcut off) on its KKT pattern.
+class DenseQpTest : public ::testing::Test {
  protected:
-  static constexpr int kRows = 3;
-
-  void SetUp() override {
-    std::vector<int> h_rows = {0, 1}, h_cols = {0, 1};
-    std::vector<int> j_rows, j_cols;
-    for (int k = 0; k < kRows; ++k) {
-      for (int j = 0; j < 2; ++j) {
-        j_rows.push_back(k);
+  void Initialize(int n, int m) {
+    std::vector<int> h_rows, j_rows, j_cols;
+    for (int j = 0; j < n; ++j) h_rows.push_back(j);
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < n; ++j) {
+        j_rows.push_back(i);
         j_cols.push_back(j);
-        jacobian_.push_back(k + 1.0);
       }
-      c_upper_.push_back(k + 1.0);
     }
     std::string error;
-    ASSERT_TRUE(kkt_.Initialize(2, kRows, h_rows, h_cols, j_rows, j_cols,
+    ASSERT_TRUE(kkt_.Initialize(n, m, h_rows, h_rows, j_rows, j_cols,
                                 KktRegularization(), KktBackend::kCholmod,
                                 &error))
         << error;
@@ -60,13 +55,32 @@ class DependentRowsQp : public ::testing::Test {
     return qp;
   }
 
-  std::vector<double> g_ = {-1.0, -1.0}, hessian_ = {1.0, 1.0};
-  std::vector<double> c_ = std::vector<double>(kRows, 0.0);
-  std::vector<double> c_lower_ = std::vector<double>(kRows, -kInf);
-  std::vector<double> c_upper_, jacobian_;
-  std::vector<double> d_lower_ = {-kInf, -kInf}, d_upper_ = {kInf, kInf};
+  std::vector<double> g_, c_, hessian_, jacobian_;
+  std::vector<double> d_lower_, d_upper_, c_lower_, c_upper_;
   SqpKktSystem kkt_;
   QpSolver solver_;
+};
+
+// min 1/2 |d|^2 - (d1 + d2)  s.t.  k (d1 + d2) <= k for k = 1 ... m:
+// m copies of one row, scaled differently. d* = (1/2, 1/2); the
+// multipliers y >= 0 need only sum_k k y_k = 1/2.
+class DependentRowsQp : public DenseQpTest {
+ protected:
+  static constexpr int kRows = 3;
+
+  void SetUp() override {
+    g_ = {-1.0, -1.0};
+    hessian_ = {1.0, 1.0};
+    d_lower_ = {-kInf, -kInf};
+    d_upper_ = {kInf, kInf};
+    c_.assign(kRows, 0.0);
+    c_lower_.assign(kRows, -kInf);
+    for (int k = 0; k < kRows; ++k) {
+      jacobian_.insert(jacobian_.end(), 2, k + 1.0);
+      c_upper_.push_back(k + 1.0);
+    }
+    Initialize(2, kRows);
+  }
 };
 
 TEST_F(DependentRowsQp, InteriorPointConvergesToTheSolution) {
@@ -206,94 +220,53 @@ TEST_F(HeldRowQp, WithoutAHeldRowTheFirstIterateConvexifies) {
 // and adds row 4. When the interior point let p and q absorb the held rows'
 // distance from their bounds, the second QP stalled (15 iterations without
 // halving its error); started with p, q at their floor it converges.
-class WrongHeldRowsQp : public ::testing::Test {
+class WrongHeldRowsQp : public DenseQpTest {
  protected:
   static constexpr int kN = 3, kM = 6;
 
   void SetUp() override {
-    std::vector<int> h_rows, j_rows, j_cols;
-    for (int j = 0; j < kN; ++j) h_rows.push_back(j);
-    for (int i = 0; i < kM; ++i) {
-      for (int j = 0; j < kN; ++j) {
-        j_rows.push_back(i);
-        j_cols.push_back(j);
-      }
-    }
-    std::string error;
-    ASSERT_TRUE(kkt_.Initialize(kN, kM, h_rows, h_rows, j_rows, j_cols,
-                                KktRegularization(), KktBackend::kCholmod,
-                                &error))
-        << error;
-    QpOptions options;
-    options.active_set_shortcut = false;
-    solver_.Initialize(options, &kkt_);
+    hessian_ = {0.056255054551003283, 0.034623865110246434,
+                0.066732661936369883};
+    jacobian_ = {
+        0.54677653162432294,   0.31322194247348745,  -0.38243686579690239,
+        -0.011673151750972721, -0.63585870145723655, -0.92425421530479901,
+        -0.16240177004653999,  0.15675593194476245,  0.24278629739833679,
+        0.37685206378271152,   -0.1409475852597849,  0.3239032578011749,
+        0.2347905699244679,    -0.28947890440222779, -0.90756084534981307,
+        -0.45082780193789573,  -0.11750972762645917, 0.0063630121309223853};
+    c_lower_ = {-0.37509269855802241, -0.43921721217669946,
+                -0.3613962005035477,  -0.44883039597161822,
+                -0.51011062790875106, -0.64412756542305638};
+    c_upper_ = {0.41245288776989397, 0.55858548867017621, 0.57021896696421759,
+                0.66788281071183331, 0.35719081406881814, 0.52965438315403979};
+    d_lower_.assign(kN, -kInf);
+    d_upper_.assign(kN, kInf);
+    Initialize(kN, kM);
   }
-
-  QpProblem Problem(const std::vector<double>& g, const std::vector<double>& c,
-                    const std::vector<double>& y0) const {
-    QpProblem qp;
-    qp.g = g.data();
-    qp.c = c.data();
-    qp.jacobian = jacobian_.data();
-    qp.hessian = hessian_.data();
-    qp.d_lower = d_lower_.data();
-    qp.d_upper = d_upper_.data();
-    qp.c_lower = c_lower_.data();
-    qp.c_upper = c_upper_.data();
-    qp.y = y0.data();
-    qp.penalty = 10.0;
-    return qp;
-  }
-
-  const std::vector<double> hessian_ = {
-      0.056255054551003283, 0.034623865110246434, 0.066732661936369883};
-  const std::vector<double> jacobian_ = {
-      0.54677653162432294,   0.31322194247348745,  -0.38243686579690239,
-      -0.011673151750972721, -0.63585870145723655, -0.92425421530479901,
-      -0.16240177004653999,  0.15675593194476245,  0.24278629739833679,
-      0.37685206378271152,   -0.1409475852597849,  0.3239032578011749,
-      0.2347905699244679,    -0.28947890440222779, -0.90756084534981307,
-      -0.45082780193789573,  -0.11750972762645917, 0.0063630121309223853};
-  const std::vector<double> c_lower_ = {
-      -0.37509269855802241, -0.43921721217669946, -0.3613962005035477,
-      -0.44883039597161822, -0.51011062790875106, -0.64412756542305638};
-  const std::vector<double> c_upper_ = {
-      0.41245288776989397, 0.55858548867017621, 0.57021896696421759,
-      0.66788281071183331, 0.35719081406881814, 0.52965438315403979};
-  const std::vector<double> d_lower_ = std::vector<double>(kN, -kInf);
-  const std::vector<double> d_upper_ = std::vector<double>(kN, kInf);
-  SqpKktSystem kkt_;
-  QpSolver solver_;
 };
 
 TEST_F(WrongHeldRowsQp, InteriorPointConvergesAfterThePreviousQpsRows) {
-  const std::vector<double> g1 = {-1.4811932555123217, 0.12405584802014191,
-                                  -0.45438315403982599};
-  const std::vector<double> c1 = {0.12687113756008242,  -0.27053788052185856,
-                                  -0.20154268711375603, 0.29021286335545887,
-                                  0.13076218814373999,  -0.03099565117875943};
+  g_ = {-1.4811932555123217, 0.12405584802014191, -0.45438315403982599};
+  c_ = {0.12687113756008242, -0.27053788052185856, -0.20154268711375603,
+        0.29021286335545887, 0.13076218814373999,  -0.03099565117875943};
   QpSolution first;
-  ASSERT_TRUE(
-      solver_.Solve(Problem(g1, c1, std::vector<double>(kM, 0.0)), &first))
+  ASSERT_TRUE(solver_.Solve(Problem(std::vector<double>(kM, 0.0)), &first))
       << solver_.error();
   ASSERT_TRUE(first.converged);
   ASSERT_GT(first.y[0], 1e-3);  // the rows the second QP starts from
   ASSERT_LT(first.y[2], -1e-3);
   ASSERT_GT(first.y[3], 1e-3);
 
-  const std::vector<double> g2 = {-1.6970092317082477, 0.12575722896162356,
-                                  -0.18139162279697862};
-  const std::vector<double> c2 = {0.14182574196993974,  -0.25525825894560161,
-                                  -0.19923628595407036, 0.31207370107576099,
-                                  0.16486076142519265,  -0.026165407797360173};
+  g_ = {-1.6970092317082477, 0.12575722896162356, -0.18139162279697862};
+  c_ = {0.14182574196993974, -0.25525825894560161, -0.19923628595407036,
+        0.31207370107576099, 0.16486076142519265,  -0.026165407797360173};
   QpSolution second;
-  ASSERT_TRUE(solver_.Solve(Problem(g2, c2, first.y), &second))
-      << solver_.error();
+  ASSERT_TRUE(solver_.Solve(Problem(first.y), &second)) << solver_.error();
   ASSERT_TRUE(second.converged);
   // The KKT conditions of the second QP: rows 0, 3 and 4 at their upper
   // bounds, the others inside with zero multipliers, stationarity.
   for (int i = 0; i < kM; ++i) {
-    double row = c2[i];
+    double row = c_[i];
     for (int j = 0; j < kN; ++j) row += jacobian_[i * kN + j] * second.d[j];
     const bool active = i == 0 || i == 3 || i == 4;
     if (active) {
@@ -306,7 +279,7 @@ TEST_F(WrongHeldRowsQp, InteriorPointConvergesAfterThePreviousQpsRows) {
     }
   }
   for (int j = 0; j < kN; ++j) {
-    double r = g2[j] + hessian_[j] * second.d[j];
+    double r = g_[j] + hessian_[j] * second.d[j];
     for (int i = 0; i < kM; ++i) r += jacobian_[i * kN + j] * second.y[i];
     EXPECT_NEAR(r, 0.0, 1e-8) << "variable " << j;
   }
