@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "number_format.h"
 #include "scoped_timer.h"
 
 namespace walkopt {
@@ -142,8 +143,9 @@ bool SqpKktSystem::Solve(const double* rhs, double* solution) {
     return false;
   }
   if (!(residual <= kMaxSolveResidual)) {
-    error_ =
-        "KKT solve inaccurate: relative residual " + std::to_string(residual);
+    error_ = "KKT solve inaccurate: relative residual " +
+             FormatPrintf("%.2e", residual) + " above " +
+             FormatPrintf("%.0e", kMaxSolveResidual);
     return false;
   }
   return true;
