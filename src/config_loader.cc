@@ -889,16 +889,16 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
   }
   if (o.contact.max_complementarity_penalty <
       o.contact.complementarity_penalty) {
-    throw ConfigError(
-        OriginOf(build,
-                 {"contact.max_complementarity_penalty",
-                  "contact.complementarity_penalty"},
-                 file),
-        "contact.max_complementarity_penalty", "value out of range" + in_case,
-        FormatDouble(o.contact.max_complementarity_penalty) +
-            " < contact.complementarity_penalty = " +
-            FormatDouble(o.contact.complementarity_penalty),
-        "a number >= contact.complementarity_penalty");
+    throw ConfigError(OriginOf(build,
+                               {"contact.max_complementarity_penalty",
+                                "contact.complementarity_penalty"},
+                               file),
+                      "contact.max_complementarity_penalty",
+                      "value out of range" + in_case,
+                      FormatDouble(o.contact.max_complementarity_penalty) +
+                          " < contact.complementarity_penalty = " +
+                          FormatDouble(o.contact.complementarity_penalty),
+                      "a number >= contact.complementarity_penalty");
   }
   if (o.solver.acceptable_tolerance < o.solver.tolerance) {
     throw ConfigError(

@@ -31,7 +31,8 @@ SplineFit::SplineFit(const CubicBSpline& spline, int samples, Method method)
     spline.Basis(t, w, wd, nullptr);
     const int first = spline.FirstControlPoint(t);
     for (int k = 0; k < 4; ++k) {
-      entries.emplace_back(samples + 2 * end, first + k, kBoundaryWeight * w[k]);
+      entries.emplace_back(samples + 2 * end, first + k,
+                           kBoundaryWeight * w[k]);
       entries.emplace_back(samples + 2 * end + 1, first + k,
                            kBoundaryWeight * wd[k]);
     }

@@ -751,8 +751,8 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
     const int pairs = residuals(&mu);
     const double err_primal = NormInf(rc);
     const double y_norm = NormInf(x.y);
-    const double tol_dual = std::max(options_.tolerance, qp.tolerance) *
-                            std::max(g_norm, y_norm);
+    const double tol_dual =
+        std::max(options_.tolerance, qp.tolerance) * std::max(g_norm, y_norm);
     // rho - y - z_p and rho + y - z_q carry rho's rounding errors: their
     // test is relative to rho, which may be orders above |y| (up to 1e8).
     const double elastic_scale =

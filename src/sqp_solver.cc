@@ -127,7 +127,7 @@ class Minimizer {
   std::vector<double> y_, z_;  // scaled multipliers
   std::vector<double> d_lower_, d_upper_;
   double penalty_ = 1.0;
-  double proximal_ = 0.0;  // mu
+  double proximal_ = 0.0;      // mu
   double qp_tolerance_ = 0.0;  // of this iteration's QPs (QpProblem)
   SqpFilter filter_;
   // Of the current line search: violation and g'd at point_, and whether

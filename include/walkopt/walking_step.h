@@ -46,7 +46,8 @@ struct ContinuationStage {
   double contact_sharpness = 0.0;        // a
   double sliding_sharpness = 0.0;        // b
   double complementarity_penalty = 0.0;  // pi
-  int restart = 0;  // 0: the stage's first solve at this pi; k: its k-th restart
+  // 0: the stage's first solve at this pi; k: its k-th restart.
+  int restart = 0;
   SolverSummary summary;
 };
 
