@@ -335,9 +335,10 @@ void BM_SqpIteration(benchmark::State& state) {
   // The QP's factorization count can change with N; time per
   // factorization separates that from the cost of each one.
   state.counters["factorizations"] = summary.num_factorizations;
-  state.counters["per_factorization"] = benchmark::Counter(
-      summary.num_factorizations, benchmark::Counter::kIsIterationInvariantRate |
-                                      benchmark::Counter::kInvert);
+  state.counters["per_factorization"] =
+      benchmark::Counter(summary.num_factorizations,
+                         benchmark::Counter::kIsIterationInvariantRate |
+                             benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SqpIteration)->Apply(GridArguments);
 
