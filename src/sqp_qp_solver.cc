@@ -150,6 +150,7 @@ bool QpSolver::Solve(const QpProblem& qp, QpSolution* solution) {
   solution->d.assign(n_, 0.0);
   solution->y.assign(m_, 0.0);
   solution->z.assign(n_, 0.0);
+  solution->error = 0.0;
   solution->iterations = 0;
   solution->repairs = 0;
   solution->factorizations = 0;
@@ -746,6 +747,9 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   int iteration = 0;
   double best_error = std::numeric_limits<double>::infinity();
   int best_iteration = 0;
+  // A stalled solve returns its least-error iterate: the iterations after
+  // it may have wandered off (a jam against a slack's bound).
+  IpState least;
   for (; iteration < options_.max_iterations; ++iteration) {
     double mu = 0.0;
     const int pairs = residuals(&mu);
@@ -761,13 +765,18 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
         std::max({NormInf(rd), NormInf(rs), elastic_scale * NormInf(rp),
                   elastic_scale * NormInf(rq)});
     const double tol_mu = tol_dual;
-    if (err_dual <= tol_dual && err_primal <= tol_primal && mu <= tol_mu) {
-      converged = true;
-      break;
-    }
-    // Stalled (rounding floor above the tolerance): stop with the best.
     const double error =
         std::max({err_dual / tol_dual, err_primal / tol_primal, mu / tol_mu});
+    if (err_dual <= tol_dual && err_primal <= tol_primal && mu <= tol_mu) {
+      converged = true;
+      solution->error = error;
+      break;
+    }
+    if (least.d.empty() || error < solution->error) {
+      solution->error = error;
+      least = x;
+    }
+    // Stalled (no progress, or a rounding floor above the tolerance).
     if (error < 0.5 * best_error) {
       best_error = error;
       best_iteration = iteration;
@@ -808,8 +817,9 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
     } else {
       update(aff, alpha);
     }
-    if (alpha < 1e-14) break;  // stalled: return the best iterate
+    if (alpha < 1e-14) break;  // stalled
   }
+  if (!converged && !least.d.empty()) x = std::move(least);
   solution->iterations = iteration;
   solution->converged = converged;
 

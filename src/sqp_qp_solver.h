@@ -67,11 +67,12 @@ struct QpSolution {
   double curvature = 0.0;             // d'(H + delta_w I)d
   double regularization = 0.0;        // delta_w
   double required_penalty = 0.0;      // shortcut: max |y| (rho must exceed)
+  double error = 0.0;                 // interior point's scaled KKT error
   int iterations = 0;                 // interior-point iterations
   int repairs = 0;                    // of the shortcut's active set
   int factorizations = 0;
   bool shortcut = false;   // solved by the equality QP
-  bool converged = false;  // to the tolerances (else the best iterate)
+  bool converged = false;  // to the tolerances (else the least-error iterate)
 };
 
 struct QpOptions {

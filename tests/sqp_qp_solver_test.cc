@@ -214,6 +214,40 @@ TEST_F(HeldRowQp, WithoutAHeldRowTheFirstIterateConvexifies) {
   EXPECT_GT(solution.regularization, 0.8);
 }
 
+// h = 0.1 and g = 0 after a QP that held the row at its upper bound: the
+// slack starts stiff at that bound and has to cross its box to the
+// solution d = 0, and the interior point jams on the way
+// (docs/performance.md, "Open"). Stalled, it returns its least-error
+// iterate: no cap on its iterations gives a smaller error, and the cap that
+// stops right after that iterate gives the same step.
+TEST_F(HeldRowQp, StalledInteriorPointReturnsItsLeastErrorIterate) {
+  ASSERT_TRUE(Solve(1.0, -2.0).converged);
+  const QpSolver::ActiveSet held = solver_.active_set();
+  auto solve_capped = [&](int max_iterations) {
+    QpOptions options;
+    options.active_set_shortcut = false;
+    options.max_iterations = max_iterations;
+    solver_.Initialize(options, &kkt_);
+    solver_.set_active_set(held);
+    return Solve(0.1, 0.0);
+  };
+  const QpSolution stalled = solve_capped(QpOptions().max_iterations);
+  ASSERT_FALSE(stalled.converged);
+  ASSERT_GT(stalled.error, 1.0);
+  int least = 0;
+  for (int k = 1; k <= stalled.iterations; ++k) {
+    const QpSolution capped = solve_capped(k);
+    EXPECT_GE(capped.error, stalled.error) << "cap " << k;
+    if (least == 0 && capped.error == stalled.error) {
+      least = k;
+      EXPECT_EQ(capped.d, stalled.d);
+      EXPECT_EQ(capped.y, stalled.y);
+    }
+  }
+  EXPECT_GT(least, 0);
+  EXPECT_LT(least, stalled.iterations);  // the stall came after it
+}
+
 // Two QPs of a seeded random battery (3 variables, 6 two-sided rows), the
 // second with g and c perturbed: the first holds rows 0 and 3 at their upper
 // bounds and row 2 at its lower one; the second's solution releases row 2
