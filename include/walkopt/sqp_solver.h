@@ -85,10 +85,9 @@ class SqpSolver {
     // never tighter than qp_tolerance. The interior point's last iterations,
     // which only sharpen a step that the next iteration replaces, are
     // saved (docs/solver.md, section 2). Off (0) by default: 1e-6 saves
-    // 7 to 18 % of the factorizations on the robustness grid and on
-    // Table 1 without the continuation, costs 29 % more on Table 1 with
-    // it, and converged on one node-sweep solve fewer (docs/performance.md,
-    // "The QP: inexact far from a solution").
+    // factorizations on one NLP, costs some with the continuation, and
+    // converged on one node-sweep solve fewer (measured in
+    // docs/performance.md, "The QP: inexact far from a solution").
     double qp_tolerance_forcing = 0.0;
     double qp_max_tolerance = 1e-7;
     // Solve an equality-constrained QP on the previous active set first and
