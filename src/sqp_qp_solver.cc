@@ -13,6 +13,9 @@ constexpr double kInitialMu = 1e-1;
 constexpr double kFractionToBoundary = 0.995;
 // Interior-point iterations without halving the error before giving up.
 constexpr int kStallIterations = 10;
+// Iterations without halving the error after which the interior point
+// takes one step length for primal and dual variables again.
+constexpr int kSeparateStepIterations = 3;
 // Where the previous QP held an inequality row active, the interior point
 // starts its slack this close to that bound (relative to max(1, |bound|))
 // instead of kBoundPush inside: the row's barrier term then starts stiff.
@@ -416,6 +419,10 @@ namespace {
 // multipliers y and one per finite bound.
 // Slacks of finite bounds are kept as variables of their own: wl = d - l,
 // wu = u - d, wsl = s - c_l, wsu = c_u - s.
+struct StepLengths {
+  double primal = 1.0, dual = 1.0;
+};
+
 struct IpState {
   std::vector<double> d, zl, zu, wl, wu;         // n
   std::vector<double> y, s, zsl, zsu, wsl, wsu;  // m
@@ -650,44 +657,47 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
     }
   };
 
-  auto max_step = [&](const IpState& dir) {
-    double alpha = 1.0;
+  // The fraction-to-boundary step lengths along dir: primal (d, s, p, q
+  // and the bounds' slacks) and dual (the multipliers), or one for both.
+  auto max_step = [&](const IpState& dir, bool separate) {
+    StepLengths a;
     for (int j = 0; j < n; ++j) {
       if (fixed[j]) continue;
       if (std::isfinite(l[j])) {
-        LimitStep(x.wl[j], dir.d[j], &alpha);
-        LimitStep(x.zl[j], dir.zl[j], &alpha);
+        LimitStep(x.wl[j], dir.d[j], &a.primal);
+        LimitStep(x.zl[j], dir.zl[j], &a.dual);
       }
       if (std::isfinite(u[j])) {
-        LimitStep(x.wu[j], -dir.d[j], &alpha);
-        LimitStep(x.zu[j], dir.zu[j], &alpha);
+        LimitStep(x.wu[j], -dir.d[j], &a.primal);
+        LimitStep(x.zu[j], dir.zu[j], &a.dual);
       }
     }
     for (int i = 0; i < m; ++i) {
       if (!active_row(i)) continue;
-      LimitStep(x.p[i], dir.p[i], &alpha);
-      LimitStep(x.zp[i], dir.zp[i], &alpha);
-      LimitStep(x.q[i], dir.q[i], &alpha);
-      LimitStep(x.zq[i], dir.zq[i], &alpha);
+      LimitStep(x.p[i], dir.p[i], &a.primal);
+      LimitStep(x.zp[i], dir.zp[i], &a.dual);
+      LimitStep(x.q[i], dir.q[i], &a.primal);
+      LimitStep(x.zq[i], dir.zq[i], &a.dual);
       if (!has_s(i)) continue;
       if (std::isfinite(cl[i])) {
-        LimitStep(x.wsl[i], dir.s[i], &alpha);
-        LimitStep(x.zsl[i], dir.zsl[i], &alpha);
+        LimitStep(x.wsl[i], dir.s[i], &a.primal);
+        LimitStep(x.zsl[i], dir.zsl[i], &a.dual);
       }
       if (std::isfinite(cu[i])) {
-        LimitStep(x.wsu[i], -dir.s[i], &alpha);
-        LimitStep(x.zsu[i], dir.zsu[i], &alpha);
+        LimitStep(x.wsu[i], -dir.s[i], &a.primal);
+        LimitStep(x.zsu[i], dir.zsu[i], &a.dual);
       }
     }
-    return alpha;
+    if (!separate) a.primal = a.dual = std::min(a.primal, a.dual);
+    return a;
   };
 
-  // Complementarity after a step alpha along dir (Mehrotra's mu_aff).
-  auto mu_after = [&](const IpState& dir, double alpha) {
+  // Complementarity after the steps a along dir (Mehrotra's mu_aff).
+  auto mu_after = [&](const IpState& dir, const StepLengths& a) {
     double sum = 0.0;
     int pairs = 0;
     auto add = [&](double w, double dw, double z, double dz) {
-      sum += (w + alpha * dw) * (z + alpha * dz);
+      sum += (w + a.primal * dw) * (z + a.dual * dz);
       ++pairs;
     };
     for (int j = 0; j < n; ++j) {
@@ -706,31 +716,33 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
     return pairs > 0 ? sum / pairs : 0.0;
   };
 
-  auto update = [&](const IpState& dir, double alpha) {
-    auto axpy = [alpha](const std::vector<double>& a, std::vector<double>* b) {
-      for (size_t k = 0; k < a.size(); ++k) (*b)[k] += alpha * a[k];
+  auto update = [&](const IpState& dir, const StepLengths& a) {
+    auto axpy = [](double alpha, const std::vector<double>& v,
+                   std::vector<double>* b) {
+      for (size_t k = 0; k < v.size(); ++k) (*b)[k] += alpha * v[k];
     };
-    axpy(dir.d, &x.d);
+    const double ap = a.primal, ad = a.dual;
+    axpy(ap, dir.d, &x.d);
     // Slacks are updated, never recomputed as differences: near an active
     // bound, s - c_l would lose every digit.
     for (int j = 0; j < n; ++j) {
-      x.wl[j] += alpha * dir.d[j];
-      x.wu[j] -= alpha * dir.d[j];
+      x.wl[j] += ap * dir.d[j];
+      x.wu[j] -= ap * dir.d[j];
     }
     for (int i = 0; i < m; ++i) {
-      x.wsl[i] += alpha * dir.s[i];
-      x.wsu[i] -= alpha * dir.s[i];
+      x.wsl[i] += ap * dir.s[i];
+      x.wsu[i] -= ap * dir.s[i];
     }
-    axpy(dir.zl, &x.zl);
-    axpy(dir.zu, &x.zu);
-    axpy(dir.y, &x.y);
-    axpy(dir.s, &x.s);
-    axpy(dir.zsl, &x.zsl);
-    axpy(dir.zsu, &x.zsu);
-    axpy(dir.p, &x.p);
-    axpy(dir.zp, &x.zp);
-    axpy(dir.q, &x.q);
-    axpy(dir.zq, &x.zq);
+    axpy(ad, dir.zl, &x.zl);
+    axpy(ad, dir.zu, &x.zu);
+    axpy(ad, dir.y, &x.y);
+    axpy(ap, dir.s, &x.s);
+    axpy(ad, dir.zsl, &x.zsl);
+    axpy(ad, dir.zsu, &x.zsu);
+    axpy(ap, dir.p, &x.p);
+    axpy(ad, dir.zp, &x.zp);
+    axpy(ap, dir.q, &x.q);
+    axpy(ad, dir.zq, &x.zq);
   };
 
   dx.Resize(n, m);
@@ -744,6 +756,7 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   values.dropped = dropped.data();
 
   bool converged = false;
+  bool separate = true;
   int iteration = 0;
   double best_error = std::numeric_limits<double>::infinity();
   int best_iteration = 0;
@@ -800,7 +813,15 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
       return false;
     }
     recover(&aff);
-    double alpha = max_step(aff);
+    // Separate primal and dual step lengths, as interior points for LPs
+    // take them: with many complementarity pairs one pair that blocks the
+    // primal step need not hold back the dual one, and the reverse. In a QP
+    // the dual residual moves with the primal step (through H d), so a
+    // solve that stops halving its error goes back to one step length.
+    if (iteration - best_iteration >= kSeparateStepIterations) {
+      separate = false;
+    }
+    StepLengths alpha = max_step(aff, separate);
     if (pairs > 0) {
       // Corrector: centering sigma = (mu_aff / mu)^3, same factorization.
       const double mu_aff = mu_after(aff, alpha);
@@ -812,12 +833,12 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
         return false;
       }
       recover(&dx);
-      alpha = max_step(dx);
+      alpha = max_step(dx, separate);
       update(dx, alpha);
     } else {
       update(aff, alpha);
     }
-    if (alpha < 1e-14) break;  // stalled
+    if (std::max(alpha.primal, alpha.dual) < 1e-14) break;  // stalled
   }
   if (!converged && !least.d.empty()) x = std::move(least);
   solution->iterations = iteration;

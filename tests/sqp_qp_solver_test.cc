@@ -214,10 +214,11 @@ TEST_F(HeldRowQp, WithoutAHeldRowTheFirstIterateConvexifies) {
   EXPECT_GT(solution.regularization, 0.8);
 }
 
-// h = 0.1 and g = 0 after a QP that held the row at its upper bound: the
+// h = 0.01 and g = 0 after a QP that held the row at its upper bound: the
 // slack starts stiff at that bound and has to cross its box to the
 // solution d = 0, and the interior point jams on the way
-// (docs/performance.md, "Open"). Stalled, it returns its least-error
+// (docs/performance.md, "Open"; separate primal and dual step lengths
+// cure the same QP with h = 0.1). Stalled, it returns its least-error
 // iterate: no cap on its iterations gives a smaller error, and the cap that
 // stops right after that iterate gives the same step.
 TEST_F(HeldRowQp, StalledInteriorPointReturnsItsLeastErrorIterate) {
@@ -229,7 +230,7 @@ TEST_F(HeldRowQp, StalledInteriorPointReturnsItsLeastErrorIterate) {
     options.max_iterations = max_iterations;
     solver_.Initialize(options, &kkt_);
     solver_.set_active_set(held);
-    return Solve(0.1, 0.0);
+    return Solve(0.01, 0.0);
   };
   const QpSolution stalled = solve_capped(QpOptions().max_iterations);
   ASSERT_FALSE(stalled.converged);
@@ -246,6 +247,18 @@ TEST_F(HeldRowQp, StalledInteriorPointReturnsItsLeastErrorIterate) {
   }
   EXPECT_GT(least, 0);
   EXPECT_LT(least, stalled.iterations);  // the stall came after it
+}
+
+// h = 0.1 and g = 0 after the held row: with one step length for primal
+// and dual variables the interior point jammed on its way across the
+// slack's box (as it still does with h = 0.01, above); with separate
+// primal and dual step lengths it converges to d = 0, y = 0.
+TEST_F(HeldRowQp, SeparateStepLengthsCrossTheHeldRowsBox) {
+  ASSERT_TRUE(Solve(1.0, -2.0).converged);
+  const QpSolution solution = Solve(0.1, 0.0);
+  ASSERT_TRUE(solution.converged);
+  EXPECT_NEAR(solution.d[0], 0.0, 1e-9);
+  EXPECT_NEAR(solution.y[0], 0.0, 1e-9);
 }
 
 // Two QPs of a seeded random battery (3 variables, 6 two-sided rows), the
