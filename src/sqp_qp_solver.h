@@ -18,7 +18,8 @@
 //   max_shortcut_repairs); otherwise
 // - a primal-dual interior-point method (Mehrotra predictor-corrector, one
 //   factorization and two solves per iteration, s, p, q and all bound
-//   multipliers eliminated into diagonals of the KKT matrix).
+//   multipliers eliminated into diagonals of the KKT matrix; separate
+//   primal and dual step lengths until the error stops halving).
 //
 // delta_w is the inertia correction: the QP actually solved is convex.
 // The KKT systems are solved for the multiplier step, so the constraint
