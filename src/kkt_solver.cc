@@ -70,11 +70,20 @@ void SymmetricPattern::Multiply(const double* slot_values, const double* x,
                                 double* y) const {
   std::fill(y, y + dimension, 0.0);
   for (int j = 0; j < dimension; ++j) {
+    // y[j] in a register: the stores to y[i] could alias it, so the
+    // compiler cannot keep it there itself. The additions keep their order.
+    const double xj = x[j];
+    double yj = y[j];
     for (int s = col_start[j]; s < col_start[j + 1]; ++s) {
       const int i = row_index[s];
-      y[i] += slot_values[s] * x[j];
-      if (i != j) y[j] += slot_values[s] * x[i];
+      if (i == j) {
+        yj += slot_values[s] * xj;
+      } else {
+        y[i] += slot_values[s] * xj;
+        yj += slot_values[s] * x[i];
+      }
     }
+    y[j] = yj;
   }
 }
 
