@@ -2,6 +2,15 @@
 // ordering fixed for determinism, symbolic analysis once, numeric
 // refactorization per system, inertia from the signs of D, iterative
 // refinement with a residual check.
+//
+// CHOLMOD's simplicial factorization reads triu(P A P'). Given the lower
+// triangle in a fill-reducing order it builds that matrix anew (a permuted
+// transpose, allocated and freed) at every factorization. Here the
+// permuted upper triangle is laid out once, in exactly the entry order
+// CHOLMOD's transpose produces, and analyzed in its natural order; each
+// factorization then only copies the values into their fixed slots. The
+// arithmetic is CHOLMOD's own, operation for operation, so the results are
+// the same to the bit (docs/performance.md, "The KKT glue").
 #include <cholmod.h>
 
 #include <algorithm>
@@ -45,21 +54,13 @@ class CholmodKktSolver : public KktSolver {
     Release();
     if (!pattern_.Build(dimension, rows, cols, &error_)) return false;
     const int n = dimension;
-    matrix_ = cholmod_allocate_sparse(n, n, std::max(1, pattern_.num_slots()),
-                                      /*sorted=*/1, /*packed=*/1,
-                                      /*stype=*/-1, CHOLMOD_REAL, &common_);
-    if (matrix_ == nullptr) return Fail("cholmod_allocate_sparse failed");
-    std::copy(pattern_.col_start.begin(), pattern_.col_start.end(),
-              static_cast<int*>(matrix_->p));
-    std::copy(pattern_.row_index.begin(), pattern_.row_index.end(),
-              static_cast<int*>(matrix_->i));
-    std::fill_n(static_cast<double*>(matrix_->x), pattern_.num_slots(), 0.0);
-    factor_ = cholmod_analyze(matrix_, &common_);
-    if (factor_ == nullptr || common_.status < CHOLMOD_OK) {
-      return Fail("cholmod_analyze failed");
-    }
+    if (!ChooseOrdering()) return false;
+    if (!BuildPermutedUpper()) return false;
+    factor_ = AnalyzeNaturalOrder(upper_);
+    if (factor_ == nullptr) return Fail("cholmod_analyze failed");
     rhs_ = cholmod_zeros(n, 1, CHOLMOD_REAL, &common_);
     if (rhs_ == nullptr) return Fail("cholmod_zeros failed");
+    slots_.resize(pattern_.num_slots());
     residual_.resize(n);
     correction_.resize(n);
     product_.resize(n);
@@ -69,11 +70,14 @@ class CholmodKktSolver : public KktSolver {
   bool Factorize(const double* values) override {
     factorized_ = false;
     if (factor_ == nullptr) return Fail("Factorize before Analyze");
-    double* slots = static_cast<double*>(matrix_->x);
-    pattern_.Gather(values, slots);
-    norm_a_ = RowSumNorm(slots);
+    pattern_.Gather(values, slots_.data());
+    norm_a_ = RowSumNorm(slots_.data());
     if (!std::isfinite(norm_a_)) return Fail("non-finite matrix entry");
-    cholmod_factorize(matrix_, factor_, &common_);
+    double* upper_values = static_cast<double*>(upper_->x);
+    for (int s = 0; s < pattern_.num_slots(); ++s) {
+      upper_values[upper_slot_[s]] = slots_[s];
+    }
+    cholmod_factorize(upper_, factor_, &common_);
     // CHOLMOD_NOT_POSDEF is a warning in LDL' mode: a zero pivot, counted
     // in the inertia below.
     if (common_.status < CHOLMOD_OK) return Fail("cholmod_factorize failed");
@@ -93,7 +97,7 @@ class CholmodKktSolver : public KktSolver {
       return false;
     }
     const int n = pattern_.dimension;
-    const double* slots = static_cast<const double*>(matrix_->x);
+    const double* slots = slots_.data();
     std::fill_n(x, n, 0.0);
     std::copy_n(rhs, n, residual_.begin());
     double norm_b = 0.0;
@@ -151,19 +155,100 @@ class CholmodKktSolver : public KktSolver {
     if (work_y_ != nullptr) cholmod_free_dense(&work_y_, &common_);
     if (work_e_ != nullptr) cholmod_free_dense(&work_e_, &common_);
     if (factor_ != nullptr) cholmod_free_factor(&factor_, &common_);
-    if (matrix_ != nullptr) cholmod_free_sparse(&matrix_, &common_);
+    if (upper_ != nullptr) cholmod_free_sparse(&upper_, &common_);
     factorized_ = false;
+  }
+
+  // The fill-reducing order (AMD, postordered) of the lower triangle:
+  // perm_[k] is the original index of the k-th pivot.
+  bool ChooseOrdering() {
+    const int n = pattern_.dimension;
+    cholmod_sparse* lower = cholmod_allocate_sparse(
+        n, n, std::max(1, pattern_.num_slots()), /*sorted=*/1, /*packed=*/1,
+        /*stype=*/-1, CHOLMOD_PATTERN, &common_);
+    if (lower == nullptr) return Fail("cholmod_allocate_sparse failed");
+    std::copy(pattern_.col_start.begin(), pattern_.col_start.end(),
+              static_cast<int*>(lower->p));
+    std::copy(pattern_.row_index.begin(), pattern_.row_index.end(),
+              static_cast<int*>(lower->i));
+    cholmod_factor* ordering = cholmod_analyze(lower, &common_);
+    cholmod_free_sparse(&lower, &common_);
+    if (ordering == nullptr || common_.status < CHOLMOD_OK) {
+      if (ordering != nullptr) cholmod_free_factor(&ordering, &common_);
+      return Fail("cholmod_analyze failed");
+    }
+    const int* perm = static_cast<const int*>(ordering->Perm);
+    perm_.assign(perm, perm + (perm != nullptr ? n : 0));
+    cholmod_free_factor(&ordering, &common_);
+    return true;
+  }
+
+  // upper_ = triu(P A P') with its entries in the order of CHOLMOD's
+  // permuted transpose of a lower triangle (cholmod_transpose_sym): new
+  // columns j in turn, each old column perm_[j]'s entries in their stored
+  // order, appended to column max(i, j) of the result. The factorization's
+  // rounding depends on that order, so it is reproduced, not sorted.
+  bool BuildPermutedUpper() {
+    const int n = pattern_.dimension;
+    std::vector<int> inverse(n);
+    for (int k = 0; k < n; ++k) inverse[perm_[k]] = k;
+    auto each_entry = [&](auto&& visit) {
+      for (int j = 0; j < n; ++j) {
+        const int old = perm_[j];
+        for (int s = pattern_.col_start[old]; s < pattern_.col_start[old + 1];
+             ++s) {
+          const int i = inverse[pattern_.row_index[s]];
+          visit(s, std::min(i, j), std::max(i, j));
+        }
+      }
+    };
+    upper_ = cholmod_allocate_sparse(n, n, std::max(1, pattern_.num_slots()),
+                                     /*sorted=*/0, /*packed=*/1, /*stype=*/1,
+                                     CHOLMOD_REAL, &common_);
+    if (upper_ == nullptr) return Fail("cholmod_allocate_sparse failed");
+    int* start = static_cast<int*>(upper_->p);
+    int* row = static_cast<int*>(upper_->i);
+    std::fill_n(start, n + 1, 0);
+    each_entry([&](int, int, int col) { ++start[col + 1]; });
+    for (int j = 0; j < n; ++j) start[j + 1] += start[j];
+    std::vector<int> next(start, start + n);
+    upper_slot_.resize(pattern_.num_slots());
+    each_entry([&](int s, int r, int col) {
+      upper_slot_[s] = next[col]++;
+      row[upper_slot_[s]] = r;
+    });
+    std::fill_n(static_cast<double*>(upper_->x), pattern_.num_slots(), 0.0);
+    return true;
+  }
+
+  // The symbolic factorization of an already permuted matrix: natural
+  // order, no postordering, so the pivots stay in perm_'s order.
+  cholmod_factor* AnalyzeNaturalOrder(cholmod_sparse* a) {
+    const int ordering = common_.method[0].ordering;
+    const int postorder = common_.postorder;
+    common_.method[0].ordering = CHOLMOD_NATURAL;
+    common_.postorder = 0;
+    cholmod_factor* factor = cholmod_analyze(a, &common_);
+    common_.method[0].ordering = ordering;
+    common_.postorder = postorder;
+    if (factor != nullptr && common_.status < CHOLMOD_OK) {
+      cholmod_free_factor(&factor, &common_);
+    }
+    return factor;
   }
 
   double RowSumNorm(const double* slots) {
     std::vector<double>& sums = product_;
     std::fill(sums.begin(), sums.end(), 0.0);
     for (int j = 0; j < pattern_.dimension; ++j) {
+      // sums[j] in a register, as in SymmetricPattern::Multiply.
+      double sum_j = sums[j];
       for (int s = pattern_.col_start[j]; s < pattern_.col_start[j + 1]; ++s) {
         const int i = pattern_.row_index[s];
-        sums[i] += std::abs(slots[s]);
-        if (i != j) sums[j] += std::abs(slots[s]);
+        if (i != j) sums[i] += std::abs(slots[s]);
+        sum_j += std::abs(slots[s]);
       }
+      sums[j] = sum_j;
     }
     row_norm_ = sums;
     double norm = 0.0;
@@ -178,12 +263,10 @@ class CholmodKktSolver : public KktSolver {
     inertia_ = Inertia();
     const int* lp = static_cast<const int*>(factor_->p);
     const double* lx = static_cast<const double*>(factor_->x);
-    const int* perm = static_cast<const int*>(factor_->Perm);
     for (int j = 0; j < pattern_.dimension; ++j) {
       const double d = lx[lp[j]];
-      const int row = perm != nullptr ? perm[j] : j;
       const double zero =
-          kZeroPivotTolerance * std::max(row_norm_[row], 1e-300);
+          kZeroPivotTolerance * std::max(row_norm_[perm_[j]], 1e-300);
       if (!(std::abs(d) > zero)) {
         ++inertia_.zero;
       } else if (d > 0.0) {
@@ -194,20 +277,22 @@ class CholmodKktSolver : public KktSolver {
     }
   }
 
+  // Solves in the factor's (permuted) order: x = P' (L D L')^-1 P b.
   bool SolveOnce(const double* b, double* x) {
-    std::copy_n(b, pattern_.dimension, static_cast<double*>(rhs_->x));
+    double* permuted = static_cast<double*>(rhs_->x);
+    for (int k = 0; k < pattern_.dimension; ++k) permuted[k] = b[perm_[k]];
     if (!cholmod_solve2(CHOLMOD_A, factor_, rhs_, nullptr, &solution_, nullptr,
                         &work_y_, &work_e_, &common_)) {
       error_ = "cholmod_solve2 failed";
       return false;
     }
-    std::copy_n(static_cast<const double*>(solution_->x), pattern_.dimension,
-                x);
+    const double* solved = static_cast<const double*>(solution_->x);
+    for (int k = 0; k < pattern_.dimension; ++k) x[perm_[k]] = solved[k];
     return true;
   }
 
   cholmod_common common_;
-  cholmod_sparse* matrix_ = nullptr;
+  cholmod_sparse* upper_ = nullptr;  // triu(P A P'), values per factorization
   cholmod_factor* factor_ = nullptr;
   cholmod_dense* rhs_ = nullptr;
   cholmod_dense* solution_ = nullptr;
@@ -217,6 +302,9 @@ class CholmodKktSolver : public KktSolver {
   Inertia inertia_;
   double norm_a_ = 0.0;
   bool factorized_ = false;
+  std::vector<int> perm_;        // pivot k is original row perm_[k]
+  std::vector<int> upper_slot_;  // slot of A's lower triangle -> upper_
+  std::vector<double> slots_;    // A's lower triangle, pattern_'s slots
   std::vector<double> residual_, correction_, product_, row_norm_;
   std::string error_;
 };

@@ -193,6 +193,29 @@ TEST(KktSolver, SingularMatrixReportsZeroPivotAndRefusesToSolve) {
   }
 }
 
+// A pivot is judged zero against the norm of its own row of A, wherever the
+// fill-reducing order puts it. An arrow matrix: row 0 couples to five rows
+// of scale 1e-3 with negative pivots t, so the ordering eliminates it last,
+// and its pivot a - 5 s^2 / t = 2^-30 (exact in binary) is zero next to its
+// row's norm 5.2e6 but would not be next to any other row's (and t would be
+// zero next to row 0's).
+TEST(KktSolver, ZeroPivotIsJudgedAgainstItsOwnRowInThePermutedOrder) {
+  const double s = std::ldexp(1.0, -10), t = -std::ldexp(1.0, -40);
+  const double a = -5.0 * std::ldexp(1.0, 20) + std::ldexp(1.0, -30);
+  std::vector<int> rows = {0}, cols = {0};
+  std::vector<double> values = {a};
+  for (int i = 1; i < 6; ++i) {
+    rows.insert(rows.end(), {i, i});
+    cols.insert(cols.end(), {0, i});
+    values.insert(values.end(), {s, t});
+  }
+  auto solver = CreateKktSolver(KktBackend::kCholmod);
+  ASSERT_TRUE(solver->Analyze(6, rows, cols)) << solver->error();
+  ASSERT_TRUE(solver->Factorize(values.data())) << solver->error();
+  EXPECT_EQ(solver->inertia().zero, 1);
+  EXPECT_EQ(solver->inertia().negative, 5);
+}
+
 // A NaN must not pass the residual test: std::max skips it, so a refinement
 // that takes the largest residual entry would call a NaN solution exact.
 TEST(KktSolver, NonFiniteRightHandSideIsRefused) {
