@@ -178,7 +178,8 @@ class CholmodKktSolver : public KktSolver {
       return Fail("cholmod_analyze failed");
     }
     const int* perm = static_cast<const int*>(ordering->Perm);
-    perm_.assign(perm, perm + (perm != nullptr ? n : 0));
+    perm_.resize(n);
+    for (int k = 0; k < n; ++k) perm_[k] = perm != nullptr ? perm[k] : k;
     cholmod_free_factor(&ordering, &common_);
     return true;
   }
