@@ -10,7 +10,8 @@
 // CHOLMOD's transpose produces, and analyzed in its natural order; each
 // factorization then only copies the values into their fixed slots. The
 // arithmetic is CHOLMOD's own, operation for operation, so the results are
-// the same to the bit (docs/performance.md, "The KKT glue").
+// those of handing CHOLMOD the lower triangle, to the bit (checked on
+// SuiteSparse 5.12: docs/performance.md, "The KKT glue").
 #include <cholmod.h>
 
 #include <algorithm>
