@@ -219,7 +219,6 @@ class CholmodKktSolver : public KktSolver {
       upper_slot_[s] = next[col]++;
       row[upper_slot_[s]] = r;
     });
-    std::fill_n(static_cast<double*>(upper_->x), pattern_.num_slots(), 0.0);
     return true;
   }
 
