@@ -43,6 +43,7 @@ bool RunBackend(Nlp* nlp, const NlpSolverOptions& options,
     case SolverBackend::kSqp: {
       SqpSolver::Options sqp = MapCommonOptions<SqpSolver::Options>(options);
       sqp.qp_tolerance_forcing = options.qp_tolerance_forcing;
+      sqp.qp_shortcut_stall_repairs = options.qp_shortcut_stall_repairs;
       return SqpSolver(sqp).Solve(nlp, start, summary);
     }
     case SolverBackend::kIpopt:
@@ -170,6 +171,11 @@ bool NlpSolverOptions::IsValid(std::string* error) const {
   if (!std::isfinite(qp_tolerance_forcing) || qp_tolerance_forcing < 0.0) {
     return Fail("solver.qp_tolerance_forcing must be finite and >= 0, got " +
                     std::to_string(qp_tolerance_forcing),
+                error);
+  }
+  if (qp_shortcut_stall_repairs < 0) {
+    return Fail("solver.qp_shortcut_stall_repairs must be >= 0, got " +
+                    std::to_string(qp_shortcut_stall_repairs),
                 error);
   }
   return true;

@@ -189,6 +189,11 @@ std::vector<OptionKey> MakeOptionKeys() {
       "SQP only: far from a solution, QPs to this times the KKT error (0: "
       "exact)",
       [](O& o) -> double& { return o.solver.qp_tolerance_forcing; }));
+  keys.push_back(Integer(
+      "solver", "qp_shortcut_stall_repairs", Between(0, 1000),
+      "SQP only: the QP shortcut gives up after this many repairs that "
+      "cycle (0: never)",
+      [](O& o) -> int& { return o.solver.qp_shortcut_stall_repairs; }));
   keys.push_back(Boolean("solver", "verbose",
                          "also print the per-iteration log on stdout",
                          [](O& o) -> bool& { return o.solver.verbose; }));

@@ -201,10 +201,22 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
   const bool had_active_set = have_active_set_;
   double delta_w = qp.proximal;
   int repair = 0;
+  // Repairs that stop lowering the number of changes cycle among a few
+  // bounds and rows (a primal-dual active-set method converges only on
+  // special QPs); on the walking step they rarely end optimal after that.
+  int fewest_changes = std::numeric_limits<int>::max(), fewest_at = 0;
   for (;; ++repair) {
-    const EqpOutcome outcome = SolveEqualityQp(qp, delta_w, solution);
+    int changes = 0;
+    const EqpOutcome outcome =
+        SolveEqualityQp(qp, delta_w, solution, &changes);
     if (outcome == EqpOutcome::kOptimal) break;
-    if (outcome == EqpOutcome::kFailed ||
+    if (changes < fewest_changes) {
+      fewest_changes = changes;
+      fewest_at = repair;
+    }
+    const bool cycling = options_.shortcut_stall_repairs > 0 &&
+                         repair - fewest_at >= options_.shortcut_stall_repairs;
+    if (outcome == EqpOutcome::kFailed || cycling ||
         repair == options_.max_shortcut_repairs) {
       var_state_ = var_state;
       row_state_ = row_state;
@@ -247,7 +259,9 @@ void QpSolver::ShortcutActiveSet(std::vector<char>* fixed,
 // penalty allows (an elastic QP, for the interior point).
 QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
                                                double delta_w,
-                                               QpSolution* solution) {
+                                               QpSolution* solution,
+                                               int* changes) {
+  *changes = 0;
   std::vector<char> fixed(n_, 0), dropped(m_, 0);
   ShortcutActiveSet(&fixed, &dropped);
   std::vector<double> d_fixed(n_, 0.0), y_base(m_, 0.0), target(m_, 0.0);
@@ -309,8 +323,8 @@ QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
       return EqpOutcome::kFailed;
     }
   }
-  const int changes = Repair(qp, fixed, dropped, jd, scale, *solution);
-  return changes > 0 ? EqpOutcome::kRepaired : EqpOutcome::kOptimal;
+  *changes = Repair(qp, fixed, dropped, jd, scale, *solution);
+  return *changes > 0 ? EqpOutcome::kRepaired : EqpOutcome::kOptimal;
 }
 
 // Optimal for the full QP, given |y| within the penalty? Primal

@@ -15,7 +15,9 @@
 //   optimal for the full QP (primal feasible, multiplier signs right,
 //   |y| <= rho). Where it is not, the prediction is repaired there and the
 //   equality QP solved again (primal-dual active-set steps, up to
-//   max_shortcut_repairs); otherwise
+//   max_shortcut_repairs, or until shortcut_stall_repairs repairs in a row
+//   change no fewer bounds and rows than the fewest before: cycling);
+//   otherwise
 // - a primal-dual interior-point method (Mehrotra predictor-corrector, one
 //   factorization and two solves per iteration, s, p, q and all bound
 //   multipliers eliminated into diagonals of the KKT matrix; separate
@@ -82,6 +84,9 @@ struct QpOptions {
   double primal_tolerance = 1e-10;  // linearized constraints
   bool active_set_shortcut = true;
   int max_shortcut_repairs = 12;
+  // Repairs in a row that do not lower the fewest changes seen so far
+  // after which the shortcut gives up (0: never).
+  int shortcut_stall_repairs = 4;
 };
 
 class QpSolver {
@@ -142,8 +147,10 @@ class QpSolver {
   // The shortcut's fixed variables and dropped rows.
   void ShortcutActiveSet(std::vector<char>* fixed,
                          std::vector<char>* dropped) const;
+  // `changes`: how many bounds and rows a repair changed (0 unless
+  // kRepaired).
   EqpOutcome SolveEqualityQp(const QpProblem& qp, double delta_w,
-                             QpSolution* solution);
+                             QpSolution* solution, int* changes);
   // The number of changes to the predicted active set.
   int Repair(const QpProblem& qp, const std::vector<char>& fixed,
              const std::vector<char>& dropped, const std::vector<double>& jd,

@@ -125,6 +125,10 @@ TEST(NlpSolverOptionsTest, EachBadFieldIsNamed) {
                                   double) { o->qp_tolerance_forcing = -1; }},
       {"qp_tolerance_forcing", [](NlpSolverOptions* o, double n,
                                   double) { o->qp_tolerance_forcing = n; }},
+      {"qp_shortcut_stall_repairs",
+       [](NlpSolverOptions* o, double, double) {
+         o->qp_shortcut_stall_repairs = -1;
+       }},
   };
   for (const Case& c : cases) {
     NlpSolverOptions options;

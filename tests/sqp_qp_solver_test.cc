@@ -18,10 +18,17 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A QP with a diagonal Hessian and a dense, row-major Jacobian, and the
-// interior point (the shortcut off) on its KKT pattern.
+// interior point (the shortcut off, unless `options` say otherwise) on its
+// KKT pattern.
 class DenseQpTest : public ::testing::Test {
  protected:
-  void Initialize(int n, int m) {
+  static QpOptions InteriorPointOnly() {
+    QpOptions options;
+    options.active_set_shortcut = false;
+    return options;
+  }
+
+  void Initialize(int n, int m, const QpOptions& options = InteriorPointOnly()) {
     std::vector<int> h_rows, j_rows, j_cols;
     for (int j = 0; j < n; ++j) h_rows.push_back(j);
     for (int i = 0; i < m; ++i) {
@@ -35,8 +42,6 @@ class DenseQpTest : public ::testing::Test {
                                 KktRegularization(), KktBackend::kCholmod,
                                 &error))
         << error;
-    QpOptions options;
-    options.active_set_shortcut = false;
     solver_.Initialize(options, &kkt_);
   }
 
@@ -330,6 +335,105 @@ TEST_F(WrongHeldRowsQp, InteriorPointConvergesAfterThePreviousQpsRows) {
     for (int i = 0; i < kM; ++i) r += jacobian_[i * kN + j] * second.y[i];
     EXPECT_NEAR(r, 0.0, 1e-8) << "variable " << j;
   }
+}
+
+// Two QPs of a seeded random battery (a diagonal Hessian, two-sided rows, no
+// previous active set, so the shortcut's first prediction is "no row
+// active"), the one whose shortcut repairs cycle and the one whose repairs
+// settle only after a run that changes no fewer rows than before.
+class RepairsQp : public DenseQpTest {
+ protected:
+  // The QP solved from scratch with `stall_repairs`.
+  QpSolution Solve(int stall_repairs) {
+    QpOptions options;
+    options.shortcut_stall_repairs = stall_repairs;
+    Initialize(static_cast<int>(g_.size()), static_cast<int>(c_.size()),
+               options);
+    const std::vector<double> y0(c_.size(), 0.0);
+    QpProblem qp = Problem(y0);
+    qp.penalty = 1e3;  // no multiplier near it: the shortcut is not elastic
+    QpSolution solution;
+    EXPECT_TRUE(solver_.Solve(qp, &solution)) << solver_.error();
+    return solution;
+  }
+};
+
+// 3 variables, 6 rows: all 12 repairs fail to settle the active set and the
+// interior point takes over; giving up once 4 repairs in a row change no
+// fewer rows than the fewest before saves most of those factorizations, and
+// the interior point starts from the same prediction to the same solution.
+TEST_F(RepairsQp, ShortcutGivesUpRepairsThatCycle) {
+  g_ = {0.89204184551127952, -0.63724146259789305, -0.84828191706994005};
+  c_ = {0.042205462427271787, -0.26613951099895122, -0.16565181337658502,
+        -0.013471939515032528, 0.26890558570884443, 0.12523952331397906};
+  hessian_ = {0.92028336327160498, 0.88959653946288264, 0.97572508357326648};
+  jacobian_ = {
+      0.69338492269301,     0.47273841685099649,  0.26086817656423933,
+      -0.20837710034716883, -0.20873768779876944, 0.25564902728040928,
+      0.13388992665717558,  -0.62116925541156465, 0.27377696997942302,
+      -0.84528263832174633, -0.51813251624928336, -0.193427701821412,
+      -0.79745730222387479, 0.48604281996113818,  0.59279308240913053,
+      -0.4347856564842284,  -0.79698583980508686, -0.54128630165431368};
+  c_lower_ = {-0.53017132387486954, -0.69493698027508843,
+              -0.69404944821125891, -0.36744953601389013,
+              -0.48753146501616001, -0.33888998194804038};
+  c_upper_ = {0.26227160588849052, 0.34434514603148753, 0.47806855339386273,
+              0.50299934973211191, 0.43779130633761915, 0.41296343451679235};
+  d_lower_.assign(3, -kInf);
+  d_upper_.assign(3, kInf);
+
+  const QpSolution all = Solve(0);
+  ASSERT_FALSE(all.shortcut);
+  ASSERT_TRUE(all.converged);
+  const QpSolution stopped = Solve(QpOptions().shortcut_stall_repairs);
+  ASSERT_FALSE(stopped.shortcut);
+  ASSERT_TRUE(stopped.converged);
+  // 13 equality QPs against at most 6 (the first, then 4 without a new
+  // fewest after the fewest, at the earliest the first repair).
+  EXPECT_LE(stopped.factorizations, all.factorizations - 7);
+  EXPECT_EQ(stopped.d, all.d);
+  EXPECT_EQ(stopped.y, all.y);
+}
+
+// 4 variables, 8 rows: the shortcut settles after 5 repairs, 2 of them in a
+// row without a new fewest number of changes; the default rule keeps it,
+// one that gave up after 2 such repairs would not.
+TEST_F(RepairsQp, ShortcutKeepsRepairsThatSettle) {
+  g_ = {1.4721824780848785, -0.67526351267145479, 1.8415047712397548,
+        -1.3828180235122867};
+  c_ = {0.18188246115110626,  -0.13866388893317813, -0.15547340298166479,
+        -0.19368566239738583, 0.26747612874211713,  -0.19066586486593948,
+        -0.27882703862363217, 0.24296567982351225};
+  hessian_ = {0.58527566510936224, 0.89549486423410474, 0.60271265341680769,
+              0.45405128761705632};
+  jacobian_ = {
+      -0.24922694724033323, -0.91649902263597616, -0.40439663570713169,
+      -0.44251774705578639, -0.31018715537472197, 0.78892150365340252,
+      -0.6723267755919643,  -0.39772656414634677, -0.048426944565184482,
+      -0.50135670987265291, 0.87132322196211986,  0.4798374792596678,
+      0.13667639570526391,  -0.40922264753442206, -0.87989990538857554,
+      -0.50557096866003137, 0.16418012719385344,  0.65933560739392627,
+      0.55751263962816089,  0.49169810049257734,  0.20168324958928352,
+      0.76373296120611345,  0.83951339895467658,  0.82581791375675118,
+      -0.33294662645466011, -0.63478515134072211, -0.79912726321687311,
+      -0.62501227495398481, 0.27722435520723487,  -0.29026494111356926,
+      0.39376282317858258,  -0.2768054938665836};
+  c_lower_ = {-0.49417064019533469, -0.21733172548715529,
+              -0.61640931721056735, -0.67831195585036896,
+              -0.41912177566259518, -0.37906157667417439,
+              -0.23296258064669001, -0.67325561600703243};
+  c_upper_ = {0.39391100062736001, 0.61588329630924354, 0.57297909727237673,
+              0.42788424204527487, 0.34741002777063229, 0.51923382933869544,
+              0.54733314456593196, 0.61833960011616085};
+  d_lower_.assign(4, -kInf);
+  d_upper_.assign(4, kInf);
+
+  const QpSolution kept = Solve(QpOptions().shortcut_stall_repairs);
+  EXPECT_TRUE(kept.shortcut);
+  EXPECT_EQ(kept.repairs, 5);
+  EXPECT_EQ(kept.factorizations, 6);
+  EXPECT_EQ(kept.d, Solve(0).d);
+  EXPECT_FALSE(Solve(2).shortcut);
 }
 
 }  // namespace

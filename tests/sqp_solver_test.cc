@@ -284,6 +284,10 @@ TEST(SqpSolver, InvalidOptionsAreReported) {
   negative_repairs.qp_shortcut_repairs = -1;
   EXPECT_FALSE(negative_repairs.IsValid(&error));
   EXPECT_NE(error.find("qp_shortcut_repairs"), std::string::npos);
+  SqpSolver::Options negative_stall;
+  negative_stall.qp_shortcut_stall_repairs = -1;
+  EXPECT_FALSE(negative_stall.IsValid(&error));
+  EXPECT_NE(error.find("qp_shortcut_stall_repairs"), std::string::npos);
 }
 
 // The first QP of a convex QP is the problem itself, and the shortcut's

@@ -67,6 +67,8 @@ struct NlpSolverOptions : CommonSolverOptions {
   // SQP backend only (IPOPT ignores it): its inexact QPs far from a
   // solution, SqpSolver::Options::qp_tolerance_forcing. 0: off.
   double qp_tolerance_forcing = 0.0;
+  // SQP backend only: SqpSolver::Options::qp_shortcut_stall_repairs.
+  int qp_shortcut_stall_repairs = 4;
 
   bool IsValid(std::string* error) const;
 };

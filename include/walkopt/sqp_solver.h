@@ -98,6 +98,12 @@ class SqpSolver {
     // inertia needs correcting); then the interior point takes over.
     // 0: no repairs.
     int qp_shortcut_repairs = 12;
+    // Give up the repairs sooner when this many in a row change no fewer
+    // bounds and rows than the fewest before (they cycle); 0: never. 4
+    // saves about a tenth of the factorizations on the walking step
+    // (docs/performance.md, "The QP: the shortcut gives up cycling
+    // repairs").
+    int qp_shortcut_stall_repairs = 4;
 
     // --- Globalization -----------------------------------------------------
     // Accept steps by a filter (Waechter & Biegler 2006) rather than by the
