@@ -89,6 +89,9 @@ const BadConfig kBadConfigs[] = {
     {"three control points", "task:\n  num_control_points: 3\n",
      "test.yaml:2:23: task.num_control_points: value out of range: found 3; "
      "allowed: an integer in [4, 10000]"},
+    {"negative stall repairs", "solver:\n  qp_shortcut_stall_repairs: -1\n",
+     "test.yaml:2:30: solver.qp_shortcut_stall_repairs: value out of range: "
+     "found -1; allowed: an integer in [0, 1000]"},
     {"fractional integer", "task:\n  num_nodes: 19.5\n",
      "test.yaml:2:14: task.num_nodes: wrong type: found 19.5; allowed: an "
      "integer in [2, 100000]"},
@@ -451,6 +454,18 @@ TEST(ConfigLoaderTest, PresetLinkOverridesAndSetOverrides) {
   EXPECT_TRUE(study.warm_start);
   EXPECT_EQ(study.name, "renamed");
   EXPECT_EQ(study.output_dir, "results/renamed");
+}
+
+// The SQP's own keys reach the solver options of every case, from the file
+// and from --set.
+TEST(ConfigLoaderTest, SqpKeysReachTheSolverOptions) {
+  const char* yaml = "solver:\n  qp_shortcut_stall_repairs: 0\n";
+  Study study = LoadStudyFromString(yaml, "s.yaml", {});
+  ASSERT_EQ(study.cases.size(), 1u);
+  EXPECT_EQ(study.cases[0].options.solver.qp_shortcut_stall_repairs, 0);
+  study = LoadStudyFromString(yaml, "s.yaml",
+                              {"solver.qp_shortcut_stall_repairs=7"});
+  EXPECT_EQ(study.cases[0].options.solver.qp_shortcut_stall_repairs, 7);
 }
 
 TEST(ConfigLoaderTest, ExplicitModelDefinition) {

@@ -100,9 +100,9 @@ class SqpSolver {
     int qp_shortcut_repairs = 12;
     // Give up the repairs sooner when this many in a row change no fewer
     // bounds and rows than the fewest before (they cycle); 0: never. 4
-    // saves about a tenth of the factorizations on the walking step
-    // (docs/performance.md, "The QP: the shortcut gives up cycling
-    // repairs").
+    // took 15 % fewer factorizations over the walking step's converging
+    // studies (docs/performance.md, "The QP: the shortcut gives up
+    // cycling repairs").
     int qp_shortcut_stall_repairs = 4;
 
     // --- Globalization -----------------------------------------------------
