@@ -28,7 +28,8 @@ class DenseQpTest : public ::testing::Test {
     return options;
   }
 
-  void Initialize(int n, int m, const QpOptions& options = InteriorPointOnly()) {
+  void Initialize(int n, int m,
+                  const QpOptions& options = InteriorPointOnly()) {
     std::vector<int> h_rows, j_rows, j_cols;
     for (int j = 0; j < n; ++j) h_rows.push_back(j);
     for (int i = 0; i < m; ++i) {
@@ -388,9 +389,10 @@ TEST_F(RepairsQp, ShortcutGivesUpRepairsThatCycle) {
   const QpSolution stopped = Solve(QpOptions().shortcut_stall_repairs);
   ASSERT_FALSE(stopped.shortcut);
   ASSERT_TRUE(stopped.converged);
-  // 13 equality QPs against at most 6 (the first, then 4 without a new
-  // fewest after the fewest, at the earliest the first repair).
-  EXPECT_LE(stopped.factorizations, all.factorizations - 7);
+  // 13 equality QPs of one factorization each (H is positive definite)
+  // against 5: the first one's repair changed the fewest rows, the 4 after
+  // it no fewer.
+  EXPECT_EQ(stopped.factorizations, all.factorizations - 8);
   EXPECT_EQ(stopped.d, all.d);
   EXPECT_EQ(stopped.y, all.y);
 }

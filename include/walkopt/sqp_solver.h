@@ -85,8 +85,8 @@ class SqpSolver {
     // never tighter than qp_tolerance. The interior point's last iterations,
     // which only sharpen a step that the next iteration replaces, are
     // saved (docs/solver.md, section 2). Off (0) by default: 1e-6 saves
-    // factorizations on one NLP, costs some with the continuation, and
-    // converged on one node-sweep solve fewer (measured in
+    // factorizations with the continuation, costs some on Table 1 on one
+    // NLP, and converged on two node-sweep solves fewer (measured in
     // docs/performance.md, "The QP: inexact far from a solution").
     double qp_tolerance_forcing = 0.0;
     double qp_max_tolerance = 1e-7;
