@@ -1,9 +1,9 @@
 # Table 1 case B on a fine time grid: N = 200 nodes and 30 control points per
-# joint, to check that the 19-node results are converged in the grid. Slower:
-# run it alone (walkopt run configs/fine_grid.yaml --threads 1).
-# Neither backend converges on it today: IPOPT ends locally infeasible,
-# walkopt's SQP in a numerical failure (docs/performance.md, "The grid and
-# the five-link biped").
+# joint, to check that the 19-node results are converged in the grid. From
+# the automatic initial guess neither backend converges on it; grid
+# sequencing does: one NLP (no continuation) solved first on Table 1's 19
+# nodes, then on this grid from that solution, resampled (docs/formulation.md,
+# "Grid sequencing"). About 5 s.
 name: fine_grid
 description: "Table 1 case B with N = 200 nodes and 30 control points"
 
@@ -15,7 +15,9 @@ task:
   num_control_points: 30
 
 continuation:
-  stages: 4
+  stages: 1
+  coarse_num_nodes: 19
+  coarse_num_control_points: 9
 
 solver:
   max_iterations: 5000

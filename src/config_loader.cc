@@ -909,6 +909,12 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
             " < solver.tolerance = " + FormatDouble(o.solver.tolerance),
         "a number >= solver.tolerance");
   }
+  if (o.continuation.coarse_num_nodes == 1) {
+    throw ConfigError(
+        OriginOf(build, {"continuation.coarse_num_nodes"}, file),
+        "continuation.coarse_num_nodes", "value out of range" + in_case,
+        "1", "0 (off) or an integer in [2, 100000]");
+  }
   // Gauss-Newton needs a least-squares objective declared through its
   // residuals (Nlp::has_residuals()); the walking step's torque cost is
   // added as an ordinary objective term, so every case would stop with

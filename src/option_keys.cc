@@ -155,6 +155,15 @@ std::vector<OptionKey> MakeOptionKeys() {
       Integer("continuation", "restarts", Between(0, 100),
               "restarts of a failed last stage with the multipliers reset",
               [](O& o) -> int& { return o.continuation.restarts; }));
+  keys.push_back(Integer(
+      "continuation", "coarse_num_nodes", Between(0, 100000),
+      "grid sequencing: nodes of the grid the continuation runs on first; "
+      "0 = off",
+      [](O& o) -> int& { return o.continuation.coarse_num_nodes; }));
+  keys.push_back(Integer(
+      "continuation", "coarse_num_control_points", Between(4, 10000),
+      "grid sequencing: control points per joint of the coarse grid",
+      [](O& o) -> int& { return o.continuation.coarse_num_control_points; }));
   // solver
   keys.push_back(Choice<SolverBackend>(
       "solver", "backend",

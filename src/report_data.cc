@@ -108,6 +108,7 @@ std::vector<ReportStage> ReadStages(const YAML::Node& node) {
     ReportStage stage;
     stage.contact_sharpness = Number(item["contact_sharpness"]);
     stage.sliding_sharpness = Number(item["sliding_sharpness"]);
+    stage.num_nodes = Integer(item["num_nodes"]);
     const YAML::Node summary = item["summary"];
     stage.termination_type = Text(summary["termination_type"]);
     stage.num_iterations = Integer(summary["num_iterations"]);

@@ -60,6 +60,7 @@ struct ReportIteration {
 struct ReportStage {
   double contact_sharpness = 0.0;  // a
   double sliding_sharpness = 0.0;  // b
+  int num_nodes = 0;               // the grid solved on (0: not recorded)
   std::string termination_type;
   int num_iterations = 0;
   std::vector<ReportIteration> iterations;

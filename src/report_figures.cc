@@ -181,13 +181,19 @@ std::string ConvergenceFigure(const CaseReportData& data,
   std::vector<double> k, objective, primal, dual;
   bool negative_objective = false;
   int index = 0;
+  // Grid sequencing solves on two grids: then each marker names its own.
+  bool two_grids = false;
+  for (const ReportStage& stage : data.stages) {
+    two_grids = two_grids || stage.num_nodes != data.stages[0].num_nodes;
+  }
   for (size_t s = 0; s < data.stages.size(); ++s) {
     const ReportStage& stage = data.stages[s];
     plot.AddMarker(
         {static_cast<double>(index),
          "stage " + std::to_string(s + 1) +
              ": a = " + FormatPrintf("%.3g", stage.contact_sharpness) +
-             ", b = " + FormatPrintf("%.3g", stage.sliding_sharpness),
+             ", b = " + FormatPrintf("%.3g", stage.sliding_sharpness) +
+             (two_grids ? ", N = " + std::to_string(stage.num_nodes) : ""),
          "#666666"});
     for (const ReportIteration& it : stage.iterations) {
       k.push_back(index++);

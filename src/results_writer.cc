@@ -475,6 +475,8 @@ std::string SolutionJson(const Study& study, int case_index,
     json.Field("sliding_sharpness", stage.sliding_sharpness);
     json.Field("complementarity_penalty", stage.complementarity_penalty);
     json.Field("restart", stage.restart);
+    json.Field("num_nodes", stage.num_nodes);
+    json.Field("num_control_points", stage.num_control_points);
     json.Key("summary");
     WriteSolverSummaryJson(stage.summary, &json);
     json.EndObject();

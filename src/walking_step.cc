@@ -120,6 +120,22 @@ bool SlackRemains(const WalkingStepOptions& options,
          result.max_violation > options.solver.constraint_tolerance;
 }
 
+// A stage on options' grid at (a, b).
+ContinuationStage NewStage(const WalkingStepOptions& options, double a,
+                           double b) {
+  ContinuationStage stage;
+  stage.contact_sharpness = a;
+  stage.sliding_sharpness = b;
+  stage.num_nodes = options.task.num_nodes;
+  stage.num_control_points = options.task.num_control_points;
+  return stage;
+}
+
+bool Fits(const WarmStart* start, WalkingStepProblem& problem) {
+  return start != nullptr &&
+         static_cast<int>(start->x.size()) == problem.nlp().num_variables();
+}
+
 WarmStart StartFrom(const SolverSummary& summary) {
   return WarmStart{summary.x, summary.constraint_multipliers,
                    summary.bound_multipliers};
@@ -138,11 +154,8 @@ void RaisePenalty(const WalkingStepOptions& options, double a, double b,
   while (SlackRemains(options, *result) && penalty < max_penalty) {
     penalty = std::min(10.0 * penalty, max_penalty);
     WalkingStepProblem problem(raised, a, b);
-    ContinuationStage stage;
-    stage.contact_sharpness = a;
-    stage.sliding_sharpness = b;
     SolveStage(&problem, raised, true, StartFrom(result->stages.back().summary),
-               stage, result);
+               NewStage(options, a, b), result);
     Conclude(&problem, options.contact.complementarity_penalty, stages, stages,
              result);
   }
@@ -154,6 +167,69 @@ void RaisePenalty(const WalkingStepOptions& options, double a, double b,
              "); raise contact.max_complementarity_penalty",
          result);
   }
+}
+
+// The continuation on options' grid, from warm_start where it fits and the
+// automatic initial guess otherwise; its solves appended to result->stages
+// and the last one concluded.
+void Continue(const WalkingStepOptions& options, const WarmStart* warm_start,
+              WalkingStepResult* result) {
+  const int stages = options.continuation.stages;
+  WarmStart start;
+  std::unique_ptr<WalkingStepProblem> problem;
+  double a = 0.0, b = 0.0;
+  int stage = 0;
+  while (stage < stages) {
+    a = Geometric(options.continuation.contact_sharpness_start,
+                  options.contact.contact_sharpness, stage, stages);
+    b = Geometric(options.continuation.sliding_sharpness_start,
+                  options.contact.sliding_sharpness, stage, stages);
+    problem = std::make_unique<WalkingStepProblem>(options, a, b);
+    if (stage == 0) {
+      result->sl_lower = problem->sl_lower();
+      if (Fits(warm_start, *problem)) start = *warm_start;
+    }
+    ++stage;
+    SolveStage(problem.get(), options, stage == stages, start,
+               NewStage(options, a, b), result);
+    const SolverSummary& summary = result->stages.back().summary;
+    if (summary.x.empty()) break;  // nothing to continue from
+    start = StartFrom(summary);
+  }
+  Conclude(problem.get(), options.contact.complementarity_penalty, stage,
+           stages, result);
+  if (stage == stages) RaisePenalty(options, a, b, stages, result);
+}
+
+// Grid sequencing (continuation.coarse_num_nodes): the continuation on the
+// coarse grid, then one last stage on the task's grid from its final point.
+void ContinueFromCoarseGrid(const WalkingStepOptions& options,
+                            const WarmStart* warm_start,
+                            WalkingStepResult* result) {
+  const double a = options.contact.contact_sharpness;
+  const double b = options.contact.sliding_sharpness;
+  WalkingStepProblem problem(options, a, b);
+  if (Fits(warm_start, problem)) {
+    Continue(options, warm_start, result);
+    return;
+  }
+  WalkingStepOptions coarse = options;
+  coarse.task.num_nodes = options.continuation.coarse_num_nodes;
+  coarse.task.num_control_points =
+      options.continuation.coarse_num_control_points;
+  coarse.continuation.coarse_num_nodes = 0;
+  Continue(coarse, warm_start, result);
+  WarmStart start;
+  const std::vector<double>& coarse_x = result->stages.back().summary.x;
+  if (!coarse_x.empty()) {
+    WalkingStepProblem source(coarse, a, b);
+    start.x = problem.Resample(source, coarse_x);
+  }
+  SolveStage(&problem, options, true, start, NewStage(options, a, b), result);
+  const int stages = options.continuation.stages + 1;
+  Conclude(&problem, options.contact.complementarity_penalty, stages, stages,
+           result);
+  RaisePenalty(options, a, b, stages, result);
 }
 
 }  // namespace
@@ -168,37 +244,15 @@ bool SolveWalkingStep(const WalkingStepOptions& options,
     return false;
   }
   result->total_mass = options.model.total_mass();
-  const int stages = options.continuation.stages;
   try {
-    WarmStart start;
-    std::unique_ptr<WalkingStepProblem> problem;
-    double a = 0.0, b = 0.0;
-    int stage = 0;
-    while (stage < stages) {
-      a = Geometric(options.continuation.contact_sharpness_start,
-                    options.contact.contact_sharpness, stage, stages);
-      b = Geometric(options.continuation.sliding_sharpness_start,
-                    options.contact.sliding_sharpness, stage, stages);
-      problem = std::make_unique<WalkingStepProblem>(options, a, b);
-      if (stage == 0) {
-        result->sl_lower = problem->sl_lower();
-        if (warm_start != nullptr && static_cast<int>(warm_start->x.size()) ==
-                                         problem->nlp().num_variables()) {
-          start = *warm_start;
-        }
-      }
-      ContinuationStage solve;
-      solve.contact_sharpness = a;
-      solve.sliding_sharpness = b;
-      ++stage;
-      SolveStage(problem.get(), options, stage == stages, start, solve, result);
-      const SolverSummary& summary = result->stages.back().summary;
-      if (summary.x.empty()) break;  // nothing to continue from
-      start = StartFrom(summary);
+    const ContinuationOptions& c = options.continuation;
+    if (c.coarse_num_nodes > 0 &&
+        (c.coarse_num_nodes != options.task.num_nodes ||
+         c.coarse_num_control_points != options.task.num_control_points)) {
+      ContinueFromCoarseGrid(options, warm_start, result);
+    } else {
+      Continue(options, warm_start, result);
     }
-    Conclude(problem.get(), options.contact.complementarity_penalty, stage,
-             stages, result);
-    if (stage == stages) RaisePenalty(options, a, b, stages, result);
   } catch (const std::invalid_argument& e) {
     Fail(TerminationType::kInvalidInput, e.what(), result);
   }

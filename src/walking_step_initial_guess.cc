@@ -1,7 +1,9 @@
-// The automatic initial guess of the walking step (docs/formulation.md,
-// "Initial guess"): it needs no hand tuning, only sl_guess.
+// The starting points of the walking step (docs/formulation.md, "Initial
+// guess" and "Grid sequencing"): the automatic initial guess, which needs no
+// hand tuning, only sl_guess; and another grid's solution resampled.
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -187,6 +189,42 @@ std::vector<double> WalkingStepProblem::InitialGuess() const {
   }
   x[sl_index_] = sl;
   return x;
+}
+
+std::vector<double> WalkingStepProblem::Resample(
+    const WalkingStepProblem& source, const std::vector<double>& x) {
+  if (source.num_joints_ != num_joints_ ||
+      source.options_.task.period != options_.task.period ||
+      static_cast<int>(x.size()) != source.nlp_->num_variables()) {
+    throw std::invalid_argument(
+        "resampling needs a solution of the same model and period");
+  }
+  const int K = num_control_points_;
+  const SplineFit fit(
+      spline_, kSamplesPerControlPoint * std::max(K, source.num_control_points_));
+  const double T = options_.task.period;
+  std::vector<double> y(nlp_->num_variables(), 0.0);
+  for (int j = 0; j < num_joints_; ++j) {
+    const double* points = &x[source.control_point_index(j, 0)];
+    Eigen::VectorXd values(fit.num_samples());
+    for (int s = 0; s < fit.num_samples(); ++s) {
+      source.spline_.Evaluate(points, fit.SampleTime(s), &values[s], nullptr,
+                              nullptr);
+    }
+    std::array<double, 2> end_values, end_rates;
+    source.spline_.Evaluate(points, 0.0, &end_values[0], &end_rates[0], nullptr);
+    source.spline_.Evaluate(points, T, &end_values[1], &end_rates[1], nullptr);
+    const Eigen::VectorXd c = fit.Solve(values, end_values, end_rates);
+    for (int k = 0; k < K; ++k) y[control_point_index(j, k)] = c[k];
+  }
+  for (int h = 1; h < num_nodes(); ++h) {
+    const std::array<double, 2> lambda = source.Lambda(x, node_time(h), 1.0);
+    y[lambda_x_index(h)] = lambda[0];
+    y[lambda_y_index(h)] = lambda[1];
+  }
+  y[sl_index_] = x[source.sl_index_];
+  y[slack_index_] = ComplementarityResidual(y);
+  return y;
 }
 
 }  // namespace walkopt

@@ -330,18 +330,10 @@ TrajectorySample WalkingStepProblem::Sample(const std::vector<double>& x,
     spline_.Evaluate(points, t, &s.q[walking::kRoot + j],
                      &s.qd[walking::kRoot + j], &s.qdd[walking::kRoot + j]);
   }
-  // lambda is piecewise linear between the nodes (0 at node 0).
-  const double position =
-      std::clamp(t / options_.task.period, 0.0, 1.0) * (num_nodes() - 1);
-  const int left = std::min(static_cast<int>(position), num_nodes() - 2);
-  const double w = position - left;
-  const double weight = model.total_mass() * model.gravity();
-  auto lambda = [&](int node, int axis) {
-    const int index = axis == 0 ? lambda_x_index(node) : lambda_y_index(node);
-    return index < 0 ? 0.0 : weight * x[index];
-  };
-  s.lambda_x = (1.0 - w) * lambda(left, 0) + w * lambda(left + 1, 0);
-  s.lambda_y = (1.0 - w) * lambda(left, 1) + w * lambda(left + 1, 1);
+  const std::array<double, 2> lambda =
+      Lambda(x, t, model.total_mass() * model.gravity());
+  s.lambda_x = lambda[0];
+  s.lambda_y = lambda[1];
 
   KinematicsData<double> k;
   ComputeKinematics(model, s.q.data(), s.qd.data(), s.qdd.data(), &k);
@@ -356,6 +348,20 @@ TrajectorySample WalkingStepProblem::Sample(const std::vector<double>& x,
   s.com_x = k.G.x;
   s.com_y = k.G.y;
   return s;
+}
+
+std::array<double, 2> WalkingStepProblem::Lambda(const std::vector<double>& x,
+                                                 double t, double scale) const {
+  const double position =
+      std::clamp(t / options_.task.period, 0.0, 1.0) * (num_nodes() - 1);
+  const int left = std::min(static_cast<int>(position), num_nodes() - 2);
+  const double w = position - left;
+  auto at = [&](int node, int axis) {
+    const int index = axis == 0 ? lambda_x_index(node) : lambda_y_index(node);
+    return index < 0 ? 0.0 : scale * x[index];
+  };
+  return {(1.0 - w) * at(left, 0) + w * at(left + 1, 0),
+          (1.0 - w) * at(left, 1) + w * at(left + 1, 1)};
 }
 
 double WalkingStepProblem::TorqueCost(const std::vector<double>& x) const {

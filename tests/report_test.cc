@@ -526,6 +526,28 @@ TEST(ReportTest, CaseWithoutContactAndWrongLinksIsDrawnWithNotes) {
   EXPECT_EQ(grf.find("t_c ="), std::string::npos);
 }
 
+// A grid-sequenced case's stage markers name each stage's grid; a case on
+// one grid keeps the short labels.
+TEST(ReportTest, ConvergenceMarkersNameTheGridsOfGridSequencing) {
+  CaseReportData data;
+  data.stages.resize(2);
+  data.stages[0].contact_sharpness = data.stages[1].contact_sharpness = 1e5;
+  data.stages[0].sliding_sharpness = data.stages[1].sliding_sharpness = 100;
+  data.stages[0].num_nodes = 19;
+  data.stages[1].num_nodes = 50;
+  for (ReportStage& stage : data.stages) {
+    stage.iterations.push_back({0, 1.0, 1e-2, 1.0});
+    stage.iterations.push_back({1, 0.5, 1e-6, 1e-3});
+  }
+  std::string svg = ConvergenceFigure(data, "c");
+  EXPECT_NE(svg.find("stage 1: a = 1e+05, b = 100, N = 19"), std::string::npos);
+  EXPECT_NE(svg.find("stage 2: a = 1e+05, b = 100, N = 50"), std::string::npos);
+  data.stages[1].num_nodes = 19;
+  svg = ConvergenceFigure(data, "c");
+  EXPECT_NE(svg.find("stage 2: a = 1e+05, b = 100<"), std::string::npos);
+  EXPECT_EQ(svg.find("N = 19"), std::string::npos);
+}
+
 TEST(ReportTest, LargeStudiesDrawOnlyTheFirstCasesInline) {
   const std::string dir = FixtureCopy("inline");
   ReportOptions options;

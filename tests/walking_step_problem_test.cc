@@ -174,6 +174,61 @@ TEST_P(WalkingStepProblemTest, InitialGuessIsSymmetricAndOnTheGround) {
   }
 }
 
+// Onto its own grid the refit is exact (the spline represents itself);
+// onto a finer one it follows the motion to the fit's accuracy, and lambda is
+// the source's piecewise-linear profile at the new nodes.
+TEST_P(WalkingStepProblemTest, ResampleCarriesTheMotionAcrossGrids) {
+  std::mt19937 rng(11);
+  const Eigen::VectorXd point = RandomPoint(problem_.get(), &rng);
+  const std::vector<double> x(point.data(), point.data() + point.size());
+  const double a = GetParam().a, b = GetParam().b;
+
+  WalkingStepProblem same(options_, a, b);
+  const std::vector<double> y = same.Resample(*problem_, x);
+  for (size_t i = 0; i + 1 < x.size(); ++i) {
+    EXPECT_NEAR(y[i], x[i], 1e-9) << "variable " << i;
+  }
+  EXPECT_DOUBLE_EQ(y.back(), same.ComplementarityResidual(y));
+
+  WalkingStepOptions fine_options = options_;
+  fine_options.task.num_nodes = 2 * options_.task.num_nodes + 3;
+  fine_options.task.num_control_points =
+      2 * options_.task.num_control_points + 1;
+  WalkingStepProblem fine(fine_options, a, b);
+  const std::vector<double> z = fine.Resample(*problem_, x);
+  ASSERT_EQ(static_cast<int>(z.size()), fine.nlp().num_variables());
+  EXPECT_EQ(z[fine.sl_index()], x[problem_->sl_index()]);
+  EXPECT_DOUBLE_EQ(z[fine.slack_index()], fine.ComplementarityResidual(z));
+  const double T = options_.task.period;
+  for (int s = 0; s <= 100; ++s) {
+    const double t = T * s / 100;
+    const TrajectorySample from = problem_->Sample(x, t);
+    const TrajectorySample to = fine.Sample(z, t);
+    for (size_t j = 0; j < from.q.size(); ++j) {
+      EXPECT_NEAR(to.q[j], from.q[j], 1e-3) << "t " << t << ", q " << j;
+    }
+  }
+  for (const double t : {0.0, T}) {
+    const TrajectorySample from = problem_->Sample(x, t);
+    const TrajectorySample to = fine.Sample(z, t);
+    for (size_t j = 0; j < from.q.size(); ++j) {
+      EXPECT_NEAR(to.q[j], from.q[j], 1e-4) << "end " << t << ", q " << j;
+      EXPECT_NEAR(to.qd[j], from.qd[j], 1e-2) << "end " << t << ", qd " << j;
+    }
+  }
+  for (int h = 1; h < fine.num_nodes(); ++h) {
+    const TrajectorySample from = problem_->Sample(x, fine.node_time(h));
+    const TrajectorySample to = fine.Sample(z, fine.node_time(h));
+    EXPECT_NEAR(to.lambda_x, from.lambda_x, 1e-9) << "node " << h;
+    EXPECT_NEAR(to.lambda_y, from.lambda_y, 1e-9) << "node " << h;
+  }
+
+  WalkingStepOptions other_period = options_;
+  other_period.task.period = 2.0 * T;
+  WalkingStepProblem longer(other_period, a, b);
+  EXPECT_THROW(longer.Resample(*problem_, x), std::invalid_argument);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Models, WalkingStepProblemTest,
     ::testing::Values(

@@ -176,6 +176,46 @@ TEST(WalkingStepTest, ReportsASlackThatDoesNotVanishAtTheLargestPenalty) {
   }
 }
 
+// Grid sequencing: the seed's step on one NLP (no continuation) on 30 nodes,
+// first solved on Table 1's 19, ends at a certified optimum of the 30-node
+// problem; its stages record both grids. A warm start of the fine grid's
+// size skips the coarse grid, and so does a coarse grid equal to the task's.
+TEST(WalkingStepTest, GridSequencingSolvesTheFineGridFromTheCoarseOne) {
+  WalkingStepOptions options = TableOneCaseB();
+  options.task.num_nodes = 30;
+  options.task.num_control_points = 15;
+  options.continuation.stages = 1;
+  options.continuation.coarse_num_nodes = 19;
+  options.continuation.coarse_num_control_points = 9;
+  WalkingStepResult result;
+  ASSERT_TRUE(SolveWalkingStep(options, nullptr, &result)) << result.message;
+  EXPECT_LT(result.max_violation, 1e-6);
+  EXPECT_EQ(result.nodes.size(), 30u);
+  ASSERT_GE(result.stages.size(), 2u);
+  EXPECT_EQ(result.stages.front().num_nodes, 19);
+  EXPECT_EQ(result.stages.front().num_control_points, 9);
+  EXPECT_EQ(result.stages.back().num_nodes, 30);
+  EXPECT_EQ(result.stages.back().num_control_points, 15);
+  EXPECT_NE(result.message.find("stage 2/2"), std::string::npos)
+      << result.message;
+
+  const WarmStart start{result.x, {}, {}};
+  WalkingStepResult warm;
+  ASSERT_TRUE(SolveWalkingStep(options, &start, &warm)) << warm.message;
+  for (const ContinuationStage& stage : warm.stages) {
+    EXPECT_EQ(stage.num_nodes, 30);
+  }
+  EXPECT_NEAR(warm.f0, result.f0, 1e-6 * result.f0);
+
+  options.continuation.coarse_num_nodes = 30;
+  options.continuation.coarse_num_control_points = 15;
+  WalkingStepResult same;
+  SolveWalkingStep(options, nullptr, &same);
+  for (const ContinuationStage& stage : same.stages) {
+    EXPECT_EQ(stage.num_nodes, 30);
+  }
+}
+
 TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
   WalkingStepOptions options;
   options.task.period = -1.0;
@@ -190,6 +230,14 @@ TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
   EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result));
   EXPECT_EQ(result.termination_type, TerminationType::kInvalidInput);
   EXPECT_NE(result.message.find("sl_guess"), std::string::npos)
+      << result.message;
+
+  options = WalkingStepOptions();
+  options.continuation.coarse_num_nodes = 1;
+  EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result));
+  EXPECT_EQ(result.termination_type, TerminationType::kInvalidInput);
+  EXPECT_NE(result.message.find("continuation.coarse_num_nodes"),
+            std::string::npos)
       << result.message;
 
   options = WalkingStepOptions();

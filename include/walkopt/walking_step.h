@@ -48,6 +48,10 @@ struct ContinuationStage {
   double complementarity_penalty = 0.0;  // pi
   // 0: the stage's first solve at this pi; k: its k-th restart.
   int restart = 0;
+  // The grid solved on: the task's, or continuation.coarse_num_nodes and
+  // coarse_num_control_points for the coarse solves of grid sequencing.
+  int num_nodes = 0;
+  int num_control_points = 0;
   SolverSummary summary;
 };
 
@@ -70,7 +74,9 @@ struct WalkingStepResult {
   // One entry per solve: each continuation stage, then any restart of the
   // last stage (continuation.restarts), then any solve of the last stage at
   // a raised complementarity penalty (contact.max_complementarity_penalty)
-  // with its restarts; the last entry is the answer.
+  // with its restarts; with grid sequencing all of these on the coarse grid
+  // and then the same for the one stage on the task's grid. The last entry
+  // is the answer.
   std::vector<ContinuationStage> stages;
   std::vector<TrajectorySample> nodes;       // at the N optimization nodes
   std::vector<TrajectorySample> trajectory;  // on the fine uniform grid

@@ -59,6 +59,16 @@ struct ContinuationOptions {
   // Restarts of a failed last stage from its final point with the
   // multipliers reset (each kept in WalkingStepResult::stages). >= 0.
   int restarts = 2;
+  // Grid sequencing: with coarse_num_nodes > 0 the whole continuation
+  // (restarts and penalty raises included) runs first on a grid of
+  // coarse_num_nodes nodes and coarse_num_control_points control points per
+  // joint; its final point, resampled onto the task's grid
+  // (WalkingStepProblem::Resample), starts one more solve there at the final
+  // (a, b) with fresh multipliers, restarted and its penalty raised like a
+  // last stage. A warm start of the task's own size skips the coarse grid.
+  // 0 (off) or >= 2.
+  int coarse_num_nodes = 0;
+  int coarse_num_control_points = 9;  // >= 4
 };
 
 struct OutputOptions {

@@ -30,6 +30,7 @@
 #ifndef WALKOPT_WALKING_STEP_PROBLEM_H_
 #define WALKOPT_WALKING_STEP_PROBLEM_H_
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,6 +69,16 @@ class WalkingStepProblem {
   // loads the swing foot over the last quarter of the step.
   std::vector<double> InitialGuess() const;
 
+  // This problem's decision vector for the motion that `source`'s x
+  // describes, on this problem's grid (grid sequencing, docs/formulation.md):
+  // each joint's spline refitted to source's (least squares, end values and
+  // rates weighted), lambda at this grid's nodes interpolated linearly
+  // between source's, sl copied, and the elastic slack set to the
+  // complementarity residual. Needs the same model and period (throws
+  // std::invalid_argument otherwise).
+  std::vector<double> Resample(const WalkingStepProblem& source,
+                               const std::vector<double>& x);
+
   // The biped at time t in [0, T] for decision vector x: q, qd, qdd from the
   // splines, lambda interpolated linearly between nodes, tau from inverse
   // dynamics with that lambda.
@@ -94,6 +105,10 @@ class WalkingStepProblem {
   void AddBoundaryBlocks();
   void AddJointLimitBlocks();
   std::vector<int> NodeInputs(int node) const;
+  // lambda_x and lambda_y at time t, piecewise linear between the nodes (0
+  // at node 0), times `scale`: 1 for the variables' units of M g, M g for N.
+  std::array<double, 2> Lambda(const std::vector<double>& x, double t,
+                               double scale) const;
   void AppendRows(const std::vector<std::string>& families);
 
   WalkingStepOptions options_;

@@ -180,7 +180,9 @@ std::string Preamble(const BenchArguments& arguments, const Study& study,
       << arguments.config << " --repeats " << arguments.repeats << "`";
   for (const std::string& o : arguments.overrides) out << " --set " << o;
   out << ".\n\nEvery case is solved from its automatic initial guess (warm "
-         "starts off), the whole continuation, with each backend on the "
+         "starts off), the whole continuation (with grid sequencing, the "
+         "coarse grid's solves are in every count and time), with each "
+         "backend on the "
          "same NLP (same starting point, scaling, exact Hessian and "
          "options, the backend aside), "
       << arguments.repeats << " times on one thread (" << threads_note << "; "
