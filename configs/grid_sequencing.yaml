@@ -3,9 +3,11 @@
 # the control points growing with N as max(9, N/2) as in
 # configs/bench_grid.yaml, and the five-link biped on 50 nodes. Every case
 # is one NLP at the final (a, b) (no continuation), first solved on Table
-# 1's grid of 19 nodes and 9 control points; that solution, resampled,
-# starts the case's own grid. Uncapped: about 9 minutes with --backends sqp,
-# most of it N = 2000 (docs/performance.md, "Grid sequencing").
+# 1's grid of 19 nodes and 9 control points, then on a grid between
+# (geometric: 195 nodes and 95 control points for N = 2000), then on the
+# case's own grid, each started from the last solution, resampled.
+# Uncapped: about 4 minutes with --backends sqp, most of it N = 2000
+# (docs/performance.md, "Grid sequencing").
 #
 #   walkopt run configs/grid_sequencing.yaml
 #   walkopt bench configs/grid_sequencing.yaml --repeats 1 --backends sqp
@@ -28,6 +30,7 @@ continuation:
   stages: 1
   coarse_num_nodes: 19
   coarse_num_control_points: 9
+  grid_levels: 3
 
 cases:
   - id: N19

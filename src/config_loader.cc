@@ -910,10 +910,10 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
         "a number >= solver.tolerance");
   }
   if (o.continuation.coarse_num_nodes == 1) {
-    throw ConfigError(
-        OriginOf(build, {"continuation.coarse_num_nodes"}, file),
-        "continuation.coarse_num_nodes", "value out of range" + in_case,
-        "1", "0 (off) or an integer in [2, 100000]");
+    throw ConfigError(OriginOf(build, {"continuation.coarse_num_nodes"}, file),
+                      "continuation.coarse_num_nodes",
+                      "value out of range" + in_case, "1",
+                      "0 (off) or an integer in [2, 100000]");
   }
   // Gauss-Newton needs a least-squares objective declared through its
   // residuals (Nlp::has_residuals()); the walking step's torque cost is

@@ -164,6 +164,10 @@ std::vector<OptionKey> MakeOptionKeys() {
       "continuation", "coarse_num_control_points", Between(4, 10000),
       "grid sequencing: control points per joint of the coarse grid",
       [](O& o) -> int& { return o.continuation.coarse_num_control_points; }));
+  keys.push_back(Integer(
+      "continuation", "grid_levels", Between(2, 20),
+      "grid sequencing: grids from the coarse one to the task's, geometric",
+      [](O& o) -> int& { return o.continuation.grid_levels; }));
   // solver
   keys.push_back(Choice<SolverBackend>(
       "solver", "backend",
@@ -198,11 +202,11 @@ std::vector<OptionKey> MakeOptionKeys() {
       "SQP only: far from a solution, QPs to this times the KKT error (0: "
       "exact)",
       [](O& o) -> double& { return o.solver.qp_tolerance_forcing; }));
-  keys.push_back(Integer(
-      "solver", "qp_shortcut_stall_repairs", Between(0, 1000),
-      "SQP only: the QP shortcut gives up after this many repairs that "
-      "cycle (0: never)",
-      [](O& o) -> int& { return o.solver.qp_shortcut_stall_repairs; }));
+  keys.push_back(
+      Integer("solver", "qp_shortcut_stall_repairs", Between(0, 1000),
+              "SQP only: the QP shortcut gives up after this many repairs that "
+              "cycle (0: never)",
+              [](O& o) -> int& { return o.solver.qp_shortcut_stall_repairs; }));
   keys.push_back(Boolean("solver", "verbose",
                          "also print the per-iteration log on stdout",
                          [](O& o) -> bool& { return o.solver.verbose; }));

@@ -147,7 +147,7 @@ WarmStart StartFrom(const SolverSummary& summary) {
 // Each raise's solves are appended to result->stages; the last one is the
 // answer.
 void RaisePenalty(const WalkingStepOptions& options, double a, double b,
-                  int stages, WalkingStepResult* result) {
+                  int stage, int stages, WalkingStepResult* result) {
   const double max_penalty = options.contact.max_complementarity_penalty;
   WalkingStepOptions raised = options;
   double& penalty = raised.contact.complementarity_penalty;
@@ -156,7 +156,7 @@ void RaisePenalty(const WalkingStepOptions& options, double a, double b,
     WalkingStepProblem problem(raised, a, b);
     SolveStage(&problem, raised, true, StartFrom(result->stages.back().summary),
                NewStage(options, a, b), result);
-    Conclude(&problem, options.contact.complementarity_penalty, stages, stages,
+    Conclude(&problem, options.contact.complementarity_penalty, stage, stages,
              result);
   }
   if (SlackRemains(options, *result)) {
@@ -198,38 +198,67 @@ void Continue(const WalkingStepOptions& options, const WarmStart* warm_start,
   }
   Conclude(problem.get(), options.contact.complementarity_penalty, stage,
            stages, result);
-  if (stage == stages) RaisePenalty(options, a, b, stages, result);
+  if (stage == stages) RaisePenalty(options, a, b, stage, stages, result);
 }
 
-// Grid sequencing (continuation.coarse_num_nodes): the continuation on the
-// coarse grid, then one last stage on the task's grid from its final point.
-void ContinueFromCoarseGrid(const WalkingStepOptions& options,
-                            const WarmStart* warm_start,
-                            WalkingStepResult* result) {
+// Grid k of grid sequencing's continuation.grid_levels, geometric from the
+// coarse grid (k = 0) to the task's (k = levels - 1), sequencing off.
+WalkingStepOptions OnGrid(const WalkingStepOptions& options, int k) {
+  const ContinuationOptions& c = options.continuation;
+  WalkingStepOptions grid = options;
+  grid.continuation.coarse_num_nodes = 0;
+  if (k == c.grid_levels - 1) return grid;
+  grid.task.num_nodes = static_cast<int>(std::lround(
+      Geometric(c.coarse_num_nodes, options.task.num_nodes, k, c.grid_levels)));
+  grid.task.num_control_points = static_cast<int>(std::lround(
+      Geometric(c.coarse_num_control_points, options.task.num_control_points, k,
+                c.grid_levels)));
+  return grid;
+}
+
+// Stage `stage` of grid sequencing: a last stage on `problem`'s grid from the
+// final point of the solves on `coarse`'s grid, resampled.
+void Refine(const WalkingStepOptions& coarse, WalkingStepProblem* problem,
+            int stage, int stages, WalkingStepResult* result) {
+  const WalkingStepOptions& options = problem->options();
   const double a = options.contact.contact_sharpness;
   const double b = options.contact.sliding_sharpness;
-  WalkingStepProblem problem(options, a, b);
-  if (Fits(warm_start, problem)) {
-    Continue(options, warm_start, result);
-    return;
-  }
-  WalkingStepOptions coarse = options;
-  coarse.task.num_nodes = options.continuation.coarse_num_nodes;
-  coarse.task.num_control_points =
-      options.continuation.coarse_num_control_points;
-  coarse.continuation.coarse_num_nodes = 0;
-  Continue(coarse, warm_start, result);
   WarmStart start;
   const std::vector<double>& coarse_x = result->stages.back().summary.x;
   if (!coarse_x.empty()) {
     WalkingStepProblem source(coarse, a, b);
-    start.x = problem.Resample(source, coarse_x);
+    start.x = problem->Resample(source, coarse_x);
   }
-  SolveStage(&problem, options, true, start, NewStage(options, a, b), result);
-  const int stages = options.continuation.stages + 1;
-  Conclude(&problem, options.contact.complementarity_penalty, stages, stages,
+  SolveStage(problem, options, true, start, NewStage(options, a, b), result);
+  Conclude(problem, options.contact.complementarity_penalty, stage, stages,
            result);
-  RaisePenalty(options, a, b, stages, result);
+  RaisePenalty(options, a, b, stage, stages, result);
+}
+
+// Grid sequencing (continuation.coarse_num_nodes): the continuation on the
+// coarse grid, then one last stage on each finer grid from the one before.
+void ContinueFromCoarseGrid(const WalkingStepOptions& options,
+                            const WarmStart* warm_start,
+                            WalkingStepResult* result) {
+  const int levels = options.continuation.grid_levels;
+  const WalkingStepOptions task_grid = OnGrid(options, levels - 1);
+  WalkingStepProblem problem(task_grid, options.contact.contact_sharpness,
+                             options.contact.sliding_sharpness);
+  if (Fits(warm_start, problem)) {
+    Continue(task_grid, warm_start, result);
+    return;
+  }
+  WalkingStepOptions grid = OnGrid(options, 0);
+  Continue(grid, warm_start, result);
+  const int stages = options.continuation.stages + levels - 1;
+  for (int k = 1; k < levels - 1; ++k) {
+    const WalkingStepOptions finer = OnGrid(options, k);
+    WalkingStepProblem between(finer, options.contact.contact_sharpness,
+                               options.contact.sliding_sharpness);
+    Refine(grid, &between, options.continuation.stages + k, stages, result);
+    grid = finer;
+  }
+  Refine(grid, &problem, stages, stages, result);
 }
 
 }  // namespace

@@ -200,8 +200,8 @@ std::vector<double> WalkingStepProblem::Resample(
         "resampling needs a solution of the same model and period");
   }
   const int K = num_control_points_;
-  const SplineFit fit(
-      spline_, kSamplesPerControlPoint * std::max(K, source.num_control_points_));
+  const SplineFit fit(spline_, kSamplesPerControlPoint *
+                                   std::max(K, source.num_control_points_));
   const double T = options_.task.period;
   std::vector<double> y(nlp_->num_variables(), 0.0);
   for (int j = 0; j < num_joints_; ++j) {
@@ -212,7 +212,8 @@ std::vector<double> WalkingStepProblem::Resample(
                               nullptr);
     }
     std::array<double, 2> end_values, end_rates;
-    source.spline_.Evaluate(points, 0.0, &end_values[0], &end_rates[0], nullptr);
+    source.spline_.Evaluate(points, 0.0, &end_values[0], &end_rates[0],
+                            nullptr);
     source.spline_.Evaluate(points, T, &end_values[1], &end_rates[1], nullptr);
     const Eigen::VectorXd c = fit.Solve(values, end_values, end_rates);
     for (int k = 0; k < K; ++k) y[control_point_index(j, k)] = c[k];

@@ -79,12 +79,13 @@ bool WalkingStepOptions::IsValid(std::string* error) const {
   check.AtLeast("continuation.stage_max_iterations",
                 continuation.stage_max_iterations, 1);
   check.AtLeast("continuation.restarts", continuation.restarts, 0);
-  check.Check("continuation.coarse_num_nodes", continuation.coarse_num_nodes,
-              continuation.coarse_num_nodes == 0 ||
-                  continuation.coarse_num_nodes >= 2,
-              "0 (off) or an integer >= 2");
+  check.Check(
+      "continuation.coarse_num_nodes", continuation.coarse_num_nodes,
+      continuation.coarse_num_nodes == 0 || continuation.coarse_num_nodes >= 2,
+      "0 (off) or an integer >= 2");
   check.AtLeast("continuation.coarse_num_control_points",
                 continuation.coarse_num_control_points, 4);
+  check.AtLeast("continuation.grid_levels", continuation.grid_levels, 2);
   check.AtLeast("output.trajectory_samples", output.trajectory_samples, 2);
   if (!check.Report(error)) return false;
   std::string solver_error;

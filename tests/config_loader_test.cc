@@ -95,6 +95,9 @@ const BadConfig kBadConfigs[] = {
     {"one coarse node", "continuation:\n  coarse_num_nodes: 1\n",
      "test.yaml:2:21: continuation.coarse_num_nodes: value out of range: "
      "found 1; allowed: 0 (off) or an integer in [2, 100000]"},
+    {"one grid level", "continuation:\n  grid_levels: 1\n",
+     "test.yaml:2:16: continuation.grid_levels: value out of range: found 1; "
+     "allowed: an integer in [2, 20]"},
     {"fractional integer", "task:\n  num_nodes: 19.5\n",
      "test.yaml:2:14: task.num_nodes: wrong type: found 19.5; allowed: an "
      "integer in [2, 100000]"},

@@ -10,6 +10,8 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "walkopt/forward_dynamics.h"
 #include "walkopt/kinematics.h"
@@ -207,6 +209,22 @@ TEST(WalkingStepTest, GridSequencingSolvesTheFineGridFromTheCoarseOne) {
   }
   EXPECT_NEAR(warm.f0, result.f0, 1e-6 * result.f0);
 
+  // Three levels: a grid between, geometric in nodes and control points
+  // (sqrt(19 * 30) = 23.9, sqrt(9 * 15) = 11.6).
+  options.continuation.grid_levels = 3;
+  WalkingStepResult three;
+  ASSERT_TRUE(SolveWalkingStep(options, nullptr, &three)) << three.message;
+  std::vector<std::pair<int, int>> grids;
+  for (const ContinuationStage& stage : three.stages) {
+    const std::pair<int, int> grid{stage.num_nodes, stage.num_control_points};
+    if (grids.empty() || grids.back() != grid) grids.push_back(grid);
+  }
+  EXPECT_EQ(grids,
+            (std::vector<std::pair<int, int>>{{19, 9}, {24, 12}, {30, 15}}));
+  EXPECT_NE(three.message.find("stage 3/3"), std::string::npos)
+      << three.message;
+
+  options.continuation.grid_levels = 2;
   options.continuation.coarse_num_nodes = 30;
   options.continuation.coarse_num_control_points = 15;
   WalkingStepResult same;
@@ -238,6 +256,12 @@ TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
   EXPECT_EQ(result.termination_type, TerminationType::kInvalidInput);
   EXPECT_NE(result.message.find("continuation.coarse_num_nodes"),
             std::string::npos)
+      << result.message;
+
+  options = WalkingStepOptions();
+  options.continuation.grid_levels = 1;
+  EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result));
+  EXPECT_NE(result.message.find("continuation.grid_levels"), std::string::npos)
       << result.message;
 
   options = WalkingStepOptions();

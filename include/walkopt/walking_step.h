@@ -48,8 +48,8 @@ struct ContinuationStage {
   double complementarity_penalty = 0.0;  // pi
   // 0: the stage's first solve at this pi; k: its k-th restart.
   int restart = 0;
-  // The grid solved on: the task's, or continuation.coarse_num_nodes and
-  // coarse_num_control_points for the coarse solves of grid sequencing.
+  // The grid solved on: the task's, or for grid sequencing the coarse grid
+  // (continuation.coarse_num_nodes, coarse_num_control_points) or one between.
   int num_nodes = 0;
   int num_control_points = 0;
   SolverSummary summary;
@@ -75,7 +75,7 @@ struct WalkingStepResult {
   // last stage (continuation.restarts), then any solve of the last stage at
   // a raised complementarity penalty (contact.max_complementarity_penalty)
   // with its restarts; with grid sequencing all of these on the coarse grid
-  // and then the same for the one stage on the task's grid. The last entry
+  // and then the same for the one stage on each finer grid. The last entry
   // is the answer.
   std::vector<ContinuationStage> stages;
   std::vector<TrajectorySample> nodes;       // at the N optimization nodes

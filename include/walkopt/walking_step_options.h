@@ -62,13 +62,16 @@ struct ContinuationOptions {
   // Grid sequencing: with coarse_num_nodes > 0 the whole continuation
   // (restarts and penalty raises included) runs first on a grid of
   // coarse_num_nodes nodes and coarse_num_control_points control points per
-  // joint; its final point, resampled onto the task's grid
+  // joint; its final point, resampled onto the next grid
   // (WalkingStepProblem::Resample), starts one more solve there at the final
   // (a, b) with fresh multipliers, restarted and its penalty raised like a
-  // last stage. A warm start of the task's own size skips the coarse grid.
+  // last stage, and so on up to the task's grid. The grid_levels grids are
+  // geometric in nodes and control points from the coarse grid to the
+  // task's. A warm start of the task's own size skips the coarser grids.
   // 0 (off) or >= 2.
   int coarse_num_nodes = 0;
   int coarse_num_control_points = 9;  // >= 4
+  int grid_levels = 2;  // >= 2, the coarse and task grids included
 };
 
 struct OutputOptions {

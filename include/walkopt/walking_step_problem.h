@@ -74,8 +74,8 @@ class WalkingStepProblem {
   // each joint's spline refitted to source's (least squares, end values and
   // rates weighted), lambda at this grid's nodes interpolated linearly
   // between source's, sl copied, and the elastic slack set to the
-  // complementarity residual. Needs the same model and period (throws
-  // std::invalid_argument otherwise).
+  // complementarity residual. Needs the same model: the number of joints and
+  // the period are checked (std::invalid_argument otherwise).
   std::vector<double> Resample(const WalkingStepProblem& source,
                                const std::vector<double>& x);
 
