@@ -235,47 +235,37 @@ TEST(WalkingStepTest, GridSequencingSolvesTheFineGridFromTheCoarseOne) {
 }
 
 TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
-  WalkingStepOptions options;
-  options.task.period = -1.0;
-  WalkingStepResult result;
-  EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result));
-  EXPECT_EQ(result.termination_type, TerminationType::kInvalidInput);
-  EXPECT_NE(result.message.find("task.period"), std::string::npos)
-      << result.message;
-
-  options = WalkingStepOptions();
-  options.task.sl_guess = 5.0;  // longer than the legs
-  EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result));
-  EXPECT_EQ(result.termination_type, TerminationType::kInvalidInput);
-  EXPECT_NE(result.message.find("sl_guess"), std::string::npos)
-      << result.message;
-
-  options = WalkingStepOptions();
-  options.continuation.coarse_num_nodes = 1;
-  EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result));
-  EXPECT_EQ(result.termination_type, TerminationType::kInvalidInput);
-  EXPECT_NE(result.message.find("continuation.coarse_num_nodes"),
-            std::string::npos)
-      << result.message;
-
-  options = WalkingStepOptions();
-  options.continuation.grid_levels = 1;
-  EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result));
-  EXPECT_NE(result.message.find("continuation.grid_levels"), std::string::npos)
-      << result.message;
-
-  options = WalkingStepOptions();
-  options.contact.max_complementarity_penalty = 10.0;  // below the first pi
-  EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result));
-  EXPECT_EQ(result.termination_type, TerminationType::kInvalidInput);
-  EXPECT_NE(result.message.find("max_complementarity_penalty"),
-            std::string::npos)
-      << result.message;
-
-  options = WalkingStepOptions();
-  options.model = PlanarModel::DoublePendulum();  // not a biped
-  EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result));
-  EXPECT_EQ(result.termination_type, TerminationType::kInvalidInput);
+  struct BadInput {
+    const char* named;  // in the message
+    void (*spoil)(WalkingStepOptions*);
+  };
+  const BadInput inputs[] = {
+      {"task.period", [](WalkingStepOptions* o) { o->task.period = -1.0; }},
+      // longer than the legs
+      {"sl_guess", [](WalkingStepOptions* o) { o->task.sl_guess = 5.0; }},
+      {"continuation.coarse_num_nodes",
+       [](WalkingStepOptions* o) { o->continuation.coarse_num_nodes = 1; }},
+      {"continuation.grid_levels",
+       [](WalkingStepOptions* o) { o->continuation.grid_levels = 1; }},
+      // below the first pi
+      {"max_complementarity_penalty",
+       [](WalkingStepOptions* o) {
+         o->contact.max_complementarity_penalty = 10.0;
+       }},
+      // not a biped
+      {"biped", [](WalkingStepOptions* o) {
+         o->model = PlanarModel::DoublePendulum();
+       }}};
+  for (const BadInput& input : inputs) {
+    WalkingStepOptions options;
+    input.spoil(&options);
+    WalkingStepResult result;
+    EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result)) << input.named;
+    EXPECT_EQ(result.termination_type, TerminationType::kInvalidInput)
+        << input.named;
+    EXPECT_NE(result.message.find(input.named), std::string::npos)
+        << result.message;
+  }
 }
 
 }  // namespace
