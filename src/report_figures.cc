@@ -181,10 +181,11 @@ std::string ConvergenceFigure(const CaseReportData& data,
   std::vector<double> k, objective, primal, dual;
   bool negative_objective = false;
   int index = 0;
-  // Grid sequencing solves on two grids: then each marker names its own.
-  bool two_grids = false;
+  // Grid sequencing solves on several grids: then each marker names its own.
+  bool several_grids = false;
   for (const ReportStage& stage : data.stages) {
-    two_grids = two_grids || stage.num_nodes != data.stages[0].num_nodes;
+    several_grids =
+        several_grids || stage.num_nodes != data.stages[0].num_nodes;
   }
   for (size_t s = 0; s < data.stages.size(); ++s) {
     const ReportStage& stage = data.stages[s];
@@ -193,7 +194,7 @@ std::string ConvergenceFigure(const CaseReportData& data,
          "stage " + std::to_string(s + 1) +
              ": a = " + FormatPrintf("%.3g", stage.contact_sharpness) +
              ", b = " + FormatPrintf("%.3g", stage.sliding_sharpness) +
-             (two_grids ? ", N = " + std::to_string(stage.num_nodes) : ""),
+             (several_grids ? ", N = " + std::to_string(stage.num_nodes) : ""),
          "#666666"});
     for (const ReportIteration& it : stage.iterations) {
       k.push_back(index++);
