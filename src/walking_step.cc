@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "number_format.h"
@@ -217,18 +218,15 @@ WalkingStepOptions OnGrid(const WalkingStepOptions& options, int k) {
 }
 
 // Stage `stage` of grid sequencing: a last stage on `problem`'s grid from the
-// final point of the solves on `coarse`'s grid, resampled.
-void Refine(const WalkingStepOptions& coarse, WalkingStepProblem* problem,
+// final point of the solves on `source`'s grid, resampled.
+void Refine(const WalkingStepProblem& source, WalkingStepProblem* problem,
             int stage, int stages, WalkingStepResult* result) {
   const WalkingStepOptions& options = problem->options();
   const double a = options.contact.contact_sharpness;
   const double b = options.contact.sliding_sharpness;
   WarmStart start;
-  const std::vector<double>& coarse_x = result->stages.back().summary.x;
-  if (!coarse_x.empty()) {
-    WalkingStepProblem source(coarse, a, b);
-    start.x = problem->Resample(source, coarse_x);
-  }
+  const std::vector<double>& source_x = result->stages.back().summary.x;
+  if (!source_x.empty()) start.x = problem->Resample(source, source_x);
   SolveStage(problem, options, true, start, NewStage(options, a, b), result);
   Conclude(problem, options.contact.complementarity_penalty, stage, stages,
            result);
@@ -237,28 +235,33 @@ void Refine(const WalkingStepOptions& coarse, WalkingStepProblem* problem,
 
 // Grid sequencing (continuation.coarse_num_nodes): the continuation on the
 // coarse grid, then one last stage on each finer grid from the one before.
+// A warm start of the task's size, or a coarse grid equal to the task's,
+// leaves the plain continuation.
 void ContinueFromCoarseGrid(const WalkingStepOptions& options,
                             const WarmStart* warm_start,
                             WalkingStepResult* result) {
   const int levels = options.continuation.grid_levels;
+  const double a = options.contact.contact_sharpness;
+  const double b = options.contact.sliding_sharpness;
   const WalkingStepOptions task_grid = OnGrid(options, levels - 1);
-  WalkingStepProblem problem(task_grid, options.contact.contact_sharpness,
-                             options.contact.sliding_sharpness);
-  if (Fits(warm_start, problem)) {
+  const WalkingStepOptions coarse = OnGrid(options, 0);
+  WalkingStepProblem problem(task_grid, a, b);
+  if (Fits(warm_start, problem) ||
+      (coarse.task.num_nodes == task_grid.task.num_nodes &&
+       coarse.task.num_control_points == task_grid.task.num_control_points)) {
     Continue(task_grid, warm_start, result);
     return;
   }
-  WalkingStepOptions grid = OnGrid(options, 0);
-  Continue(grid, warm_start, result);
+  Continue(coarse, warm_start, result);
+  auto source = std::make_unique<WalkingStepProblem>(coarse, a, b);
   const int stages = options.continuation.stages + levels - 1;
   for (int k = 1; k < levels - 1; ++k) {
-    const WalkingStepOptions finer = OnGrid(options, k);
-    WalkingStepProblem between(finer, options.contact.contact_sharpness,
-                               options.contact.sliding_sharpness);
-    Refine(grid, &between, options.continuation.stages + k, stages, result);
-    grid = finer;
+    auto finer = std::make_unique<WalkingStepProblem>(OnGrid(options, k), a, b);
+    Refine(*source, finer.get(), options.continuation.stages + k, stages,
+           result);
+    source = std::move(finer);
   }
-  Refine(grid, &problem, stages, stages, result);
+  Refine(*source, &problem, stages, stages, result);
 }
 
 }  // namespace
@@ -274,10 +277,7 @@ bool SolveWalkingStep(const WalkingStepOptions& options,
   }
   result->total_mass = options.model.total_mass();
   try {
-    const ContinuationOptions& c = options.continuation;
-    if (c.coarse_num_nodes > 0 &&
-        (c.coarse_num_nodes != options.task.num_nodes ||
-         c.coarse_num_control_points != options.task.num_control_points)) {
+    if (options.continuation.coarse_num_nodes > 0) {
       ContinueFromCoarseGrid(options, warm_start, result);
     } else {
       Continue(options, warm_start, result);
