@@ -14,6 +14,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -132,6 +133,12 @@ std::string DefaultStudyName(const std::string& path) {
 
 std::string ReadConfigFile(const std::string& path) {
   const ConfigLocation where{path, 0, 0};
+  // An ifstream opens a folder and reads it as empty.
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) {
+    throw ConfigError(where, "", "cannot read file", "a directory",
+                      "a readable YAML file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int code = errno;

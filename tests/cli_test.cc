@@ -169,12 +169,33 @@ TEST(CliTest, VersionAndHelp) {
   }
 }
 
+TEST(CliTest, BadNumbersSayWhatIsAllowed) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"run", Table1(), "--threads", "0"},
+       "--threads: found '0'; allowed: an integer >= 1"},
+      {{"run", Table1(), "-j", "1.5"},
+       "--threads: found '1.5'; allowed: an integer >= 1"},
+      {{"bench", Table1(), "--repeats", "0"},
+       "--repeats: found '0'; allowed: an integer >= 1"},
+      {{"check-gradients", Table1(), "--tolerance", "-1"},
+       "--tolerance: found '-1'; allowed: a number > 0"},
+      {{"check-gradients", Table1(), "--points", "-2"},
+       "--points: found '-2'; allowed: an integer >= 0"},
+      {{"check-gradients", Table1(), "--seed", "-1"},
+       "--seed: found '-1'; allowed: an integer in [0, 4294967295]"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Outcome outcome = Walkopt(args);
+    EXPECT_EQ(outcome.exit_code, 2) << message;
+    EXPECT_EQ(outcome.err.substr(0, outcome.err.find('\n')), message);
+  }
+}
+
 TEST(CliTest, BadUsageExitsWithTwo) {
   const std::vector<std::vector<std::string>> cases = {
       {},
       {"frobnicate"},
       {"run"},
-      {"run", Table1(), "--threads", "0"},
       {"run", Table1(), "--threads", "many"},
       {"run", Table1(), "--verbose", "--quiet"},
       {"run", Table1(), "--bogus"},

@@ -343,7 +343,10 @@ TEST(ConfigLoaderTest, MissingUnreadableAndEmptyFiles) {
     LoadStudy(dir, {});  // a folder is not a readable file
     FAIL() << "no error";
   } catch (const ConfigError& error) {
-    EXPECT_EQ(error.location().source, dir);
+    EXPECT_EQ(std::string(error.what()),
+              dir +
+                  ": cannot read file: found a directory; "
+                  "allowed: a readable YAML file");
   }
 }
 

@@ -20,6 +20,27 @@ void AddOverrides(CLI::App* command, std::vector<std::string>* overrides) {
       ->allow_extra_args(false);
 }
 
+// CLI11's own number checks print their range's end as a 309-digit
+// double; these say what is allowed in words.
+template <typename T>
+CLI::Validator AtLeast(T floor, bool strict, const std::string& allowed) {
+  return CLI::Validator(
+      [floor, strict, allowed](std::string& value) -> std::string {
+        T number{};
+        const bool ok = CLI::detail::lexical_cast(value, number) &&
+                        (strict ? number > floor : number >= floor);
+        return ok ? std::string()
+                  : "found '" + value + "'; allowed: " + allowed;
+      },
+      allowed);
+}
+
+const CLI::Validator kPositiveInteger = AtLeast(1, false, "an integer >= 1");
+const CLI::Validator kCount = AtLeast(0, false, "an integer >= 0");
+const CLI::Validator kPositiveNumber = AtLeast(0.0, true, "a number > 0");
+const CLI::Validator kSeed =
+    AtLeast(0u, false, "an integer in [0, 4294967295]");
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,7 +70,7 @@ int main(int argc, char** argv) {
       ->add_option("--threads,-j", run.threads,
                    "Cases solved in parallel, one per thread (default: "
                    "every core)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositiveInteger)
       ->type_name("N");
   run_command
       ->add_option("--shard", run.shard,
@@ -130,14 +151,15 @@ int main(int argc, char** argv) {
   gradients_command
       ->add_option("--points", gradients.random_points,
                    "Random points besides the initial guess")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kCount)
       ->capture_default_str();
   gradients_command->add_option("--seed", gradients.seed, "Random seed")
+      ->check(kSeed)
       ->capture_default_str();
   gradients_command
       ->add_option("--tolerance", gradients.tolerance,
                    "Largest relative error that passes")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositiveNumber)
       ->capture_default_str();
   gradients_command->footer(
       "Exit codes:\n  0  every family within the tolerance\n"
@@ -161,7 +183,7 @@ int main(int argc, char** argv) {
   bench_command
       ->add_option("--repeats", bench.repeats,
                    "Solves of each case and backend; the median is reported")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositiveInteger)
       ->capture_default_str()
       ->type_name("N");
   bench_command
