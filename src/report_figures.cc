@@ -1,5 +1,6 @@
 #include "report_figures.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "number_format.h"
@@ -182,11 +183,10 @@ std::string ConvergenceFigure(const CaseReportData& data,
   bool negative_objective = false;
   int index = 0;
   // Grid sequencing solves on several grids: then each marker names its own.
-  bool several_grids = false;
-  for (const ReportStage& stage : data.stages) {
-    several_grids =
-        several_grids || stage.num_nodes != data.stages[0].num_nodes;
-  }
+  const bool several_grids = std::any_of(
+      data.stages.begin(), data.stages.end(), [&](const ReportStage& stage) {
+        return stage.num_nodes != data.stages[0].num_nodes;
+      });
   for (size_t s = 0; s < data.stages.size(); ++s) {
     const ReportStage& stage = data.stages[s];
     plot.AddMarker(
