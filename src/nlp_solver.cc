@@ -44,6 +44,7 @@ bool RunBackend(Nlp* nlp, const NlpSolverOptions& options,
       SqpSolver::Options sqp = MapCommonOptions<SqpSolver::Options>(options);
       sqp.qp_tolerance_forcing = options.qp_tolerance_forcing;
       sqp.qp_shortcut_stall_repairs = options.qp_shortcut_stall_repairs;
+      sqp.qp_shortcut_block_solves = options.qp_shortcut_block_solves;
       return SqpSolver(sqp).Solve(nlp, start, summary);
     }
     case SolverBackend::kIpopt:
@@ -176,6 +177,11 @@ bool NlpSolverOptions::IsValid(std::string* error) const {
   if (qp_shortcut_stall_repairs < 0) {
     return Fail("solver.qp_shortcut_stall_repairs must be >= 0, got " +
                     std::to_string(qp_shortcut_stall_repairs),
+                error);
+  }
+  if (qp_shortcut_block_solves < 0) {
+    return Fail("solver.qp_shortcut_block_solves must be >= 0, got " +
+                    std::to_string(qp_shortcut_block_solves),
                 error);
   }
   return true;

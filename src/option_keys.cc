@@ -207,6 +207,11 @@ std::vector<OptionKey> MakeOptionKeys() {
               "SQP only: the QP shortcut gives up after this many repairs that "
               "cycle (0: never)",
               [](O& o) -> int& { return o.solver.qp_shortcut_stall_repairs; }));
+  keys.push_back(
+      Integer("solver", "qp_shortcut_block_solves", Between(0, 100),
+              "SQP only: when the shortcut's repairs cycle, solve the rows "
+              "they changed as one block up to this many times (0: off)",
+              [](O& o) -> int& { return o.solver.qp_shortcut_block_solves; }));
   keys.push_back(Boolean("solver", "verbose",
                          "also print the per-iteration log on stdout",
                          [](O& o) -> bool& { return o.solver.verbose; }));

@@ -1,8 +1,11 @@
 #include "sqp_qp_solver.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "nonnegative_qp.h"
 
 namespace walkopt {
 namespace {
@@ -24,6 +27,10 @@ constexpr int kSeparateStepIterations = 3;
 // null space (delta_w ~ 1e4 against order 1 on it, docs/performance.md),
 // and the QPs after it inherit that delta_w. 1e-5 and 1e-9 measured alike.
 constexpr double kActiveRowPush = 1e-7;
+// A block solve costs one KKT solve per row and a dense QP of their
+// multipliers, cubic in their number: larger blocks go to the interior
+// point.
+constexpr int kMaxBlockRows = 400;
 
 double NormInf(const std::vector<double>& v) {
   double norm = 0.0;
@@ -68,6 +75,17 @@ void LimitStep(double w, double dw, double* alpha) {
   if (dw < 0.0) *alpha = std::min(*alpha, -kFractionToBoundary * w / dw);
 }
 
+// The triplet numbers of each row: entries[start[r] .. start[r + 1]).
+void IndexTriplets(const std::vector<int>& rows, int count,
+                   std::vector<int>* start, std::vector<int>* entries) {
+  start->assign(count + 1, 0);
+  for (int r : rows) ++(*start)[r + 1];
+  for (int r = 0; r < count; ++r) (*start)[r + 1] += (*start)[r];
+  std::vector<int> next(start->begin(), start->end() - 1);
+  entries->resize(rows.size());
+  for (size_t k = 0; k < rows.size(); ++k) (*entries)[next[rows[k]]++] = k;
+}
+
 }  // namespace
 
 void QpSolver::Initialize(const QpOptions& options, SqpKktSystem* kkt) {
@@ -76,6 +94,8 @@ void QpSolver::Initialize(const QpOptions& options, SqpKktSystem* kkt) {
   options_ = options;
   kkt_ = kkt;
   row_type_.assign(m_, kFree);
+  changed_rows_.assign(m_, 0);
+  IndexTriplets(kkt->jacobian_rows(), m_, &row_start_, &row_entries_);
   ResetActiveSet();
 }
 
@@ -205,10 +225,10 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
   // bounds and rows (a primal-dual active-set method converges only on
   // special QPs); on the walking step they rarely end optimal after that.
   int fewest_changes = std::numeric_limits<int>::max(), fewest_at = 0;
+  changed_rows_.assign(m_, 0);
   for (;; ++repair) {
     int changes = 0;
-    const EqpOutcome outcome =
-        SolveEqualityQp(qp, delta_w, solution, &changes);
+    EqpOutcome outcome = SolveEqualityQp(qp, delta_w, solution, &changes);
     if (outcome == EqpOutcome::kOptimal) break;
     if (changes < fewest_changes) {
       fewest_changes = changes;
@@ -216,6 +236,11 @@ bool QpSolver::SolveShortcut(const QpProblem& qp, QpSolution* solution) {
     }
     const bool cycling = options_.shortcut_stall_repairs > 0 &&
                          repair - fewest_at >= options_.shortcut_stall_repairs;
+    if (cycling && outcome == EqpOutcome::kRepaired &&
+        options_.shortcut_block_solves > 0) {
+      outcome = SolveBlocks(qp, solution, &repair);
+      if (outcome == EqpOutcome::kOptimal) break;
+    }
     if (outcome == EqpOutcome::kFailed || cycling ||
         repair == options_.max_shortcut_repairs) {
       var_state_ = var_state;
@@ -262,19 +287,38 @@ QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
                                                QpSolution* solution,
                                                int* changes) {
   *changes = 0;
-  std::vector<char> fixed(n_, 0), dropped(m_, 0);
-  ShortcutActiveSet(&fixed, &dropped);
-  std::vector<double> d_fixed(n_, 0.0), y_base(m_, 0.0), target(m_, 0.0);
+  EqpSystem eqp;
+  if (!SolveOnPrediction(qp, delta_w, &eqp)) return EqpOutcome::kFailed;
+  for (int j = 0; j < n_; ++j) solution->d[j] = eqp.solution[j];
+  for (int i = 0; i < m_; ++i) {
+    solution->y[i] =
+        eqp.y_base[i] + (eqp.dropped[i] ? 0.0 : eqp.solution[n_ + i]);
+  }
+  return CheckOptimality(qp, solution, changes);
+}
+
+// The KKT system of the equality QP on the predicted active set, factorized
+// and solved for the step and the multipliers' change (the fixed
+// variables' entries of the solution set to their bounds).
+bool QpSolver::SolveOnPrediction(const QpProblem& qp, double delta_w,
+                                 EqpSystem* eqp) {
+  eqp->fixed.assign(n_, 0);
+  eqp->dropped.assign(m_, 0);
+  ShortcutActiveSet(&eqp->fixed, &eqp->dropped);
+  const std::vector<char>& fixed = eqp->fixed;
+  const std::vector<char>& dropped = eqp->dropped;
+  std::vector<double> d_fixed(n_, 0.0), target(m_, 0.0);
+  eqp->y_base.assign(m_, 0.0);
   for (int j = 0; j < n_; ++j) {
     if (!fixed[j]) continue;
     d_fixed[j] = var_state_[j] == kUpper ? qp.d_upper[j] : qp.d_lower[j];
-    if (!std::isfinite(d_fixed[j])) return EqpOutcome::kFailed;
+    if (!std::isfinite(d_fixed[j])) return false;
   }
   for (int i = 0; i < m_; ++i) {
     if (dropped[i]) continue;
     const bool upper = row_type_[i] == kInequality && row_state_[i] == kUpper;
     target[i] = upper ? qp.c_upper[i] : qp.c_lower[i];
-    y_base[i] = qp.y[i];
+    eqp->y_base[i] = qp.y[i];
   }
 
   SqpKktSystem::Values values;
@@ -284,13 +328,13 @@ QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
   values.dropped = dropped.data();
   if (!kkt_->Factorize(values, delta_w)) {
     error_ = kkt_->error();
-    return EqpOutcome::kFailed;
+    return false;
   }
   delta_w_ = kkt_->hessian_regularization();
 
-  std::vector<double> rhs(n_ + m_), sol(n_ + m_), hd(n_), jty(n_), jd(m_);
+  std::vector<double> rhs(n_ + m_), hd(n_), jty(n_), jd(m_);
   HessianTimes(qp.hessian, d_fixed.data(), hd.data());
-  JacobianTransposeTimes(qp.jacobian, y_base.data(), jty.data());
+  JacobianTransposeTimes(qp.jacobian, eqp->y_base.data(), jty.data());
   JacobianTimes(qp.jacobian, d_fixed.data(), jd.data());
   for (int j = 0; j < n_; ++j) {
     rhs[j] = fixed[j] ? d_fixed[j] : -(qp.g[j] + hd[j] + jty[j]);
@@ -298,14 +342,25 @@ QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
   for (int i = 0; i < m_; ++i) {
     rhs[n_ + i] = dropped[i] ? 0.0 : -(qp.c[i] + jd[i] - target[i]);
   }
-  if (!kkt_->Solve(rhs.data(), sol.data())) return EqpOutcome::kFailed;
+  eqp->solution.resize(n_ + m_);
+  if (!kkt_->Solve(rhs.data(), eqp->solution.data())) return false;
+  for (int j = 0; j < n_; ++j) {
+    if (fixed[j]) eqp->solution[j] = d_fixed[j];
+  }
+  return true;
+}
 
-  std::vector<double>& d = solution->d;
-  std::vector<double>& y = solution->y;
+// Whether the step and multipliers in `solution` solve the full QP on the
+// predicted active set; where not, the prediction is repaired.
+QpSolver::EqpOutcome QpSolver::CheckOptimality(const QpProblem& qp,
+                                               QpSolution* solution,
+                                               int* changes) {
+  std::vector<char> fixed(n_, 0), dropped(m_, 0);
+  ShortcutActiveSet(&fixed, &dropped);
+  const std::vector<double>& d = solution->d;
+  const std::vector<double>& y = solution->y;
   std::vector<double>& z = solution->z;
-  for (int j = 0; j < n_; ++j) d[j] = fixed[j] ? d_fixed[j] : sol[j];
-  for (int i = 0; i < m_; ++i)
-    y[i] = y_base[i] + (dropped[i] ? 0.0 : sol[n_ + i]);
+  std::vector<double> hd(n_), jty(n_), jd(m_);
   HessianTimes(qp.hessian, d.data(), hd.data());
   JacobianTransposeTimes(qp.jacobian, y.data(), jty.data());
   double scale = 1.0;
@@ -325,6 +380,135 @@ QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
   }
   *changes = Repair(qp, fixed, dropped, jd, scale, *solution);
   return *changes > 0 ? EqpOutcome::kRepaired : EqpOutcome::kOptimal;
+}
+
+// Up to shortcut_block_solves block solves in a row, each over every row
+// the repairs of this QP have changed so far.
+QpSolver::EqpOutcome QpSolver::SolveBlocks(const QpProblem& qp,
+                                           QpSolution* solution, int* repair) {
+  EqpOutcome outcome = EqpOutcome::kRepaired;
+  for (int block = 0; block < options_.shortcut_block_solves &&
+                      outcome == EqpOutcome::kRepaired;
+       ++block) {
+    std::vector<int> rows;
+    for (int i = 0; i < m_; ++i) {
+      if (changed_rows_[i]) rows.push_back(i);
+    }
+    if (static_cast<int>(rows.size()) > kMaxBlockRows) {
+      return EqpOutcome::kFailed;
+    }
+    int changes = 0;
+    outcome = SolveBlock(qp, delta_w_, rows, solution, &changes);
+    ++*repair;
+  }
+  return outcome;
+}
+
+// The repairs that cycle change the same rows back and forth. A block
+// solve settles those rows at once: with them dropped and every other
+// bound and row held as predicted, one factorization and one KKT solve per
+// row give the step as a function of their multipliers y_B,
+// d = d0 - W y_B, and their values v = v0 - M y_B with M = A_B W positive
+// semidefinite; y_B then minimizes the dual of the QP on the block,
+//   1/2 y'My - v0'y + sum_i (u_i max(y_i, 0) + l_i min(y_i, 0)),
+// a dense QP over the parts y+ and y- >= 0 of y at the finite bounds.
+QpSolver::EqpOutcome QpSolver::SolveBlock(const QpProblem& qp, double delta_w,
+                                          const std::vector<int>& rows,
+                                          QpSolution* solution, int* changes) {
+  *changes = 0;
+  for (int i : rows) row_state_[i] = kInactive;
+  have_active_set_ = true;
+  EqpSystem eqp;
+  if (!SolveOnPrediction(qp, delta_w, &eqp)) return EqpOutcome::kFailed;
+
+  const int k = rows.size();
+  const std::vector<int>& cols = kkt_->jacobian_cols();
+  auto row_times = [&](int i, const double* x, double v) {
+    for (int e = row_start_[i]; e < row_start_[i + 1]; ++e) {
+      const int t = row_entries_[e];
+      v += qp.jacobian[t] * x[cols[t]];
+    }
+    return v;
+  };
+  Eigen::MatrixXd w(n_ + m_, k);
+  std::vector<double> rhs(n_ + m_);
+  for (int b = 0; b < k; ++b) {
+    std::fill(rhs.begin(), rhs.end(), 0.0);
+    for (int e = row_start_[rows[b]]; e < row_start_[rows[b] + 1]; ++e) {
+      const int t = row_entries_[e];
+      if (!eqp.fixed[cols[t]]) rhs[cols[t]] += qp.jacobian[t];
+    }
+    if (!kkt_->Solve(rhs.data(), w.col(b).data())) return EqpOutcome::kFailed;
+    for (int j = 0; j < n_; ++j) {
+      if (eqp.fixed[j]) w(j, b) = 0.0;
+    }
+  }
+  Eigen::VectorXd v0(k);
+  Eigen::MatrixXd m_matrix(k, k);
+  for (int a = 0; a < k; ++a) {
+    v0(a) = row_times(rows[a], eqp.solution.data(), qp.c[rows[a]]);
+    for (int b = 0; b < k; ++b) {
+      m_matrix(a, b) = row_times(rows[a], w.col(b).data(), 0.0);
+    }
+  }
+  m_matrix = 0.5 * (m_matrix + m_matrix.transpose()).eval();
+  const Eigen::VectorXd y_block = SolveBlockDual(qp, rows, m_matrix, v0);
+
+  const Eigen::VectorXd full =
+      Eigen::Map<const Eigen::VectorXd>(eqp.solution.data(), n_ + m_) -
+      w * y_block;
+  for (int j = 0; j < n_; ++j) solution->d[j] = full(j);
+  for (int i = 0; i < m_; ++i) {
+    solution->y[i] = eqp.y_base[i] + (eqp.dropped[i] ? 0.0 : full(n_ + i));
+  }
+  for (int a = 0; a < k; ++a) {
+    solution->y[rows[a]] = y_block(a);
+    row_state_[rows[a]] = y_block(a) > 0.0   ? kUpper
+                          : y_block(a) < 0.0 ? kLower
+                                             : kInactive;
+  }
+  return CheckOptimality(qp, solution, changes);
+}
+
+// The block's multipliers from the dense dual QP, split into nonnegative
+// parts (y+ at the finite upper bounds, y- at the finite lower ones) and
+// regularized slightly, since M is singular on dependent rows.
+Eigen::VectorXd QpSolver::SolveBlockDual(const QpProblem& qp,
+                                         const std::vector<int>& rows,
+                                         const Eigen::MatrixXd& m_matrix,
+                                         const Eigen::VectorXd& v0) const {
+  std::vector<int> part_row;
+  std::vector<double> part_sign, part_bound;
+  for (size_t a = 0; a < rows.size(); ++a) {
+    const int i = rows[a];
+    if (std::isfinite(qp.c_upper[i])) {
+      part_row.push_back(a), part_sign.push_back(1.0);
+      part_bound.push_back(qp.c_upper[i]);
+    }
+    if (std::isfinite(qp.c_lower[i])) {
+      part_row.push_back(a), part_sign.push_back(-1.0);
+      part_bound.push_back(-qp.c_lower[i]);
+    }
+  }
+  const int parts = part_row.size();
+  double diagonal = 1e-300;  // of M, the scale of its regularization
+  for (int a = 0; a < m_matrix.rows(); ++a) {
+    diagonal = std::max(diagonal, m_matrix(a, a));
+  }
+  Eigen::MatrixXd q_matrix(parts, parts);
+  Eigen::VectorXd q(parts);
+  for (int r = 0; r < parts; ++r) {
+    for (int c = 0; c < parts; ++c) {
+      q_matrix(r, c) =
+          part_sign[r] * part_sign[c] * m_matrix(part_row[r], part_row[c]);
+    }
+    q_matrix(r, r) += 1e-10 * diagonal;
+    q(r) = -part_sign[r] * v0(part_row[r]) + part_bound[r];
+  }
+  const Eigen::VectorXd x = MinimizeOverNonnegative(q_matrix, q);
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(rows.size());
+  for (int r = 0; r < parts; ++r) y(part_row[r]) += part_sign[r] * x(r);
+  return y;
 }
 
 // Optimal for the full QP, given |y| within the penalty? Primal
@@ -373,6 +557,7 @@ int QpSolver::Repair(const QpProblem& qp, const std::vector<char>& fixed,
                (row_state[i] == kUpper && y[i] < -dual_tol)) {
       change(&row_state[i], kInactive);
     }
+    if (row_state[i] != row_state_[i]) changed_rows_[i] = 1;
   }
   if (changes > 0) {
     var_state_ = var_state;

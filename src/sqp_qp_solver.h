@@ -16,8 +16,10 @@
 //   |y| <= rho). Where it is not, the prediction is repaired there and the
 //   equality QP solved again (primal-dual active-set steps, up to
 //   max_shortcut_repairs, or until shortcut_stall_repairs repairs in a row
-//   change no fewer bounds and rows than the fewest before: cycling);
-//   otherwise
+//   change no fewer bounds and rows than the fewest before: cycling; then,
+//   with shortcut_block_solves, the rows those repairs changed are solved
+//   as one block: a dense QP of their multipliers over the Schur
+//   complement, one KKT solve per row); otherwise
 // - a primal-dual interior-point method (Mehrotra predictor-corrector, one
 //   factorization and two solves per iteration, s, p, q and all bound
 //   multipliers eliminated into diagonals of the KKT matrix; separate
@@ -33,6 +35,7 @@
 #ifndef WALKOPT_SQP_QP_SOLVER_H_
 #define WALKOPT_SQP_QP_SOLVER_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -87,6 +90,10 @@ struct QpOptions {
   // Repairs in a row that do not lower the fewest changes seen so far
   // after which the shortcut gives up (0: never).
   int shortcut_stall_repairs = 4;
+  // Block solves after the stall rule, each over every row the repairs
+  // of the QP have changed (at most 400), before the interior point takes
+  // over (0: none).
+  int shortcut_block_solves = 0;
 };
 
 class QpSolver {
@@ -151,6 +158,23 @@ class QpSolver {
   // kRepaired).
   EqpOutcome SolveEqualityQp(const QpProblem& qp, double delta_w,
                              QpSolution* solution, int* changes);
+  struct EqpSystem {
+    std::vector<char> fixed, dropped;
+    std::vector<double> y_base;    // multipliers the solution changes
+    std::vector<double> solution;  // step and multipliers' change, n + m
+  };
+  bool SolveOnPrediction(const QpProblem& qp, double delta_w, EqpSystem* eqp);
+  EqpOutcome CheckOptimality(const QpProblem& qp, QpSolution* solution,
+                             int* changes);
+  EqpOutcome SolveBlocks(const QpProblem& qp, QpSolution* solution,
+                         int* repair);
+  EqpOutcome SolveBlock(const QpProblem& qp, double delta_w,
+                        const std::vector<int>& rows, QpSolution* solution,
+                        int* changes);
+  Eigen::VectorXd SolveBlockDual(const QpProblem& qp,
+                                 const std::vector<int>& rows,
+                                 const Eigen::MatrixXd& m_matrix,
+                                 const Eigen::VectorXd& v0) const;
   // The number of changes to the predicted active set.
   int Repair(const QpProblem& qp, const std::vector<char>& fixed,
              const std::vector<char>& dropped, const std::vector<double>& jd,
@@ -169,6 +193,8 @@ class QpSolver {
   SqpKktSystem* kkt_ = nullptr;
 
   std::vector<RowType> row_type_;
+  std::vector<int> row_start_, row_entries_;  // Jacobian triplets by row
+  std::vector<char> changed_rows_;  // by the repairs of the QP being solved
   std::vector<char> var_state_, row_state_;  // Activity, predicted
   bool have_active_set_ = false;
   bool last_was_shortcut_ = false;

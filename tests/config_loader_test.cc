@@ -92,6 +92,9 @@ const BadConfig kBadConfigs[] = {
     {"negative stall repairs", "solver:\n  qp_shortcut_stall_repairs: -1\n",
      "test.yaml:2:30: solver.qp_shortcut_stall_repairs: value out of range: "
      "found -1; allowed: an integer in [0, 1000]"},
+    {"negative block solves", "solver:\n  qp_shortcut_block_solves: -1\n",
+     "test.yaml:2:29: solver.qp_shortcut_block_solves: value out of range: "
+     "found -1; allowed: an integer in [0, 100]"},
     {"one coarse node", "continuation:\n  coarse_num_nodes: 1\n",
      "test.yaml:2:21: continuation.coarse_num_nodes: value out of range: "
      "found 1; allowed: 0 (off) or an integer in [2, 100000]"},

@@ -129,6 +129,10 @@ TEST(NlpSolverOptionsTest, EachBadFieldIsNamed) {
        [](NlpSolverOptions* o, double, double) {
          o->qp_shortcut_stall_repairs = -1;
        }},
+      {"qp_shortcut_block_solves",
+       [](NlpSolverOptions* o, double, double) {
+         o->qp_shortcut_block_solves = -1;
+       }},
   };
   for (const Case& c : cases) {
     NlpSolverOptions options;

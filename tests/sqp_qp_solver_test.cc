@@ -344,10 +344,11 @@ TEST_F(WrongHeldRowsQp, InteriorPointConvergesAfterThePreviousQpsRows) {
 // settle only after a run that changes no fewer rows than before.
 class RepairsQp : public DenseQpTest {
  protected:
-  // The QP solved from scratch with `stall_repairs`.
-  QpSolution Solve(int stall_repairs) {
+  // The QP solved from scratch with `stall_repairs` and `block_solves`.
+  QpSolution Solve(int stall_repairs, int block_solves = 0) {
     QpOptions options;
     options.shortcut_stall_repairs = stall_repairs;
+    options.shortcut_block_solves = block_solves;
     Initialize(static_cast<int>(g_.size()), static_cast<int>(c_.size()),
                options);
     const std::vector<double> y0(c_.size(), 0.0);
@@ -363,10 +364,11 @@ class RepairsQp : public DenseQpTest {
 // interior point takes over; giving up once 4 repairs in a row change no
 // fewer rows than the fewest before saves most of those factorizations, and
 // the interior point starts from the same prediction to the same solution.
+// A block solve of the rows changed instead ends the shortcut there.
 TEST_F(RepairsQp, ShortcutGivesUpRepairsThatCycle) {
   g_ = {0.89204184551127952, -0.63724146259789305, -0.84828191706994005};
-  c_ = {0.042205462427271787, -0.26613951099895122, -0.16565181337658502,
-        -0.013471939515032528, 0.26890558570884443, 0.12523952331397906};
+  c_ = {0.042205462427271787,  -0.26613951099895122, -0.16565181337658502,
+        -0.013471939515032528, 0.26890558570884443,  0.12523952331397906};
   hessian_ = {0.92028336327160498, 0.88959653946288264, 0.97572508357326648};
   jacobian_ = {
       0.69338492269301,     0.47273841685099649,  0.26086817656423933,
@@ -375,9 +377,8 @@ TEST_F(RepairsQp, ShortcutGivesUpRepairsThatCycle) {
       -0.84528263832174633, -0.51813251624928336, -0.193427701821412,
       -0.79745730222387479, 0.48604281996113818,  0.59279308240913053,
       -0.4347856564842284,  -0.79698583980508686, -0.54128630165431368};
-  c_lower_ = {-0.53017132387486954, -0.69493698027508843,
-              -0.69404944821125891, -0.36744953601389013,
-              -0.48753146501616001, -0.33888998194804038};
+  c_lower_ = {-0.53017132387486954, -0.69493698027508843, -0.69404944821125891,
+              -0.36744953601389013, -0.48753146501616001, -0.33888998194804038};
   c_upper_ = {0.26227160588849052, 0.34434514603148753, 0.47806855339386273,
               0.50299934973211191, 0.43779130633761915, 0.41296343451679235};
   d_lower_.assign(3, -kInf);
@@ -395,6 +396,18 @@ TEST_F(RepairsQp, ShortcutGivesUpRepairsThatCycle) {
   EXPECT_EQ(stopped.factorizations, all.factorizations - 8);
   EXPECT_EQ(stopped.d, all.d);
   EXPECT_EQ(stopped.y, all.y);
+
+  // A block solve over the rows the repairs changed settles them: the
+  // shortcut ends optimal, at the interior point's solution, and sooner.
+  const QpSolution block = Solve(QpOptions().shortcut_stall_repairs, 1);
+  EXPECT_TRUE(block.shortcut);
+  EXPECT_LT(block.factorizations, stopped.factorizations);
+  for (size_t j = 0; j < block.d.size(); ++j) {
+    EXPECT_NEAR(block.d[j], all.d[j], 1e-8) << "variable " << j;
+  }
+  for (size_t i = 0; i < block.y.size(); ++i) {
+    EXPECT_NEAR(block.y[i], all.y[i], 1e-8) << "row " << i;
+  }
 }
 
 // 4 variables, 8 rows: the shortcut settles after 5 repairs, 2 of them in a
@@ -420,9 +433,8 @@ TEST_F(RepairsQp, ShortcutKeepsRepairsThatSettle) {
       -0.33294662645466011, -0.63478515134072211, -0.79912726321687311,
       -0.62501227495398481, 0.27722435520723487,  -0.29026494111356926,
       0.39376282317858258,  -0.2768054938665836};
-  c_lower_ = {-0.49417064019533469, -0.21733172548715529,
-              -0.61640931721056735, -0.67831195585036896,
-              -0.41912177566259518, -0.37906157667417439,
+  c_lower_ = {-0.49417064019533469, -0.21733172548715529, -0.61640931721056735,
+              -0.67831195585036896, -0.41912177566259518, -0.37906157667417439,
               -0.23296258064669001, -0.67325561600703243};
   c_upper_ = {0.39391100062736001, 0.61588329630924354, 0.57297909727237673,
               0.42788424204527487, 0.34741002777063229, 0.51923382933869544,

@@ -288,6 +288,10 @@ TEST(SqpSolver, InvalidOptionsAreReported) {
   negative_stall.qp_shortcut_stall_repairs = -1;
   EXPECT_FALSE(negative_stall.IsValid(&error));
   EXPECT_NE(error.find("qp_shortcut_stall_repairs"), std::string::npos);
+  SqpSolver::Options negative_blocks;
+  negative_blocks.qp_shortcut_block_solves = -1;
+  EXPECT_FALSE(negative_blocks.IsValid(&error));
+  EXPECT_NE(error.find("qp_shortcut_block_solves"), std::string::npos);
 }
 
 // The first QP of a convex QP is the problem itself, and the shortcut's

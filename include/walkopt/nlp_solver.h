@@ -69,6 +69,8 @@ struct NlpSolverOptions : CommonSolverOptions {
   double qp_tolerance_forcing = 0.0;
   // SQP backend only: SqpSolver::Options::qp_shortcut_stall_repairs.
   int qp_shortcut_stall_repairs = 4;
+  // SQP backend only: SqpSolver::Options::qp_shortcut_block_solves.
+  int qp_shortcut_block_solves = 0;
 
   bool IsValid(std::string* error) const;
 };

@@ -104,6 +104,15 @@ class SqpSolver {
     // studies (docs/performance.md, "The QP: the shortcut gives up
     // cycling repairs").
     int qp_shortcut_stall_repairs = 4;
+    // When the repairs stall, solve the rows they changed (at most 400) as
+    // one block this many times in a row before giving up: one
+    // factorization, one KKT solve per row and a dense QP of their
+    // multipliers each. 0: off. On fine grids 4 settle most QPs whose
+    // repairs cycle and halve the factorizations per iteration on 2000
+    // nodes; on 19 nodes they change which optimum a solve reaches, for the
+    // worse as often as for the better (docs/performance.md, "The finest
+    // grids' QPs").
+    int qp_shortcut_block_solves = 0;
 
     // --- Globalization -----------------------------------------------------
     // Accept steps by a filter (Waechter & Biegler 2006) rather than by the
