@@ -94,7 +94,6 @@ void QpSolver::Initialize(const QpOptions& options, SqpKktSystem* kkt) {
   options_ = options;
   kkt_ = kkt;
   row_type_.assign(m_, kFree);
-  changed_rows_.assign(m_, 0);
   IndexTriplets(kkt->jacobian_rows(), m_, &row_start_, &row_entries_);
   ResetActiveSet();
 }
