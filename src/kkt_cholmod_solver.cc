@@ -14,6 +14,7 @@
 // SuiteSparse 5.12: docs/performance.md, "The KKT glue").
 #include <cholmod.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
@@ -181,6 +182,8 @@ class CholmodKktSolver : public KktSolver {
     const int* perm = static_cast<const int*>(ordering->Perm);
     perm_.resize(n);
     for (int k = 0; k < n; ++k) perm_[k] = perm != nullptr ? perm[k] : k;
+    pivot_of_.resize(n);
+    for (int k = 0; k < n; ++k) pivot_of_[perm_[k]] = k;
     cholmod_free_factor(&ordering, &common_);
     return true;
   }
@@ -278,6 +281,61 @@ class CholmodKktSolver : public KktSolver {
     }
   }
 
+  // With A = P' L D L' P, B' A^-1 B = U' D^-1 U for U = L^-1 P B: one
+  // forward substitution per column, from its first pivot on and only
+  // through the entries it reaches, then one dense product over the rows
+  // any column reaches.
+  bool InverseGram(const std::vector<SparseVector>& columns,
+                   std::vector<double>* gram) override {
+    if (!factorized_ || inertia_.zero > 0) {
+      error_ = "InverseGram with a singular or missing factorization";
+      return false;
+    }
+    const int n = pattern_.dimension;
+    const int k = columns.size();
+    const int* start = static_cast<const int*>(factor_->p);
+    const int* row = static_cast<const int*>(factor_->i);
+    const int* count = static_cast<const int*>(factor_->nz);
+    const double* value = static_cast<const double*>(factor_->x);
+    std::vector<double>& work = residual_;
+    std::fill(work.begin(), work.end(), 0.0);
+    std::vector<std::vector<std::pair<int, double>>> u(k);
+    std::vector<int> reached(n, -1);
+    int num_reached = 0;
+    for (int b = 0; b < k; ++b) {
+      int first = n;
+      for (const auto& [index, v] : columns[b]) {
+        const int j = pivot_of_[index];
+        work[j] += v;
+        first = std::min(first, j);
+      }
+      for (int j = first; j < n; ++j) {
+        const double uj = work[j];
+        if (uj == 0.0) continue;
+        work[j] = 0.0;
+        if (!std::isfinite(uj)) return Fail("non-finite solution");
+        u[b].emplace_back(j, uj);
+        if (reached[j] < 0) reached[j] = num_reached++;
+        // Column j of L: the pivot D_j first, then L's entries below it.
+        for (int p = start[j] + 1; p < start[j] + count[j]; ++p) {
+          work[row[p]] -= value[p] * uj;
+        }
+      }
+    }
+    Eigen::MatrixXd dense_u = Eigen::MatrixXd::Zero(num_reached, k);
+    Eigen::VectorXd d_inverse(num_reached);
+    for (int j = 0; j < n; ++j) {
+      if (reached[j] >= 0) d_inverse(reached[j]) = 1.0 / value[start[j]];
+    }
+    for (int b = 0; b < k; ++b) {
+      for (const auto& [j, uj] : u[b]) dense_u(reached[j], b) = uj;
+    }
+    const Eigen::MatrixXd g =
+        dense_u.transpose() * d_inverse.asDiagonal() * dense_u;
+    gram->assign(g.data(), g.data() + g.size());
+    return true;
+  }
+
   // Solves in the factor's (permuted) order: x = P' (L D L')^-1 P b.
   bool SolveOnce(const double* b, double* x) {
     double* permuted = static_cast<double*>(rhs_->x);
@@ -304,6 +362,7 @@ class CholmodKktSolver : public KktSolver {
   double norm_a_ = 0.0;
   bool factorized_ = false;
   std::vector<int> perm_;        // pivot k is original row perm_[k]
+  std::vector<int> pivot_of_;    // the inverse of perm_
   std::vector<int> upper_slot_;  // slot of A's lower triangle -> upper_
   std::vector<double> slots_;    // A's lower triangle, pattern_'s slots
   std::vector<double> residual_, correction_, product_, row_norm_;

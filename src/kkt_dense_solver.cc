@@ -88,6 +88,25 @@ class DenseKktSolver : public KktSolver {
     return true;
   }
 
+  bool InverseGram(const std::vector<SparseVector>& columns,
+                   std::vector<double>* gram) override {
+    if (!factorized_ || inertia_.zero > 0) {
+      error_ = "InverseGram with a singular or missing factorization";
+      return false;
+    }
+    const int n = pattern_.dimension;
+    const int k = columns.size();
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, k);
+    for (int c = 0; c < k; ++c) {
+      for (const auto& [index, v] : columns[c]) b(index, c) += v;
+    }
+    const Eigen::MatrixXd y = eigen_.eigenvectors().transpose() * b;
+    const Eigen::MatrixXd g =
+        y.transpose() * eigen_.eigenvalues().cwiseInverse().asDiagonal() * y;
+    gram->assign(g.data(), g.data() + g.size());
+    return true;
+  }
+
   int dimension() const override { return pattern_.dimension; }
   const std::string& error() const override { return error_; }
 

@@ -24,9 +24,13 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace walkopt {
+
+// (index, value) pairs; an index may repeat, its values add up.
+using SparseVector = std::vector<std::pair<int, double>>;
 
 // Counts of positive, negative and zero eigenvalues (for LDL': of D).
 struct Inertia {
@@ -59,6 +63,12 @@ class KktSolver {
   // given, receives ||rhs - A x||_inf / (||A||_inf ||x||_inf + ||rhs||_inf).
   virtual bool Solve(const double* rhs, double* x,
                      double* relative_residual = nullptr) = 0;
+  // G = B' A^-1 B for sparse columns of B, with the last factorization:
+  // the Schur complement of A bordered by B. `gram` receives G's k x k
+  // entries, column-major. Without refinement: the caller checks what it
+  // builds on G. False as Solve.
+  virtual bool InverseGram(const std::vector<SparseVector>& columns,
+                           std::vector<double>* gram) = 0;
 
   virtual int dimension() const = 0;
   virtual const std::string& error() const = 0;

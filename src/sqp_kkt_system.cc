@@ -135,6 +135,16 @@ bool SqpKktSystem::Factorize(const Values& values, double initial_delta_w) {
   }
 }
 
+bool SqpKktSystem::InverseGram(const std::vector<SparseVector>& columns,
+                               std::vector<double>* gram) {
+  ScopedTimer timer(&seconds_);
+  if (!solver_->InverseGram(columns, gram)) {
+    error_ = "KKT Schur complement failed: " + solver_->error();
+    return false;
+  }
+  return true;
+}
+
 bool SqpKktSystem::Solve(const double* rhs, double* solution) {
   ScopedTimer timer(&seconds_);
   double residual = 0.0;

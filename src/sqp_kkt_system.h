@@ -61,6 +61,10 @@ class SqpKktSystem {
   // Solves with the last factorization. False when the solve failed or its
   // relative residual stays above 1e-8 after refinement.
   bool Solve(const double* rhs, double* solution);
+  // B' K^-1 B for sparse columns of B with the last factorization
+  // (KktSolver::InverseGram), k x k column-major.
+  bool InverseGram(const std::vector<SparseVector>& columns,
+                   std::vector<double>* gram);
 
   int num_variables() const { return n_; }
   int num_constraints() const { return m_; }

@@ -27,9 +27,8 @@ constexpr int kSeparateStepIterations = 3;
 // null space (delta_w ~ 1e4 against order 1 on it, docs/performance.md),
 // and the QPs after it inherit that delta_w. 1e-5 and 1e-9 measured alike.
 constexpr double kActiveRowPush = 1e-7;
-// A block solve costs one KKT solve per row and a dense QP of their
-// multipliers, cubic in their number: larger blocks go to the interior
-// point.
+// A block solve costs a dense QP of its rows' multipliers, cubic in their
+// number: larger blocks go to the interior point.
 constexpr int kMaxBlockRows = 400;
 
 double NormInf(const std::vector<double>& v) {
@@ -405,12 +404,15 @@ QpSolver::EqpOutcome QpSolver::SolveBlocks(const QpProblem& qp,
 
 // The repairs that cycle change the same rows back and forth. A block
 // solve settles those rows at once: with them dropped and every other
-// bound and row held as predicted, one factorization and one KKT solve per
-// row give the step as a function of their multipliers y_B,
-// d = d0 - W y_B, and their values v = v0 - M y_B with M = A_B W positive
-// semidefinite; y_B then minimizes the dual of the QP on the block,
+// bound and row held as predicted (the matrix K0, one factorization), the
+// step is an affine function of their multipliers y_B,
+// d = d0 - K0^-1 A_B' y_B, and their values v = v0 - M y_B with the Schur
+// complement M = A_B K0^-1 A_B' positive semidefinite (from sparse forward
+// solves, KktSolver::InverseGram); y_B then minimizes the dual of the QP
+// on the block,
 //   1/2 y'My - v0'y + sum_i (u_i max(y_i, 0) + l_i min(y_i, 0)),
-// a dense QP over the parts y+ and y- >= 0 of y at the finite bounds.
+// a dense QP over the parts y+ and y- >= 0 of y at the finite bounds, and
+// one more solve gives d.
 QpSolver::EqpOutcome QpSolver::SolveBlock(const QpProblem& qp, double delta_w,
                                           const std::vector<int>& rows,
                                           QpSolution* solution, int* changes) {
@@ -422,40 +424,43 @@ QpSolver::EqpOutcome QpSolver::SolveBlock(const QpProblem& qp, double delta_w,
 
   const int k = rows.size();
   const std::vector<int>& cols = kkt_->jacobian_cols();
-  auto row_times = [&](int i, const double* x, double v) {
-    for (int e = row_start_[i]; e < row_start_[i + 1]; ++e) {
-      const int t = row_entries_[e];
-      v += qp.jacobian[t] * x[cols[t]];
-    }
-    return v;
-  };
-  Eigen::MatrixXd w(n_ + m_, k);
-  std::vector<double> rhs(n_ + m_);
+  // The block's rows as columns of the bordered KKT matrix: their entries
+  // on the variables the prediction leaves free.
+  std::vector<SparseVector> border(k);
   for (int b = 0; b < k; ++b) {
-    std::fill(rhs.begin(), rhs.end(), 0.0);
     for (int e = row_start_[rows[b]]; e < row_start_[rows[b] + 1]; ++e) {
       const int t = row_entries_[e];
-      if (!eqp.fixed[cols[t]]) rhs[cols[t]] += qp.jacobian[t];
-    }
-    if (!kkt_->Solve(rhs.data(), w.col(b).data())) return EqpOutcome::kFailed;
-    for (int j = 0; j < n_; ++j) {
-      if (eqp.fixed[j]) w(j, b) = 0.0;
+      if (!eqp.fixed[cols[t]]) border[b].emplace_back(cols[t], qp.jacobian[t]);
     }
   }
-  Eigen::VectorXd v0(k);
-  Eigen::MatrixXd m_matrix(k, k);
-  for (int a = 0; a < k; ++a) {
-    v0(a) = row_times(rows[a], eqp.solution.data(), qp.c[rows[a]]);
-    for (int b = 0; b < k; ++b) {
-      m_matrix(a, b) = row_times(rows[a], w.col(b).data(), 0.0);
-    }
-  }
+  std::vector<double> gram;
+  if (!kkt_->InverseGram(border, &gram)) return EqpOutcome::kFailed;
+  Eigen::MatrixXd m_matrix =
+      Eigen::Map<const Eigen::MatrixXd>(gram.data(), k, k);
   m_matrix = 0.5 * (m_matrix + m_matrix.transpose()).eval();
+  Eigen::VectorXd v0(k);
+  for (int a = 0; a < k; ++a) {
+    double v = qp.c[rows[a]];
+    for (int e = row_start_[rows[a]]; e < row_start_[rows[a] + 1]; ++e) {
+      const int t = row_entries_[e];
+      v += qp.jacobian[t] * eqp.solution[cols[t]];
+    }
+    v0(a) = v;
+  }
   const Eigen::VectorXd y_block = SolveBlockDual(qp, rows, m_matrix, v0);
 
-  const Eigen::VectorXd full =
+  // d = d0 - K0^-1 A_B' y_B, and the held rows' multipliers with it.
+  std::vector<double> rhs(n_ + m_, 0.0), shift(n_ + m_);
+  for (int b = 0; b < k; ++b) {
+    for (const auto& [j, value] : border[b]) rhs[j] += value * y_block(b);
+  }
+  if (!kkt_->Solve(rhs.data(), shift.data())) return EqpOutcome::kFailed;
+  Eigen::VectorXd full =
       Eigen::Map<const Eigen::VectorXd>(eqp.solution.data(), n_ + m_) -
-      w * y_block;
+      Eigen::Map<const Eigen::VectorXd>(shift.data(), n_ + m_);
+  for (int j = 0; j < n_; ++j) {
+    if (eqp.fixed[j]) full(j) = eqp.solution[j];
+  }
   for (int j = 0; j < n_; ++j) solution->d[j] = full(j);
   for (int i = 0; i < m_; ++i) {
     solution->y[i] = eqp.y_base[i] + (eqp.dropped[i] ? 0.0 : full(n_ + i));

@@ -19,7 +19,7 @@
 //   change no fewer bounds and rows than the fewest before: cycling; then,
 //   with shortcut_block_solves, the rows those repairs changed are solved
 //   as one block: a dense QP of their multipliers over the Schur
-//   complement, one KKT solve per row); otherwise
+//   complement of the KKT matrix); otherwise
 // - a primal-dual interior-point method (Mehrotra predictor-corrector, one
 //   factorization and two solves per iteration, s, p, q and all bound
 //   multipliers eliminated into diagonals of the KKT matrix; separate

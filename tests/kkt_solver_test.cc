@@ -141,6 +141,45 @@ TEST(KktSolver, IndefiniteMatchesDenseReference) {
   }
 }
 
+// B' A^-1 B from sparse forward solves (CHOLMOD) and from the
+// eigendecomposition (dense) against B' x_b with x_b = A^-1 b by Solve.
+TEST(KktSolver, InverseGramMatchesSolvesOnEveryBackend) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 29);
+  for (const Triplets& t :
+       {QuasiDefinite(20, 10, 1e-8, &rng), Indefinite(30, &rng)}) {
+    std::vector<SparseVector> columns(5);
+    for (auto& column : columns) {
+      for (int e = 0; e < 4; ++e) column.emplace_back(pick(rng), u(rng));
+      column.emplace_back(column[0].first, 0.5);  // a repeated index adds
+    }
+    for (KktBackend backend : {KktBackend::kCholmod, KktBackend::kDense}) {
+      auto solver = CreateKktSolver(backend);
+      ASSERT_TRUE(solver->Analyze(t.n, t.rows, t.cols)) << solver->error();
+      ASSERT_TRUE(solver->Factorize(t.values.data())) << solver->error();
+      std::vector<double> gram;
+      ASSERT_TRUE(solver->InverseGram(columns, &gram)) << solver->error();
+      ASSERT_EQ(gram.size(), columns.size() * columns.size());
+      for (size_t b = 0; b < columns.size(); ++b) {
+        std::vector<double> rhs(t.n, 0.0), x(t.n);
+        for (const auto& [i, v] : columns[b]) rhs[i] += v;
+        ASSERT_TRUE(solver->Solve(rhs.data(), x.data()));
+        for (size_t a = 0; a < columns.size(); ++a) {
+          double expected = 0.0;
+          for (const auto& [i, v] : columns[a]) expected += v * x[i];
+          // Unrefined: on the indefinite matrix, pivoted in AMD's order
+          // only, the forward solves lose a few more digits than Solve.
+          EXPECT_NEAR(gram[a + b * columns.size()], expected,
+                      1e-7 * (1.0 + std::abs(expected)))
+              << "entry (" << a << ", " << b << ") of backend "
+              << static_cast<int>(backend);
+        }
+      }
+    }
+  }
+}
+
 TEST(KktSolver, DuplicateTripletsAdd) {
   // [[2, 1], [1, -3]] given with the diagonal split in two entries each.
   const std::vector<int> rows = {0, 0, 1, 1, 1}, cols = {0, 0, 0, 1, 1};

@@ -106,12 +106,11 @@ class SqpSolver {
     int qp_shortcut_stall_repairs = 4;
     // When the repairs stall, solve the rows they changed (at most 400) as
     // one block this many times in a row before giving up: one
-    // factorization, one KKT solve per row and a dense QP of their
-    // multipliers each. 0: off. On fine grids 4 settle most QPs whose
-    // repairs cycle and halve the factorizations per iteration on 2000
-    // nodes; on 19 nodes they change which optimum a solve reaches, for the
-    // worse as often as for the better (docs/performance.md, "The finest
-    // grids' QPs").
+    // factorization, the Schur complement of the block's rows and a dense
+    // QP of their multipliers each. 0: off. On the fine grids 4 raise the
+    // shortcut's share of the QPs from 38-57 % to about 70 %; on 19 nodes
+    // they change which optimum a solve reaches (docs/performance.md,
+    // "The finest grids' QPs").
     int qp_shortcut_block_solves = 0;
 
     // --- Globalization -----------------------------------------------------
