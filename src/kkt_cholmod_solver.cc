@@ -94,10 +94,7 @@ class CholmodKktSolver : public KktSolver {
   Inertia inertia() const override { return inertia_; }
 
   bool Solve(const double* rhs, double* x, double* relative_residual) override {
-    if (!factorized_ || inertia_.zero > 0) {
-      error_ = "Solve with a singular or missing factorization";
-      return false;
-    }
+    if (!CanSolve(factorized_, inertia_, "Solve", &error_)) return false;
     const int n = pattern_.dimension;
     const double* slots = slots_.data();
     std::fill_n(x, n, 0.0);
@@ -287,10 +284,7 @@ class CholmodKktSolver : public KktSolver {
   // any column reaches.
   bool InverseGram(const std::vector<SparseVector>& columns,
                    std::vector<double>* gram) override {
-    if (!factorized_ || inertia_.zero > 0) {
-      error_ = "InverseGram with a singular or missing factorization";
-      return false;
-    }
+    if (!CanSolve(factorized_, inertia_, "InverseGram", &error_)) return false;
     const int n = pattern_.dimension;
     const int k = columns.size();
     const int* start = static_cast<const int*>(factor_->p);

@@ -61,10 +61,7 @@ class DenseKktSolver : public KktSolver {
   Inertia inertia() const override { return inertia_; }
 
   bool Solve(const double* rhs, double* x, double* relative_residual) override {
-    if (!factorized_ || inertia_.zero > 0) {
-      error_ = "Solve with a singular or missing factorization";
-      return false;
-    }
+    if (!CanSolve(factorized_, inertia_, "Solve", &error_)) return false;
     const int n = pattern_.dimension;
     Eigen::Map<const Eigen::VectorXd> b(rhs, n);
     Eigen::Map<Eigen::VectorXd> sol(x, n);
@@ -90,10 +87,7 @@ class DenseKktSolver : public KktSolver {
 
   bool InverseGram(const std::vector<SparseVector>& columns,
                    std::vector<double>* gram) override {
-    if (!factorized_ || inertia_.zero > 0) {
-      error_ = "InverseGram with a singular or missing factorization";
-      return false;
-    }
+    if (!CanSolve(factorized_, inertia_, "InverseGram", &error_)) return false;
     const int n = pattern_.dimension;
     const int k = columns.size();
     Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, k);

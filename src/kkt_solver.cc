@@ -18,6 +18,13 @@ std::unique_ptr<KktSolver> CreateKktSolver(KktBackend backend) {
   return nullptr;
 }
 
+bool CanSolve(bool factorized, const Inertia& inertia, const char* operation,
+              std::string* error) {
+  if (factorized && inertia.zero == 0) return true;
+  *error = std::string(operation) + " with a singular or missing factorization";
+  return false;
+}
+
 bool SymmetricPattern::Build(int n, const std::vector<int>& rows,
                              const std::vector<int>& cols, std::string* error) {
   if (n < 0 || rows.size() != cols.size()) {

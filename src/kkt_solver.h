@@ -76,6 +76,11 @@ class KktSolver {
 
 std::unique_ptr<KktSolver> CreateKktSolver(KktBackend backend);
 
+// Whether a backend may solve: it needs a nonsingular factorization. Else
+// `error` says so, naming the operation.
+bool CanSolve(bool factorized, const Inertia& inertia, const char* operation,
+              std::string* error);
+
 // Compressed symmetric lower-triangle storage built once from triplets: the
 // slot of every triplet (duplicates share a slot). Shared by the backends
 // and by residual computations.
