@@ -287,12 +287,17 @@ QpSolver::EqpOutcome QpSolver::SolveEqualityQp(const QpProblem& qp,
   *changes = 0;
   EqpSystem eqp;
   if (!SolveOnPrediction(qp, delta_w, &eqp)) return EqpOutcome::kFailed;
+  TakeStep(eqp, solution);
+  return CheckOptimality(qp, solution, changes);
+}
+
+// The step and multipliers of the equality QP's solution.
+void QpSolver::TakeStep(const EqpSystem& eqp, QpSolution* solution) const {
   for (int j = 0; j < n_; ++j) solution->d[j] = eqp.solution[j];
   for (int i = 0; i < m_; ++i) {
     solution->y[i] =
         eqp.y_base[i] + (eqp.dropped[i] ? 0.0 : eqp.solution[n_ + i]);
   }
-  return CheckOptimality(qp, solution, changes);
 }
 
 // The KKT system of the equality QP on the predicted active set, factorized
@@ -396,7 +401,7 @@ QpSolver::EqpOutcome QpSolver::SolveBlocks(const QpProblem& qp,
       return EqpOutcome::kFailed;
     }
     int changes = 0;
-    outcome = SolveBlock(qp, delta_w_, rows, solution, &changes);
+    outcome = SolveBlock(qp, rows, solution, &changes);
     ++*repair;
   }
   return outcome;
@@ -413,14 +418,15 @@ QpSolver::EqpOutcome QpSolver::SolveBlocks(const QpProblem& qp,
 //   1/2 y'My - v0'y + sum_i (u_i max(y_i, 0) + l_i min(y_i, 0)),
 // a dense QP over the parts y+ and y- >= 0 of y at the finite bounds, and
 // one more solve gives d.
-QpSolver::EqpOutcome QpSolver::SolveBlock(const QpProblem& qp, double delta_w,
+QpSolver::EqpOutcome QpSolver::SolveBlock(const QpProblem& qp,
                                           const std::vector<int>& rows,
                                           QpSolution* solution, int* changes) {
   *changes = 0;
   for (int i : rows) row_state_[i] = kInactive;
   have_active_set_ = true;
   EqpSystem eqp;
-  if (!SolveOnPrediction(qp, delta_w, &eqp)) return EqpOutcome::kFailed;
+  // The delta_w the last equality QP of this QP needed.
+  if (!SolveOnPrediction(qp, delta_w_, &eqp)) return EqpOutcome::kFailed;
 
   const int k = rows.size();
   const std::vector<int>& cols = kkt_->jacobian_cols();
@@ -455,16 +461,10 @@ QpSolver::EqpOutcome QpSolver::SolveBlock(const QpProblem& qp, double delta_w,
     for (const auto& [j, value] : border[b]) rhs[j] += value * y_block(b);
   }
   if (!kkt_->Solve(rhs.data(), shift.data())) return EqpOutcome::kFailed;
-  Eigen::VectorXd full =
-      Eigen::Map<const Eigen::VectorXd>(eqp.solution.data(), n_ + m_) -
-      Eigen::Map<const Eigen::VectorXd>(shift.data(), n_ + m_);
-  for (int j = 0; j < n_; ++j) {
-    if (eqp.fixed[j]) full(j) = eqp.solution[j];
+  for (int r = 0; r < n_ + m_; ++r) {
+    if (r >= n_ || !eqp.fixed[r]) eqp.solution[r] -= shift[r];
   }
-  for (int j = 0; j < n_; ++j) solution->d[j] = full(j);
-  for (int i = 0; i < m_; ++i) {
-    solution->y[i] = eqp.y_base[i] + (eqp.dropped[i] ? 0.0 : full(n_ + i));
-  }
+  TakeStep(eqp, solution);
   for (int a = 0; a < k; ++a) {
     solution->y[rows[a]] = y_block(a);
     row_state_[rows[a]] = y_block(a) > 0.0   ? kUpper

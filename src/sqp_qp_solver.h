@@ -164,13 +164,13 @@ class QpSolver {
     std::vector<double> solution;  // step and multipliers' change, n + m
   };
   bool SolveOnPrediction(const QpProblem& qp, double delta_w, EqpSystem* eqp);
+  void TakeStep(const EqpSystem& eqp, QpSolution* solution) const;
   EqpOutcome CheckOptimality(const QpProblem& qp, QpSolution* solution,
                              int* changes);
   EqpOutcome SolveBlocks(const QpProblem& qp, QpSolution* solution,
                          int* repair);
-  EqpOutcome SolveBlock(const QpProblem& qp, double delta_w,
-                        const std::vector<int>& rows, QpSolution* solution,
-                        int* changes);
+  EqpOutcome SolveBlock(const QpProblem& qp, const std::vector<int>& rows,
+                        QpSolution* solution, int* changes);
   Eigen::VectorXd SolveBlockDual(const QpProblem& qp,
                                  const std::vector<int>& rows,
                                  const Eigen::MatrixXd& m_matrix,
