@@ -45,6 +45,8 @@ bool RunBackend(Nlp* nlp, const NlpSolverOptions& options,
       sqp.qp_tolerance_forcing = options.qp_tolerance_forcing;
       sqp.qp_shortcut_stall_repairs = options.qp_shortcut_stall_repairs;
       sqp.qp_shortcut_block_solves = options.qp_shortcut_block_solves;
+      sqp.hessian_regularization_decreases =
+          options.hessian_regularization_decreases;
       return SqpSolver(sqp).Solve(nlp, start, summary);
     }
     case SolverBackend::kIpopt:
@@ -182,6 +184,11 @@ bool NlpSolverOptions::IsValid(std::string* error) const {
   if (qp_shortcut_block_solves < 0) {
     return Fail("solver.qp_shortcut_block_solves must be >= 0, got " +
                     std::to_string(qp_shortcut_block_solves),
+                error);
+  }
+  if (hessian_regularization_decreases < 0) {
+    return Fail("solver.hessian_regularization_decreases must be >= 0, got " +
+                    std::to_string(hessian_regularization_decreases),
                 error);
   }
   return true;

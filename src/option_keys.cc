@@ -212,6 +212,11 @@ std::vector<OptionKey> MakeOptionKeys() {
               "SQP only: when the shortcut's repairs cycle, solve the rows "
               "they changed as one block up to this many times (0: off)",
               [](O& o) -> int& { return o.solver.qp_shortcut_block_solves; }));
+  keys.push_back(Integer(
+      "solver", "hessian_regularization_decreases", Between(0, 100),
+      "SQP only: the inertia correction's delta_w is lowered by quarters up "
+      "to this many times while the inertia stays right (0: IPOPT's rule)",
+      [](O& o) -> int& { return o.solver.hessian_regularization_decreases; }));
   keys.push_back(Boolean("solver", "verbose",
                          "also print the per-iteration log on stdout",
                          [](O& o) -> bool& { return o.solver.verbose; }));

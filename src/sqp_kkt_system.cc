@@ -122,6 +122,7 @@ bool SqpKktSystem::Factorize(const Values& values, double initial_delta_w) {
   while (true) {
     if (!FactorizeOnce(values, delta_w_, &correct)) return false;
     if (correct) {
+      if (!Decrease(values, initial_delta_w)) return false;
       last_delta_w_ = delta_w_;
       return true;
     }
@@ -133,6 +134,23 @@ bool SqpKktSystem::Factorize(const Values& values, double initial_delta_w) {
       return false;
     }
   }
+}
+
+// Lowers delta_w_, which factorizes with the right inertia, by quarters
+// while it stays right and above `floor` (a value that failed, or the
+// caller's least), and leaves the factorization at the least such value.
+bool SqpKktSystem::Decrease(const Values& values, double floor) {
+  bool correct = true;
+  double least = delta_w_;
+  for (int k = 0; k < regularization_.decreases; ++k) {
+    const double trial = least / 4.0;
+    if (trial <= floor || trial < regularization_.min) break;
+    if (!FactorizeOnce(values, trial, &correct)) return false;
+    if (!correct) break;
+    least = trial;
+  }
+  delta_w_ = least;
+  return correct || FactorizeOnce(values, least, &correct);
 }
 
 bool SqpKktSystem::InverseGram(const std::vector<SparseVector>& columns,

@@ -16,6 +16,10 @@
 // inertia is (n, m, 0), i.e. the Hessian block is positive definite on the
 // null space of the constraint block; delta_w starts from a third of the
 // last value that worked, so a convex problem soon runs with delta_w = 0.
+// The value found is then lowered by quarters while the inertia stays
+// right (KktRegularization::decreases): the growth overshoots, and the
+// start from a third of the last value keeps a large delta_w for many
+// systems after the one that needed it.
 #ifndef WALKOPT_SQP_KKT_SYSTEM_H_
 #define WALKOPT_SQP_KKT_SYSTEM_H_
 
@@ -32,6 +36,9 @@ struct KktRegularization {
   double min = 1e-20;
   double max = 1e20;
   double constraint = 1e-8;  // delta_c
+  // After the correction finds a delta_w that works, it is lowered by
+  // quarters this many times at most while the inertia stays right.
+  int decreases = 8;
 };
 
 class SqpKktSystem {
@@ -85,6 +92,7 @@ class SqpKktSystem {
  private:
   void Assemble(const Values& values, double delta_w);
   bool FactorizeOnce(const Values& values, double delta_w, bool* correct);
+  bool Decrease(const Values& values, double floor);
 
   int n_ = 0, m_ = 0;
   int nnz_h_ = 0, nnz_j_ = 0;

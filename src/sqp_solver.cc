@@ -249,6 +249,7 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
   reg.min = options_.min_hessian_regularization;
   reg.max = options_.max_hessian_regularization;
   reg.constraint = options_.constraint_regularization;
+  reg.decreases = options_.hessian_regularization_decreases;
   if (!kkt_.Initialize(n, m, hessian_.rows(), hessian_.cols(),
                        problem_.jacobian_rows(), problem_.jacobian_cols(), reg,
                        KktBackend::kCholmod, &error)) {
@@ -872,6 +873,9 @@ bool SqpSolver::Options::IsValid(std::string* error) const {
   }
   if (!Positive(constraint_regularization)) {
     return fail("constraint_regularization must be positive");
+  }
+  if (hessian_regularization_decreases < 0) {
+    return fail("hessian_regularization_decreases must be >= 0");
   }
   if (dense_bfgs_max_variables < 0) {
     return fail("dense_bfgs_max_variables must be >= 0");

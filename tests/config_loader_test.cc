@@ -95,6 +95,9 @@ const BadConfig kBadConfigs[] = {
     {"negative block solves", "solver:\n  qp_shortcut_block_solves: -1\n",
      "test.yaml:2:29: solver.qp_shortcut_block_solves: value out of range: "
      "found -1; allowed: an integer in [0, 100]"},
+    {"negative decreases", "solver:\n  hessian_regularization_decreases: -1\n",
+     "test.yaml:2:37: solver.hessian_regularization_decreases: value out of "
+     "range: found -1; allowed: an integer in [0, 100]"},
     {"one coarse node", "continuation:\n  coarse_num_nodes: 1\n",
      "test.yaml:2:21: continuation.coarse_num_nodes: value out of range: "
      "found 1; allowed: 0 (off) or an integer in [2, 100000]"},

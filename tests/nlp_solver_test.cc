@@ -133,6 +133,10 @@ TEST(NlpSolverOptionsTest, EachBadFieldIsNamed) {
        [](NlpSolverOptions* o, double, double) {
          o->qp_shortcut_block_solves = -1;
        }},
+      {"hessian_regularization_decreases",
+       [](NlpSolverOptions* o, double, double) {
+         o->hessian_regularization_decreases = -1;
+       }},
   };
   for (const Case& c : cases) {
     NlpSolverOptions options;

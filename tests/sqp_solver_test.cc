@@ -292,6 +292,10 @@ TEST(SqpSolver, InvalidOptionsAreReported) {
   negative_blocks.qp_shortcut_block_solves = -1;
   EXPECT_FALSE(negative_blocks.IsValid(&error));
   EXPECT_NE(error.find("qp_shortcut_block_solves"), std::string::npos);
+  SqpSolver::Options negative_decreases;
+  negative_decreases.hessian_regularization_decreases = -1;
+  EXPECT_FALSE(negative_decreases.IsValid(&error));
+  EXPECT_NE(error.find("hessian_regularization_decreases"), std::string::npos);
 }
 
 // The first QP of a convex QP is the problem itself, and the shortcut's

@@ -10,6 +10,8 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -22,18 +24,22 @@ namespace {
 // Slack for inequalities that hold to the solver's constraint tolerance.
 constexpr double kFeasibility = 1e-6;
 
-WalkingStepOptions TableOneCaseB() {
+WalkingStepOptions TableOneCase(double period, double sl_guess) {
   WalkingStepOptions options;
-  options.task.period = 0.5;
-  options.task.sl_guess = 0.4;
+  options.task.period = period;
+  options.task.sl_guess = sl_guess;
   options.task.min_speed = 0.5;
   return options;
 }
 
-class TableOneCaseBTest : public ::testing::Test {
+WalkingStepOptions TableOneCaseB() { return TableOneCase(0.5, 0.4); }
+
+// One Table 1 case, solved once for all the tests of its fixture.
+template <typename Case>
+class TableOneCaseTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    options_ = new WalkingStepOptions(TableOneCaseB());
+    options_ = new WalkingStepOptions(Case::Options());
     result_ = new WalkingStepResult();
     SolveWalkingStep(*options_, nullptr, result_);
   }
@@ -45,28 +51,49 @@ class TableOneCaseBTest : public ::testing::Test {
   static WalkingStepResult* result_;
 };
 
-WalkingStepOptions* TableOneCaseBTest::options_ = nullptr;
-WalkingStepResult* TableOneCaseBTest::result_ = nullptr;
+template <typename Case>
+WalkingStepOptions* TableOneCaseTest<Case>::options_ = nullptr;
+template <typename Case>
+WalkingStepResult* TableOneCaseTest<Case>::result_ = nullptr;
 
-TEST_F(TableOneCaseBTest, ConvergesToACertifiedKktPoint) {
-  ASSERT_TRUE(result_->converged())
-      << TerminationTypeToString(result_->termination_type) << ": "
-      << result_->message;
+// Case C's optimum loads the landing foot before T. Case B's, like IPOPT's
+// on the same NLP, lands the foot unloaded at T (docs/performance.md,
+// "walkopt bench on Table 1"), so no contact time is read from it.
+struct CaseB {
+  static WalkingStepOptions Options() { return TableOneCaseB(); }
+};
+struct CaseC {
+  static WalkingStepOptions Options() { return TableOneCase(0.6, 0.5); }
+};
+struct CaseName {
+  template <typename Case>
+  static std::string GetName(int) {
+    return std::is_same<Case, CaseB>::value ? "B" : "C";
+  }
+};
+using Cases = ::testing::Types<CaseB, CaseC>;
+TYPED_TEST_SUITE(TableOneCaseTest, Cases, CaseName);
+
+TYPED_TEST(TableOneCaseTest, ConvergesToACertifiedKktPoint) {
+  ASSERT_TRUE(this->result_->converged())
+      << TerminationTypeToString(this->result_->termination_type) << ": "
+      << this->result_->message;
   // Every stage ran (a failed last stage may add its restarts).
-  EXPECT_GE(result_->stages.size(),
-            static_cast<size_t>(options_->continuation.stages));
-  EXPECT_LT(result_->max_violation, 1e-6);
-  EXPECT_GE(result_->sl, result_->sl_lower - kFeasibility);
-  EXPECT_NEAR(result_->speed, result_->sl / options_->task.period, 1e-12);
-  EXPECT_GT(result_->f0, 0.0);
-  EXPECT_GT(result_->cot, 0.0);
+  EXPECT_GE(this->result_->stages.size(),
+            static_cast<size_t>(this->options_->continuation.stages));
+  EXPECT_LT(this->result_->max_violation, 1e-6);
+  EXPECT_GE(this->result_->sl, this->result_->sl_lower - kFeasibility);
+  EXPECT_NEAR(this->result_->speed,
+              this->result_->sl / this->options_->task.period, 1e-12);
+  EXPECT_GT(this->result_->f0, 0.0);
+  EXPECT_GT(this->result_->cot, 0.0);
 }
 
-TEST_F(TableOneCaseBTest, TorquesMatchIndependentLagrangianDynamics) {
-  ASSERT_FALSE(result_->nodes.empty());
-  const PlanarModel& model = options_->model;
+TYPED_TEST(TableOneCaseTest, TorquesMatchIndependentLagrangianDynamics) {
+  ASSERT_FALSE(this->result_->nodes.empty());
+  const PlanarModel& model = this->options_->model;
   const int nc = model.num_coordinates();
-  for (const TrajectorySample& s : result_->nodes) {
+  for (const TrajectorySample& s : this->result_->nodes) {
     Eigen::MatrixXd M;
     Eigen::VectorXd bias;
     MassMatrix(model, s.q.data(), &M);
@@ -85,15 +112,16 @@ TEST_F(TableOneCaseBTest, TorquesMatchIndependentLagrangianDynamics) {
   }
 }
 
-TEST_F(TableOneCaseBTest, ContactForcesObeyTheContactLaws) {
-  ASSERT_FALSE(result_->nodes.empty());
-  const double mu = options_->contact.mu_static;
+TYPED_TEST(TableOneCaseTest, ContactForcesObeyTheContactLaws) {
+  ASSERT_FALSE(this->result_->nodes.empty());
+  const double mu = this->options_->contact.mu_static;
   // Above this height f1 < exp(-9): the foot is off the contact band.
-  const double band = 3.0 / std::sqrt(options_->contact.contact_sharpness);
-  for (const TrajectorySample& s : result_->nodes) {
+  const double band =
+      3.0 / std::sqrt(this->options_->contact.contact_sharpness);
+  for (const TrajectorySample& s : this->result_->nodes) {
     const double normal = s.tau[1], tangential = s.tau[0];
     EXPECT_GE(s.lambda_y, -kFeasibility) << "t = " << s.t;
-    if (s.t < options_->task.period) {
+    if (s.t < this->options_->task.period) {
       EXPECT_GE(normal, -kFeasibility) << "t = " << s.t;
       EXPECT_GE(mu * mu * normal * normal - tangential * tangential,
                 -kFeasibility * (1.0 + normal * normal))
@@ -104,27 +132,32 @@ TEST_F(TableOneCaseBTest, ContactForcesObeyTheContactLaws) {
         << "t = " << s.t;
     EXPECT_GE(s.foot_y, s.clearance - kFeasibility) << "t = " << s.t;
     if (s.foot_y > band) {
-      EXPECT_LT(s.lambda_y, options_->contact.contact_threshold)
+      EXPECT_LT(s.lambda_y, this->options_->contact.contact_threshold)
           << "load on a foot in the air at t = " << s.t;
     }
-    if (s.lambda_y > options_->contact.contact_threshold) {
-      EXPECT_NEAR(s.foot_x, result_->sl, 1e-5)
+    if (s.lambda_y > this->options_->contact.contact_threshold) {
+      EXPECT_NEAR(s.foot_x, this->result_->sl, 1e-5)
           << "a loaded foot slides at t = " << s.t;
     }
   }
 }
 
-TEST_F(TableOneCaseBTest, PredictsAContactTimeAndUnloadsTheStanceFoot) {
-  ASSERT_FALSE(result_->nodes.empty());
+TYPED_TEST(TableOneCaseTest, UnloadsTheStanceFootWhereTheSwingFootLands) {
+  ASSERT_FALSE(this->result_->nodes.empty());
+  const TrajectorySample& end = this->result_->nodes.back();
+  const double weight =
+      this->options_->model.total_mass() * this->options_->model.gravity();
+  EXPECT_NEAR(end.tau[1], 0.0, 1e-5 * weight);
+  EXPECT_NEAR(end.foot_x, this->result_->sl, 1e-6);
+  EXPECT_NEAR(end.foot_y, 0.0, 1e-6);
+}
+
+using TableOneCaseCTest = TableOneCaseTest<CaseC>;
+
+TEST_F(TableOneCaseCTest, PredictsAContactTimeBeforeTheStepEnds) {
   ASSERT_FALSE(std::isnan(result_->contact_time)) << "no contact predicted";
   EXPECT_GT(result_->contact_time_percent, 0.0);
-  EXPECT_LE(result_->contact_time_percent, 100.0);
-  const TrajectorySample& end = result_->nodes.back();
-  const double weight =
-      options_->model.total_mass() * options_->model.gravity();
-  EXPECT_NEAR(end.tau[1], 0.0, 1e-5 * weight);
-  EXPECT_NEAR(end.foot_x, result_->sl, 1e-6);
-  EXPECT_NEAR(end.foot_y, 0.0, 1e-6);
+  EXPECT_LT(result_->contact_time_percent, 100.0);
 }
 
 // At pi = 0.1 the slack of case B does not vanish (the torques cost more

@@ -71,6 +71,8 @@ struct NlpSolverOptions : CommonSolverOptions {
   int qp_shortcut_stall_repairs = 4;
   // SQP backend only: SqpSolver::Options::qp_shortcut_block_solves.
   int qp_shortcut_block_solves = 0;
+  // SQP backend only: SqpSolver::Options::hessian_regularization_decreases.
+  int hessian_regularization_decreases = 8;
 
   bool IsValid(std::string* error) const;
 };

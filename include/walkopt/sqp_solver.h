@@ -136,6 +136,14 @@ class SqpSolver {
     double first_hessian_regularization = 1e-4;
     double min_hessian_regularization = 1e-20;
     double max_hessian_regularization = 1e20;
+    // After the correction finds a delta_w that works, it is lowered by
+    // quarters up to this many times while the inertia stays right, each
+    // try one more factorization (0: IPOPT's rule alone). Growing eightfold
+    // from a third of the last value overshoots what the matrix needs, and
+    // the overshoot is carried to every later system: on the walking step
+    // the SQP then crawls with heavily damped steps (docs/performance.md,
+    // "The inertia correction searches down"). >= 0.
+    int hessian_regularization_decreases = 8;
     // delta_c on the constraint block; its effect vanishes at convergence
     // because the KKT systems are solved for the multiplier step.
     double constraint_regularization = 1e-8;

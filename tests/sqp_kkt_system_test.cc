@@ -1,0 +1,94 @@
+// The SQP's KKT system: the inertia correction on matrices whose least
+// working delta_w is known in closed form, on both backends.
+#include "sqp_kkt_system.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace walkopt {
+namespace {
+
+// [H + delta_w I, J'; J, -delta_c] with H = diag(h) and one row J = e_2:
+// the inertia is (n, m, 0) exactly when every h_j + delta_w > 0 for j
+// off the row's variable (index 1), since J fixes that one.
+class InertiaCorrectionTest : public ::testing::TestWithParam<KktBackend> {
+ protected:
+  // The delta_w Factorize settles on for H = diag(h).
+  double Correct(const std::vector<double>& h, int decreases,
+                 double initial_delta_w = 0.0) {
+    const int n = static_cast<int>(h.size());
+    std::vector<int> diagonal;
+    for (int j = 0; j < n; ++j) diagonal.push_back(j);
+    KktRegularization regularization;
+    regularization.decreases = decreases;
+    std::string error;
+    EXPECT_TRUE(kkt_.Initialize(n, 1, diagonal, diagonal, {0}, {1},
+                                regularization, GetParam(), &error))
+        << error;
+    const std::vector<double> jacobian = {1.0};
+    SqpKktSystem::Values values;
+    values.hessian = h.data();
+    values.jacobian = jacobian.data();
+    EXPECT_TRUE(kkt_.Factorize(values, initial_delta_w)) << kkt_.error();
+    return kkt_.hessian_regularization();
+  }
+
+  SqpKktSystem kkt_;
+};
+
+// H = diag(-3, -50, 2): the row fixes the second variable, so the least
+// delta_w that works is 3 (the first's curvature), not 50.
+const std::vector<double> kIndefinite = {-3.0, -50.0, 2.0};
+
+TEST_P(InertiaCorrectionTest, GrowthAloneOvershootsTheLeastDeltaW) {
+  // 1e-4, 1e-2, 1, then 100 works.
+  EXPECT_NEAR(Correct(kIndefinite, 0), 100.0, 1e-10);
+  EXPECT_EQ(kkt_.num_factorizations(), 5);
+}
+
+TEST_P(InertiaCorrectionTest, DecreasesReachWithinAQuarterOfTheLeast) {
+  // From 100: 25 and 6.25 work, 1.5625 does not.
+  const double delta_w = Correct(kIndefinite, 8);
+  EXPECT_NEAR(delta_w, 6.25, 1e-12);
+  EXPECT_EQ(kkt_.num_factorizations(), 5 + 3 + 1);
+  // The factorization kept is the one at that delta_w: a solve with it
+  // satisfies the regularized system.
+  const std::vector<double> rhs = {1.0, 2.0, 3.0, 4.0};
+  std::vector<double> x(4);
+  ASSERT_TRUE(kkt_.Solve(rhs.data(), x.data())) << kkt_.error();
+  const double delta_c = KktRegularization().constraint;
+  EXPECT_NEAR((-3.0 + delta_w) * x[0], 1.0, 1e-12);
+  EXPECT_NEAR((-50.0 + delta_w) * x[1] + x[3], 2.0, 1e-9);
+  EXPECT_NEAR((2.0 + delta_w) * x[2], 3.0, 1e-12);
+  EXPECT_NEAR(x[1] - delta_c * x[3], 4.0, 1e-9);
+}
+
+TEST_P(InertiaCorrectionTest, DecreasesStopAtTheCallersDeltaW) {
+  // The caller's 2 fails; growth gives 16, a quarter of it 4 works, and a
+  // quarter of that lies below the 2 that failed: not tried.
+  EXPECT_NEAR(Correct(kIndefinite, 8, 2.0), 4.0, 1e-12);
+  EXPECT_EQ(kkt_.num_factorizations(), 3);
+}
+
+TEST_P(InertiaCorrectionTest, DecreasesStopAtTheirCount) {
+  EXPECT_NEAR(Correct(kIndefinite, 1), 25.0, 1e-10);
+  EXPECT_EQ(kkt_.num_factorizations(), 6);
+}
+
+TEST_P(InertiaCorrectionTest, ConvexOnTheNullSpaceNeedsNone) {
+  EXPECT_EQ(Correct({1.0, -50.0, 2.0}, 8), 0.0);
+  EXPECT_EQ(kkt_.num_factorizations(), 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, InertiaCorrectionTest,
+                         ::testing::Values(KktBackend::kCholmod,
+                                           KktBackend::kDense),
+                         [](const ::testing::TestParamInfo<KktBackend>& info) {
+                           return info.param == KktBackend::kCholmod ? "Cholmod"
+                                                                     : "Dense";
+                         });
+
+}  // namespace
+}  // namespace walkopt
