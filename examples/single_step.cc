@@ -2,6 +2,7 @@
 // with the contact time predicted, then the figures of Table 1.
 //
 //   build/bin/single_step [period_s] [sl_guess_m]
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -33,8 +34,13 @@ int main(int argc, char** argv) {
   std::printf("sl       %.4f m (lower bound %.4f m)\n", result.sl,
               result.sl_lower);
   std::printf("speed    %.4f m/s\n", result.speed);
-  std::printf("t_c      %.4f s (%.1f %% of T)\n", result.contact_time,
-              result.contact_time_percent);
+  if (std::isnan(result.contact_time)) {
+    std::printf("t_c      - (the swing foot's load stays below %g N)\n",
+                options.contact.contact_threshold);
+  } else {
+    std::printf("t_c      %.4f s (%.1f %% of T)\n", result.contact_time,
+                result.contact_time_percent);
+  }
   std::printf("f0       %.4e\n", result.f0);
   std::printf("COT      %.4f\n", result.cot);
   std::printf("max violation %.2e\n", result.max_violation);

@@ -37,11 +37,16 @@ int main() {
     options.task.min_speed = 0.5;
     walkopt::WalkingStepResult r;
     all_converged &= walkopt::SolveWalkingStep(options, nullptr, &r);
+    // "-": the swing foot's load stays below the contact threshold.
+    char contact[16] = "    -";
+    if (!std::isnan(r.contact_time_percent)) {
+      std::snprintf(contact, sizeof(contact), "%5.1f", r.contact_time_percent);
+    }
     std::printf(
-        "%-4s %-5.2f %-7.3f %-8.4f %-8.4f %5.1f / %-6.1f %.3e / %.2e "
+        "%-4s %-5.2f %-7.3f %-8.4f %-8.4f %s / %-6.1f %.3e / %.2e "
         "%.3f / %.3f  %s\n",
-        c.id, c.period, r.sl_lower, r.sl, r.speed, r.contact_time_percent,
-        c.seed_tc_percent, r.f0, c.seed_f0, r.cot, c.seed_cot,
+        c.id, c.period, r.sl_lower, r.sl, r.speed, contact, c.seed_tc_percent,
+        r.f0, c.seed_f0, r.cot, c.seed_cot,
         walkopt::TerminationTypeToString(r.termination_type));
   }
   return all_converged ? 0 : 1;
