@@ -60,6 +60,8 @@ class CholmodKktSolver : public KktSolver {
     if (!BuildPermutedUpper()) return false;
     factor_ = AnalyzeNaturalOrder(upper_);
     if (factor_ == nullptr) return Fail("cholmod_analyze failed");
+    previous_factor_ = cholmod_copy_factor(factor_, &common_);
+    if (previous_factor_ == nullptr) return Fail("cholmod_copy_factor failed");
     rhs_ = cholmod_zeros(n, 1, CHOLMOD_REAL, &common_);
     if (rhs_ == nullptr) return Fail("cholmod_zeros failed");
     slots_.resize(pattern_.num_slots());
@@ -70,8 +72,10 @@ class CholmodKktSolver : public KktSolver {
   }
 
   bool Factorize(const double* values) override {
-    factorized_ = false;
     if (factor_ == nullptr) return Fail("Factorize before Analyze");
+    SwapWithPrevious();  // the new factorization overwrites the older one
+    factorized_ = false;
+    slots_.resize(pattern_.num_slots());
     pattern_.Gather(values, slots_.data());
     norm_a_ = RowSumNorm(slots_.data());
     if (!std::isfinite(norm_a_)) return Fail("non-finite matrix entry");
@@ -92,6 +96,13 @@ class CholmodKktSolver : public KktSolver {
   }
 
   Inertia inertia() const override { return inertia_; }
+
+  bool RevertFactorization() override {
+    if (!previous_factorized_) return Fail("no factorization to go back to");
+    SwapWithPrevious();
+    previous_factorized_ = false;
+    return true;
+  }
 
   bool Solve(const double* rhs, double* x, double* relative_residual) override {
     if (!CanSolve(factorized_, inertia_, "Solve", &error_)) return false;
@@ -148,14 +159,27 @@ class CholmodKktSolver : public KktSolver {
     return false;
   }
 
+  // Two factorizations are kept, the last and the one before it.
+  void SwapWithPrevious() {
+    std::swap(factor_, previous_factor_);
+    slots_.swap(previous_slots_);
+    std::swap(norm_a_, previous_norm_a_);
+    std::swap(inertia_, previous_inertia_);
+    std::swap(factorized_, previous_factorized_);
+  }
+
   void Release() {
     if (rhs_ != nullptr) cholmod_free_dense(&rhs_, &common_);
     if (solution_ != nullptr) cholmod_free_dense(&solution_, &common_);
     if (work_y_ != nullptr) cholmod_free_dense(&work_y_, &common_);
     if (work_e_ != nullptr) cholmod_free_dense(&work_e_, &common_);
     if (factor_ != nullptr) cholmod_free_factor(&factor_, &common_);
+    if (previous_factor_ != nullptr) {
+      cholmod_free_factor(&previous_factor_, &common_);
+    }
     if (upper_ != nullptr) cholmod_free_sparse(&upper_, &common_);
     factorized_ = false;
+    previous_factorized_ = false;
   }
 
   // The fill-reducing order (AMD, postordered) of the lower triangle:
@@ -359,6 +383,12 @@ class CholmodKktSolver : public KktSolver {
   std::vector<int> pivot_of_;    // the inverse of perm_
   std::vector<int> upper_slot_;  // slot of A's lower triangle -> upper_
   std::vector<double> slots_;    // A's lower triangle, pattern_'s slots
+  // The factorization before the last (RevertFactorization).
+  cholmod_factor* previous_factor_ = nullptr;
+  std::vector<double> previous_slots_;
+  double previous_norm_a_ = 0.0;
+  Inertia previous_inertia_;
+  bool previous_factorized_ = false;
   std::vector<double> residual_, correction_, product_, row_norm_;
   std::string error_;
 };

@@ -3,6 +3,8 @@
 // pivoting order. O(n^3): for tests and comparisons on small systems only.
 #include <Eigen/Dense>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "kkt_solver.h"
 
@@ -22,56 +24,70 @@ class DenseKktSolver : public KktSolver {
       error_ = "Factorize before Analyze";
       return false;
     }
+    std::swap(current_, previous_);  // overwrite the older one
+    current_.factorized = false;
     const int n = pattern_.dimension;
-    slots_.resize(pattern_.num_slots());
-    pattern_.Gather(values, slots_.data());
+    std::vector<double>& slots = current_.slots;
+    slots.resize(pattern_.num_slots());
+    pattern_.Gather(values, slots.data());
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
     for (int j = 0; j < n; ++j) {
       for (int s = pattern_.col_start[j]; s < pattern_.col_start[j + 1]; ++s) {
-        a(pattern_.row_index[s], j) = slots_[s];
-        a(j, pattern_.row_index[s]) = slots_[s];
+        a(pattern_.row_index[s], j) = slots[s];
+        a(j, pattern_.row_index[s]) = slots[s];
       }
     }
     if (!a.allFinite()) {
       error_ = "non-finite matrix entry";
       return false;
     }
-    eigen_.compute(a);
-    if (eigen_.info() != Eigen::Success) {
+    current_.eigen.compute(a);
+    if (current_.eigen.info() != Eigen::Success) {
       error_ = "eigendecomposition failed";
       return false;
     }
-    const Eigen::VectorXd& lambda = eigen_.eigenvalues();
+    const Eigen::VectorXd& lambda = current_.eigen.eigenvalues();
     const double scale = n > 0 ? lambda.cwiseAbs().maxCoeff() : 0.0;
-    threshold_ = 1e-13 * std::max(scale, 1e-300);
-    inertia_ = Inertia();
+    current_.threshold = 1e-13 * std::max(scale, 1e-300);
+    current_.inertia = Inertia();
     for (int i = 0; i < n; ++i) {
-      if (lambda[i] > threshold_) {
-        ++inertia_.positive;
-      } else if (lambda[i] < -threshold_) {
-        ++inertia_.negative;
+      if (lambda[i] > current_.threshold) {
+        ++current_.inertia.positive;
+      } else if (lambda[i] < -current_.threshold) {
+        ++current_.inertia.negative;
       } else {
-        ++inertia_.zero;
+        ++current_.inertia.zero;
       }
     }
-    factorized_ = true;
+    current_.factorized = true;
     return true;
   }
 
-  Inertia inertia() const override { return inertia_; }
+  Inertia inertia() const override { return current_.inertia; }
+
+  bool RevertFactorization() override {
+    if (!previous_.factorized) {
+      error_ = "no factorization to go back to";
+      return false;
+    }
+    std::swap(current_, previous_);
+    previous_.factorized = false;
+    return true;
+  }
 
   bool Solve(const double* rhs, double* x, double* relative_residual) override {
-    if (!CanSolve(factorized_, inertia_, "Solve", &error_)) return false;
+    if (!CanSolve(current_.factorized, current_.inertia, "Solve", &error_))
+      return false;
     const int n = pattern_.dimension;
     Eigen::Map<const Eigen::VectorXd> b(rhs, n);
     Eigen::Map<Eigen::VectorXd> sol(x, n);
-    const Eigen::MatrixXd& v = eigen_.eigenvectors();
-    sol = v * ((v.transpose() * b).cwiseQuotient(eigen_.eigenvalues()));
+    const Eigen::MatrixXd& v = current_.eigen.eigenvectors();
+    sol = v * ((v.transpose() * b).cwiseQuotient(current_.eigen.eigenvalues()));
     if (relative_residual != nullptr) {
       Eigen::VectorXd ax(n);
-      pattern_.Multiply(slots_.data(), x, ax.data());
+      pattern_.Multiply(current_.slots.data(), x, ax.data());
       const double norm_a =
-          n > 0 ? eigen_.eigenvalues().cwiseAbs().maxCoeff() : 0.0;
+          n > 0 ? current_.eigen.eigenvalues().cwiseAbs().maxCoeff() : 0.0;
       const double denominator =
           norm_a * sol.lpNorm<Eigen::Infinity>() + b.lpNorm<Eigen::Infinity>();
       *relative_residual =
@@ -87,16 +103,19 @@ class DenseKktSolver : public KktSolver {
 
   bool InverseGram(const std::vector<SparseVector>& columns,
                    std::vector<double>* gram) override {
-    if (!CanSolve(factorized_, inertia_, "InverseGram", &error_)) return false;
+    if (!CanSolve(current_.factorized, current_.inertia, "InverseGram",
+                  &error_))
+      return false;
     const int n = pattern_.dimension;
     const int k = columns.size();
     Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, k);
     for (int c = 0; c < k; ++c) {
       for (const auto& [index, v] : columns[c]) b(index, c) += v;
     }
-    const Eigen::MatrixXd y = eigen_.eigenvectors().transpose() * b;
+    const Eigen::MatrixXd y = current_.eigen.eigenvectors().transpose() * b;
     const Eigen::MatrixXd g =
-        y.transpose() * eigen_.eigenvalues().cwiseInverse().asDiagonal() * y;
+        y.transpose() *
+        current_.eigen.eigenvalues().cwiseInverse().asDiagonal() * y;
     gram->assign(g.data(), g.data() + g.size());
     return true;
   }
@@ -106,12 +125,16 @@ class DenseKktSolver : public KktSolver {
 
  private:
   SymmetricPattern pattern_;
-  std::vector<double> slots_;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_;
-  Inertia inertia_;
-  double threshold_ = 0.0;
+  // One factorization: the matrix, its eigendecomposition and inertia.
+  struct Factorization {
+    std::vector<double> slots;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen;
+    Inertia inertia;
+    double threshold = 0.0;
+    bool factorized = false;
+  };
+  Factorization current_, previous_;  // the last and the one before
   bool analyzed_ = false;
-  bool factorized_ = false;
   std::string error_;
 };
 

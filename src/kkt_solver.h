@@ -57,6 +57,11 @@ class KktSolver {
   // a singular matrix is not a breakdown: it shows in inertia().zero.
   virtual bool Factorize(const double* values) = 0;
   virtual Inertia inertia() const = 0;
+  // Back to the factorization the last Factorize replaced, its matrix and
+  // inertia: a caller that rejects a factorization by its inertia keeps the
+  // one before without computing it again. Valid once per Factorize; false
+  // when there is nothing to go back to.
+  virtual bool RevertFactorization() = 0;
   // Solves A x = rhs with the last factorization, refining iteratively until
   // the residual is small. Returns false when the system is singular or the
   // right-hand side or the solution is not finite. `relative_residual`, when

@@ -140,17 +140,23 @@ bool SqpKktSystem::Factorize(const Values& values, double initial_delta_w) {
 // while it stays right and above `floor` (a value that failed, or the
 // caller's least), and leaves the factorization at the least such value.
 bool SqpKktSystem::Decrease(const Values& values, double floor) {
-  bool correct = true;
   double least = delta_w_;
   for (int k = 0; k < regularization_.decreases; ++k) {
     const double trial = least / 4.0;
     if (trial <= floor || trial < regularization_.min) break;
+    bool correct = false;
     if (!FactorizeOnce(values, trial, &correct)) return false;
-    if (!correct) break;
+    if (!correct) {
+      if (!solver_->RevertFactorization()) {
+        error_ = "KKT factorization lost: " + solver_->error();
+        return false;
+      }
+      break;
+    }
     least = trial;
   }
   delta_w_ = least;
-  return correct || FactorizeOnce(values, least, &correct);
+  return true;
 }
 
 bool SqpKktSystem::InverseGram(const std::vector<SparseVector>& columns,

@@ -19,7 +19,8 @@
 // The value found is then lowered by quarters while the inertia stays
 // right (KktRegularization::decreases): the growth overshoots, and the
 // start from a third of the last value keeps a large delta_w for many
-// systems after the one that needed it.
+// systems after the one that needed it. A quarter that fails costs its
+// factorization only: the backend goes back to the one before.
 #ifndef WALKOPT_SQP_KKT_SYSTEM_H_
 #define WALKOPT_SQP_KKT_SYSTEM_H_
 

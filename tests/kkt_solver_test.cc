@@ -217,6 +217,42 @@ TEST(KktSolver, RefactorizationReusesTheAnalysis) {
   }
 }
 
+// A factorization rejected by its inertia gives way to the one before it,
+// bit for bit, once.
+TEST(KktSolver, RevertGoesBackToTheFactorizationBefore) {
+  std::mt19937 rng(11);
+  const Triplets definite = QuasiDefinite(12, 5, 1e-6, &rng);
+  Triplets indefinite = definite;
+  // H negative definite: on the null space of J's 5 rows the inertia is
+  // wrong in 7 directions.
+  for (size_t k = 0; k < indefinite.values.size(); ++k) {
+    if (indefinite.rows[k] == indefinite.cols[k] && indefinite.rows[k] < 12) {
+      indefinite.values[k] = -indefinite.values[k];
+    }
+  }
+  std::vector<double> rhs(definite.n);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double& v : rhs) v = u(rng);
+  for (KktBackend backend : {KktBackend::kCholmod, KktBackend::kDense}) {
+    auto solver = CreateKktSolver(backend);
+    ASSERT_TRUE(solver->Analyze(definite.n, definite.rows, definite.cols));
+    EXPECT_FALSE(solver->RevertFactorization());  // nothing factorized yet
+    ASSERT_TRUE(solver->Factorize(definite.values.data()));
+    std::vector<double> x(definite.n), x_before(definite.n);
+    double residual = 1.0, residual_before = 1.0;
+    ASSERT_TRUE(solver->Solve(rhs.data(), x_before.data(), &residual_before));
+    ASSERT_TRUE(solver->Factorize(indefinite.values.data()));
+    EXPECT_EQ(solver->inertia().negative, 5 + 7);
+    ASSERT_TRUE(solver->RevertFactorization()) << solver->error();
+    EXPECT_EQ(solver->inertia().positive, 12);
+    EXPECT_EQ(solver->inertia().negative, 5);
+    ASSERT_TRUE(solver->Solve(rhs.data(), x.data(), &residual));
+    EXPECT_EQ(x, x_before);  // the same factor and the same matrix
+    EXPECT_EQ(residual, residual_before);
+    EXPECT_FALSE(solver->RevertFactorization());  // once per Factorize
+  }
+}
+
 TEST(KktSolver, SingularMatrixReportsZeroPivotAndRefusesToSolve) {
   // [[1, 1], [1, 1]] is singular: LDL' gives D = (1, 0).
   const std::vector<int> rows = {0, 1, 1}, cols = {0, 0, 1};

@@ -49,10 +49,11 @@ TEST_P(InertiaCorrectionTest, GrowthAloneOvershootsTheLeastDeltaW) {
 }
 
 TEST_P(InertiaCorrectionTest, DecreasesReachWithinAQuarterOfTheLeast) {
-  // From 100: 25 and 6.25 work, 1.5625 does not.
+  // From 100: 25 and 6.25 work, 1.5625 does not, and the backend goes back
+  // to the factorization at 6.25 without a fourth.
   const double delta_w = Correct(kIndefinite, 8);
   EXPECT_NEAR(delta_w, 6.25, 1e-12);
-  EXPECT_EQ(kkt_.num_factorizations(), 5 + 3 + 1);
+  EXPECT_EQ(kkt_.num_factorizations(), 5 + 3);
   // The factorization kept is the one at that delta_w: a solve with it
   // satisfies the regularized system.
   const std::vector<double> rhs = {1.0, 2.0, 3.0, 4.0};
