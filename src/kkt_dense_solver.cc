@@ -76,8 +76,9 @@ class DenseKktSolver : public KktSolver {
   }
 
   bool Solve(const double* rhs, double* x, double* relative_residual) override {
-    if (!CanSolve(current_.factorized, current_.inertia, "Solve", &error_))
+    if (!CanSolve(current_.factorized, current_.inertia, "Solve", &error_)) {
       return false;
+    }
     const int n = pattern_.dimension;
     Eigen::Map<const Eigen::VectorXd> b(rhs, n);
     Eigen::Map<Eigen::VectorXd> sol(x, n);
@@ -104,8 +105,9 @@ class DenseKktSolver : public KktSolver {
   bool InverseGram(const std::vector<SparseVector>& columns,
                    std::vector<double>* gram) override {
     if (!CanSolve(current_.factorized, current_.inertia, "InverseGram",
-                  &error_))
+                  &error_)) {
       return false;
+    }
     const int n = pattern_.dimension;
     const int k = columns.size();
     Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, k);
