@@ -51,8 +51,12 @@ bool RunBackend(Nlp* nlp, const NlpSolverOptions& options,
     }
     case SolverBackend::kIpopt:
 #ifdef WALKOPT_WITH_IPOPT
-      return IpoptSolver(MapCommonOptions<IpoptSolver::Options>(options))
-          .Solve(nlp, start, summary);
+    {
+      IpoptSolver::Options ipopt =
+          MapCommonOptions<IpoptSolver::Options>(options);
+      ipopt.bound_relax_factor = options.ipopt_bound_relax_factor;
+      return IpoptSolver(ipopt).Solve(nlp, start, summary);
+    }
 #else
       break;
 #endif
@@ -185,6 +189,13 @@ bool NlpSolverOptions::IsValid(std::string* error) const {
     return Fail("solver.qp_shortcut_block_solves must be >= 0, got " +
                     std::to_string(qp_shortcut_block_solves),
                 error);
+  }
+  if (!std::isfinite(ipopt_bound_relax_factor) ||
+      ipopt_bound_relax_factor < 0.0) {
+    return Fail(
+        "solver.ipopt_bound_relax_factor must be finite and >= 0, got " +
+            std::to_string(ipopt_bound_relax_factor),
+        error);
   }
   if (hessian_regularization_decreases < 0) {
     return Fail("solver.hessian_regularization_decreases must be >= 0, got " +

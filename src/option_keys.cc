@@ -212,6 +212,10 @@ std::vector<OptionKey> MakeOptionKeys() {
               "SQP only: when the shortcut's repairs cycle, solve the rows "
               "they changed as one block up to this many times (0: off)",
               [](O& o) -> int& { return o.solver.qp_shortcut_block_solves; }));
+  keys.push_back(Number(
+      "solver", "ipopt_bound_relax_factor", "", AtLeast(0),
+      "IPOPT only: its relaxation of every bound, relative (0: exact bounds)",
+      [](O& o) -> double& { return o.solver.ipopt_bound_relax_factor; }));
   keys.push_back(Integer(
       "solver", "hessian_regularization_decreases", Between(0, 100),
       "SQP only: the inertia correction's delta_w is lowered by quarters up "

@@ -481,6 +481,9 @@ TEST(ConfigLoaderTest, SqpKeysReachTheSolverOptions) {
   study = LoadStudyFromString(yaml, "s.yaml",
                               {"solver.qp_shortcut_stall_repairs=7"});
   EXPECT_EQ(study.cases[0].options.solver.qp_shortcut_stall_repairs, 7);
+  study = LoadStudyFromString(yaml, "s.yaml",
+                              {"solver.ipopt_bound_relax_factor=0"});
+  EXPECT_EQ(study.cases[0].options.solver.ipopt_bound_relax_factor, 0.0);
 }
 
 TEST(ConfigLoaderTest, ExplicitModelDefinition) {

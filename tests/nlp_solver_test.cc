@@ -133,6 +133,14 @@ TEST(NlpSolverOptionsTest, EachBadFieldIsNamed) {
        [](NlpSolverOptions* o, double, double) {
          o->qp_shortcut_block_solves = -1;
        }},
+      {"ipopt_bound_relax_factor",
+       [](NlpSolverOptions* o, double, double) {
+         o->ipopt_bound_relax_factor = -1;
+       }},
+      {"ipopt_bound_relax_factor",
+       [](NlpSolverOptions* o, double n, double) {
+         o->ipopt_bound_relax_factor = n;
+       }},
       {"hessian_regularization_decreases",
        [](NlpSolverOptions* o, double, double) {
          o->hessian_regularization_decreases = -1;
@@ -187,6 +195,26 @@ TEST(SolveNlpTest, DefaultBackendSolvesHs071) {
       << summary.FullReport();
   EXPECT_EQ(summary.backend, "sqp");
   EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
+}
+
+// The bound relaxation reaches IPOPT: HS071's product row x1 x2 x3 x4 >= 25
+// is active, and IPOPT ends on the relaxed bound.
+TEST(SolveNlpTest, BoundRelaxationReachesIpopt) {
+  if (!IsBackendAvailable(SolverBackend::kIpopt)) GTEST_SKIP();
+  NlpSolverOptions options;
+  options.backend = SolverBackend::kIpopt;
+  double violation[2] = {0.0, 0.0};
+  const double factors[2] = {1e-4, 0.0};
+  for (int k = 0; k < 2; ++k) {
+    options.ipopt_bound_relax_factor = factors[k];
+    std::unique_ptr<AutoDiffNlp> nlp = hs::ProblemNamed("hs071").make();
+    SolverSummary summary;
+    ASSERT_TRUE(SolveNlp(nlp.get(), options, WarmStart(), &summary))
+        << summary.FullReport();
+    violation[k] = summary.max_constraint_violation;
+  }
+  EXPECT_GT(violation[0], 1e-4);  // 25 relaxed by 1e-4 x 25
+  EXPECT_LT(violation[1], 1e-8);
 }
 
 // The Hessian choice reaches every backend: Gauss-Newton on HS042's
