@@ -197,10 +197,10 @@ TEST(SolveNlpTest, DefaultBackendSolvesHs071) {
   EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
 }
 
+#ifdef WALKOPT_WITH_IPOPT
 // The bound relaxation reaches IPOPT: HS071's product row x1 x2 x3 x4 >= 25
 // is active, and IPOPT ends on the relaxed bound.
 TEST(SolveNlpTest, BoundRelaxationReachesIpopt) {
-  if (!IsBackendAvailable(SolverBackend::kIpopt)) GTEST_SKIP();
   NlpSolverOptions options;
   options.backend = SolverBackend::kIpopt;
   double violation[2] = {0.0, 0.0};
@@ -216,6 +216,7 @@ TEST(SolveNlpTest, BoundRelaxationReachesIpopt) {
   EXPECT_GT(violation[0], 1e-4);  // 25 relaxed by 1e-4 x 25
   EXPECT_LT(violation[1], 1e-8);
 }
+#endif  // WALKOPT_WITH_IPOPT
 
 // The Hessian choice reaches every backend: Gauss-Newton on HS042's
 // least-squares form reaches the published optimum (28 - 10 sqrt 2) and
