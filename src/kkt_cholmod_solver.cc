@@ -65,6 +65,7 @@ class CholmodKktSolver : public KktSolver {
     rhs_ = cholmod_zeros(n, 1, CHOLMOD_REAL, &common_);
     if (rhs_ == nullptr) return Fail("cholmod_zeros failed");
     slots_.resize(pattern_.num_slots());
+    previous_slots_.resize(pattern_.num_slots());
     residual_.resize(n);
     correction_.resize(n);
     product_.resize(n);
@@ -75,7 +76,6 @@ class CholmodKktSolver : public KktSolver {
     if (factor_ == nullptr) return Fail("Factorize before Analyze");
     SwapWithPrevious();  // the new factorization overwrites the older one
     factorized_ = false;
-    slots_.resize(pattern_.num_slots());
     pattern_.Gather(values, slots_.data());
     norm_a_ = RowSumNorm(slots_.data());
     if (!std::isfinite(norm_a_)) return Fail("non-finite matrix entry");

@@ -137,8 +137,8 @@ bool SqpKktSystem::Factorize(const Values& values, double initial_delta_w) {
 }
 
 // Lowers delta_w_, which factorizes with the right inertia, by quarters
-// while it stays right and above `floor` (a value that failed, or the
-// caller's least), and leaves the factorization at the least such value.
+// while it stays right and above `floor` (the caller's first try, which
+// failed), and leaves the factorization at the least such value.
 bool SqpKktSystem::Decrease(const Values& values, double floor) {
   double least = delta_w_;
   for (int k = 0; k < regularization_.decreases; ++k) {
