@@ -119,13 +119,17 @@ bool SqpKktSystem::Factorize(const Values& values, double initial_delta_w) {
   } else {
     delta_w_ = std::max(regularization_.min, last_delta_w_ / 3.0);
   }
+  // The inertia only gains positive eigenvalues as delta_w grows, so no
+  // value at or below one that failed needs a factorization.
+  double failed = initial_delta_w;
   while (true) {
     if (!FactorizeOnce(values, delta_w_, &correct)) return false;
     if (correct) {
-      if (!Decrease(values, initial_delta_w)) return false;
+      if (!Decrease(values, failed)) return false;
       last_delta_w_ = delta_w_;
       return true;
     }
+    failed = delta_w_;
     delta_w_ *= growth;
     if (delta_w_ > regularization_.max) {
       error_ =
@@ -137,8 +141,8 @@ bool SqpKktSystem::Factorize(const Values& values, double initial_delta_w) {
 }
 
 // Lowers delta_w_, which factorizes with the right inertia, by quarters
-// while it stays right and above `floor` (the caller's first try, which
-// failed), and leaves the factorization at the least such value.
+// while it stays right and above `floor` (the largest value known to
+// fail), and leaves the factorization at the least such value.
 bool SqpKktSystem::Decrease(const Values& values, double floor) {
   double least = delta_w_;
   for (int k = 0; k < regularization_.decreases; ++k) {

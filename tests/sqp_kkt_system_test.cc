@@ -73,6 +73,21 @@ TEST_P(InertiaCorrectionTest, DecreasesStopAtTheCallersDeltaW) {
   EXPECT_EQ(kkt_.num_factorizations(), 3);
 }
 
+TEST_P(InertiaCorrectionTest, DecreasesStopAboveTheLastValueThatFailed) {
+  // The second system starts from a third of 6.25: 2.083 fails, 16.67
+  // works, its quarter 4.167 works, and the next quarter, 1.04, lies below
+  // the 2.083 that failed: not factorized.
+  Correct(kIndefinite, 8);
+  const int before = kkt_.num_factorizations();
+  const std::vector<double> jacobian = {1.0};
+  SqpKktSystem::Values values;
+  values.hessian = kIndefinite.data();
+  values.jacobian = jacobian.data();
+  ASSERT_TRUE(kkt_.Factorize(values)) << kkt_.error();
+  EXPECT_NEAR(kkt_.hessian_regularization(), 6.25 / 3.0 * 8.0 / 4.0, 1e-12);
+  EXPECT_EQ(kkt_.num_factorizations() - before, 4);
+}
+
 TEST_P(InertiaCorrectionTest, DecreasesStopAtTheirCount) {
   EXPECT_NEAR(Correct(kIndefinite, 1), 25.0, 1e-10);
   EXPECT_EQ(kkt_.num_factorizations(), 6);
