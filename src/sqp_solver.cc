@@ -58,6 +58,7 @@ constexpr int kMaxTinySteps = 5;
 // violation of the QP step (a cheap form of Byrd, Nocedal & Waltz's
 // steering rule).
 constexpr double kSteeringFraction = 0.5;
+constexpr double kElasticFloorOverQpTolerance = 100.0;
 // The shortcut may need a penalty up to this factor above rho; beyond it,
 // its multipliers signal a (nearly) inconsistent linearization and the
 // interior point solves the elastic QP instead. The penalty then becomes
@@ -464,10 +465,16 @@ bool Minimizer::SolveQp(const KktErrors& errors, QpSolution* qp) {
 
 // The QP relaxed the linearized constraints substantially (the shortcut
 // never does: it is kept only when no elastic variable would be active).
+// Substantially means above a tenth of the violation and of a floor that
+// the interior point resolves: below kElasticFloorOverQpTolerance times
+// its primal tolerance an elastic remainder is its rounding, and a tight
+// constraint_tolerance would otherwise let the steering rule re-solve
+// every QP near a solution (docs/performance.md, "The same optimum").
 bool Minimizer::IsElastic(const QpSolution& qp, double violation) const {
-  return !qp.shortcut &&
-         qp.linearized_violation >
-             0.1 * violation + 0.1 * options_.constraint_tolerance;
+  const double floor =
+      std::max(options_.constraint_tolerance,
+               kElasticFloorOverQpTolerance * options_.qp_primal_tolerance);
+  return !qp.shortcut && qp.linearized_violation > 0.1 * (violation + floor);
 }
 
 bool Minimizer::TryPoint(const std::vector<double>& d, double alpha,

@@ -211,6 +211,33 @@ TEST(WalkingStepTest, ReportsASlackThatDoesNotVanishAtTheLargestPenalty) {
   }
 }
 
+int TotalIterations(const WalkingStepResult& result) {
+  int iterations = 0;
+  for (const ContinuationStage& stage : result.stages) {
+    iterations += stage.summary.num_iterations;
+  }
+  return iterations;
+}
+
+// Tightening the tolerances to 1e-12 adds the iterations of the last digits:
+// the elastic test of the steering rule stays above what the QP resolves,
+// where it used to re-solve every QP near the solution with a tenfold
+// penalty and the step (T = 0.4 s, sl_IG = 0.4 m, one NLP) took 1563
+// iterations instead of 57.
+TEST(WalkingStepTest, TightTolerancesAddOnlyTheLastIterations) {
+  WalkingStepOptions options = TableOneCase(0.4, 0.4);
+  options.continuation.stages = 1;
+  WalkingStepResult standard;
+  ASSERT_TRUE(SolveWalkingStep(options, nullptr, &standard))
+      << standard.message;
+  options.solver.tolerance = 1e-12;
+  options.solver.constraint_tolerance = 1e-12;
+  WalkingStepResult tight;
+  ASSERT_TRUE(SolveWalkingStep(options, nullptr, &tight)) << tight.message;
+  EXPECT_LT(tight.max_violation, 1e-11);
+  EXPECT_LE(TotalIterations(tight), TotalIterations(standard) + 20);
+}
+
 // Grid sequencing: the seed's step on one NLP (no continuation) on 30 nodes,
 // first solved on Table 1's 19, ends at a certified optimum of the 30-node
 // problem; its stages record both grids. A warm start of the fine grid's
