@@ -7,7 +7,7 @@
 #   make test       deps + Release build with assertions + every test (ctest)
 #   make sanitize   the same tests under ASan + UBSan in build-sanitize/
 #   make bench      the micro-benchmarks (tests/benchmarks/) and walkopt bench
-#                   on configs/table1.yaml (docs/performance.md)
+#                   on configs/table1.yaml, twice (docs/performance.md)
 #   make fuzz       libFuzzer target for the config loader, in build-fuzz/
 #   make install PREFIX=/opt/walkopt
 #   make format     clang-format every source file
@@ -75,12 +75,18 @@ sanitize: deps
 	  $(CTEST) --output-on-failure -j $(JOBS)
 
 # The micro-benchmarks, then walkopt's SQP against IPOPT on Table 1
-# (docs/performance.md); on one thread. walkopt bench exits 1 while some
-# solve does not converge; its tables are written either way.
+# (docs/performance.md), and once more on one NLP at a tolerance where
+# IPOPT's objective is accurate to 1e-6 (the same-optimum comparison); on
+# one thread. walkopt bench exits 1 while some solve does not converge;
+# its tables are written either way.
 bench: build
 	OMP_NUM_THREADS=1 $(BUILD_DIR)/bin/walkopt_benchmarks
 	OMP_NUM_THREADS=1 $(BUILD_DIR)/bin/walkopt bench configs/table1.yaml \
 	  || [ $$? -eq 1 ]
+	OMP_NUM_THREADS=1 $(BUILD_DIR)/bin/walkopt bench configs/table1.yaml \
+	  --set continuation.stages=1 --set solver.tolerance=1e-12 \
+	  --set solver.ipopt_bound_relax_factor=0 \
+	  -o results/table1-same-optimum-bench || [ $$? -eq 1 ]
 
 fuzz: deps
 	CXX=clang++ $(CMAKE) -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \

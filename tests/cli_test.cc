@@ -680,8 +680,12 @@ TEST(CliBenchTest, WritesOneRowPerCaseAndBackend) {
     }
   }
   bool all_converged = true;
+  std::map<std::string, int> converged_backends;
+  std::vector<std::vector<std::string>> sqp_rows;
   for (size_t k = 1; k < lines.size(); ++k) {
     const std::vector<std::string> row = SplitCsvLine(lines[k]);
+    converged_backends[row[0]] += row[3] == "true";
+    if (row[1] == "sqp") sqp_rows.push_back(row);
     ASSERT_EQ(row.size(), header.size()) << lines[k];
     keys.push_back(row[0] + "/" + row[1]);
     EXPECT_EQ(row[5], "1") << lines[k];              // repeats
@@ -704,6 +708,27 @@ TEST(CliBenchTest, WritesOneRowPerCaseAndBackend) {
   const std::string md = ReadFile(dir + "/bench.md");
   EXPECT_NE(md.find("| case | backend | status |"), std::string::npos) << md;
   EXPECT_NE(outcome.out.find("| case | backend | status |"), std::string::npos);
+  // The same-optimum count, from the rows of both backends.
+  if (backends.size() == 2) {
+    int both = 0, same = 0, fast = 0;
+    for (const std::vector<std::string>& row : sqp_rows) {
+      if (converged_backends[row[0]] != 2) continue;
+      ++both;
+      if (std::stod(row[24]) > 1e-6) continue;
+      ++same;
+      fast += std::stod(row[25]) >= 3.0;
+    }
+    const std::string summary =
+        "Both backends converged on " + std::to_string(both) + " cases; on " +
+        std::to_string(same) + " of them they reach the same optimum";
+    EXPECT_NE(md.find(summary), std::string::npos) << summary << "\n" << md;
+    EXPECT_NE(md.find("and on " + std::to_string(fast) + " of those"),
+              std::string::npos)
+        << md;
+    EXPECT_NE(outcome.out.find(summary), std::string::npos) << outcome.out;
+  } else {
+    EXPECT_EQ(md.find("Both backends converged"), std::string::npos) << md;
+  }
   EXPECT_FALSE(HasTemporaries(dir));
 }
 

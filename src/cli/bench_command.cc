@@ -236,6 +236,8 @@ int Bench(const BenchArguments& arguments) {
   for (const BenchRow& row : rows) all_converged &= row.converged;
   if (!arguments.quiet) {
     std::cout << BenchMarkdownTable(rows);
+    const std::string same = SameOptimumSummary(rows);
+    if (!same.empty()) std::cout << "\n" << same;
     if (measured != nullptr) std::cout << "\n" << ThroughputMarkdown(*measured);
     std::cerr << "walkopt bench: " << rows.size() << " solves x "
               << arguments.repeats << " repeats; results in " << folder << "\n";

@@ -13,6 +13,10 @@ namespace cli {
 namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+// What SameOptimumSummary counts as the same optimum, and as fast enough
+// (its sentence states both).
+constexpr double kSameOptimumTolerance = 1e-6;
+constexpr double kTargetSpeedup = 3.0;
 
 const BenchRow* FindRow(const std::vector<BenchRow>& rows,
                         const std::string& case_id,
@@ -166,6 +170,34 @@ std::string BenchMarkdownTable(const std::vector<BenchRow>& rows) {
   return out.str();
 }
 
+std::string SameOptimumSummary(const std::vector<BenchRow>& rows) {
+  const bool has_ipopt =
+      std::any_of(rows.begin(), rows.end(),
+                  [](const BenchRow& row) { return row.backend == "ipopt"; });
+  if (!has_ipopt) return "";
+  int both = 0, same = 0, fast = 0;
+  for (const BenchRow& sqp : rows) {
+    if (sqp.backend != "sqp") continue;
+    const BenchRow* ipopt = FindRow(rows, sqp.case_id, "ipopt");
+    if (ipopt == nullptr || !sqp.converged || !ipopt->converged) continue;
+    ++both;
+    if (!(sqp.objective_relative_difference <= kSameOptimumTolerance)) continue;
+    ++same;
+    fast += sqp.time_ratio_ipopt_over_sqp >= kTargetSpeedup;
+  }
+  std::ostringstream out;
+  out << "Both backends converged on " << both << " cases; on " << same
+      << " of them they reach the same optimum (rel. obj. diff <= 1e-6), "
+      << "and on " << fast
+      << " of those walkopt's SQP is at least 3 times faster. IPOPT stops "
+         "within its tolerance of a barrier problem with relaxed bounds, "
+         "which can move its objective by a few 1e-3 at the default "
+         "solver.tolerance of 1e-8; to compare optima to 1e-6 run with "
+         "--set solver.tolerance=1e-12 --set "
+         "solver.ipopt_bound_relax_factor=0 (docs/performance.md).\n";
+  return out.str();
+}
+
 std::string ThroughputCsv(const ThroughputResult& t) {
   std::ostringstream out;
   out << "threads,cases,failed,seconds,cases_per_second\n";
@@ -198,6 +230,8 @@ std::string BenchMarkdown(const std::string& preamble,
                           const ThroughputResult* throughput) {
   std::ostringstream out;
   out << preamble << "\n" << BenchMarkdownTable(rows);
+  const std::string same = SameOptimumSummary(rows);
+  if (!same.empty()) out << "\n" << same;
   int failed = 0;
   for (const BenchRow& row : rows) failed += !row.converged;
   if (failed > 0) {

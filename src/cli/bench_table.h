@@ -68,6 +68,11 @@ std::string BenchMarkdownTable(const std::vector<BenchRow>& rows);
 std::string BenchMarkdown(const std::string& preamble,
                           const std::vector<BenchRow>& rows,
                           const ThroughputResult* throughput);
+// Over the cases both backends solved: how many reach the same optimum
+// (relative objective difference <= 1e-6) and, of those, how many with
+// IPOPT at least 3 times slower; one sentence, empty unless the rows hold
+// IPOPT's.
+std::string SameOptimumSummary(const std::vector<BenchRow>& rows);
 std::string ThroughputCsv(const ThroughputResult& throughput);
 std::string ThroughputMarkdown(const ThroughputResult& throughput);
 
