@@ -172,15 +172,18 @@ TEST(CliTest, VersionAndHelp) {
 TEST(CliTest, BadNumbersSayWhatIsAllowed) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"run", Table1(), "--threads", "0"},
-       "--threads: found '0'; allowed: an integer >= 1"},
+       "--threads: found '0'; allowed: an integer in [1, 2147483647]"},
       {{"run", Table1(), "-j", "1.5"},
-       "--threads: found '1.5'; allowed: an integer >= 1"},
+       "--threads: found '1.5'; allowed: an integer in [1, 2147483647]"},
+      {{"run", Table1(), "--threads", "2147483648"},
+       "--threads: found '2147483648'; allowed: an integer in [1, "
+       "2147483647]"},
       {{"bench", Table1(), "--repeats", "0"},
-       "--repeats: found '0'; allowed: an integer >= 1"},
+       "--repeats: found '0'; allowed: an integer in [1, 2147483647]"},
       {{"check-gradients", Table1(), "--tolerance", "-1"},
        "--tolerance: found '-1'; allowed: a number > 0"},
       {{"check-gradients", Table1(), "--points", "-2"},
-       "--points: found '-2'; allowed: an integer >= 0"},
+       "--points: found '-2'; allowed: an integer in [0, 2147483647]"},
       {{"check-gradients", Table1(), "--seed", "-1"},
        "--seed: found '-1'; allowed: an integer in [0, 4294967295]"},
   };

@@ -35,8 +35,11 @@ CLI::Validator AtLeast(T floor, bool strict, const std::string& allowed) {
       allowed);
 }
 
-const CLI::Validator kPositiveInteger = AtLeast(1, false, "an integer >= 1");
-const CLI::Validator kCount = AtLeast(0, false, "an integer >= 0");
+// int options: a value past INT_MAX fails the cast, so the range is stated.
+const CLI::Validator kPositiveInteger =
+    AtLeast(1, false, "an integer in [1, 2147483647]");
+const CLI::Validator kCount =
+    AtLeast(0, false, "an integer in [0, 2147483647]");
 const CLI::Validator kPositiveNumber = AtLeast(0.0, true, "a number > 0");
 const CLI::Validator kSeed =
     AtLeast(0u, false, "an integer in [0, 4294967295]");
