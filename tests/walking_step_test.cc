@@ -222,7 +222,7 @@ int TotalIterations(const WalkingStepResult& result) {
 // Tightening the tolerances to 1e-12 adds the iterations of the last digits:
 // the elastic test of the steering rule stays above what the QP resolves,
 // where it used to re-solve every QP near the solution with a tenfold
-// penalty and the step (T = 0.4 s, sl_IG = 0.4 m, one NLP) took 1563
+// penalty and the step (T = 0.4 s, sl_IG = 0.4 m, one NLP) took 1550
 // iterations instead of 57.
 TEST(WalkingStepTest, TightTolerancesAddOnlyTheLastIterations) {
   WalkingStepOptions options = TableOneCase(0.4, 0.4);
