@@ -58,6 +58,8 @@ constexpr int kMaxTinySteps = 5;
 // violation of the QP step (a cheap form of Byrd, Nocedal & Waltz's
 // steering rule).
 constexpr double kSteeringFraction = 0.5;
+// The elastic test's absolute floor, in units of the QP's primal tolerance
+// (IsElastic).
 constexpr double kElasticFloorOverQpTolerance = 100.0;
 // The shortcut may need a penalty up to this factor above rho; beyond it,
 // its multipliers signal a (nearly) inconsistent linearization and the

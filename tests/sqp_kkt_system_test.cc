@@ -27,14 +27,18 @@ class InertiaCorrectionTest : public ::testing::TestWithParam<KktBackend> {
     EXPECT_TRUE(kkt_.Initialize(n, 1, diagonal, diagonal, {0}, {1},
                                 regularization, GetParam(), &error))
         << error;
-    const std::vector<double> jacobian = {1.0};
-    SqpKktSystem::Values values;
-    values.hessian = h.data();
-    values.jacobian = jacobian.data();
-    EXPECT_TRUE(kkt_.Factorize(values, initial_delta_w)) << kkt_.error();
+    EXPECT_TRUE(kkt_.Factorize(ValuesOf(h), initial_delta_w)) << kkt_.error();
     return kkt_.hessian_regularization();
   }
 
+  SqpKktSystem::Values ValuesOf(const std::vector<double>& h) const {
+    SqpKktSystem::Values values;
+    values.hessian = h.data();
+    values.jacobian = jacobian_.data();
+    return values;
+  }
+
+  const std::vector<double> jacobian_ = {1.0};
   SqpKktSystem kkt_;
 };
 
@@ -79,11 +83,7 @@ TEST_P(InertiaCorrectionTest, DecreasesStopAboveTheLastValueThatFailed) {
   // the 2.083 that failed: not factorized.
   Correct(kIndefinite, 8);
   const int before = kkt_.num_factorizations();
-  const std::vector<double> jacobian = {1.0};
-  SqpKktSystem::Values values;
-  values.hessian = kIndefinite.data();
-  values.jacobian = jacobian.data();
-  ASSERT_TRUE(kkt_.Factorize(values)) << kkt_.error();
+  ASSERT_TRUE(kkt_.Factorize(ValuesOf(kIndefinite))) << kkt_.error();
   EXPECT_NEAR(kkt_.hessian_regularization(), 6.25 / 3.0 * 8.0 / 4.0, 1e-12);
   EXPECT_EQ(kkt_.num_factorizations() - before, 4);
 }

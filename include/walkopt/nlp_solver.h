@@ -75,7 +75,8 @@ struct NlpSolverOptions : CommonSolverOptions {
   int hessian_regularization_decreases = 8;
   // IPOPT backend only: IpoptSolver::Options::bound_relax_factor (IPOPT's
   // default). 0 keeps the bounds exact, as the SQP does: the two backends'
-  // optima then agree more closely (docs/performance.md, "Open"). >= 0.
+  // optima then agree more closely (docs/performance.md, "The same
+  // optimum"). >= 0.
   double ipopt_bound_relax_factor = 1e-8;
 
   bool IsValid(std::string* error) const;
