@@ -735,6 +735,38 @@ TEST(CliBenchTest, WritesOneRowPerCaseAndBackend) {
   EXPECT_FALSE(HasTemporaries(dir));
 }
 
+#ifdef WALKOPT_WITH_IPOPT
+// The same-optimum sentence says how to compare optima to 1e-6 where the
+// solves ran at IPOPT's default tolerance and bound relaxation, and drops
+// that advice once they ran at the settings it gives.
+TEST(CliBenchTest, AdvisesTightSettingsOnlyWhereTheyAreMissing) {
+  const std::vector<std::string> tight = {
+      "--set", "solver.tolerance=1e-12", "--set",
+      "solver.ipopt_bound_relax_factor=0"};
+  for (bool tightened : {false, true}) {
+    const std::string dir = Scratch(tightened ? "bench_tight" : "bench_loose");
+    std::vector<std::string> args = {"bench",   SmallStudy(), "--repeats",
+                                     "1",       "-o",         dir,
+                                     "--set",   "solver.max_iterations=200"};
+    if (tightened) args.insert(args.end(), tight.begin(), tight.end());
+    const Outcome outcome = Walkopt(args);
+    EXPECT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1)
+        << outcome.exit_code << "\n"
+        << outcome.err;
+    const std::string md = ReadFile(dir + "/bench.md");
+    // Some case converged on both backends, so the sentence compares optima.
+    EXPECT_NE(md.find("Both backends converged on "), std::string::npos) << md;
+    EXPECT_EQ(md.find("Both backends converged on 0 "), std::string::npos)
+        << md;
+    const bool advised = md.find("to compare optima to 1e-6 run with --set "
+                                 "solver.tolerance=1e-12") != std::string::npos;
+    EXPECT_EQ(advised, !tightened) << md;
+    EXPECT_EQ(outcome.out.find("to compare optima") != std::string::npos,
+              !tightened);
+  }
+}
+#endif
+
 TEST(CliBenchTest, HelpListsTheOptions) {
   const Outcome help = Walkopt({"bench", "--help"});
   EXPECT_EQ(help.exit_code, 0);

@@ -99,6 +99,9 @@ BenchRow MakeRow(const StudyCase& study_case, SolverBackend backend,
   row.status = TerminationTypeToString(result.termination_type);
   row.converged = result.converged();
   row.num_variables = static_cast<int>(result.x.size());
+  const NlpSolverOptions& solver = study_case.options.solver;
+  row.tight_settings =
+      solver.tolerance <= 1e-12 && solver.ipopt_bound_relax_factor == 0.0;
   row.repeats = static_cast<int>(samples.size());
   for (const ContinuationStage& stage : result.stages) {
     const SolverSummary& s = stage.summary;

@@ -176,11 +176,13 @@ std::string SameOptimumSummary(const std::vector<BenchRow>& rows) {
                   [](const BenchRow& row) { return row.backend == "ipopt"; });
   if (!has_ipopt) return "";
   int both = 0, same = 0, fast = 0;
+  bool tight = true;
   for (const BenchRow& sqp : rows) {
     if (sqp.backend != "sqp") continue;
     const BenchRow* ipopt = FindRow(rows, sqp.case_id, "ipopt");
     if (ipopt == nullptr || !sqp.converged || !ipopt->converged) continue;
     ++both;
+    tight &= ipopt->tight_settings;
     if (!(sqp.objective_relative_difference <= kSameOptimumTolerance)) continue;
     ++same;
     fast += sqp.time_ratio_ipopt_over_sqp >= kTargetSpeedup;
@@ -189,12 +191,15 @@ std::string SameOptimumSummary(const std::vector<BenchRow>& rows) {
   out << "Both backends converged on " << both << " cases; on " << same
       << " of them they reach the same optimum (rel. obj. diff <= 1e-6), "
       << "and on " << fast
-      << " of those walkopt's SQP is at least 3 times faster. IPOPT stops "
-         "within its tolerance of a barrier problem with relaxed bounds, "
-         "which can move its objective by a few 1e-3 at the default "
-         "solver.tolerance of 1e-8; to compare optima to 1e-6 run with "
-         "--set solver.tolerance=1e-12 --set "
-         "solver.ipopt_bound_relax_factor=0 (docs/performance.md).\n";
+      << " of those walkopt's SQP is at least 3 times faster.";
+  if (!tight) {
+    out << " IPOPT stops within its tolerance of a barrier problem with "
+           "relaxed bounds, which can move its objective by a few 1e-3 at "
+           "the default solver.tolerance of 1e-8; to compare optima to 1e-6 "
+           "run with --set solver.tolerance=1e-12 --set "
+           "solver.ipopt_bound_relax_factor=0 (docs/performance.md).";
+  }
+  out << "\n";
   return out.str();
 }
 
