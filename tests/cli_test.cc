@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -668,7 +669,10 @@ TEST(CliBenchTest, WritesOneRowPerCaseAndBackend) {
       "objective",
       "max_violation",
       "objective_relative_difference",
-      "time_ratio_ipopt_over_sqp"};
+      "time_ratio_ipopt_over_sqp",
+      "nodes",
+      "own_grid_iterations",
+      "own_grid_seconds_per_iteration"};
   EXPECT_EQ(header, expected_header);
 
 #ifdef WALKOPT_WITH_IPOPT
@@ -701,6 +705,10 @@ TEST(CliBenchTest, WritesOneRowPerCaseAndBackend) {
     const double split =
         std::stod(row[18]) + std::stod(row[19]) + std::stod(row[20]);
     EXPECT_NEAR(split, std::stod(row[13]), 1e-6 + 1e-6 * std::stod(row[13]));
+    // One grid, no sequencing: the own grid's columns are the whole solve's.
+    EXPECT_EQ(row[26], "7") << lines[k];
+    EXPECT_EQ(row[27], row[6]) << lines[k];
+    EXPECT_EQ(row[28], row[17]) << lines[k];
     if (backends.size() == 2) {
       EXPECT_FALSE(row[24].empty()) << "relative objective difference";
       EXPECT_FALSE(row[25].empty()) << "time ratio";
@@ -732,6 +740,48 @@ TEST(CliBenchTest, WritesOneRowPerCaseAndBackend) {
   } else {
     EXPECT_EQ(md.find("Both backends converged"), std::string::npos) << md;
   }
+  // Every case on one grid: no grid scaling sentence.
+  EXPECT_EQ(md.find("Grid scaling"), std::string::npos) << md;
+  EXPECT_FALSE(HasTemporaries(dir));
+}
+
+// The grid scaling sentence: per model with two or more grids, the time per
+// iteration on the case's own grid from the coarsest to the finest, as
+// bench.csv's columns give it.
+TEST(CliBenchTest, GridScalingComparesTheOwnGridsTimePerIteration) {
+  const std::string dir = Scratch("bench_grid");
+  const Outcome outcome =
+      Walkopt({"bench", SourceDir() + "/tests/data/cli_grid_study.yaml",
+               "--repeats", "1", "--backends", "sqp", "-o", dir});
+  EXPECT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1)
+      << outcome.exit_code << "\n"
+      << outcome.err;
+  const std::vector<std::string> lines = Lines(ReadFile(dir + "/bench.csv"));
+  ASSERT_EQ(lines.size(), 4u);
+  std::map<std::string, std::vector<std::string>> rows;
+  for (size_t k = 1; k < lines.size(); ++k) {
+    const std::vector<std::string> row = SplitCsvLine(lines[k]);
+    ASSERT_EQ(row.size(), 29u) << lines[k];
+    rows[row[0]] = row;
+  }
+  // N14 is sequenced from 7 nodes: its own grid has some of its iterations.
+  EXPECT_EQ(rows["N7"][27], rows["N7"][6]);
+  EXPECT_EQ(rows["N14"][26], "14");
+  EXPECT_LT(std::stoi(rows["N14"][27]), std::stoi(rows["N14"][6]));
+  EXPECT_GT(std::stoi(rows["N14"][27]), 0);
+  const double growth = std::stod(rows["N14"][28]) / std::stod(rows["N7"][28]);
+  char expected[160];
+  std::snprintf(expected, sizeof(expected),
+                "Grid scaling (sqp, model seed_biped): the time per iteration "
+                "on the case's own grid grows %.3g x from N = 7",
+                growth);
+  const std::string md = ReadFile(dir + "/bench.md");
+  EXPECT_NE(md.find(expected), std::string::npos) << expected << "\n" << md;
+  EXPECT_NE(md.find("to N = 14 ("), std::string::npos) << md;
+  EXPECT_NE(md.find("for 2 x the nodes: "), std::string::npos) << md;
+  EXPECT_NE(outcome.out.find(expected), std::string::npos) << outcome.out;
+  // The five-link biped has one grid.
+  EXPECT_EQ(md.find("model five_link"), std::string::npos) << md;
   EXPECT_FALSE(HasTemporaries(dir));
 }
 
@@ -740,14 +790,14 @@ TEST(CliBenchTest, WritesOneRowPerCaseAndBackend) {
 // solves ran at IPOPT's default tolerance and bound relaxation, and drops
 // that advice once they ran at the settings it gives.
 TEST(CliBenchTest, AdvisesTightSettingsOnlyWhereTheyAreMissing) {
-  const std::vector<std::string> tight = {
-      "--set", "solver.tolerance=1e-12", "--set",
-      "solver.ipopt_bound_relax_factor=0"};
+  const std::vector<std::string> tight = {"--set", "solver.tolerance=1e-12",
+                                          "--set",
+                                          "solver.ipopt_bound_relax_factor=0"};
   for (bool tightened : {false, true}) {
     const std::string dir = Scratch(tightened ? "bench_tight" : "bench_loose");
-    std::vector<std::string> args = {"bench",   SmallStudy(), "--repeats",
-                                     "1",       "-o",         dir,
-                                     "--set",   "solver.max_iterations=200"};
+    std::vector<std::string> args = {
+        "bench", SmallStudy(), "--repeats", "1",
+        "-o",    dir,          "--set",     "solver.max_iterations=200"};
     if (tightened) args.insert(args.end(), tight.begin(), tight.end());
     const Outcome outcome = Walkopt(args);
     EXPECT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1)
@@ -758,8 +808,9 @@ TEST(CliBenchTest, AdvisesTightSettingsOnlyWhereTheyAreMissing) {
     EXPECT_NE(md.find("Both backends converged on "), std::string::npos) << md;
     EXPECT_EQ(md.find("Both backends converged on 0 "), std::string::npos)
         << md;
-    const bool advised = md.find("to compare optima to 1e-6 run with --set "
-                                 "solver.tolerance=1e-12") != std::string::npos;
+    const bool advised = md.find(
+                             "to compare optima to 1e-6 run with --set "
+                             "solver.tolerance=1e-12") != std::string::npos;
     EXPECT_EQ(advised, !tightened) << md;
     EXPECT_EQ(outcome.out.find("to compare optima") != std::string::npos,
               !tightened);

@@ -81,6 +81,9 @@ BenchSample SolveOnce(const WalkingStepOptions& options,
   for (const ContinuationStage& stage : result->stages) {
     const SolverSummary& s = stage.summary;
     sample.solver_seconds += s.total_seconds;
+    if (stage.num_nodes == options.task.num_nodes) {
+      sample.own_grid_seconds += s.total_seconds;
+    }
     sample.evaluation_seconds += s.evaluation_seconds;
     sample.linear_solver_seconds += s.linear_solver_seconds;
     sample.other_seconds += s.other_seconds;
@@ -98,6 +101,8 @@ BenchRow MakeRow(const StudyCase& study_case, SolverBackend backend,
   row.backend = SolverBackendToString(backend);
   row.status = TerminationTypeToString(result.termination_type);
   row.converged = result.converged();
+  row.model = study_case.options.model.name();
+  row.num_nodes = study_case.options.task.num_nodes;
   row.num_variables = static_cast<int>(result.x.size());
   const NlpSolverOptions& solver = study_case.options.solver;
   row.tight_settings =
@@ -106,6 +111,9 @@ BenchRow MakeRow(const StudyCase& study_case, SolverBackend backend,
   for (const ContinuationStage& stage : result.stages) {
     const SolverSummary& s = stage.summary;
     row.iterations += s.num_iterations;
+    if (stage.num_nodes == row.num_nodes) {
+      row.own_grid_iterations += s.num_iterations;
+    }
     if (s.num_factorizations >= 0) {
       row.factorizations =
           std::max(row.factorizations, 0) + s.num_factorizations;
@@ -239,8 +247,10 @@ int Bench(const BenchArguments& arguments) {
   for (const BenchRow& row : rows) all_converged &= row.converged;
   if (!arguments.quiet) {
     std::cout << BenchMarkdownTable(rows);
-    const std::string same = SameOptimumSummary(rows);
-    if (!same.empty()) std::cout << "\n" << same;
+    for (const std::string& summary :
+         {SameOptimumSummary(rows), GridScalingSummary(rows)}) {
+      if (!summary.empty()) std::cout << "\n" << summary;
+    }
     if (measured != nullptr) std::cout << "\n" << ThroughputMarkdown(*measured);
     std::cerr << "walkopt bench: " << rows.size() << " solves x "
               << arguments.repeats << " repeats; results in " << folder << "\n";

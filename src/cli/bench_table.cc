@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <sstream>
+#include <utility>
 
 #include "number_format.h"
 
@@ -17,6 +19,9 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 // (its sentence states both).
 constexpr double kSameOptimumTolerance = 1e-6;
 constexpr double kTargetSpeedup = 3.0;
+// What GridScalingSummary holds the growth per iteration against: this
+// many times the growth of the nodes.
+constexpr double kLinearAllowance = 1.3;
 
 const BenchRow* FindRow(const std::vector<BenchRow>& rows,
                         const std::string& case_id,
@@ -33,6 +38,16 @@ std::string Short(double value, int digits = 3) {
   if (std::isnan(value)) return "n/a";
   char text[32];
   std::snprintf(text, sizeof(text), "%.*g", digits, value);
+  return text;
+}
+
+// Milliseconds from seconds: 3 significant digits, without an exponent up
+// to hours.
+std::string Milliseconds(double seconds) {
+  const double ms = 1e3 * seconds;
+  if (!(ms >= 1e3 && ms < 1e7)) return Short(ms);
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.0f", ms);
   return text;
 }
 
@@ -59,6 +74,23 @@ std::string CsvCount(int64_t value) {
 double SecondsPerIteration(const BenchRow& row) {
   return row.iterations > 0 ? row.median.solver_seconds / row.iterations : kNan;
 }
+
+double OwnGridSecondsPerIteration(const BenchRow& row) {
+  return row.own_grid_iterations > 0
+             ? row.median.own_grid_seconds / row.own_grid_iterations
+             : kNan;
+}
+
+// The cases of one backend and model on one grid, pooled: seconds per
+// iteration over all their iterations, and the largest peak heap.
+struct GridPool {
+  double seconds = 0.0;
+  int iterations = 0;
+  int64_t peak_heap_bytes = -1;  // -1: not measured
+  double SecondsPerIteration() const {
+    return iterations > 0 ? seconds / iterations : kNan;
+  }
+};
 
 }  // namespace
 
@@ -108,6 +140,9 @@ const std::vector<std::string>& BenchColumns() {
       "max_violation",
       "objective_relative_difference",
       "time_ratio_ipopt_over_sqp",
+      "nodes",
+      "own_grid_iterations",
+      "own_grid_seconds_per_iteration",
   };
   return columns;
 }
@@ -136,7 +171,9 @@ std::string BenchCsv(const std::vector<BenchRow>& rows) {
         << CsvCount(r.peak_heap_bytes) << "," << FormatDouble(r.objective)
         << "," << FormatDouble(r.max_violation) << ","
         << CsvNumber(r.objective_relative_difference) << ","
-        << CsvNumber(r.time_ratio_ipopt_over_sqp) << "\n";
+        << CsvNumber(r.time_ratio_ipopt_over_sqp) << "," << r.num_nodes << ","
+        << r.own_grid_iterations << ","
+        << CsvNumber(OwnGridSecondsPerIteration(r)) << "\n";
   }
   return out.str();
 }
@@ -158,7 +195,7 @@ std::string BenchMarkdownTable(const std::vector<BenchRow>& rows) {
         << r.gradient_evaluations << "/" << r.jacobian_evaluations << "/"
         << r.hessian_evaluations << " | " << Short(m.solver_seconds) << " ("
         << Short(r.min_seconds) << "-" << Short(r.max_seconds) << ") | "
-        << Short(1e3 * SecondsPerIteration(r)) << " | "
+        << Milliseconds(SecondsPerIteration(r)) << " | "
         << Percent(m.evaluation_seconds, m.solver_seconds) << "/"
         << Percent(m.linear_solver_seconds, m.solver_seconds) << "/"
         << Percent(m.other_seconds, m.solver_seconds) << " | "
@@ -203,6 +240,46 @@ std::string SameOptimumSummary(const std::vector<BenchRow>& rows) {
   return out.str();
 }
 
+std::string GridScalingSummary(const std::vector<BenchRow>& rows) {
+  // backend, model -> nodes -> pool; in the order the rows first name them.
+  std::vector<std::pair<std::string, std::string>> groups;
+  std::map<std::pair<std::string, std::string>, std::map<int, GridPool>> pools;
+  for (const BenchRow& row : rows) {
+    const auto key = std::make_pair(row.backend, row.model);
+    if (pools.count(key) == 0) groups.push_back(key);
+    GridPool& pool = pools[key][row.num_nodes];
+    pool.seconds += row.median.own_grid_seconds;
+    pool.iterations += row.own_grid_iterations;
+    pool.peak_heap_bytes = std::max(pool.peak_heap_bytes, row.peak_heap_bytes);
+  }
+  std::ostringstream out;
+  for (const auto& key : groups) {
+    const std::map<int, GridPool>& grids = pools[key];
+    if (grids.size() < 2) continue;
+    const auto& [coarse_nodes, coarse] = *grids.begin();
+    const auto& [fine_nodes, fine] = *grids.rbegin();
+    const double nodes = static_cast<double>(fine_nodes) / coarse_nodes;
+    const double time =
+        fine.SecondsPerIteration() / coarse.SecondsPerIteration();
+    out << "Grid scaling (" << key.first << ", model " << key.second
+        << "): the time per iteration on the case's own grid grows "
+        << Short(time) << " x from N = " << coarse_nodes << " ("
+        << Milliseconds(coarse.SecondsPerIteration())
+        << " ms) to N = " << fine_nodes << " ("
+        << Milliseconds(fine.SecondsPerIteration()) << " ms), for "
+        << Short(nodes) << " x the nodes: " << Short(time / nodes)
+        << " x linear (target at most " << Short(kLinearAllowance) << " x)";
+    if (coarse.peak_heap_bytes > 0 && fine.peak_heap_bytes > 0) {
+      out << "; the peak heap grows "
+          << Short(static_cast<double>(fine.peak_heap_bytes) /
+                   coarse.peak_heap_bytes)
+          << " x";
+    }
+    out << ".\n";
+  }
+  return out.str();
+}
+
 std::string ThroughputCsv(const ThroughputResult& t) {
   std::ostringstream out;
   out << "threads,cases,failed,seconds,cases_per_second\n";
@@ -235,8 +312,10 @@ std::string BenchMarkdown(const std::string& preamble,
                           const ThroughputResult* throughput) {
   std::ostringstream out;
   out << preamble << "\n" << BenchMarkdownTable(rows);
-  const std::string same = SameOptimumSummary(rows);
-  if (!same.empty()) out << "\n" << same;
+  for (const std::string& summary :
+       {SameOptimumSummary(rows), GridScalingSummary(rows)}) {
+    if (!summary.empty()) out << "\n" << summary;
+  }
   int failed = 0;
   for (const BenchRow& row : rows) failed += !row.converged;
   if (failed > 0) {

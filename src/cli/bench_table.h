@@ -18,6 +18,9 @@ struct BenchSample {
   double evaluation_seconds = 0.0;
   double linear_solver_seconds = 0.0;
   double other_seconds = 0.0;
+  // solver_seconds of the stages on the case's own grid (all of them
+  // without grid sequencing).
+  double own_grid_seconds = 0.0;
   int64_t peak_heap_bytes = -1;  // -1: not measured
 };
 
@@ -26,11 +29,14 @@ struct BenchRow {
   std::string backend;  // "sqp", "ipopt"
   std::string status;   // TerminationTypeToString of the last stage
   bool converged = false;
+  std::string model;  // PlanarModel::name()
+  int num_nodes = 0;  // the case's own grid
   int num_variables = 0;
   int repeats = 0;
   // Over every continuation stage.
   int iterations = 0;
-  int factorizations = -1;  // -1: not reported (IPOPT)
+  int own_grid_iterations = 0;  // of the stages on the case's own grid
+  int factorizations = -1;      // -1: not reported (IPOPT)
   int objective_evaluations = 0;
   int constraint_evaluations = 0;
   int gradient_evaluations = 0;
@@ -78,6 +84,11 @@ std::string BenchMarkdown(const std::string& preamble,
 // IPOPT at least 3 times slower; one sentence, empty unless the rows hold
 // IPOPT's.
 std::string SameOptimumSummary(const std::vector<BenchRow>& rows);
+// For each backend and model with cases on two or more grids: how the time
+// per iteration on the case's own grid and the peak heap grow from the
+// coarsest grid to the finest, against the nodes (the target: at most
+// 1.3 times linear); one sentence each, empty when no model has two grids.
+std::string GridScalingSummary(const std::vector<BenchRow>& rows);
 std::string ThroughputCsv(const ThroughputResult& throughput);
 std::string ThroughputMarkdown(const ThroughputResult& throughput);
 
