@@ -767,7 +767,7 @@ TEST(CliBenchTest, GridScalingComparesTheOwnGridsTimePerIteration) {
   // N14 is sequenced from 7 nodes: its own grid has some of its iterations.
   EXPECT_EQ(rows["N7"][27], rows["N7"][6]);
   EXPECT_EQ(rows["N14"][26], "14");
-  EXPECT_LT(std::stoi(rows["N14"][27]), std::stoi(rows["N14"][6]));
+  EXPECT_GT(std::stoi(rows["N14"][6]), std::stoi(rows["N14"][27]));
   EXPECT_GT(std::stoi(rows["N14"][27]), 0);
   const double growth = std::stod(rows["N14"][28]) / std::stod(rows["N7"][28]);
   char expected[160];
