@@ -104,9 +104,9 @@ BenchRow MakeRow(const StudyCase& study_case, SolverBackend backend,
   row.model = study_case.options.model.name();
   row.num_nodes = study_case.options.task.num_nodes;
   row.num_variables = static_cast<int>(result.x.size());
-  const NlpSolverOptions& solver = study_case.options.solver;
-  row.tight_settings =
-      solver.tolerance <= 1e-12 && solver.ipopt_bound_relax_factor == 0.0;
+  row.solver_tolerance = study_case.options.solver.tolerance;
+  row.ipopt_bound_relax_factor =
+      study_case.options.solver.ipopt_bound_relax_factor;
   row.repeats = static_cast<int>(samples.size());
   for (const ContinuationStage& stage : result.stages) {
     const SolverSummary& s = stage.summary;

@@ -19,6 +19,10 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 // (its sentence states both).
 constexpr double kSameOptimumTolerance = 1e-6;
 constexpr double kTargetSpeedup = 3.0;
+// IPOPT's objective is accurate to kSameOptimumTolerance at this
+// solver.tolerance without its bound relaxation (docs/performance.md, "The
+// same optimum"); SameOptimumSummary advises it where a solve ran looser.
+constexpr double kSameOptimumSolverTolerance = 1e-12;
 // What GridScalingSummary holds the growth per iteration against: this
 // many times the growth of the nodes.
 constexpr double kLinearAllowance = 1.3;
@@ -219,7 +223,8 @@ std::string SameOptimumSummary(const std::vector<BenchRow>& rows) {
     const BenchRow* ipopt = FindRow(rows, sqp.case_id, "ipopt");
     if (ipopt == nullptr || !sqp.converged || !ipopt->converged) continue;
     ++both;
-    tight &= ipopt->tight_settings;
+    tight &= ipopt->solver_tolerance <= kSameOptimumSolverTolerance &&
+             ipopt->ipopt_bound_relax_factor == 0.0;
     if (!(sqp.objective_relative_difference <= kSameOptimumTolerance)) continue;
     ++same;
     fast += sqp.time_ratio_ipopt_over_sqp >= kTargetSpeedup;
@@ -233,8 +238,9 @@ std::string SameOptimumSummary(const std::vector<BenchRow>& rows) {
     out << " IPOPT stops within its tolerance of a barrier problem with "
            "relaxed bounds, which can move its objective by a few 1e-3 at "
            "the default solver.tolerance of 1e-8; to compare optima to 1e-6 "
-           "run with --set solver.tolerance=1e-12 --set "
-           "solver.ipopt_bound_relax_factor=0 (docs/performance.md).";
+           "run with --set solver.tolerance="
+        << Short(kSameOptimumSolverTolerance)
+        << " --set solver.ipopt_bound_relax_factor=0 (docs/performance.md).";
   }
   out << "\n";
   return out.str();

@@ -49,11 +49,10 @@ struct BenchRow {
   int64_t peak_heap_bytes = -1;  // the largest over the repeats
   double objective = 0.0;        // of the last stage
   double max_violation = 0.0;    // of the last stage, unscaled
-  // Whether the solve ran at the settings under which IPOPT's objective is
-  // accurate to the same-optimum tolerance: solver.tolerance <= 1e-12 and
-  // solver.ipopt_bound_relax_factor 0 (docs/performance.md, "The same
-  // optimum").
-  bool tight_settings = false;
+  // The case's solver.tolerance and solver.ipopt_bound_relax_factor, which
+  // set how accurate IPOPT's objective is (SameOptimumSummary).
+  double solver_tolerance = 0.0;
+  double ipopt_bound_relax_factor = 0.0;
   // Against the case's other backend (NaN with only one): |f_a - f_b| /
   // max(|f_a|, |f_b|), and median time IPOPT / median time walkopt's SQP.
   double objective_relative_difference = 0.0;
