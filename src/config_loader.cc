@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,9 @@ std::string ConfigLocation::ToString() const {
 }
 
 namespace {
+
+// Far above any study file (the largest in configs/ is a few kB).
+constexpr std::uintmax_t kMaxConfigBytes = 16u << 20;
 
 std::string ComposeMessage(const ConfigLocation& location,
                            const std::string& key_path,
@@ -139,6 +143,19 @@ std::string ReadConfigFile(const std::string& path) {
     throw ConfigError(where, "", "cannot read file", "a directory",
                       "a readable YAML file");
   }
+  // A device or a pipe (/dev/zero) could be read forever.
+  const auto status = std::filesystem::status(path, ignored);
+  if (std::filesystem::exists(status) &&
+      !std::filesystem::is_regular_file(status)) {
+    throw ConfigError(where, "", "cannot read file", "not a regular file",
+                      "a readable YAML file");
+  }
+  const auto size = std::filesystem::file_size(path, ignored);
+  if (!ignored && size > kMaxConfigBytes) {
+    throw ConfigError(where, "", "file too large",
+                      std::to_string(size) + " bytes",
+                      "at most " + std::to_string(kMaxConfigBytes) + " bytes");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int code = errno;
@@ -162,6 +179,9 @@ namespace {
 
 constexpr int kMaxDepth = 64;
 constexpr size_t kMaxCases = 100000;
+// Aliases share their anchor's nodes, so a small file can expand to
+// billions (9 aliases of 9 aliases of ...): the walk counts every visit.
+constexpr long kMaxExpandedNodes = 2000000;
 
 const char kAllowedLinkName[] = "letters, digits, '_' and '-'";
 
@@ -205,13 +225,20 @@ std::string Join(const std::vector<std::string>& words) {
   return text;
 }
 
-// Duplicate keys, non-scalar keys and excessive nesting, over the whole tree.
+// Duplicate keys, non-scalar keys, excessive nesting and alias expansion,
+// over the whole tree; `visited` counts the nodes walked so far.
 void CheckTree(const Context& context, const YAML::Node& node,
-               const std::string& path, int depth) {
+               const std::string& path, int depth, long* visited) {
   if (depth > kMaxDepth) {
     throw ConfigError(context.At(node), path, "nested too deeply",
                       "more than " + std::to_string(kMaxDepth) + " levels",
                       "the structure of docs/config.md");
+  }
+  if (++*visited > kMaxExpandedNodes) {
+    throw ConfigError(context.At(node), path, "document too large",
+                      "more than " + std::to_string(kMaxExpandedNodes) +
+                          " values once its aliases are expanded",
+                      "aliases that expand to fewer values");
   }
   if (node.IsMap()) {
     std::map<std::string, YAML::Mark> seen;
@@ -232,12 +259,12 @@ void CheckTree(const Context& context, const YAML::Node& node,
                               std::to_string(first.column + 1) + ")",
                           "each key once per map");
       }
-      CheckTree(context, item.second, child, depth + 1);
+      CheckTree(context, item.second, child, depth + 1, visited);
     }
   } else if (node.IsSequence()) {
     for (size_t i = 0; i < node.size(); ++i) {
       CheckTree(context, node[i], path + "[" + std::to_string(i) + "]",
-                depth + 1);
+                depth + 1, visited);
     }
   }
 }
@@ -319,7 +346,10 @@ int ReadInteger(const Context& context, const YAML::Node& value,
     return number;
   }
   if (IsPlainScalar(value) && ParseDouble(value.Scalar(), &real)) {
+    // An integer written as 19.0 or 1e8 is that integer.
     const bool integral = std::isfinite(real) && std::floor(real) == real;
+    const bool fits = integral && std::abs(real) <= 2147483647.0;
+    if (fits && range.Contains(real)) return static_cast<int>(real);
     throw ConfigError(context.At(where), path,
                       integral ? "value out of range" : "wrong type",
                       value.Scalar(), allowed);
@@ -635,7 +665,8 @@ void ReadModel(const Context& context, const Entry& section, bool top_level,
     } else if (entry.key == "gravity") {
       model.gravity =
           ReadNumber(context, entry.value, WhereOf(entry), "model.gravity",
-                     {0.0, 1e308, true, true}, "a number >= 0 (m/s^2)");
+                     {0.0, 1e308, false, true},
+                     "a number > 0 (m/s^2; f0 and COT divide by it)");
       build->origins["model.gravity"] = context.At(WhereOf(entry));
     }
   }
@@ -736,8 +767,9 @@ double AssignPath(const Context& context, const std::string& path,
   ModelBuild model = ModelBuild::From(build->options.model);
   double number = std::nan("");
   if (path == "model.gravity") {
-    number = ReadNumber(context, value, where, error_path,
-                        {0.0, 1e308, true, true}, "a number >= 0 (m/s^2)");
+    number =
+        ReadNumber(context, value, where, error_path, {0.0, 1e308, false, true},
+                   "a number > 0 (m/s^2; f0 and COT divide by it)");
     model.gravity = number;
   } else if (path.rfind("model.links.", 0) == 0 &&
              path.find('.', 12) != std::string::npos) {
@@ -994,7 +1026,8 @@ class StudyLoader {
 
   Study Load() {
     const YAML::Node root = Parse();
-    CheckTree(context_, root, "", 0);
+    long visited = 0;
+    CheckTree(context_, root, "", 0, &visited);
     const ConfigLocation file{context_.source, 0, 0};
     const std::vector<Entry> entries = Entries(
         context_, root, root, "",

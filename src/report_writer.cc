@@ -97,14 +97,15 @@ main{max-width:1220px;margin:0 auto;padding:16px 20px 40px;background:#fff}
 h1{font-size:24px;margin:8px 0 4px}h2{font-size:19px;margin:28px 0 6px;border-bottom:2px solid #ddd;padding-bottom:4px}
 h3{font-size:15px;margin:14px 0 6px}p{margin:4px 0 8px;line-height:1.4}
 .meta{color:#555;font-size:13px}
-table{border-collapse:collapse;font-size:13px;margin:6px 0 12px}
-th,td{border:1px solid #d0d0d0;padding:3px 8px;text-align:right}
+table{border-collapse:collapse;font-size:13px;margin:6px 0 12px;display:block;max-width:100%;overflow-x:auto}
+th,td{border:1px solid #d0d0d0;padding:3px 8px;text-align:right;white-space:nowrap}
 th{background:#f0f0f0}td.id,th.id{text-align:left}
 .ok{color:#1a7f37;font-weight:bold}.fail{color:#c62828;font-weight:bold}
 .seed{color:#666}.note{background:#fff8e1;border:1px solid #f0d080;padding:6px 10px;font-size:13px}
 .key{font-size:13px}.swatch{display:inline-block;width:22px;height:4px;vertical-align:middle;margin:0 4px 0 10px}
 .figures{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:14px 18px}
 .figures figure{margin:0}.figures figure.wide{grid-column:1/-1}
+@media (max-width:900px){.figures{grid-template-columns:minmax(0,1fr)}main{padding:10px 8px 30px}}
 .figures svg{width:100%;height:auto;display:block;border:1px solid #eee}
 figcaption{font-size:12px;color:#555;margin-top:3px}
 button{font-size:13px;margin:4px 6px 0 0;padding:2px 10px}

@@ -653,6 +653,18 @@ bool RunFolder::ReadCase(const std::string& case_id, StoredCase* stored,
   return true;
 }
 
+void RunFolder::RemoveSummaries() const {
+  for (const char* name :
+       {"summary.csv", "summary.md", "summary.json", "report.html"}) {
+    const fs::path path = fs::path(root_) / name;
+    std::error_code error;
+    fs::remove(path, error);
+    if (error) {
+      throw IoError("cannot remove " + path.string() + ": " + error.message());
+    }
+  }
+}
+
 void RunFolder::WriteSummaries(const std::string& study_name,
                                const std::vector<SummaryRow>& rows) const {
   const fs::path root(root_);

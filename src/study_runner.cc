@@ -62,6 +62,7 @@ class Runner {
     if (options_.resume) resumed = Resume();
     // Only once resume accepted the folder: a refused run changes nothing.
     folder_.WriteManifest(study_, options_.shard, indices);
+    folder_.RemoveSummaries();
     if (observer_ != nullptr) {
       observer_->OnStart(static_cast<int>(slots_.size()), resumed);
       for (const Slot& slot : slots_) {

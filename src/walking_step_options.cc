@@ -49,6 +49,8 @@ bool WalkingStepOptions::IsValid(std::string* error) const {
     return false;
   }
   Checker check;
+  // f0 and COT divide by powers of M g.
+  check.Positive("model.gravity", model.gravity());
   check.Positive("task.period", task.period);
   check.Positive("task.sl_guess", task.sl_guess);
   check.NonNegative("task.min_speed", task.min_speed);

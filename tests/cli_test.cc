@@ -187,11 +187,15 @@ TEST(CliTest, BadNumbersSayWhatIsAllowed) {
        "--points: found '-2'; allowed: an integer in [0, 2147483647]"},
       {{"check-gradients", Table1(), "--seed", "-1"},
        "--seed: found '-1'; allowed: an integer in [0, 4294967295]"},
+      {{"run", Table1(), "--out", ""},
+       "--out: found ''; allowed: a folder path"},
+      {{"merge", "a", "--out", ""}, "--out: found ''; allowed: a folder path"},
   };
   for (const auto& [args, message] : cases) {
     const Outcome outcome = Walkopt(args);
     EXPECT_EQ(outcome.exit_code, 2) << message;
-    EXPECT_EQ(outcome.err.substr(0, outcome.err.find('\n')), message);
+    EXPECT_EQ(outcome.err, "walkopt: error: " + message + " (see `walkopt " +
+                               args[0] + " --help`)\n");
   }
 }
 
@@ -211,8 +215,14 @@ TEST(CliTest, BadUsageExitsWithTwo) {
     std::string joined;
     for (const std::string& a : args) joined += a + " ";
     EXPECT_EQ(outcome.exit_code, 2) << joined << "\n" << outcome.err;
-    EXPECT_FALSE(outcome.err.empty()) << joined;
+    // One line in walkopt's error form.
+    EXPECT_EQ(outcome.err.rfind("walkopt: error: ", 0), 0u) << outcome.err;
+    EXPECT_EQ(outcome.err.find('\n'), outcome.err.size() - 1) << outcome.err;
   }
+  EXPECT_EQ(Walkopt({"frobnicate"}).err,
+            "walkopt: error: unknown command 'frobnicate'; allowed: run, "
+            "validate, merge, report, check-gradients, bench (see `walkopt "
+            "--help`)\n");
   const std::string out = Scratch("bad_shard");
   const Outcome shard =
       Walkopt({"run", Table1(), "--shard", "4/3", "--out", out});
@@ -875,19 +885,25 @@ TEST(CliBenchTest, ThroughputComparesOneAndTwoThreads) {
 TEST(CliRunTest, CheckGradientsReportsEveryFamily) {
   const Outcome outcome = Walkopt(
       {"check-gradients", SmallStudy(), "--case", "B", "--points", "1"});
-  EXPECT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1)
-      << outcome.exit_code << "\n"
-      << outcome.err;
+  // The exact derivatives pass at the default tolerance.
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.out << outcome.err;
   EXPECT_EQ(outcome.out.rfind("case B (2 points: the initial guess and 1 "
                               "random)\n",
                               0),
             0u)
       << outcome.out;
   EXPECT_NE(outcome.out.find("max rel error"), std::string::npos);
-  // Exit 1 exactly when some family is reported above the tolerance.
-  EXPECT_EQ(outcome.exit_code == 1,
-            outcome.out.find(" FAIL ") != std::string::npos)
-      << outcome.out;
+  for (const char* family :
+       {"  friction ", "  objective ", "  lagrangian_hessian "}) {
+    EXPECT_NE(outcome.out.find(family), std::string::npos) << family;
+  }
+  // Exit 1 exactly when some family is reported above the tolerance: at a
+  // tolerance below the differences' own error every family fails.
+  const Outcome strict =
+      Walkopt({"check-gradients", SmallStudy(), "--case", "B", "--points", "1",
+               "--tolerance", "1e-30"});
+  EXPECT_EQ(strict.exit_code, 1) << strict.out;
+  EXPECT_EQ(strict.out.find(" ok "), std::string::npos) << strict.out;
   const Outcome unknown =
       Walkopt({"check-gradients", SmallStudy(), "--case", "Z"});
   EXPECT_EQ(unknown.exit_code, 2);

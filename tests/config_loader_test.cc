@@ -216,7 +216,29 @@ const BadConfig kBadConfigs[] = {
      "allowed: a number >= 0 (kg)"},
     {"negative gravity", "model:\n  gravity: -9.81\n",
      "test.yaml:2:12: model.gravity: value out of range: found -9.81; "
-     "allowed: a number >= 0 (m/s^2)"},
+     "allowed: a number > 0 (m/s^2; f0 and COT divide by it)"},
+    {"zero gravity", "model:\n  gravity: 0\n",
+     "test.yaml:2:12: model.gravity: value out of range: found 0; "
+     "allowed: a number > 0 (m/s^2; f0 and COT divide by it)"},
+    {"integer too large in exponent form", "task:\n  num_nodes: 1e6\n",
+     "test.yaml:2:14: task.num_nodes: value out of range: found 1e6; "
+     "allowed: an integer in [2, 100000]"},
+    {"aliases that expand without bound",
+     "a0: &a0 [x, x, x, x, x, x, x, x, x]\n"
+     "a1: &a1 [*a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0]\n"
+     "a2: &a2 [*a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1]\n"
+     "a3: &a3 [*a2, *a2, *a2, *a2, *a2, *a2, *a2, *a2, *a2]\n"
+     "a4: &a4 [*a3, *a3, *a3, *a3, *a3, *a3, *a3, *a3, *a3]\n"
+     "a5: &a5 [*a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4]\n"
+     "a6: &a6 [*a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5]\n"
+     "a7: &a7 [*a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6]\n"
+     "a8: &a8 [*a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7]\n"
+     "a9: &a9 [*a8, *a8, *a8, *a8, *a8, *a8, *a8, *a8, *a8]\n"
+     "a10: [*a9, *a9, *a9, *a9, *a9, *a9, *a9, *a9, *a9]\n",
+     "test.yaml:1:25: a6[2][1][8][7][4][6][5]: document too large: found "
+     "more than 2000000 "
+     "values once its aliases are expanded; allowed: aliases that expand to "
+     "fewer values"},
     {"unknown sweep key", "sweep:\n  grid:\n    task.perod: [0.4]\n",
      "test.yaml:3:18: sweep.grid.task.perod[0]: unknown key: found "
      "'task.perod'; allowed: a numeric key of docs/config.md (task.period, "
@@ -354,6 +376,38 @@ TEST(ConfigLoaderTest, MissingUnreadableAndEmptyFiles) {
                   ": cannot read file: found a directory; "
                   "allowed: a readable YAML file");
   }
+  try {
+    LoadStudy("/dev/zero", {});  // endless: must not be read
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "/dev/zero: cannot read file: found not a regular file; "
+              "allowed: a readable YAML file");
+  }
+  const std::string large = dir + "/large.yaml";
+  {
+    std::ofstream out(large);
+    const std::string comment(1023, '#');
+    for (int line = 0; line < 17 * 1024; ++line) out << comment << "\n";
+  }
+  try {
+    LoadStudy(large, {});
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              large +
+                  ": file too large: found 17825792 bytes; allowed: at most "
+                  "16777216 bytes");
+  }
+}
+
+TEST(ConfigLoaderTest, IntegersMayBeWrittenAsWholeReals) {
+  const Study study = LoadStudyFromString(
+      "task:\n  num_nodes: 21.0\nsolver:\n  max_iterations: 1e3\n", "test.yaml",
+      {});
+  ASSERT_EQ(study.cases.size(), 1u);
+  EXPECT_EQ(study.cases[0].options.task.num_nodes, 21);
+  EXPECT_EQ(study.cases[0].options.solver.max_iterations, 1000);
 }
 
 TEST(ConfigLoaderTest, Table1ResolvesToItsThreeCases) {

@@ -114,6 +114,20 @@ TEST(AtomicWriteTest, PrepareRemovesTemporariesOfAKilledRun) {
                                                     "cases/A/nodes.csv"}));
 }
 
+TEST(AtomicWriteTest, RemoveSummariesLeavesNoneOfAnEarlierRun) {
+  const std::string dir = FreshDir("earlier");
+  fs::create_directories(dir + "/cases/A");
+  for (const char* name :
+       {"summary.csv", "summary.md", "summary.json", "report.html"}) {
+    std::ofstream(dir + "/" + name) << "earlier run";
+  }
+  std::ofstream(dir + "/cases/A/nodes.csv") << "t\n";
+  RunFolder(dir).RemoveSummaries();
+  EXPECT_EQ(Listing(dir), (std::vector<std::string>{"cases", "cases/A",
+                                                    "cases/A/nodes.csv"}));
+  RunFolder(dir).RemoveSummaries();  // nothing left to remove
+}
+
 TEST(JsonWriterTest, OutputIsValidJsonThatReadsBack) {
   JsonWriter json;
   json.BeginObject();

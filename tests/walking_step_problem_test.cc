@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "finite_difference.h"
+#include "walkopt/walking_step_gradients.h"
 
 namespace walkopt {
 namespace {
@@ -227,6 +229,33 @@ TEST_P(WalkingStepProblemTest, ResampleCarriesTheMotionAcrossGrids) {
   other_period.task.period = 2.0 * T;
   WalkingStepProblem longer(other_period, a, b);
   EXPECT_THROW(longer.Resample(*problem_, x), std::invalid_argument);
+}
+
+// The library's own check (`walkopt check-gradients`): every row family, the
+// objective and the Lagrangian's Hessian, far below the CLI's 1e-5 at the
+// sharp default smoothing, where plain central differences reach 1.5e-5.
+TEST(WalkingStepGradientsTest, EveryFamilyAgreesWithExtrapolatedDifferences) {
+  const WalkingStepOptions options;
+  GradientCheckReport report;
+  ASSERT_TRUE(CheckWalkingStepGradients(options, {}, &report))
+      << report.message;
+  EXPECT_EQ(report.num_points, 4);
+  std::vector<std::string> families;
+  for (const GradientFamilyError& f : report.families) {
+    families.push_back(f.family);
+    EXPECT_LT(f.max_relative_error, 1e-7)
+        << f.family << " at " << f.worst_entry;
+  }
+  for (const char* family :
+       {"friction", "normal_force", "objective", "lagrangian_hessian"}) {
+    EXPECT_NE(std::find(families.begin(), families.end(), family),
+              families.end())
+        << family;
+  }
+  GradientCheckOptions bad;
+  bad.relative_step = 0.0;
+  EXPECT_FALSE(CheckWalkingStepGradients(options, bad, &report));
+  EXPECT_FALSE(report.message.empty());
 }
 
 INSTANTIATE_TEST_SUITE_P(

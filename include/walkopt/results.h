@@ -132,6 +132,9 @@ class RunFolder {
   // False (with the reason) when the case has no readable solution.json.
   bool ReadCase(const std::string& case_id, StoredCase* stored,
                 std::string* error) const;
+  // Removes the summaries and report.html of an earlier run, so that a run
+  // stopped before its end leaves none that look complete. Throws IoError.
+  void RemoveSummaries() const;
   // summary.csv, summary.md and summary.json.
   void WriteSummaries(const std::string& study_name,
                       const std::vector<SummaryRow>& rows) const;

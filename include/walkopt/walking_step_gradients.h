@@ -8,10 +8,15 @@
 //
 // The points are the automatic initial guess and `num_random_points`
 // perturbations of it (control points +-0.05 rad, forces up to the body
-// weight, sl within 10 %). The error of a row is the largest difference
-// between its Jet derivative and the central difference, relative to the
-// row's largest entry (at least 1); expect about 1e-7 for the sharp default
-// contact terms with the default step. The problem is built with the
+// weight, sl within 10 %). At each point the constraint Jacobian and the
+// objective gradient are checked row by row, each row under its family's
+// name, and the Hessian of the Lagrangian f + y'c at multipliers y drawn
+// from [-1, 1] as the family "lagrangian_hessian". The reference is
+// Richardson's extrapolation of central differences at steps h and h / 2,
+// accurate to O(h^4); the error of a row is the largest difference between
+// the exact derivative and the reference, relative to the row's largest
+// reference entry (at least 1). Expect below 1e-8 with the default step,
+// also for the sharp default contact terms: the problem is built with the
 // configured final smoothing (contact.contact_sharpness and
 // sliding_sharpness), the stiffest the solver sees.
 #ifndef WALKOPT_WALKING_STEP_GRADIENTS_H_

@@ -9,6 +9,29 @@
 
 namespace {
 
+// CLI11's message in walkopt's one-line form, naming the commands when the
+// first word is none of them.
+std::string UsageError(CLI::App& app, const CLI::ParseError& error, int argc,
+                       char** argv) {
+  std::string commands;
+  bool known = false;
+  for (const CLI::App* command :
+       app.get_subcommands([](CLI::App*) { return true; })) {
+    commands += (commands.empty() ? "" : ", ") + command->get_name();
+    known = known || (argc > 1 && command->get_name() == argv[1]);
+  }
+  std::string message = error.what();
+  if (argc < 2) {
+    message = "no command given; allowed: " + commands;
+  } else if (!known && argv[1][0] != '-') {
+    message =
+        "unknown command '" + std::string(argv[1]) + "'; allowed: " + commands;
+  }
+  const std::string help =
+      known ? "walkopt " + std::string(argv[1]) : "walkopt";
+  return message + " (see `" + help + " --help`)";
+}
+
 using walkopt::cli::ExitCodeHelp;
 
 void AddOverrides(CLI::App* command, std::vector<std::string>* overrides) {
@@ -44,6 +67,13 @@ const CLI::Validator kPositiveNumber = AtLeast(0.0, true, "a number > 0");
 const CLI::Validator kSeed =
     AtLeast(0u, false, "an integer in [0, 4294967295]");
 
+// --out '' would fall back to the default folder unnoticed.
+const CLI::Validator kFolder(
+    [](std::string& value) -> std::string {
+      return value.empty() ? "found ''; allowed: a folder path" : "";
+    },
+    "DIR");
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -68,6 +98,7 @@ int main(int argc, char** argv) {
       ->add_option("--out,-o", run.output_dir,
                    "Results folder (default: the config's output.dir, "
                    "else results/<study name>)")
+      ->check(kFolder)
       ->type_name("DIR");
   run_command
       ->add_option("--threads,-j", run.threads,
@@ -90,7 +121,7 @@ int main(int argc, char** argv) {
       "Print every case's per-iteration solver log on stdout");
   run_command
       ->add_flag("--quiet,-q", run.quiet,
-                 "Print errors only (no progress, no summary)")
+                 "Print only warnings and errors (no progress, no summary)")
       ->excludes(verbose);
   run_command->footer(ExitCodeHelp());
 
@@ -122,8 +153,10 @@ int main(int argc, char** argv) {
       ->type_name("DIR...");
   merge_command->add_option("--out,-o", merge_output, "Merged results folder")
       ->required()
+      ->check(kFolder)
       ->type_name("DIR");
-  merge_command->add_flag("--quiet,-q", merge_quiet, "Print errors only");
+  merge_command->add_flag("--quiet,-q", merge_quiet,
+                          "Print only warnings and errors");
   merge_command->footer(ExitCodeHelp());
 
   std::string report_folder;
@@ -182,6 +215,7 @@ int main(int argc, char** argv) {
       ->add_option("--out,-o", bench.output_dir,
                    "Folder for bench.csv and bench.md (default: the "
                    "config's output.dir followed by -bench)")
+      ->check(kFolder)
       ->type_name("DIR");
   bench_command
       ->add_option("--repeats", bench.repeats,
@@ -200,8 +234,9 @@ int main(int argc, char** argv) {
       "Also run the whole study with the study runner on 1 and on 2 "
       "threads and report cases per second and their ratio");
   AddOverrides(bench_command, &bench.overrides);
-  bench_command->add_flag("--quiet,-q", bench.quiet,
-                          "Print errors only (no progress, no table)");
+  bench_command->add_flag(
+      "--quiet,-q", bench.quiet,
+      "Print only warnings and errors (no progress, no table)");
   bench_command->footer(
       "Timings run on one thread (OpenMP limited to 1) except the 2-thread "
       "half of --throughput.\n" +
@@ -216,7 +251,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    cli::PrintError(UsageError(app, e, argc, argv));
     return cli::kExitUsage;
   }
 
