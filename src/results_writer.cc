@@ -593,6 +593,12 @@ void RunFolder::WriteManifest(const Study& study, const Shard& shard,
   json.BeginArray();
   for (const StudyCase& c : study.cases) json.String(c.id);
   json.EndArray();
+  json.Key("case_fingerprints");
+  json.BeginArray();
+  for (size_t i = 0; i < study.cases.size(); ++i) {
+    json.String(CaseFingerprint(study, static_cast<int>(i)));
+  }
+  json.EndArray();
   json.Key("shard_cases");
   json.BeginArray();
   for (int i : case_indices) json.String(study.cases[i].id);
@@ -686,6 +692,7 @@ struct Manifest {
   std::string source;
   std::string fingerprint;
   std::vector<std::string> cases;
+  std::vector<std::string> case_fingerprints;  // parallel to cases
   std::vector<std::string> shard_cases;
 };
 
@@ -708,6 +715,17 @@ Manifest ReadManifest(const std::string& folder) {
     manifest.fingerprint = ReadJsonString(root["fingerprint"]);
     for (const auto& id : root["cases"])
       manifest.cases.push_back(ReadJsonString(id));
+    for (const auto& fingerprint : root["case_fingerprints"]) {
+      manifest.case_fingerprints.push_back(ReadJsonString(fingerprint));
+    }
+    if (manifest.case_fingerprints.size() != manifest.cases.size()) {
+      throw ConfigError({manifest.path, 0, 0}, "case_fingerprints",
+                        "not a run folder",
+                        std::to_string(manifest.case_fingerprints.size()) +
+                            " fingerprints for " +
+                            std::to_string(manifest.cases.size()) + " cases",
+                        "a study.json written by walkopt run");
+    }
     for (const auto& id : root["shard_cases"]) {
       manifest.shard_cases.push_back(ReadJsonString(id));
     }
@@ -760,21 +778,34 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
               manifests[0].fingerprint + "), as in " + manifests[0].path);
     }
   }
-  // For each case, the first folder that holds it finished.
+  // For each case, the first folder that holds it finished from the
+  // study's config: a folder a run of another config was stopped in may
+  // hold a case solved from the old one.
   std::vector<SummaryRow> rows;
   std::vector<std::string> missing;
   std::vector<std::pair<std::string, std::string>> copies;
-  for (const std::string& id : manifests[0].cases) {
+  for (size_t c = 0; c < manifests[0].cases.size(); ++c) {
+    const std::string& id = manifests[0].cases[c];
     bool found = false;
+    std::string foreign;
     for (size_t k = 0; k < inputs.size() && !found; ++k) {
       RunFolder folder(inputs[k]);
       StoredCase stored;
-      if (folder.ReadCase(id, &stored, nullptr)) {
-        rows.push_back(stored.row);
-        copies.push_back(
-            {folder.CaseDir(id), RunFolder(output_dir).CaseDir(id)});
-        found = true;
+      if (!folder.ReadCase(id, &stored, nullptr)) continue;
+      if (stored.fingerprint != manifests[0].case_fingerprints[c]) {
+        if (foreign.empty()) foreign = folder.SolutionPath(id);
+        continue;
       }
+      rows.push_back(stored.row);
+      copies.push_back({folder.CaseDir(id), RunFolder(output_dir).CaseDir(id)});
+      found = true;
+    }
+    if (!found && !foreign.empty()) {
+      throw ConfigError(
+          {foreign, 0, 0}, "", "results of another config",
+          "case '" + id + "' solved from a different config or warm start",
+          "results of this study's config (rerun the case's "
+          "shard, or run with --resume into that folder)");
     }
     if (!found) missing.push_back(id);
   }
@@ -814,6 +845,10 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
   json.Key("cases");
   json.BeginArray();
   for (const std::string& id : manifests[0].cases) json.String(id);
+  json.EndArray();
+  json.Key("case_fingerprints");
+  json.BeginArray();
+  for (const std::string& f : manifests[0].case_fingerprints) json.String(f);
   json.EndArray();
   json.Key("shard_cases");
   json.BeginArray();

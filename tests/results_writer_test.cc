@@ -421,5 +421,36 @@ TEST(MergeTest, RefusesIncompleteOrForeignFolders) {
   EXPECT_THROW(MergeRuns({base + "/nothing"}, base + "/out"), ConfigError);
 }
 
+TEST(MergeTest, RefusesACaseSolvedFromAnotherConfig) {
+  const Study study = LoadStudyFromString(
+      "name: two\nsweep:\n  grid:\n    task.period: [0.4, 0.5]\n", "two.yaml",
+      {});
+  const std::string base = FreshDir("merge_foreign");
+  WriteRun(study, base + "/a", {1, 1});
+  // As a run of another config stopped after rewriting study.json leaves
+  // it: case-001 still holds the old config's solution.
+  const std::string solution = base + "/a/cases/case-001/solution.json";
+  const std::string text = ReadWholeFile(solution);
+  const std::string fingerprint = CaseFingerprint(study, 1);
+  ASSERT_NE(text.find(fingerprint), std::string::npos);
+  std::string edited = text;
+  edited.replace(edited.find(fingerprint), fingerprint.size(),
+                 std::string(fingerprint.size(), '0'));
+  std::ofstream(solution) << edited;
+  try {
+    MergeRuns({base + "/a"}, base + "/out");
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.problem(), "results of another config");
+    EXPECT_EQ(error.location().source, solution);
+  }
+  EXPECT_FALSE(fs::exists(base + "/out"));
+  // A second folder with the right solution is taken instead.
+  WriteRun(study, base + "/b", {1, 1});
+  EXPECT_EQ(MergeRuns({base + "/a", base + "/b"}, base + "/out").size(), 2u);
+  EXPECT_EQ(ReadWholeFile(base + "/out/cases/case-001/solution.json"),
+            ReadWholeFile(base + "/b/cases/case-001/solution.json"));
+}
+
 }  // namespace
 }  // namespace walkopt

@@ -15,6 +15,7 @@
 #ifndef WALKOPT_WALKING_STEP_H_
 #define WALKOPT_WALKING_STEP_H_
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -59,16 +60,21 @@ struct WalkingStepResult {
   TerminationType termination_type = TerminationType::kInvalidInput;
   std::string message;
 
-  double total_mass = 0.0;  // kg
-  double sl = 0.0;          // optimal half step, m
-  double sl_lower = 0.0;    // v_min T, m
-  double speed = 0.0;       // sl / T, m/s
+  // The figures stay NaN where no solve evaluated them (invalid input, a
+  // problem that cannot be evaluated at its start), so that no file shows
+  // a made-up 0.
+  static constexpr double kNotEvaluated =
+      std::numeric_limits<double>::quiet_NaN();
+  double total_mass = 0.0;          // kg
+  double sl = kNotEvaluated;        // optimal half step, m
+  double sl_lower = kNotEvaluated;  // v_min T, m
+  double speed = kNotEvaluated;     // sl / T, m/s
   // First node with lambda_y > contact.contact_threshold; NaN without one.
-  double contact_time = 0.0;          // s
-  double contact_time_percent = 0.0;  // % of T
-  double f0 = 0.0;                    // normalized torque cost (dimensionless)
-  double cot = 0.0;                   // cost of transport (dimensionless)
-  double max_violation = 0.0;         // over every constraint family
+  double contact_time = kNotEvaluated;          // s
+  double contact_time_percent = kNotEvaluated;  // % of T
+  double f0 = kNotEvaluated;   // normalized torque cost (dimensionless)
+  double cot = kNotEvaluated;  // cost of transport (dimensionless)
+  double max_violation = kNotEvaluated;  // over every constraint family
   std::vector<ConstraintFamilyViolation> violations;
 
   // One entry per solve: each continuation stage, then any restart of the
