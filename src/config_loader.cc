@@ -7,6 +7,7 @@
 // ranges, and keeps each value's mark for the message.
 #include "config_loader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -503,9 +504,10 @@ struct ModelBuild {
   std::vector<Link> links;
   int tip_link = -1;
   double gravity = 9.81;
+  std::set<std::string> overridden;  // preset links the file has changed
 
   static ModelBuild From(const PlanarModel& model) {
-    return {model.name(), model.links(), model.tip_link(), model.gravity()};
+    return {model.name(), model.links(), model.tip_link(), model.gravity(), {}};
   }
   PlanarModel Build() const {
     return PlanarModel(name, links, tip_link, gravity);
@@ -594,6 +596,10 @@ void ReadLink(const Context& context, const YAML::Node& item,
                       "unknown link", "'" + name + "'",
                       "a link of the model: " + Join(names),
                       match.empty() ? "" : "did you mean '" + match + "'?");
+  } else if (!model->overridden.insert(name).second) {
+    throw ConfigError(context.At(WhereOf(*name_entry)), path + ".name",
+                      "duplicate link name", "'" + name + "' again",
+                      "each preset link once in model.links");
   }
   Link& link = model->links[index];
   for (const Entry& entry : entries) {
@@ -1087,6 +1093,12 @@ class StudyLoader {
     try {
       CheckDocumentCount();
       documents.push_back(YAML::Load(text_));
+    } catch (const YAML::DeepRecursion& e) {
+      // yaml-cpp's own limit, far beyond the loader's kMaxDepth.
+      throw ConfigError({context_.source, e.mark.line + 1, e.mark.column + 1},
+                        "", "nested too deeply",
+                        "more than " + std::to_string(e.depth()) + " levels",
+                        "the structure of docs/config.md");
     } catch (const YAML::Exception& e) {
       ConfigLocation where{context_.source, 0, 0};
       if (!e.mark.is_null()) {
@@ -1348,10 +1360,32 @@ class StudyLoader {
       }
       const auto inserted = seen.emplace(build.id, i);
       if (!inserted.second) {
-        throw ConfigError(build.id_location, build.id_path, "duplicate case id",
-                          "'" + build.id + "' again", "a unique id per case");
+        ThrowDuplicateId(*builds, inserted.first->second, i);
       }
     }
+  }
+
+  // Cases `first` and `second` have the same id. An unnamed case's id is
+  // generated and has no place in the file: the error points at the
+  // named one and says which case got the generated id.
+  [[noreturn]] void ThrowDuplicateId(const std::vector<CaseBuild>& builds,
+                                     size_t first, size_t second) const {
+    const CaseBuild& a = builds[first];
+    const CaseBuild& b = builds[second];
+    const bool a_generated = a.id_location.line == 0;
+    const bool b_generated = b.id_location.line == 0;
+    const CaseBuild& named = b_generated ? a : b;
+    std::string found = "'" + b.id + "' again";
+    if (a_generated || b_generated) {
+      found += " (the id given to cases[" +
+               std::to_string(a_generated ? first : second) +
+               "], which has none)";
+    }
+    throw ConfigError(
+        named.id_location, named.id_path, "duplicate case id", found,
+        a_generated || b_generated ? "a unique id per case; unnamed cases are "
+                                     "numbered case-000, case-001, ... in order"
+                                   : "a unique id per case");
   }
 
   const std::string& text_;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "number_format.h"
 #include "spline_fit.h"
 #include "walking_step_functors.h"
 #include "walkopt/walking_step_problem.h"
@@ -94,10 +95,13 @@ GuessPostures SymmetricPostures(const PlanarModel& model, double sl) {
                        links[p.path[2]].length, links[p.path[3]].length};
   const double reach = kLegExtension * std::min(l[0] + l[1], l[2] + l[3]);
   if (!(0.5 * sl < reach)) {
+    // sl is the larger of task.sl_guess and its lower bound v_min T.
     throw std::invalid_argument(
-        "task.sl_guess: a half step of " + std::to_string(sl) +
+        "the guessed half step max(task.sl_guess, task.min_speed * "
+        "task.period) = " +
+        FormatPrintf("%.6g", sl) +
         " m is too long for the model's legs (at most " +
-        std::to_string(2.0 * reach) + " m)");
+        FormatPrintf("%.6g", 2.0 * reach) + " m)");
   }
   const Vec2 hip{-0.5 * sl, std::sqrt(reach * reach - 0.25 * sl * sl)};
   const int n = model.num_links();

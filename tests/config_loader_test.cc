@@ -214,6 +214,11 @@ const BadConfig kBadConfigs[] = {
      "mass: -3}\n",
      "test.yaml:4:33: model.links[0].mass: value out of range: found -3; "
      "allowed: a number >= 0 (kg)"},
+    {"preset link changed twice",
+     "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
+     "mass: 1}\n    - {name: right_shank, mass: 2}\n",
+     "test.yaml:5:14: model.links[1].name: duplicate link name: found "
+     "'right_shank' again; allowed: each preset link once in model.links"},
     {"negative gravity", "model:\n  gravity: -9.81\n",
      "test.yaml:2:12: model.gravity: value out of range: found -9.81; "
      "allowed: a number > 0 (m/s^2; f0 and COT divide by it)"},
@@ -280,6 +285,10 @@ const BadConfig kBadConfigs[] = {
     {"duplicate case id", "cases:\n  - id: A\n  - id: A\n",
      "test.yaml:3:9: cases[1].id: duplicate case id: found 'A' again; "
      "allowed: a unique id per case"},
+    {"case id of an unnamed case", "cases: [{id: case-001}, {}, {}]\n",
+     "test.yaml:1:14: cases[0].id: duplicate case id: found 'case-001' again "
+     "(the id given to cases[1], which has none); allowed: a unique id per "
+     "case; unnamed cases are numbered case-000, case-001, ... in order"},
     {"case id with a slash", "cases:\n  - id: a/b\n",
      "test.yaml:2:9: cases[0].id: value not allowed: found 'a/b'; allowed: 1 "
      "to 64 of letters, digits, '_', '-', '.'"},
@@ -398,6 +407,19 @@ TEST(ConfigLoaderTest, MissingUnreadableAndEmptyFiles) {
               large +
                   ": file too large: found 17825792 bytes; allowed: at most "
                   "16777216 bytes");
+  }
+}
+
+TEST(ConfigLoaderTest, DeepNestingIsReportedAsSuchAtEveryDepth) {
+  // Below yaml-cpp's own recursion limit the loader's walk reports it;
+  // beyond it, yaml-cpp's limit does, in the same words.
+  for (int depth : {100, 600}) {
+    const std::string yaml =
+        "task: " + std::string(depth, '[') + std::string(depth, ']') + "\n";
+    const std::string message = LoadError(yaml);
+    EXPECT_NE(message.find(": nested too deeply: found more than "),
+              std::string::npos)
+        << depth << ": " << message;
   }
 }
 
