@@ -469,8 +469,12 @@ int ReadLinkReference(const Context& context, const Entry& entry,
                       const std::string& none_word) {
   std::vector<std::string> candidates(names.begin(), names.begin() + limit);
   std::string allowed = none_word.empty() ? std::string() : none_word + " or ";
-  allowed += candidates.empty() ? std::string("(no link)")
-                                : "a link name: " + Join(candidates);
+  // The first link has no earlier link to name.
+  if (candidates.empty()) {
+    allowed = none_word.empty() ? "a link name" : none_word;
+  } else {
+    allowed += "a link name: " + Join(candidates);
+  }
   const std::string text =
       ReadString(context, entry.value, WhereOf(entry), path, allowed);
   if (!none_word.empty() && text == none_word) return -1;
@@ -1270,6 +1274,24 @@ class StudyLoader {
     }
   }
 
+  static constexpr size_t kNoCase = static_cast<size_t>(-1);
+
+  // One swept value. A key that one entry of the cases list lacks (its own
+  // preset has no such link) is reported for that entry.
+  double AssignSwept(const std::string& key, const YAML::Node& value,
+                     const std::string& error_path, size_t case_entry,
+                     CaseBuild* build) {
+    try {
+      return AssignPath(context_, key, value, value, error_path, true, build);
+    } catch (const ConfigError& error) {
+      if (case_entry == kNoCase || error.problem() != "unknown key") throw;
+      throw ConfigError(
+          error.location(), error.key_path(), error.problem(),
+          error.found() + " for cases[" + std::to_string(case_entry) + "]",
+          "a numeric key of every case's model", error.hint());
+    }
+  }
+
   std::vector<CaseBuild> Expand(const std::vector<CaseBuild>& items,
                                 const std::vector<SweepAxis>& axes,
                                 bool explicit_cases) {
@@ -1299,10 +1321,10 @@ class StudyLoader {
         for (size_t a = 0; a < axes.size(); ++a) {
           for (size_t k = 0; k < axes[a].keys.size(); ++k) {
             const YAML::Node& value = axes[a].values[k][index[a]];
-            const double number = AssignPath(
-                context_, axes[a].keys[k], value, value,
-                axes[a].paths[k] + "[" + std::to_string(index[a]) + "]", true,
-                &build);
+            const double number = AssignSwept(
+                axes[a].keys[k], value,
+                axes[a].paths[k] + "[" + std::to_string(index[a]) + "]",
+                explicit_cases && items.size() > 1 ? c : kNoCase, &build);
             build.swept.push_back({axes[a].keys[k], number});
           }
         }

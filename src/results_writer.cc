@@ -701,7 +701,8 @@ Manifest ReadManifest(const std::string& folder) {
   manifest.path = (fs::path(folder) / "study.json").string();
   std::error_code code;
   if (!fs::is_directory(folder, code)) {
-    throw ConfigError({folder, 0, 0}, "", "not a run folder", "no such folder",
+    throw ConfigError({folder, 0, 0}, "", "not a run folder",
+                      fs::exists(folder, code) ? "a file" : "no such folder",
                       "a folder written by walkopt run");
   }
   if (!fs::exists(manifest.path, code)) {

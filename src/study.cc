@@ -45,8 +45,8 @@ bool ParseShard(const std::string& text, Shard* shard, std::string* error) {
       !ParsePositive(text.substr(0, slash), &index) ||
       !ParsePositive(text.substr(slash + 1), &count)) {
     return Fail(error, "--shard '" + text +
-                           "': expected K/N with integers 1 <= K <= N, "
-                           "e.g. 2/8");
+                           "': expected K/N with integers 1 <= K <= N <= "
+                           "2147483647, e.g. 2/8");
   }
   if (count < 1 || index < 1 || index > count) {
     return Fail(error, "--shard '" + text + "': need 1 <= K <= N");

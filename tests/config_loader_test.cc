@@ -214,6 +214,13 @@ const BadConfig kBadConfigs[] = {
      "mass: -3}\n",
      "test.yaml:4:33: model.links[0].mass: value out of range: found -3; "
      "allowed: a number >= 0 (kg)"},
+    {"swept link missing from one case's preset",
+     "model:\n  preset: five_link_biped\nsweep:\n  grid:\n    "
+     "model.links.trunk.mass: [1, 2]\ncases:\n  - id: A\n  - id: B\n    "
+     "model: {preset: seed_biped}\n",
+     "test.yaml:5:30: sweep.grid.model.links.trunk.mass[0]: unknown key: "
+     "found 'model.links.trunk.mass' for cases[1]; allowed: a numeric key of "
+     "every case's model (did you mean 'model.links.left_shank.mass'?)"},
     {"preset link changed twice",
      "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
      "mass: 1}\n    - {name: right_shank, mass: 2}\n",
