@@ -189,6 +189,7 @@ const char kAllowedLinkName[] = "letters, digits, '_' and '-'";
 struct Context {
   std::string source;
   bool has_lines = true;  // false for --set values, parsed on their own
+  const std::string* text = nullptr;  // the file's text, when has_lines
 
   ConfigLocation At(const YAML::Node& node) const {
     const YAML::Mark mark = node.Mark();
@@ -226,8 +227,46 @@ std::string Join(const std::vector<std::string>& words) {
   return text;
 }
 
-// Duplicate keys, non-scalar keys, excessive nesting and alias expansion,
-// over the whole tree; `visited` counts the nodes walked so far.
+// Whether the quoted scalar opening at text[pos] has no closing quote:
+// yaml-cpp (0.7) then reads the rest of the file into it, silently.
+bool UnterminatedQuote(const std::string& text, size_t pos) {
+  const char quote = text[pos];
+  for (size_t i = pos + 1; i < text.size(); ++i) {
+    if (quote == '"' && text[i] == '\\') {
+      ++i;  // an escape: the next character is not the closing quote
+    } else if (text[i] == quote) {
+      if (quote == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+        ++i;  // '' is a quote inside a single-quoted scalar
+        continue;
+      }
+      return false;
+    }
+  }
+  return true;
+}
+
+void CheckQuote(const Context& context, const YAML::Node& node,
+                const std::string& path) {
+  if (context.text == nullptr || !node.IsScalar() || node.Tag() != "!") {
+    return;
+  }
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null() || mark.pos < 0) return;
+  const size_t pos = static_cast<size_t>(mark.pos);
+  if (pos >= context.text->size()) return;
+  const char quote = (*context.text)[pos];
+  if ((quote == '"' || quote == '\'') &&
+      UnterminatedQuote(*context.text, pos)) {
+    throw ConfigError(context.At(node), path, "YAML syntax error",
+                      std::string("a ") + quote + " that is never closed",
+                      "a quoted string closed on the same line or a later "
+                      "one");
+  }
+}
+
+// Duplicate keys, non-scalar keys, unclosed quotes, excessive nesting and
+// alias expansion, over the whole tree; `visited` counts the nodes walked so
+// far.
 void CheckTree(const Context& context, const YAML::Node& node,
                const std::string& path, int depth, long* visited) {
   if (depth > kMaxDepth) {
@@ -241,10 +280,12 @@ void CheckTree(const Context& context, const YAML::Node& node,
                           " values once its aliases are expanded",
                       "aliases that expand to fewer values");
   }
+  CheckQuote(context, node, path);
   if (node.IsMap()) {
     std::map<std::string, YAML::Mark> seen;
     for (const auto& item : node) {
       const YAML::Node& key = item.first;
+      CheckQuote(context, key, path);
       if (!key.IsScalar()) {
         throw ConfigError(context.At(key), path, "wrong type",
                           Describe(key) + " as a key", "a plain key name");
@@ -1032,6 +1073,7 @@ class StudyLoader {
               const std::vector<std::string>& overrides)
       : text_(text), overrides_(ParseOverrides(overrides)) {
     context_.source = source;
+    context_.text = &text_;
   }
 
   Study Load() {

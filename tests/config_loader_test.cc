@@ -221,6 +221,14 @@ const BadConfig kBadConfigs[] = {
      "test.yaml:5:30: sweep.grid.model.links.trunk.mass[0]: unknown key: "
      "found 'model.links.trunk.mass' for cases[1]; allowed: a numeric key of "
      "every case's model (did you mean 'model.links.left_shank.mass'?)"},
+    {"unclosed double quote", "description: \"abc\ntask:\n  period: 0.5\n",
+     "test.yaml:1:14: description: YAML syntax error: found a \" that is "
+     "never closed; allowed: a quoted string closed on the same line or a "
+     "later one"},
+    {"unclosed single quote", "name: 'it''s\n",
+     "test.yaml:1:7: name: YAML syntax error: found a ' that is never "
+     "closed; allowed: a quoted string closed on the same line or a later "
+     "one"},
     {"preset link changed twice",
      "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
      "mass: 1}\n    - {name: right_shank, mass: 2}\n",
@@ -428,6 +436,17 @@ TEST(ConfigLoaderTest, DeepNestingIsReportedAsSuchAtEveryDepth) {
               std::string::npos)
         << depth << ": " << message;
   }
+}
+
+TEST(ConfigLoaderTest, QuotesWithEscapedQuotesInsideAreClosed) {
+  const Study study = LoadStudyFromString(
+      "name: 'q'\ndescription: \"a \\\" b 'it''s'\"\n", "test.yaml", {});
+  EXPECT_EQ(study.name, "q");
+  EXPECT_EQ(study.description, "a \" b 'it''s'");
+  EXPECT_EQ(LoadStudyFromString("name: q\ndescription: 'it''s \"x\"'\n",
+                                "test.yaml", {})
+                .description,
+            "it's \"x\"");
 }
 
 TEST(ConfigLoaderTest, IntegersMayBeWrittenAsWholeReals) {
