@@ -804,6 +804,24 @@ std::vector<std::string> AssignablePaths(const WalkingStepOptions& options,
   return paths;
 }
 
+// The section key with the same name as `path`'s in another section
+// (task.mu_static -> contact.mu_static), which an edit distance misses.
+std::string SameKeyElsewhere(const std::string& path,
+                             const std::vector<std::string>& candidates) {
+  const size_t dot = path.find('.');
+  if (dot == std::string::npos ||
+      path.find('.', dot + 1) != std::string::npos) {
+    return "";
+  }
+  const std::string key = path.substr(dot);
+  for (const std::string& candidate : candidates) {
+    const size_t at = candidate.find('.');
+    if (at != std::string::npos && candidate.substr(at) == key)
+      return candidate;
+  }
+  return "";
+}
+
 // Sets one dotted path from a scalar node: used by the sweep and by --set.
 // Returns the numeric value set (NaN for non-numeric keys).
 double AssignPath(const Context& context, const std::string& path,
@@ -841,7 +859,8 @@ double AssignPath(const Context& context, const std::string& path,
   if (std::isnan(number)) {
     const std::vector<std::string> candidates =
         AssignablePaths(build->options, numeric_only);
-    const std::string match = ClosestMatch(path, candidates);
+    std::string match = SameKeyElsewhere(path, candidates);
+    if (match.empty()) match = ClosestMatch(path, candidates);
     const bool non_numeric = key != nullptr || FindOptionKey(path) != nullptr;
     throw ConfigError(
         context.At(where), error_path,

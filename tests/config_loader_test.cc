@@ -359,6 +359,10 @@ TEST(ConfigLoaderTest, BadOverridesGiveTheirExactMessage) {
   EXPECT_EQ(LoadError("{}", {"task.perod=1"}),
             "--set task.perod=1: task.perod: unknown key: found 'task.perod'; "
             "allowed: a key of docs/config.md (did you mean 'task.period'?)");
+  EXPECT_EQ(LoadError("{}", {"task.mu_static=0.5"}),
+            "--set task.mu_static=0.5: task.mu_static: unknown key: found "
+            "'task.mu_static'; allowed: a key of docs/config.md (did you mean "
+            "'contact.mu_static'?)");
   EXPECT_EQ(LoadError("{}", {"task.period="}),
             "--set task.period=: task.period: wrong type: found nothing "
             "(null); allowed: a number > 0 (s)");
