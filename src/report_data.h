@@ -10,7 +10,10 @@
 //
 // A case that is missing or unreadable does not fail the study: it is kept
 // with available = false and the reason in `problem`, so the report can say
-// so. Only a folder without a readable study.json is an error.
+// so; its period still comes from its config.yaml or, failing that, from
+// the study's config file (study.json's `source`, relative to the working
+// folder) when that still lists the study's cases. Only a folder without a
+// readable study.json is an error.
 #ifndef WALKOPT_REPORT_DATA_H_
 #define WALKOPT_REPORT_DATA_H_
 
@@ -57,13 +60,18 @@ struct ReportIteration {
   double dual_infeasibility = 0.0;
 };
 
+// One solve of solution.json's `stages`: a continuation stage, a restart of
+// one, a solve at a raised complementarity penalty, or one on a finer grid.
 struct ReportStage {
   double contact_sharpness = 0.0;  // a
   double sliding_sharpness = 0.0;  // b
+  double complementarity_penalty;  // pi (NaN: not recorded)
+  int restart = 0;                 // k: the k-th restart at this pi
   int num_nodes = 0;               // the grid solved on (0: not recorded)
   std::string termination_type;
   int num_iterations = 0;
   std::vector<ReportIteration> iterations;
+  ReportStage();
 };
 
 struct CaseReportData {
@@ -74,6 +82,7 @@ struct CaseReportData {
   // solution.json
   std::string status;  // termination type
   std::string message;
+  std::string warm_start_from;  // the id of the case it started from, or ""
   bool converged = false;
   double period = 0.0, sl_guess = 0.0, sl_lower = 0.0, sl = 0.0, speed = 0.0;
   double tc = 0.0, tc_percent = 0.0, f0 = 0.0, cot = 0.0;

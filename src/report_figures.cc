@@ -17,7 +17,8 @@ constexpr int kWidth = 580;
 constexpr int kHeight = 360;
 
 // Shading of the support phases and the t_c marker: the same in every time
-// plot, so the eye finds the contact at once.
+// plot, so the eye finds the contact at once. A phase of no length (contact
+// at T) is neither shaded nor in the legend.
 void AddSupportPhases(const CaseReportData& data, SvgPlot* plot) {
   const double T = data.period;
   plot->x_axis().min = 0.0;
@@ -26,7 +27,7 @@ void AddSupportPhases(const CaseReportData& data, SvgPlot* plot) {
     plot->AddInterval({0.0, data.tc, kSingleSupportColour, "single support"});
     plot->AddInterval({data.tc, T, kDoubleSupportColour, "double support"});
     plot->AddMarker({data.tc,
-                     "t_c = " + FormatPrintf("%.3g", data.tc) + " s (" +
+                     "t_{c} = " + FormatPrintf("%.3g", data.tc) + " s (" +
                          FormatPrintf("%.3g", data.tc_percent) + " % T)",
                      kContactColour});
   } else {
@@ -56,22 +57,53 @@ int SideRank(const std::vector<ReportLink>& links, size_t i) {
   return rank;
 }
 
-// "right_shank (P0)": the column's link and the point its joint sits at.
+// "right_shank (P_{0})": the column's link and the point its joint sits at.
 std::string JointLabel(const std::vector<ReportLink>& links, size_t i) {
-  int point = 0;
-  for (int k = static_cast<int>(i); k >= 0;) {
-    const ReportLink& link = links[k];
-    if (link.parent < 0) {
-      point = 0;
-      break;
-    }
-    if (!link.attach_to_parent_proximal) {
-      point = link.parent + 1;
-      break;
-    }
-    k = link.parent;
+  return links[i].name + " (" +
+         PointName(ProximalPoint(links, static_cast<int>(i))) + ")";
+}
+
+const LinkGroup* GroupWithRole(const std::vector<LinkGroup>& groups,
+                               const std::string& role) {
+  for (const LinkGroup& g : groups) {
+    if (g.role == role) return &g;
   }
-  return links[i].name + " (P" + std::to_string(point) + ")";
+  return nullptr;
+}
+
+// "right" for the stance foot of the seed biped; the role itself for a
+// model whose links name no side.
+std::string FootSide(const CaseReportData& data, const std::string& role) {
+  const std::vector<LinkGroup> groups = LinkGroups(data);
+  const LinkGroup* g = GroupWithRole(groups, role);
+  return g != nullptr && !g->side.empty() ? g->side : role;
+}
+
+// "stance (right)", or "stance" when the side is not known.
+std::string FootWithSide(const CaseReportData& data, const std::string& role) {
+  const std::string side = FootSide(data, role);
+  return side == role ? role : role + " (" + side + ")";
+}
+
+// The label of each solve's vertical line: its stage, what makes it
+// differ from the solve before (grid, penalty, restart), and a stage's
+// (a, b) at its first solve.
+std::string SolveLabel(const std::vector<ReportStage>& stages,
+                       const std::vector<SolveRole>& roles, size_t i,
+                       bool several_grids) {
+  const ReportStage& stage = stages[i];
+  std::string label = "stage " + std::to_string(roles[i].stage);
+  if (several_grids) label += ", N = " + std::to_string(stage.num_nodes);
+  if (roles[i].raised_penalty) {
+    label +=
+        ", \u03c0 = " + FormatPrintf("%.3g", stage.complementarity_penalty);
+  }
+  if (stage.restart > 0) label += ", restart " + std::to_string(stage.restart);
+  if (roles[i].first_of_stage) {
+    label += ": a = " + FormatPrintf("%.3g", stage.contact_sharpness) +
+             ", b = " + FormatPrintf("%.3g", stage.sliding_sharpness);
+  }
+  return label;
 }
 
 void AddJointSeries(const CaseReportData& data, const std::string& prefix,
@@ -91,36 +123,87 @@ void AddJointSeries(const CaseReportData& data, const std::string& prefix,
 
 }  // namespace
 
+std::vector<LinkGroup> LinkGroups(const CaseReportData& data) {
+  std::vector<LinkGroup> groups;
+  for (size_t i = 0; i < data.links.size(); ++i) {
+    const std::string side = LinkSide(data.links[i].name);
+    auto group =
+        std::find_if(groups.begin(), groups.end(),
+                     [&](const LinkGroup& g) { return g.side == side; });
+    if (group == groups.end()) {
+      groups.push_back({side, "", "", LinkColour(data.links[i].name), {}});
+      group = groups.end() - 1;
+    }
+    group->links.push_back(static_cast<int>(i));
+  }
+  for (LinkGroup& g : groups) {
+    const bool root = data.links[g.links[0]].parent < 0;
+    const bool tip = std::find(g.links.begin(), g.links.end(), data.tip_link) !=
+                     g.links.end();
+    if (root != tip) g.role = root ? "stance" : "swing";
+    if (!g.side.empty()) {
+      g.label = g.side + " leg" + (g.role.empty() ? "" : " (" + g.role + ")");
+      continue;
+    }
+    for (int i : g.links) {
+      g.label += (g.label.empty() ? "" : ", ") + data.links[i].name;
+    }
+  }
+  return groups;
+}
+
+std::vector<SolveRole> SolveRoles(const std::vector<ReportStage>& stages) {
+  std::vector<std::pair<double, double>> seen;  // (a, b) of each stage
+  std::vector<SolveRole> roles;
+  for (const ReportStage& stage : stages) {
+    const std::pair<double, double> ab{stage.contact_sharpness,
+                                       stage.sliding_sharpness};
+    SolveRole role;
+    auto it = std::find(seen.begin(), seen.end(), ab);
+    role.first_of_stage = it == seen.end();
+    if (role.first_of_stage) it = seen.insert(seen.end(), ab);
+    role.stage = static_cast<int>(it - seen.begin()) + 1;
+    role.raised_penalty =
+        stage.complementarity_penalty > stages.front().complementarity_penalty;
+    roles.push_back(role);
+  }
+  return roles;
+}
+
+std::string FigureTitle(const CaseReportData& data, const std::string& title) {
+  return data.converged ? title : title + " (not converged)";
+}
+
 std::string GroundReactionFigure(const CaseReportData& data,
                                  const std::string& id) {
   SvgPlot plot(kWidth, kHeight + 20);
   plot.set_id(id);
-  plot.set_title("Ground reaction forces");
+  plot.set_title(FigureTitle(data, "Ground reaction forces"));
   plot.x_axis().label = "t (s)";
   plot.y_axis().label = "force (N)";
   AddSupportPhases(data, &plot);
   const CsvTable& f = data.trajectory;
   const std::vector<double> t = f.Column("t");
-  plot.AddSeries(
-      {"right normal \u03c4\u2082F", kRightColour, t, f.Column("tau_y0"), 2.2});
-  plot.AddSeries({"right tangential \u03c4\u2081F", kRightColour, t,
+  const std::string stance = FootSide(data, "stance");
+  const std::string swing = FootSide(data, "swing");
+  plot.AddSeries({stance + " normal \u03c4_{2F}", kRightColour, t,
+                  f.Column("tau_y0"), 2.2});
+  plot.AddSeries({stance + " tangential \u03c4_{1F}", kRightColour, t,
                   f.Column("tau_x0"), 2.0, "7 4"});
-  plot.AddSeries(
-      {"left normal \u03bb_y", kLeftColour, t, f.Column("lambda_y"), 2.2});
-  plot.AddSeries({"left tangential \u03bb_x", kLeftColour, t,
+  plot.AddSeries({swing + " normal \u03bb_{y}", kLeftColour, t,
+                  f.Column("lambda_y"), 2.2});
+  plot.AddSeries({swing + " tangential \u03bb_{x}", kLeftColour, t,
                   f.Column("lambda_x"), 2.0, "7 4"});
   // lambda is a decision variable at the nodes: show where it is defined.
   const std::vector<double> tn = data.nodes.Column("t");
   for (const char* column : {"lambda_y", "lambda_x"}) {
-    PlotSeries nodes{"", kLeftColour, tn, data.nodes.Column(column), 1.5};
+    const bool first = std::string(column) == "lambda_y";
+    PlotSeries nodes{first ? "\u03bb at the nodes" : "", kLeftColour, tn,
+                     data.nodes.Column(column), 1.5};
     nodes.line = false;
     nodes.markers = true;
     plot.AddSeries(nodes);
   }
-  PlotSeries legend{"\u03bb at the nodes", kLeftColour, {}, {}, 1.5};
-  legend.line = false;
-  legend.markers = true;
-  plot.AddSeries(legend);
   plot.AddSeries({"", "#888888", {0.0, data.period}, {0.0, 0.0}, 1.0});
   return plot.Render();
 }
@@ -129,7 +212,8 @@ std::string JointAngleFigure(const CaseReportData& data,
                              const std::string& id) {
   SvgPlot plot(kWidth, kHeight);
   plot.set_id(id);
-  plot.set_title("Joint angles (relative, at the joint P_k)");
+  plot.set_title(
+      FigureTitle(data, "Joint angles (relative, at the joint P_{k})"));
   plot.x_axis().label = "t (s)";
   plot.y_axis().label = "angle (deg)";
   AddSupportPhases(data, &plot);
@@ -141,7 +225,7 @@ std::string JointTorqueFigure(const CaseReportData& data,
                               const std::string& id) {
   SvgPlot plot(kWidth, kHeight);
   plot.set_id(id);
-  plot.set_title("Joint torques (inverse dynamics)");
+  plot.set_title(FigureTitle(data, "Joint torques (inverse dynamics)"));
   plot.x_axis().label = "t (s)";
   plot.y_axis().label = "torque (N m)";
   AddSupportPhases(data, &plot);
@@ -153,13 +237,14 @@ std::string JointTorqueFigure(const CaseReportData& data,
 std::string ClearanceFigure(const CaseReportData& data, const std::string& id) {
   SvgPlot plot(kWidth, kHeight);
   plot.set_id(id);
-  plot.set_title("Swing-foot height and ground clearance");
+  plot.set_title(FigureTitle(data, "Swing-foot height and ground clearance"));
   plot.x_axis().label = "t (s)";
   plot.y_axis().label = "height (mm)";
   AddSupportPhases(data, &plot);
   const std::vector<double> t = data.trajectory.Column("t");
-  plot.AddSeries({"swing foot y\u2084(t)", kLeftColour, t,
-                  Scaled(data.trajectory.Column("foot_y"), 1e3), 2.2});
+  plot.AddSeries({"swing foot y_{" + std::to_string(data.tip_link + 1) + "}(t)",
+                  kLeftColour, t, Scaled(data.trajectory.Column("foot_y"), 1e3),
+                  2.2});
   plot.AddSeries({"clearance \u03b5(t) (lower bound)", "#444444", t,
                   Scaled(data.trajectory.Column("clearance"), 1e3), 1.8,
                   "6 3"});
@@ -175,38 +260,39 @@ std::string ConvergenceFigure(const CaseReportData& data,
                               const std::string& id) {
   SvgPlot plot(2 * kWidth + 20, kHeight);
   plot.set_id(id);
-  plot.set_title("Convergence over the continuation stages");
+  plot.set_title(FigureTitle(data, "Convergence over the continuation stages"));
   plot.x_axis().label = "iteration (all stages)";
   plot.y_axis().label = "value (log scale)";
   plot.y_axis().log = true;
   std::vector<double> k, objective, primal, dual;
   bool negative_objective = false;
-  int index = 0;
   // Grid sequencing solves on several grids: then each marker names its own.
   const bool several_grids = std::any_of(
       data.stages.begin(), data.stages.end(), [&](const ReportStage& stage) {
         return stage.num_nodes != data.stages[0].num_nodes;
       });
+  const std::vector<SolveRole> roles = SolveRoles(data.stages);
+  // A solve starts from where the one before ended: its iteration 0 is
+  // the previous solve's last, so x counts iterations as the summary does.
+  int offset = 0;
   for (size_t s = 0; s < data.stages.size(); ++s) {
     const ReportStage& stage = data.stages[s];
-    plot.AddMarker(
-        {static_cast<double>(index),
-         "stage " + std::to_string(s + 1) +
-             ": a = " + FormatPrintf("%.3g", stage.contact_sharpness) +
-             ", b = " + FormatPrintf("%.3g", stage.sliding_sharpness) +
-             (several_grids ? ", N = " + std::to_string(stage.num_nodes) : ""),
-         "#666666"});
-    for (const ReportIteration& it : stage.iterations) {
-      k.push_back(index++);
+    plot.AddMarker({static_cast<double>(offset),
+                    SolveLabel(data.stages, roles, s, several_grids),
+                    "#666666"});
+    for (size_t i = 0; i < stage.iterations.size(); ++i) {
+      const ReportIteration& it = stage.iterations[i];
+      k.push_back(static_cast<double>(offset + i));
       negative_objective = negative_objective || it.objective < 0.0;
       objective.push_back(std::fabs(it.objective));
       primal.push_back(it.primal_infeasibility);
       dual.push_back(it.dual_infeasibility);
     }
-    if (stage.iterations.empty()) index += stage.num_iterations;
+    offset += std::max(stage.num_iterations,
+                       static_cast<int>(stage.iterations.size()) - 1);
   }
   plot.x_axis().min = 0.0;
-  plot.x_axis().max = std::max(1, index - 1);
+  plot.x_axis().max = std::max(1, offset);
   auto add = [&](const std::string& label, const char* colour,
                  const std::vector<double>& y, const char* dash) {
     PlotSeries s{label, colour, k, y, 2.0, dash};
@@ -237,26 +323,34 @@ std::vector<ReportFigure> CaseFigures(const CaseReportData& data,
        AnimationFigure(data, p + "animation", animation_seconds)});
   figures.push_back(
       {"grf",
-       "Ground reaction forces of the stance (right) foot, from inverse "
-       "dynamics, and of the swing (left) foot, a decision variable at each "
-       "node (Figure 3, bottom, of the seed).",
+       "Ground reaction forces of the " + FootWithSide(data, "stance") +
+           " foot, from inverse dynamics, and of the " +
+           FootWithSide(data, "swing") +
+           " foot, a decision variable at each node (Figure 3, bottom, of "
+           "the seed).",
        GroundReactionFigure(data, p + "grf")});
-  figures.push_back({"joint_angles",
-                     "Relative joint angles q_i; P0 ankle, P1 knee, P2 hip, "
-                     "P3 knee for the seed's biped.",
-                     JointAngleFigure(data, p + "joint_angles")});
+  const std::string tip = data.links[data.tip_link].name;
+  figures.push_back(
+      {"joint_angles",
+       "Relative joint angles q_{i}, each at its link's proximal joint "
+       "P_{k}: P_{0} is the stance ankle, " +
+           PointName(data.tip_link + 1) + " the swing foot (the end of " + tip +
+           ").",
+       JointAngleFigure(data, p + "joint_angles")});
   figures.push_back({"joint_torques",
-                     "Joint torques tau_i (the stance ankle's equals the "
-                     "ground reaction torque tau_3F).",
+                     "Joint torques \u03c4_{i} (the stance ankle's equals the "
+                     "ground reaction torque \u03c4_{3F}).",
                      JointTorqueFigure(data, p + "joint_torques")});
   figures.push_back({"clearance",
                      "Swing-foot height against the clearance profile it "
                      "must stay above.",
                      ClearanceFigure(data, p + "clearance")});
   figures.push_back({"convergence",
-                     "Solver history; each vertical line starts a "
+                     "Solver history; each vertical line starts a solve: a "
                      "continuation stage with sharper contact (a) and "
-                     "friction (b) terms.",
+                     "friction (b) terms, a restart of one, a solve at a "
+                     "raised complementarity penalty \u03c0, or one on a "
+                     "finer grid of N nodes.",
                      ConvergenceFigure(data, p + "convergence")});
   return figures;
 }

@@ -19,9 +19,37 @@ namespace walkopt {
 
 struct ReportFigure {
   std::string name;     // file stem: figures/<name>.svg
-  std::string caption;  // one sentence for the report
+  std::string caption;  // one sentence for the report, rich text (svg_plot.h)
   std::string svg;
 };
+
+// A part of the model as every figure colours and names it: the links of
+// one side, read from their names (right_*, left_*), or the other links (a
+// trunk). The side holding the root link is the stance leg, the side
+// holding the tip link the swing leg.
+struct LinkGroup {
+  std::string side;   // "right", "left", or "" for the other links
+  std::string role;   // "stance", "swing" or ""
+  std::string label;  // "right leg (stance)", "left leg (swing)", "trunk"
+  const char* colour = nullptr;
+  std::vector<int> links;  // indices, in model order
+};
+std::vector<LinkGroup> LinkGroups(const CaseReportData& data);
+
+// How the solves of solution.json's `stages` relate: the continuation
+// stage each belongs to (1-based, in order of first appearance of its
+// (a, b); a restart, a solve at a raised complementarity penalty and one on
+// a finer grid repeat a stage).
+struct SolveRole {
+  int stage = 1;
+  bool first_of_stage = true;
+  bool raised_penalty = false;  // pi above the first solve's
+};
+std::vector<SolveRole> SolveRoles(const std::vector<ReportStage>& stages);
+
+// A figure's title, marked " (not converged)" for a case that failed, so
+// that no figure of it, in the page or in its file, passes for a result.
+std::string FigureTitle(const CaseReportData& data, const std::string& title);
 
 // Ground reaction forces of both feet (the seed's Figure 3, bottom).
 std::string GroundReactionFigure(const CaseReportData& data,
@@ -34,7 +62,8 @@ std::string JointTorqueFigure(const CaseReportData& data,
 // Swing-foot height against the clearance profile eps(t).
 std::string ClearanceFigure(const CaseReportData& data, const std::string& id);
 // Objective, primal and dual infeasibility per iteration across the
-// continuation stages, log scale.
+// solves, log scale; a solve's iteration 0 sits at the last iteration of
+// the solve before, so the x axis ends at the case's iteration count.
 std::string ConvergenceFigure(const CaseReportData& data,
                               const std::string& id);
 

@@ -1,8 +1,8 @@
 // The report's colours, shared by every figure so that a leg has one colour
-// throughout: the right (stance) leg, links 0 and 1 and the stance-foot
-// reactions tau_F, in blue; the left (swing) leg, links 2 and 3 and the
-// swing-foot reactions lambda, in orange. Both are distinguishable with the
-// common colour-vision deficiencies (a blue/orange pair).
+// throughout: the right (stance) leg's links and the stance-foot reactions
+// tau_F in blue; the left (swing) leg's links and the swing-foot reactions
+// lambda in orange; other links (a trunk) in grey. Blue and orange stay
+// distinguishable with the common colour-vision deficiencies.
 #ifndef WALKOPT_REPORT_STYLE_H_
 #define WALKOPT_REPORT_STYLE_H_
 
@@ -20,11 +20,17 @@ inline constexpr const char* kDoubleSupportColour = "#fbe3cf";
 inline constexpr const char* kContactColour = "#8a2be2";
 
 // The side of a link, from its name: "right_*" and "left_*" (the presets'
-// names); anything else (a trunk) is neutral.
+// names); anything else (a trunk) has none ("") and is neutral.
+inline std::string LinkSide(const std::string& name) {
+  if (name.rfind("right", 0) == 0) return "right";
+  if (name.rfind("left", 0) == 0) return "left";
+  return "";
+}
+
 inline const char* LinkColour(const std::string& name, bool light = false) {
-  if (name.rfind("right", 0) == 0)
-    return light ? kRightLightColour : kRightColour;
-  if (name.rfind("left", 0) == 0) return light ? kLeftLightColour : kLeftColour;
+  const std::string side = LinkSide(name);
+  if (side == "right") return light ? kRightLightColour : kRightColour;
+  if (side == "left") return light ? kLeftLightColour : kLeftColour;
   return kNeutralColour;
 }
 

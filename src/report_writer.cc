@@ -2,6 +2,7 @@
 // every case's figures, assembled from the results folder's files.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "number_format.h"
 #include "report_data.h"
 #include "report_figures.h"
+#include "report_style.h"
 #include "stick_figure.h"
 #include "svg_plot.h"
 #include "walkopt/report.h"
@@ -32,9 +34,36 @@ bool Fail(std::string* error, const std::string& message) {
   return false;
 }
 
+// A zero that printf signs ("-0.0e+00", from -0 or a tiny negative) is
+// written unsigned: a sign on nothing reads as a negative violation.
 std::string Format(const char* format, double value) {
   if (!std::isfinite(value)) return "\u2013";
-  return FormatPrintf(format, value);
+  std::string text = FormatPrintf(format, value);
+  const std::string mantissa = text.substr(0, text.find_first_of("eE"));
+  if (text[0] == '-' &&
+      mantissa.find_first_of("123456789") == std::string::npos)
+    text.erase(0, 1);
+  return text;
+}
+
+// Three significant figures, trailing zeros kept (0.0396, 0.0400, 1.45,
+// 145): figures of merit of different sizes read alike.
+std::string Significant(double value) {
+  std::string text = Format("%#.3g", value);
+  if (!text.empty() && text.back() == '.') text.pop_back();
+  return text;
+}
+
+// Rich text (svg_plot.h) as HTML: the same symbols as in the figures.
+std::string HtmlRichText(const std::string& text) {
+  std::string out;
+  for (const TextRun& run : ParseRichText(text)) {
+    const char* tag = run.shift < 0 ? "sub" : run.shift > 0 ? "sup" : nullptr;
+    out += tag == nullptr ? XmlEscape(run.text)
+                          : std::string("<") + tag + ">" + XmlEscape(run.text) +
+                                "</" + tag + ">";
+  }
+  return out;
 }
 
 // A temporary in the same folder, then a rename: a reader never sees half a
@@ -101,6 +130,9 @@ table{border-collapse:collapse;font-size:13px;margin:6px 0 12px;display:block;ma
 th,td{border:1px solid #d0d0d0;padding:3px 8px;text-align:right;white-space:nowrap}
 th{background:#f0f0f0}td.id,th.id{text-align:left}
 .ok{color:#1a7f37;font-weight:bold}.fail{color:#c62828;font-weight:bold}
+.outcome{padding:6px 10px;font-size:14px;border:1px solid #9fd3ad;background:#eef8f0}
+.outcome.warn{border-color:#e0a0a0;background:#fdecea}
+td.unconverged{color:#999;font-style:italic}th .fail{font-size:11px}
 .seed{color:#666}.note{background:#fff8e1;border:1px solid #f0d080;padding:6px 10px;font-size:13px}
 .key{font-size:13px}.swatch{display:inline-block;width:22px;height:4px;vertical-align:middle;margin:0 4px 0 10px}
 .figures{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:14px 18px}
@@ -121,8 +153,9 @@ window.addEventListener('error',function(e){window.reportErrors.push(String(e.me
 )";
 
 // Play/pause of the SMIL animations, and a self-check that the browser test
-// reads back from the DOM: every figure laid out with a non-empty box and no
-// script error.
+// reads back from the DOM: every figure laid out with a non-empty box, its
+// marker labels and title apart from each other (as the browser's fonts
+// measure them) and off the plot box, and no script error.
 const char kScript[] = R"(<script>
 (function(){
   var buttons=document.querySelectorAll('button[data-target]');
@@ -133,13 +166,27 @@ const char kScript[] = R"(<script>
       if(svg.animationsPaused()){svg.unpauseAnimations();b.textContent='Pause';}
       else{svg.pauseAnimations();b.textContent='Play';}
     });})(buttons[i]);}
+  function meet(a,c){return a.x<c.x+c.width&&c.x<a.x+a.width&&a.y<c.y+c.height&&c.y<a.y+a.height;}
+  function labelsApart(f){
+    var texts=f.querySelectorAll('text.marker-label,text.plot-title'),boxes=[];
+    var clip=f.querySelector('clipPath rect'),top=clip?clip.y.baseVal.value:Infinity;
+    for(var i=0;i<texts.length;i++){
+      var t=texts[i].getBBox();
+      for(var j=0;j<boxes.length;j++)if(meet(t,boxes[j]))return 'overlapping labels in '+f.id;
+      if(texts[i].classList.contains('marker-label')&&t.y+t.height>top)return 'a label on the plot in '+f.id;
+      boxes.push(t);
+    }
+    return '';
+  }
   var figures=document.querySelectorAll('svg.figure'),bad=[];
   for(var k=0;k<figures.length;k++){
     var f=figures[k],r=f.getBoundingClientRect(),b=f.getBBox();
     var drawn=f.querySelectorAll('polyline,circle').length;
-    if(!(r.width>0&&r.height>0&&b.width>0&&b.height>0&&drawn>0))bad.push(f.id);
+    if(!(r.width>0&&r.height>0&&b.width>0&&b.height>0&&drawn>0))bad.push('empty figure '+f.id);
+    var apart=labelsApart(f);
+    if(apart)bad.push(apart);
   }
-  var problems=window.reportErrors.concat(bad.map(function(id){return 'empty figure '+id;}));
+  var problems=window.reportErrors.concat(bad);
   document.body.setAttribute('data-figures',String(figures.length));
   document.body.setAttribute('data-report-check',problems.length?'fail: '+problems.join('; '):'ok');
 })();
@@ -151,6 +198,17 @@ std::string StatusCell(const CaseReportData& c) {
     return "<td class=\"id fail\">" + XmlEscape(c.problem) + "</td>";
   return std::string("<td class=\"id ") + (c.converged ? "ok" : "fail") +
          "\">" + XmlEscape(c.status) + "</td>";
+}
+
+// t_c in s and % T; "none" where no contact is predicted, which is a
+// result, not a missing value.
+std::string ContactCells(const CaseReportData& c) {
+  if (!std::isfinite(c.tc)) {
+    return "<td title=\"no contact predicted\">none</td>"
+           "<td title=\"no contact predicted\">none</td>";
+  }
+  return "<td>" + Format("%.3f", c.tc) + "</td><td>" +
+         Format("%.1f", c.tc_percent) + "</td>";
 }
 
 std::vector<std::string> SweptKeys(const StudyReportData& study) {
@@ -198,19 +256,18 @@ std::string SummaryTable(const StudyReportData& study, bool table1,
       out += "<td>" + Format("%.4g", value) + "</td>";
     }
     if (!c.available) {
-      out += "<td colspan=\"9\"></td>" + StatusCell(c) +
+      out += "<td>" + Format("%.3g", c.period) +
+             "</td><td colspan=\"8\"></td>" + StatusCell(c) +
              "<td></td><td></td></tr>\n";
       continue;
     }
     out += "<td>" + Format("%.3g", c.period) + "</td><td>" +
            Format("%.3g", c.sl_guess) + "</td><td>" +
            Format("%.3g", c.sl_lower) + "</td><td>" + Format("%.3f", c.sl) +
-           "</td><td>" + Format("%.3f", c.tc) + "</td><td>" +
-           Format("%.1f", c.tc_percent) + "</td><td>" +
-           Format("%.2f", c.speed) + "</td><td>" + Format("%.3g", c.f0) +
-           "</td><td>" + Format("%.3f", c.cot) + "</td>" + StatusCell(c) +
-           "<td>" + std::to_string(c.iterations) + "</td><td>" +
-           Format("%.1e", c.max_violation) + "</td></tr>\n";
+           "</td>" + ContactCells(c) + "<td>" + Format("%.2f", c.speed) +
+           "</td><td>" + Significant(c.f0) + "</td><td>" + Significant(c.cot) +
+           "</td>" + StatusCell(c) + "<td>" + std::to_string(c.iterations) +
+           "</td><td>" + Format("%.1e", c.max_violation) + "</td></tr>\n";
     if (table1 && SeedTable1().count(c.id)) {
       const SeedRow& s = SeedTable1().at(c.id);
       out += "<tr class=\"seed\"><td class=\"id\">" + XmlEscape(c.id) +
@@ -218,16 +275,29 @@ std::string SummaryTable(const StudyReportData& study, bool table1,
       for (size_t k = 0; k < swept.size(); ++k) out += "<td></td>";
       out += "<td></td><td></td><td></td><td>" + Format("%.3f", s.sl) +
              "</td><td></td><td>" + Format("%.1f", s.tc_percent) + "</td><td>" +
-             Format("%.2f", s.speed) + "</td><td>" + Format("%.3g", s.f0) +
-             "</td><td>" + Format("%.3f", s.cot) +
+             Format("%.2f", s.speed) + "</td><td>" + Significant(s.f0) +
+             "</td><td>" + Significant(s.cot) +
              "</td><td class=\"id\">published</td><td></td><td></td></tr>\n";
     }
   }
   return out + "</table>\n";
 }
 
+// The column head of a case: its period (from its config when it has no
+// results) and, when it did not converge, a note saying so.
+std::string Table1Head(const CaseReportData& c) {
+  std::string out = "<th colspan=\"2\">(" + XmlEscape(c.id) +
+                    ") T = " + Format("%.3g", c.period) + " s";
+  if (!c.available) out += "<br><span class=\"fail\">no results</span>";
+  if (c.available && !c.converged) {
+    out += "<br><span class=\"fail\">not converged</span>";
+  }
+  return out + "</th>";
+}
+
 // The seed's layout: one column pair (ours, seed) per case, one row per
-// figure of merit.
+// figure of merit. A failed case's values are greyed: they are where the
+// solver stopped, not an optimum.
 std::string Table1Comparison(const StudyReportData& study) {
   std::vector<const CaseReportData*> cases;
   for (const CaseReportData& c : study.cases) {
@@ -239,11 +309,7 @@ std::string Table1Comparison(const StudyReportData& study) {
       "biped parameters are not published, so absolute numbers are not "
       "expected to match; compare the trends (docs/formulation.md).</p>\n"
       "<table class=\"table1\">\n<tr><th class=\"id\"></th>";
-  for (const CaseReportData* c : cases) {
-    out += "<th colspan=\"2\">(" + XmlEscape(c->id) +
-           ") T = " + Format("%.3g", c->available ? c->period : std::nan("")) +
-           " s</th>";
-  }
+  for (const CaseReportData* c : cases) out += Table1Head(*c);
   out += "</tr>\n<tr><th class=\"id\"></th>";
   for (size_t k = 0; k < cases.size(); ++k) {
     out += "<th>walkopt</th><th class=\"seed\">seed</th>";
@@ -251,40 +317,101 @@ std::string Table1Comparison(const StudyReportData& study) {
   out += "</tr>\n";
   struct Metric {
     const char* name;
-    const char* format;
+    std::string (*format)(double);
     double CaseReportData::*ours;
     double SeedRow::*seed;
   };
   const Metric metrics[] = {
-      {"sl (m)", "%.3f", &CaseReportData::sl, &SeedRow::sl},
-      {"t<sub>c</sub> (% T)", "%.1f", &CaseReportData::tc_percent,
-       &SeedRow::tc_percent},
-      {"v (m/s)", "%.2f", &CaseReportData::speed, &SeedRow::speed},
-      {"f<sub>0</sub>", "%.3g", &CaseReportData::f0, &SeedRow::f0},
-      {"COT", "%.3f", &CaseReportData::cot, &SeedRow::cot},
+      {"sl (m)", [](double v) { return Format("%.3f", v); },
+       &CaseReportData::sl, &SeedRow::sl},
+      {"t<sub>c</sub> (% T)", [](double v) { return Format("%.1f", v); },
+       &CaseReportData::tc_percent, &SeedRow::tc_percent},
+      {"v (m/s)", [](double v) { return Format("%.2f", v); },
+       &CaseReportData::speed, &SeedRow::speed},
+      {"f<sub>0</sub>", Significant, &CaseReportData::f0, &SeedRow::f0},
+      {"COT", Significant, &CaseReportData::cot, &SeedRow::cot},
   };
   for (const Metric& m : metrics) {
     out += std::string("<tr><td class=\"id\">") + m.name + "</td>";
     for (const CaseReportData* c : cases) {
       const SeedRow& s = SeedTable1().at(c->id);
-      out += "<td>" +
-             Format(m.format, c->available ? c->*m.ours : std::nan("")) +
-             "</td><td class=\"seed\">" + Format(m.format, s.*m.seed) + "</td>";
+      const double ours = c->available ? c->*m.ours : std::nan("");
+      const bool no_contact = c->available &&
+                              m.ours == &CaseReportData::tc_percent &&
+                              !std::isfinite(ours);
+      out += c->available && !c->converged
+                 ? "<td class=\"unconverged\" title=\"not converged\">"
+                 : "<td>";
+      out += (no_contact ? "none" : m.format(ours)) +
+             "</td><td class=\"seed\">" + m.format(s.*m.seed) + "</td>";
     }
     out += "</tr>\n";
   }
   return out + "</table>\n";
 }
 
-std::string ColourKey() {
-  return "<p class=\"key\">Colours in every figure:"
-         "<span class=\"swatch\" style=\"background:#1f5fbf\"></span>right "
-         "(stance) leg, links 0-1, stance-foot reactions "
-         "\u03c4<sub>F</sub>"
-         "<span class=\"swatch\" style=\"background:#e0560b\"></span>left "
-         "(swing) leg, links 2-3, swing-foot reactions \u03bb"
-         "<span class=\"swatch\" style=\"background:#8a2be2\"></span>predicted "
-         "contact time t<sub>c</sub>.</p>\n";
+// "links 0-1", "link 2", "links 0, 2".
+std::string LinkList(const std::vector<int>& links) {
+  const bool run =
+      links.back() - links.front() + 1 == static_cast<int>(links.size());
+  std::string out = links.size() == 1 ? "link " : "links ";
+  if (run && links.size() > 1) {
+    return out + std::to_string(links.front()) + "-" +
+           std::to_string(links.back());
+  }
+  for (size_t i = 0; i < links.size(); ++i) {
+    out += (i ? ", " : "") + std::to_string(links[i]);
+  }
+  return out;
+}
+
+// One entry of the colour key: "right (stance) leg, links 0-1, stance-foot
+// reactions tau_F".
+std::string KeyEntry(const LinkGroup& g) {
+  std::string text = g.side.empty()   ? XmlEscape(g.label)
+                     : g.role.empty() ? g.side + " leg"
+                                      : g.side + " (" + g.role + ") leg";
+  text += ", " + LinkList(g.links);
+  if (g.role == "stance") text += ", stance-foot reactions \u03c4<sub>F</sub>";
+  if (g.role == "swing") text += ", swing-foot reactions \u03bb";
+  return "<span class=\"swatch\" style=\"background:" + std::string(g.colour) +
+         "\"></span>" + text;
+}
+
+// Same links by name and the same tip: the same colour key.
+bool SameModel(const CaseReportData& a, const CaseReportData& b) {
+  if (a.model_name != b.model_name || a.links.size() != b.links.size() ||
+      a.tip_link != b.tip_link) {
+    return false;
+  }
+  for (size_t i = 0; i < a.links.size(); ++i) {
+    if (a.links[i].name != b.links[i].name) return false;
+  }
+  return true;
+}
+
+// The colours as the model defines them (LinkGroups): one key for each
+// model of the study (grid_sequencing has two), named when there are
+// several.
+std::string ColourKey(const StudyReportData& study) {
+  std::vector<const CaseReportData*> models;
+  for (const CaseReportData& c : study.cases) {
+    if (!c.available) continue;
+    bool known = false;
+    for (const CaseReportData* m : models) known = known || SameModel(*m, c);
+    if (!known) models.push_back(&c);
+  }
+  std::string out;
+  for (const CaseReportData* m : models) {
+    out += "<p class=\"key\">Colours in every figure" +
+           (models.size() > 1 ? " of model " + XmlEscape(m->model_name) : "") +
+           ":";
+    for (const LinkGroup& g : LinkGroups(*m)) out += KeyEntry(g);
+    out += "<span class=\"swatch\" style=\"background:" +
+           std::string(kContactColour) +
+           "\"></span>predicted contact time t<sub>c</sub>.</p>\n";
+  }
+  return out;
 }
 
 std::string ViolationTable(const CaseReportData& c) {
@@ -298,32 +425,111 @@ std::string ViolationTable(const CaseReportData& c) {
   return out + "</tr></table>\n";
 }
 
+// "3 restarts", "1 restart".
+std::string Counted(int n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+// "a", "a and b", "a, b and c".
+std::string Joined(const std::vector<std::string>& parts) {
+  std::string out;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
+  }
+  return out;
+}
+
+// "52 iterations in 3 continuation stages", with the solves that repeat a
+// stage (SolveRoles) counted apart: "... in 3 continuation stages and 2
+// restarts", "... on 3 grids (N = 19, 195, 2000)".
+std::string SolveText(const CaseReportData& c) {
+  const std::string iterations = Counted(c.iterations, "iteration");
+  if (c.stages.empty()) return iterations;
+  const std::vector<SolveRole> roles = SolveRoles(c.stages);
+  int stages = 0, restarts = 0, raised = 0;
+  std::vector<int> grids;
+  for (size_t i = 0; i < roles.size(); ++i) {
+    const ReportStage& stage = c.stages[i];
+    stages = std::max(stages, roles[i].stage);
+    restarts += stage.restart > 0;
+    raised += roles[i].raised_penalty && stage.restart == 0;
+    if (stage.num_nodes > 0 &&
+        std::find(grids.begin(), grids.end(), stage.num_nodes) == grids.end()) {
+      grids.push_back(stage.num_nodes);
+    }
+  }
+  std::vector<std::string> parts = {Counted(stages, "continuation stage")};
+  if (restarts > 0) parts.push_back(Counted(restarts, "restart"));
+  if (raised > 0) {
+    parts.push_back(Counted(raised, "solve") +
+                    " at a raised complementarity penalty");
+  }
+  std::string text = iterations + " in " + Joined(parts);
+  if (grids.size() > 1) {
+    text += " on " + std::to_string(grids.size()) + " grids (N = ";
+    for (size_t i = 0; i < grids.size(); ++i) {
+      text += (i ? ", " : "") + std::to_string(grids[i]);
+    }
+    text += ")";
+  }
+  return text;
+}
+
+// The heading names what sets the case apart: T and every swept key.
+std::string CaseHeading(const CaseReportData& c) {
+  std::string out = "<h2>Case " + XmlEscape(c.id) +
+                    ": T = " + Format("%.3g", c.period) + " s";
+  for (const auto& swept : c.swept) {
+    if (swept.first == "task.period") continue;
+    if (swept.first == "task.sl_guess") {
+      out += ", sl<sup>IG</sup> = " + Format("%.4g", swept.second) + " m";
+    } else {
+      out +=
+          ", " + XmlEscape(swept.first) + " = " + Format("%.4g", swept.second);
+    }
+  }
+  return out + ", <span class=\"" + (c.converged ? "ok" : "fail") + "\">" +
+         XmlEscape(c.status) + "</span></h2>\n";
+}
+
+// The figures of merit; a case without predicted contact says so.
+std::string MeritLine(const CaseReportData& c) {
+  const std::string contact =
+      std::isfinite(c.tc) ? "t<sub>c</sub> = " + Format("%.3f", c.tc) + " s (" +
+                                Format("%.1f", c.tc_percent) + " % T)"
+                          : "no contact predicted";
+  return "<p>sl = " + Format("%.3f", c.sl) + " m (IG " +
+         Format("%.3g", c.sl_guess) + " m, LB " + Format("%.3g", c.sl_lower) +
+         " m), v = " + Format("%.2f", c.speed) + " m/s, " + contact +
+         ", f<sub>0</sub> = " + Significant(c.f0) +
+         ", COT = " + Significant(c.cot) + ".</p>\n";
+}
+
 std::string CaseSection(const CaseReportData& c,
                         const std::vector<ReportFigure>& figures,
-                        const std::vector<std::string>& notes) {
+                        const std::vector<std::string>& notes,
+                        const std::set<std::string>& inline_cases) {
   const std::string id = XmlEscape(c.id);
-  std::string out = "<section class=\"case\" id=\"case-" + id +
-                    "\">\n<h2>Case " + id +
-                    ": T = " + Format("%.3g", c.period) + " s, <span class=\"" +
-                    (c.converged ? "ok" : "fail") + "\">" +
-                    XmlEscape(c.status) + "</span></h2>\n";
-  out += "<p>sl = " + Format("%.3f", c.sl) + " m (IG " +
-         Format("%.3g", c.sl_guess) + " m, LB " + Format("%.3g", c.sl_lower) +
-         " m), v = " + Format("%.2f", c.speed) +
-         " m/s, t<sub>c</sub> = " + Format("%.3f", c.tc) + " s (" +
-         Format("%.1f", c.tc_percent) +
-         " % T), f<sub>0</sub> = " + Format("%.3g", c.f0) +
-         ", COT = " + Format("%.3f", c.cot) + ".</p>\n";
-  out +=
-      "<p class=\"meta\">Model " + XmlEscape(c.model_name) + ", total mass " +
-      Format("%.4g", c.total_mass) + " kg; " + std::to_string(c.iterations) +
-      " iterations in " + std::to_string(c.stages.size()) +
-      " continuation stages; max violation " + Format("%.1e", c.max_violation) +
-      ". Solver: " + XmlEscape(c.message) + ". Files: <a href=\"cases/" + id +
-      "/solution.json\">solution.json</a>, <a href=\"cases/" + id +
-      "/trajectory.csv\">trajectory.csv</a>, <a href=\"cases/" + id +
-      "/nodes.csv\">nodes.csv</a>, <a href=\"cases/" + id +
-      "/solver.log\">solver.log</a>.</p>\n";
+  std::string out =
+      "<section class=\"case\" id=\"case-" + id + "\">\n" + CaseHeading(c);
+  out += MeritLine(c);
+  out += "<p class=\"meta\">";
+  if (!c.warm_start_from.empty()) {
+    const std::string from = XmlEscape(c.warm_start_from);
+    out += "Warm-started from " +
+           (inline_cases.count(c.warm_start_from)
+                ? "<a href=\"#case-" + from + "\">" + from + "</a>"
+                : from) +
+           ". ";
+  }
+  out += "Model " + XmlEscape(c.model_name) + ", total mass " +
+         Format("%.4g", c.total_mass) + " kg; " + SolveText(c) +
+         "; max violation " + Format("%.1e", c.max_violation) +
+         ". Solver: " + XmlEscape(c.message) + ". Files: <a href=\"cases/" +
+         id + "/solution.json\">solution.json</a>, <a href=\"cases/" + id +
+         "/trajectory.csv\">trajectory.csv</a>, <a href=\"cases/" + id +
+         "/nodes.csv\">nodes.csv</a>, <a href=\"cases/" + id +
+         "/solver.log\">solver.log</a>.</p>\n";
   out += ViolationTable(c);
   for (const std::string& note : notes) {
     out += "<p class=\"note\">" + XmlEscape(note) + "</p>\n";
@@ -332,8 +538,9 @@ std::string CaseSection(const CaseReportData& c,
   for (const ReportFigure& f : figures) {
     const bool wide = f.name == "convergence";
     out += std::string("<figure") + (wide ? " class=\"wide\"" : "") + ">\n" +
-           f.svg + "<figcaption>" + XmlEscape(f.caption) + " <a href=\"cases/" +
-           id + "/figures/" + f.name + ".svg\">" + f.name + ".svg</a>";
+           f.svg + "<figcaption>" + HtmlRichText(f.caption) +
+           " <a href=\"cases/" + id + "/figures/" + f.name + ".svg\">" +
+           f.name + ".svg</a>";
     if (f.name == "animation") {
       out += "<br><button data-target=\"" + id +
              "-animation\">Pause</button><button data-target=\"" + id +
@@ -342,6 +549,30 @@ std::string CaseSection(const CaseReportData& c,
     out += "</figcaption>\n</figure>\n";
   }
   return out + "</div>\n</section>\n";
+}
+
+// "k of n cases converged", at the top, in a warning style when a case
+// failed or has no results, naming those cases.
+std::string OutcomeLine(const StudyReportData& study) {
+  int converged = 0;
+  std::vector<std::string> failed, missing;
+  for (const CaseReportData& c : study.cases) {
+    if (!c.available) {
+      missing.push_back(XmlEscape(c.id));
+    } else if (c.converged) {
+      ++converged;
+    } else {
+      failed.push_back(XmlEscape(c.id) + " (" + XmlEscape(c.status) + ")");
+    }
+  }
+  const int n = static_cast<int>(study.cases.size());
+  std::string out = std::string("<p class=\"outcome") +
+                    (converged < n ? " warn" : "") + "\"><b>" +
+                    std::to_string(converged) + " of " + std::to_string(n) +
+                    " cases converged.</b>";
+  if (!failed.empty()) out += " Not converged: " + Joined(failed) + ".";
+  if (!missing.empty()) out += " Without results: " + Joined(missing) + ".";
+  return out + "</p>\n";
 }
 
 std::string Page(const StudyReportData& study, const std::string& body,
@@ -359,7 +590,8 @@ std::string Page(const StudyReportData& study, const std::string& body,
          XmlEscape(study.source) +
          ". Written by walkopt " WALKOPT_VERSION_STRING
          " from this folder's files; regenerate with <code>walkopt report "
-         "DIR</code>.</p>\n";
+         "DIR</code>.</p>\n" +
+         OutcomeLine(study);
   if (!warnings.empty()) {
     out += "<div class=\"note\"><b>Notes</b><ul>\n";
     for (const std::string& w : warnings)
@@ -415,7 +647,7 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
   std::string body =
       "<h2>Summary</h2>\n" + SummaryTable(study, table1, inline_cases);
   if (table1) body += Table1Comparison(study);
-  body += ColourKey();
+  body += ColourKey(study);
   std::string nav;
   for (const CaseReportData& c : study.cases) {
     if (!c.available) {
@@ -460,7 +692,7 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
     if (!inline_cases.count(c.id)) continue;
     nav +=
         "<a href=\"#case-" + XmlEscape(c.id) + "\">" + XmlEscape(c.id) + "</a>";
-    body += CaseSection(c, figures, notes);
+    body += CaseSection(c, figures, notes, inline_cases);
     result.num_figures += static_cast<int>(figures.size());
     ++result.num_cases_inline;
   }

@@ -4,12 +4,11 @@
 #include <cmath>
 
 #include "number_format.h"
+#include "report_figures.h"
 #include "report_style.h"
 #include "svg_plot.h"
 
 namespace walkopt {
-
-namespace {
 
 int ProximalPoint(const std::vector<ReportLink>& links, int i) {
   const ReportLink& link = links[i];
@@ -17,6 +16,10 @@ int ProximalPoint(const std::vector<ReportLink>& links, int i) {
   if (link.attach_to_parent_proximal) return ProximalPoint(links, link.parent);
   return link.parent + 1;
 }
+
+std::string PointName(int k) { return "P_{" + std::to_string(k) + "}"; }
+
+namespace {
 
 // The ground line and the swing-foot and centre-of-mass paths, shared by
 // both figures.
@@ -33,8 +36,12 @@ void AddPaths(const CaseReportData& data, SvgPlot* plot) {
   }
   const double margin = 0.1 * std::max(0.2, hi - lo);
   plot->AddSeries({"", "#777777", {lo - margin, hi + margin}, {0.0, 0.0}, 1.5});
-  PlotSeries path{
-      "swing-foot path (P4)", kLeftColour, foot_x, foot_y, 1.5, "5 3"};
+  PlotSeries path{"swing-foot path (" + PointName(data.tip_link + 1) + ")",
+                  kLeftColour,
+                  foot_x,
+                  foot_y,
+                  1.5,
+                  "5 3"};
   plot->AddSeries(path);
   const std::vector<double> clearance = t.Column("clearance");
   bool any_clearance = false;
@@ -47,6 +54,14 @@ void AddPaths(const CaseReportData& data, SvgPlot* plot) {
     plot->AddSeries({"centre of mass", kNeutralColour, t.Column("com_x"),
                      t.Column("com_y"), 1.2, "1 3"});
   }
+}
+
+// Each part of the model (LinkGroups) named once in a legend: at its
+// first link.
+std::vector<std::string> LegendLabels(const CaseReportData& data) {
+  std::vector<std::string> labels(data.links.size());
+  for (const LinkGroup& g : LinkGroups(data)) labels[g.links[0]] = g.label;
+  return labels;
 }
 
 }  // namespace
@@ -107,15 +122,16 @@ std::string SnapshotFigure(const CaseReportData& data, const std::string& id,
   const int count = std::max(2, num_snapshots);
   SvgPlot plot(580, 420);
   plot.set_id(id);
-  plot.set_title("Step motion: " + std::to_string(count) +
-                 " snapshots, every " +
-                 FormatPrintf("%.3g", data.period / (count - 1)) +
-                 " s (light \u2192 dark)");
+  plot.set_title(FigureTitle(
+      data, "Step motion: " + std::to_string(count) + " snapshots, every " +
+                FormatPrintf("%.3g", data.period / (count - 1)) +
+                " s (light \u2192 dark)"));
   plot.set_equal_aspect(true);
   plot.x_axis().label = "x (m)";
   plot.y_axis().label = "y (m)";
   AddPaths(data, &plot);
   const int tc_column = t.Find("t");
+  const std::vector<std::string> legend = LegendLabels(data);
   for (int k = 0; k < count; ++k) {
     // Evenly spaced in time: the nearest sample of the uniform fine grid.
     const size_t row = static_cast<size_t>(
@@ -128,14 +144,8 @@ std::string SnapshotFigure(const CaseReportData& data, const std::string& id,
     for (size_t i = 0; i < data.links.size(); ++i) {
       const std::string& name = data.links[i].name;
       const int start = ProximalPoint(data.links, static_cast<int>(i));
-      std::string label;
-      // The final, opaque snapshot carries the legend of each side.
-      if (last && (i == 0 || i == data.links.size() - 1)) {
-        label = name.rfind("right", 0) == 0
-                    ? "right leg (stance)"
-                    : (name.rfind("left", 0) == 0 ? "left leg (swing)" : name);
-      }
-      PlotSeries link{label,
+      // The final, opaque snapshot carries the legend of each part.
+      PlotSeries link{last ? legend[i] : "",
                       LinkColour(name),
                       {pose.x[start], pose.x[i + 1]},
                       {pose.y[start], pose.y[i + 1]},
@@ -154,7 +164,7 @@ std::string SnapshotFigure(const CaseReportData& data, const std::string& id,
         best = r;
       }
     }
-    PlotSeries touch{"swing foot at t_c",
+    PlotSeries touch{"swing foot at t_{c}",
                      kContactColour,
                      {t.rows[best][t.Find("foot_x")]},
                      {t.rows[best][t.Find("foot_y")]},
@@ -172,26 +182,20 @@ std::string AnimationFigure(const CaseReportData& data, const std::string& id,
   SvgPlot plot(580, 420);
   plot.set_id(id);
   plot.set_css_class("animation");
-  plot.set_title("Animation: one step, looping, " +
-                 FormatPrintf("%.3g", seconds / data.period) +
-                 "\u00d7 slower than real time");
+  plot.set_title(
+      FigureTitle(data, "Animation: one step, looping, " +
+                            FormatPrintf("%.3g", seconds / data.period) +
+                            "\u00d7 slower than real time"));
   plot.set_equal_aspect(true);
   plot.x_axis().label = "x (m)";
   plot.y_axis().label = "y (m)";
   AddPaths(data, &plot);
   std::vector<PlotAnimation> links(data.links.size());
-  bool right_labelled = false, left_labelled = false;
+  const std::vector<std::string> legend = LegendLabels(data);
   for (size_t i = 0; i < data.links.size(); ++i) {
-    const std::string& name = data.links[i].name;
-    links[i].colour = LinkColour(name);
+    links[i].colour = LinkColour(data.links[i].name);
     links[i].seconds = seconds;
-    if (name.rfind("right", 0) == 0 && !right_labelled) {
-      links[i].label = "right leg (stance)";
-      right_labelled = true;
-    } else if (name.rfind("left", 0) == 0 && !left_labelled) {
-      links[i].label = "left leg (swing)";
-      left_labelled = true;
-    }
+    links[i].label = legend[i];
   }
   for (size_t r = 0; r < t.rows.size(); ++r) {
     const StickPose pose =
@@ -235,7 +239,7 @@ std::string AnimationFigure(const CaseReportData& data, const std::string& id,
     const double x = lo + (hi - lo) * data.tc / data.period;
     plot.AddSeries(
         {"", kContactColour, {x, x}, {bar_y - 0.02, bar_y + 0.02}, 2.0});
-    plot.AddText({x, bar_y - 0.045, "t_c", "middle", kContactColour});
+    plot.AddText({x, bar_y - 0.045, "t_{c}", "middle", kContactColour});
   }
   return plot.Render();
 }

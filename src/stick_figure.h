@@ -24,6 +24,11 @@ struct StickPose {
   std::vector<double> x, y;
 };
 
+// k of the point P_k at link i's proximal joint: 0 for a root link, the
+// parent's distal end, or the parent's own proximal point.
+int ProximalPoint(const std::vector<ReportLink>& links, int i);
+// "P_{k}", rich text (svg_plot.h).
+std::string PointName(int k);
 // q has 3 + links.size() entries: x0, y0, rot0, one relative angle a link.
 StickPose PoseFromCoordinates(const std::vector<ReportLink>& links,
                               const std::vector<double>& q);

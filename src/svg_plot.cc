@@ -16,6 +16,13 @@ constexpr double kFontSize = 12.0;
 constexpr double kCharWidth = 6.8;
 constexpr double kLegendRowHeight = 18.0;
 constexpr double kLegendSwatch = 22.0;
+constexpr double kMarkerFontSize = 11.0;
+constexpr double kMarkerCharWidth = kCharWidth * kMarkerFontSize / kFontSize;
+// Room for one line of 11 px text with a subscript below its baseline.
+constexpr double kMarkerRowHeight = 15.0;
+// Between a label's baseline and the next row (or the plot box) below it.
+constexpr double kMarkerBaselineGap = 6.0;
+constexpr double kMarkerLabelGap = 8.0;  // between labels in a row
 
 std::string Printf(const char* format, double value) {
   char buffer[64];
@@ -78,6 +85,65 @@ std::string SvgNumber(double value) {
   return text == "-0.00" ? "0.00" : text;
 }
 
+std::vector<TextRun> ParseRichText(const std::string& text) {
+  std::vector<TextRun> runs(1);
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool opens = (c == '_' || c == '^') && i + 1 < text.size() &&
+                       text[i + 1] == '{' && runs.back().shift == 0;
+    if (opens) {
+      runs.push_back({"", c == '_' ? -1 : 1});
+      ++i;
+    } else if (c == '}' && runs.back().shift != 0) {
+      runs.push_back({"", 0});
+    } else {
+      runs.back().text += c;
+    }
+  }
+  std::vector<TextRun> nonempty;
+  for (TextRun& run : runs) {
+    if (!run.text.empty()) nonempty.push_back(std::move(run));
+  }
+  return nonempty;
+}
+
+std::string PlainText(const std::string& text) {
+  std::string out;
+  for (const TextRun& run : ParseRichText(text)) {
+    out += (run.shift < 0 ? "_" : run.shift > 0 ? "^" : "") + run.text;
+  }
+  return out;
+}
+
+std::string SvgRichText(const std::string& text, double font_size) {
+  std::string out;
+  double offset = 0.0;  // the current run's dy from the baseline
+  for (const TextRun& run : ParseRichText(text)) {
+    const double target = run.shift < 0   ? 0.25 * font_size
+                          : run.shift > 0 ? -0.4 * font_size
+                                          : 0.0;
+    if (target == offset) {
+      out += XmlEscape(run.text);
+      continue;
+    }
+    out += "<tspan dy=\"" + SvgNumber(target - offset) + "\"";
+    if (run.shift != 0) {
+      out += " font-size=\"" + SvgNumber(0.75 * font_size) + "\"";
+    }
+    out += ">" + XmlEscape(run.text) + "</tspan>";
+    offset = target;
+  }
+  return out;
+}
+
+size_t VisibleLength(const std::string& text) {
+  size_t n = 0;
+  for (const TextRun& run : ParseRichText(text)) {
+    for (unsigned char c : run.text) n += (c & 0xC0) != 0x80;
+  }
+  return n;
+}
+
 PlotAxis::PlotAxis() : min(kNaN), max(kNaN) {}
 
 std::vector<double> LinearTicks(double lo, double hi, int target) {
@@ -115,10 +181,24 @@ std::string TickLabel(double value, double step) {
 // ---------------------------------------------------------------------------
 // Layout.
 
+// A marker's label: which marker, which side of its line, which row above
+// the plot box (0: the lowest).
+struct SvgPlot::MarkerLabel {
+  size_t marker = 0;
+  bool start = true;  // text-anchor start, right of the line
+  int row = 0;
+  double lo = 0.0, hi = 0.0;  // the text's extent, px
+  // The line goes on up to its label (no label below is in the way), so
+  // that a label in a higher row still points at its line.
+  bool leader = false;
+};
+
 struct SvgPlot::Frame {
   AxisLayout x, y;
   Box box;
-  bool x_log, y_log;
+  bool x_log = false, y_log = false;
+  int marker_rows = 0;
+  std::vector<MarkerLabel> labels;
 
   double Px(double v) const {
     const double lo = AxisValue(x.min, x_log), hi = AxisValue(x.max, x_log);
@@ -191,10 +271,19 @@ void SvgPlot::DataExtent(bool x, double* lo, double* hi) const {
   }
 }
 
+bool SvgPlot::Drawn(const PlotSeries& series) const {
+  const size_t n = std::min(series.x.size(), series.y.size());
+  for (size_t i = 0; i < n; ++i) {
+    if (Usable(series.x[i], x_axis_.log) && Usable(series.y[i], y_axis_.log))
+      return true;
+  }
+  return false;
+}
+
 std::vector<SvgPlot::LegendEntry> SvgPlot::Legend() const {
   std::vector<LegendEntry> legend;
   for (const PlotSeries& s : series_) {
-    if (s.label.empty()) continue;
+    if (s.label.empty() || !Drawn(s)) continue;
     LegendEntry e;
     e.label = s.label;
     e.colour = s.colour;
@@ -213,7 +302,8 @@ std::vector<SvgPlot::LegendEntry> SvgPlot::Legend() const {
     legend.push_back(e);
   }
   for (const PlotInterval& i : intervals_) {
-    if (i.label.empty()) continue;
+    // An empty band (t_c = T: no double support) is not drawn.
+    if (i.label.empty() || !(std::fabs(i.x1 - i.x0) > 0.0)) continue;
     LegendEntry e;
     e.label = i.label;
     e.colour = i.colour;
@@ -227,7 +317,7 @@ std::vector<SvgPlot::LegendEntry> SvgPlot::Legend() const {
 namespace {
 
 double EntryWidth(const std::string& label) {
-  return kLegendSwatch + 6.0 + kCharWidth * label.size() + 16.0;
+  return kLegendSwatch + 6.0 + kCharWidth * VisibleLength(label) + 16.0;
 }
 
 }  // namespace
@@ -248,14 +338,16 @@ int SvgPlot::LegendRows(const std::vector<LegendEntry>& legend) const {
   return rows;
 }
 
-SvgPlot::Box SvgPlot::PlotBox(int legend_rows) const {
+// The rows of marker labels go between the title and the box and make the
+// figure taller: the box keeps its size.
+SvgPlot::Box SvgPlot::PlotBox(int legend_rows, int marker_rows) const {
   const double top = title_.empty() ? 14.0 : 34.0;
   const double left = y_axis_.label.empty() ? 52.0 : 70.0;
   const double bottom =
       (x_axis_.label.empty() ? 26.0 : 44.0) + kLegendRowHeight * legend_rows;
   Box box;
   box.left = left;
-  box.top = top;
+  box.top = top + kMarkerRowHeight * marker_rows;
   box.width = std::max(10.0, width_ - left - 18.0);
   box.height = std::max(10.0, height_ - top - bottom);
   return box;
@@ -300,8 +392,11 @@ AxisLayout FreeLayout(double lo, double hi, int target) {
 
 }  // namespace
 
-void SvgPlot::Layout(AxisLayout* x, AxisLayout* y, Box* box) const {
-  *box = PlotBox(LegendRows(Legend()));
+void SvgPlot::LayoutAxes(int marker_rows, Frame* f) const {
+  AxisLayout* x = &f->x;
+  AxisLayout* y = &f->y;
+  Box* box = &f->box;
+  *box = PlotBox(LegendRows(Legend()), marker_rows);
   double x_lo, x_hi, y_lo, y_hi;
   DataExtent(true, &x_lo, &x_hi);
   DataExtent(false, &y_lo, &y_hi);
@@ -332,18 +427,85 @@ void SvgPlot::Layout(AxisLayout* x, AxisLayout* y, Box* box) const {
                               : SnappedLayout(y_lo, y_hi, y_target));
 }
 
-AxisLayout SvgPlot::LayoutX() const {
-  AxisLayout x, y;
-  Box box;
-  Layout(&x, &y, &box);
-  return x;
+namespace {
+
+bool MarkerShown(const PlotMarker& m, double lo, double hi, bool log) {
+  return Usable(m.x, log) && m.x >= lo && m.x <= hi;
 }
 
-AxisLayout SvgPlot::LayoutY() const {
-  AxisLayout x, y;
-  Box box;
-  Layout(&x, &y, &box);
-  return y;
+template <typename Label>
+bool RowFree(const std::vector<Label>& labels, int row, double lo, double hi,
+             double gap) {
+  for (const Label& l : labels) {
+    if (l.row == row && lo < l.hi + gap && l.lo < hi + gap) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// Each label right of its line (left of it where the box ends), in the
+// lowest row where it meets no other label.
+std::vector<SvgPlot::MarkerLabel> SvgPlot::PlaceMarkerLabels(
+    const Frame& f) const {
+  std::vector<MarkerLabel> labels;
+  for (size_t i = 0; i < markers_.size(); ++i) {
+    const PlotMarker& m = markers_[i];
+    if (m.label.empty() || !MarkerShown(m, f.x.min, f.x.max, f.x_log)) continue;
+    const double px = f.Px(m.x);
+    const double width = kMarkerCharWidth * VisibleLength(m.label);
+    MarkerLabel label;
+    label.marker = i;
+    label.start = px + 4.0 + width <= f.box.left + f.box.width;
+    label.lo = label.start ? px + 4.0 : px - 4.0 - width;
+    label.hi = label.lo + width;
+    while (!RowFree(labels, label.row, label.lo, label.hi, kMarkerLabelGap)) {
+      ++label.row;
+    }
+    labels.push_back(label);
+  }
+  for (MarkerLabel& label : labels) {
+    const double px = f.Px(markers_[label.marker].x);
+    label.leader = true;
+    for (int row = 0; row < label.row; ++row) {
+      label.leader = label.leader && RowFree(labels, row, px, px, 1.0);
+    }
+  }
+  return labels;
+}
+
+// Where the markers fall decides the label rows, and the rows the box;
+// with equal aspect the box decides the x range again, so a few passes
+// settle it (one suffices otherwise).
+SvgPlot::Frame SvgPlot::Layout() const {
+  Frame f;
+  f.x_log = x_axis_.log;
+  f.y_log = y_axis_.log;
+  for (int pass = 0; pass < 4; ++pass) {
+    LayoutAxes(f.marker_rows, &f);
+    f.labels = PlaceMarkerLabels(f);
+    int needed = 0;
+    for (const MarkerLabel& l : f.labels) needed = std::max(needed, l.row + 1);
+    if (needed <= f.marker_rows) break;
+    f.marker_rows = needed;
+  }
+  return f;
+}
+
+AxisLayout SvgPlot::LayoutX() const { return Layout().x; }
+
+AxisLayout SvgPlot::LayoutY() const { return Layout().y; }
+
+namespace {
+
+int FigureHeight(int height, int marker_rows) {
+  return height + static_cast<int>(kMarkerRowHeight * marker_rows + 0.5);
+}
+
+}  // namespace
+
+int SvgPlot::Height() const {
+  return FigureHeight(height_, Layout().marker_rows);
 }
 
 // ---------------------------------------------------------------------------
@@ -452,21 +614,30 @@ void SvgPlot::RenderAnimations(const Frame& f, std::string* out) const {
 
 void SvgPlot::RenderMarkers(const Frame& f, std::string* out) const {
   for (const PlotMarker& m : markers_) {
-    if (!Usable(m.x, f.x_log) || m.x < f.x.min || m.x > f.x.max) continue;
+    if (!MarkerShown(m, f.x.min, f.x.max, f.x_log)) continue;
     const std::string px = SvgNumber(f.Px(m.x));
     *out += "<line x1=\"" + px + "\" y1=\"" + SvgNumber(f.box.top) +
             "\" x2=\"" + px + "\" y2=\"" + SvgNumber(f.box.top + f.box.height) +
             "\"" + StrokeAttributes(m.colour, 1.5, m.dash, 1.0) + "/>\n";
-    if (!m.label.empty()) {
-      // Labels right of the line, or left of it near the right edge.
-      const bool right = f.Px(m.x) + 8.0 + kCharWidth * m.label.size() <
-                         f.box.left + f.box.width;
-      *out += "<text x=\"" + SvgNumber(f.Px(m.x) + (right ? 4.0 : -4.0)) +
-              "\" y=\"" + SvgNumber(f.box.top + 13.0) + "\" font-size=\"11\"" +
-              Attribute("text-anchor", right ? "start" : "end") +
-              Attribute("fill", m.colour) + ">" + XmlEscape(m.label) +
-              "</text>\n";
+  }
+  for (const MarkerLabel& label : f.labels) {
+    const PlotMarker& m = markers_[label.marker];
+    const double px = f.Px(m.x);
+    const double y =
+        f.box.top - kMarkerBaselineGap - kMarkerRowHeight * label.row;
+    if (label.leader) {
+      // Up to the middle of the label's line of text.
+      *out += "<line x1=\"" + SvgNumber(px) + "\" y1=\"" +
+              SvgNumber(f.box.top) + "\" x2=\"" + SvgNumber(px) + "\" y2=\"" +
+              SvgNumber(y - 0.35 * kMarkerFontSize) + "\"" +
+              StrokeAttributes(m.colour, 1.0, "", 1.0) + "/>\n";
     }
+    *out += "<text class=\"marker-label\" x=\"" +
+            SvgNumber(px + (label.start ? 4.0 : -4.0)) + "\" y=\"" +
+            SvgNumber(y) + "\" font-size=\"" + SvgNumber(kMarkerFontSize) +
+            "\"" + Attribute("text-anchor", label.start ? "start" : "end") +
+            Attribute("fill", m.colour) + ">" +
+            SvgRichText(m.label, kMarkerFontSize) + "</text>\n";
   }
 }
 
@@ -476,7 +647,7 @@ void SvgPlot::RenderTexts(const Frame& f, std::string* out) const {
     *out += "<text x=\"" + SvgNumber(f.Px(t.x)) + "\" y=\"" +
             SvgNumber(f.Py(t.y)) + "\" font-size=\"11\"" +
             Attribute("text-anchor", t.anchor) + Attribute("fill", t.colour) +
-            ">" + XmlEscape(t.text) + "</text>\n";
+            ">" + SvgRichText(t.text, 11.0) + "</text>\n";
   }
 }
 
@@ -520,7 +691,7 @@ void SvgPlot::RenderAxes(const Frame& f, std::string* out) const {
             SvgNumber(b.left + b.width / 2) + "\" y=\"" +
             SvgNumber(b.top + b.height + 33.0) +
             "\" text-anchor=\"middle\" font-size=\"" + SvgNumber(kFontSize) +
-            "\">" + XmlEscape(x_axis_.label) + "</text>\n";
+            "\">" + SvgRichText(x_axis_.label, kFontSize) + "</text>\n";
   }
   if (!y_axis_.label.empty()) {
     const std::string cx = SvgNumber(16.0),
@@ -528,7 +699,7 @@ void SvgPlot::RenderAxes(const Frame& f, std::string* out) const {
     *out += "<text class=\"axis-label\" x=\"" + cx + "\" y=\"" + cy +
             "\" transform=\"rotate(-90 " + cx + " " + cy +
             ")\" text-anchor=\"middle\" font-size=\"" + SvgNumber(kFontSize) +
-            "\">" + XmlEscape(y_axis_.label) + "</text>\n";
+            "\">" + SvgRichText(y_axis_.label, kFontSize) + "</text>\n";
   }
 }
 
@@ -566,35 +737,36 @@ void SvgPlot::RenderLegend(const std::vector<LegendEntry>& legend,
               "/>";
     }
     *out += "<text x=\"" + SvgNumber(x + kLegendSwatch + 6.0) + "\" y=\"" +
-            SvgNumber(y + 1.0) + "\">" + XmlEscape(e.label) + "</text>\n";
+            SvgNumber(y + 1.0) + "\">" + SvgRichText(e.label, kFontSize) +
+            "</text>\n";
     x += w;
   }
   *out += "</g>\n";
 }
 
 std::string SvgPlot::Render() const {
-  Frame f;
-  Layout(&f.x, &f.y, &f.box);
-  f.x_log = x_axis_.log;
-  f.y_log = y_axis_.log;
+  const Frame f = Layout();
+  const std::string height =
+      std::to_string(FigureHeight(height_, f.marker_rows));
   const std::string clip = XmlEscape(id_) + "-clip";
   std::string out;
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"figure" +
          (css_class_.empty() ? std::string() : " " + XmlEscape(css_class_)) +
          "\"" + Attribute("id", id_) + " width=\"" + std::to_string(width_) +
-         "\" height=\"" + std::to_string(height_) + "\" viewBox=\"0 0 " +
-         std::to_string(width_) + " " + std::to_string(height_) +
+         "\" height=\"" + height + "\" viewBox=\"0 0 " +
+         std::to_string(width_) + " " + height +
          "\" font-family=\"Helvetica, Arial, sans-serif\">\n";
-  out += "<title>" + XmlEscape(title_.empty() ? id_ : title_) + "</title>\n";
+  out += "<title>" + XmlEscape(title_.empty() ? id_ : PlainText(title_)) +
+         "</title>\n";
   out += "<defs><clipPath id=\"" + clip + "\"><rect x=\"" +
          SvgNumber(f.box.left) + "\" y=\"" + SvgNumber(f.box.top) +
          "\" width=\"" + SvgNumber(f.box.width) + "\" height=\"" +
          SvgNumber(f.box.height) + "\"/></clipPath></defs>\n";
   out += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
   if (!title_.empty()) {
-    out += "<text x=\"" + SvgNumber(f.box.left) +
+    out += "<text class=\"plot-title\" x=\"" + SvgNumber(f.box.left) +
            "\" y=\"20\" font-size=\"14\" font-weight=\"bold\">" +
-           XmlEscape(title_) + "</text>\n";
+           SvgRichText(title_, 14.0) + "</text>\n";
   }
   out += "<g clip-path=\"url(#" + clip + ")\">\n";
   RenderIntervals(f, &out);

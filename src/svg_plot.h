@@ -6,9 +6,15 @@
 //   plot.x_axis().label = "t (s)";
 //   plot.y_axis().label = "force (N)";
 //   plot.AddInterval({0.0, 0.36, "#eeeeee", "single support"});
-//   plot.AddMarker({0.36, "t_c", "#333333"});
-//   plot.AddSeries({"lambda_y", "#d9480f", t, lambda_y});
+//   plot.AddMarker({0.36, "t_{c}", "#333333"});
+//   plot.AddSeries({"\u03bb_{y}", "#d9480f", t, lambda_y});
 //   std::string svg = plot.Render();          // a complete <svg> element
+//
+// Every text (title, labels, legend, markers) may carry sub- and
+// superscripts: "t_{c}", "sl^{IG}" (RichText below). Marker labels sit in
+// rows above the plot box, never on the data and never on each other; each
+// row they need makes the figure taller (Height()). The legend lists only
+// what is drawn: a series with no finite point or an empty band has none.
 //
 // The output depends on the inputs only (fixed number formatting, no
 // clocks, no random ids), so a report regenerated from the same files is
@@ -27,6 +33,22 @@ namespace walkopt {
 std::string XmlEscape(const std::string& text);
 // A number for SVG coordinates: fixed two decimals, "-0.00" written "0.00".
 std::string SvgNumber(double value);
+
+// Rich text: "_{...}" is a subscript and "^{...}" a superscript, so that
+// symbols read as in the formulation (t_{c}, \u03c4_{2F}, P_{4}); a "_" or
+// "^" not followed by "{" is an ordinary character ("right_shank").
+struct TextRun {
+  std::string text;
+  int shift = 0;  // -1 subscript, 0 on the baseline, +1 superscript
+};
+std::vector<TextRun> ParseRichText(const std::string& text);
+// The text without markup ("t_c", "sl^IG"), for SVG <title> elements.
+std::string PlainText(const std::string& text);
+// Escaped SVG text content, the shifted runs as <tspan>s with dy and a
+// smaller font (baseline-shift is not supported everywhere).
+std::string SvgRichText(const std::string& text, double font_size);
+// The number of characters shown: UTF-8 code points, markup not counted.
+size_t VisibleLength(const std::string& text);
 
 struct PlotAxis {
   std::string label;  // with its unit, e.g. "t (s)"
@@ -56,7 +78,7 @@ struct PlotInterval {
   double opacity = 1.0;
 };
 
-// A vertical line at x with a label at its top.
+// A vertical line at x with a label above the plot box.
 struct PlotMarker {
   double x = 0.0;
   std::string label;
@@ -115,6 +137,9 @@ class SvgPlot {
   AxisLayout LayoutX() const;
   AxisLayout LayoutY() const;
 
+  // The figure's height: the one given plus the rows of marker labels.
+  int Height() const;
+
   // A complete <svg> element with xmlns, viewBox and a <title>: valid both
   // inline in HTML and as a file of its own.
   std::string Render() const;
@@ -123,12 +148,16 @@ class SvgPlot {
   struct Box {
     double left, top, width, height;
   };
+  struct MarkerLabel;
   struct Frame;
   struct LegendEntry;
 
   void DataExtent(bool x, double* lo, double* hi) const;
-  Box PlotBox(int legend_rows) const;
-  void Layout(AxisLayout* x, AxisLayout* y, Box* box) const;
+  Box PlotBox(int legend_rows, int marker_rows) const;
+  void LayoutAxes(int marker_rows, Frame* f) const;
+  Frame Layout() const;
+  std::vector<MarkerLabel> PlaceMarkerLabels(const Frame& f) const;
+  bool Drawn(const PlotSeries& series) const;
   std::vector<LegendEntry> Legend() const;
   int LegendRows(const std::vector<LegendEntry>& legend) const;
 

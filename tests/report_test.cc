@@ -23,6 +23,8 @@
 #include "report_figures.h"
 #include "stick_figure.h"
 #include "svg_plot.h"
+#include "walkopt/study.h"
+#include "walkopt/study_runner.h"
 
 namespace walkopt {
 namespace {
@@ -52,11 +54,12 @@ int Count(const std::string& text, const std::string& what) {
   return n;
 }
 
-std::string FixtureDir() {
+std::string SourceDir() {
   const char* root = std::getenv("WALKOPT_SOURCE_DIR");
-  return std::string(root != nullptr ? root : "..") +
-         "/tests/data/report_fixture";
+  return root != nullptr ? root : "..";
 }
+
+std::string FixtureDir() { return SourceDir() + "/tests/data/report_fixture"; }
 
 // A fresh copy of the fixture folder: tests never write into the sources.
 std::string FixtureCopy(const std::string& name) {
@@ -72,6 +75,17 @@ void ReplaceInFile(const std::string& path, const std::string& from,
   const size_t at = text.find(from);
   ASSERT_NE(at, std::string::npos) << from << " not in " << path;
   text.replace(at, from.size(), to);
+  WriteText(path, text);
+}
+
+// Every occurrence (solution.json repeats its summary's fields).
+void ReplaceAllInFile(const std::string& path, const std::string& from,
+                      const std::string& to) {
+  std::string text = ReadText(path);
+  ASSERT_NE(text.find(from), std::string::npos) << from << " not in " << path;
+  for (size_t at; (at = text.find(from)) != std::string::npos;) {
+    text.replace(at, from.size(), to);
+  }
   WriteText(path, text);
 }
 
@@ -96,6 +110,97 @@ std::vector<double> ClipBox(const std::string& svg) {
     box.push_back(std::stod(Attribute(svg, name, rect)));
   }
   return box;
+}
+
+// A results folder solved for real: the first `num_cases` cases of
+// configs/<config> with `overrides`, and its report.
+std::string SolvedFolder(const std::string& name, const std::string& config,
+                         const std::vector<std::string>& overrides,
+                         int num_cases) {
+  Study study = LoadStudy(SourceDir() + "/configs/" + config, overrides);
+  study.cases.resize(num_cases);
+  RunOptions options;
+  options.output_dir = ::testing::TempDir() + "/report_test_solved_" + name;
+  options.threads = 1;
+  fs::remove_all(options.output_dir);
+  RunStudy(study, options, nullptr);
+  std::string error;
+  EXPECT_TRUE(WriteStudyReport(options.output_dir, &error)) << error;
+  return options.output_dir;
+}
+
+// The text of every <text> element, markup removed, one a line: what a
+// reader sees, whatever the subscripts.
+std::string Texts(const std::string& svg) {
+  std::string out;
+  for (size_t at = svg.find("<text "); at != std::string::npos;
+       at = svg.find("<text ", at + 1)) {
+    const size_t end = svg.find("</text>", at);
+    if (end == std::string::npos) break;
+    bool in_tag = false;
+    for (size_t i = at; i < end; ++i) {
+      if (svg[i] == '<') in_tag = true;
+      if (!in_tag) out += svg[i];
+      if (svg[i] == '>') in_tag = false;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string WithoutTitles(std::string text) {
+  for (size_t at; (at = text.find("<title>")) != std::string::npos;) {
+    text.erase(at, text.find("</title>", at) + 8 - at);
+  }
+  return text;
+}
+
+bool HasText(const std::string& svg, const std::string& text) {
+  return ("\n" + Texts(svg)).find("\n" + text + "\n") != std::string::npos;
+}
+
+// The <text> elements of class `css_class`: their x, y and text-anchor.
+struct Label {
+  double x, y;
+  std::string anchor, text;
+};
+std::vector<Label> Labels(const std::string& svg,
+                          const std::string& css_class) {
+  std::vector<Label> labels;
+  const std::string key = "<text class=\"" + css_class + "\"";
+  for (size_t at = svg.find(key); at != std::string::npos;
+       at = svg.find(key, at + 1)) {
+    const std::string text =
+        Texts(svg.substr(at, svg.find("</text>", at) - at + 7));
+    labels.push_back(
+        {std::stod(Attribute(svg, "x", at)), std::stod(Attribute(svg, "y", at)),
+         Attribute(svg, "text-anchor", at), text.substr(0, text.size() - 1)});
+  }
+  return labels;
+}
+
+// The points of the n-th polyline.
+std::vector<std::pair<double, double>> Polyline(const std::string& svg, int n) {
+  size_t at = svg.find("<polyline");
+  for (int k = 0; k < n && at != std::string::npos; ++k) {
+    at = svg.find("<polyline", at + 1);
+  }
+  std::vector<std::pair<double, double>> points;
+  if (at == std::string::npos) return points;
+  std::istringstream in(Attribute(svg, "points", at));
+  std::string point;
+  while (in >> point) {
+    const size_t comma = point.find(',');
+    points.push_back({std::stod(point.substr(0, comma)),
+                      std::stod(point.substr(comma + 1))});
+  }
+  return points;
+}
+
+// The figure of case `id` named `name` in a results folder.
+std::string Figure(const std::string& dir, const std::string& id,
+                   const std::string& name) {
+  return ReadText(dir + "/cases/" + id + "/figures/" + name + ".svg");
 }
 
 // ---------------------------------------------------------------------------
@@ -209,6 +314,96 @@ TEST(SvgPlotTest, TextIsEscaped) {
   EXPECT_EQ(Count(svg, "</svg>"), 1);
 }
 
+TEST(SvgPlotTest, RichTextSetsSubscriptsAndSuperscripts) {
+  EXPECT_EQ(SvgRichText("t_{c} = 0.4 s", 12.0),
+            "t<tspan dy=\"3.00\" font-size=\"9.00\">c</tspan>"
+            "<tspan dy=\"-3.00\"> = 0.4 s</tspan>");
+  EXPECT_EQ(SvgRichText("sl^{IG}", 12.0),
+            "sl<tspan dy=\"-4.80\" font-size=\"9.00\">IG</tspan>");
+  // A bare "_" is a character; markup never lets text out unescaped.
+  EXPECT_EQ(SvgRichText("right_shank & <x>", 12.0),
+            "right_shank &amp; &lt;x&gt;");
+  EXPECT_EQ(SvgRichText("x_{<b>}", 12.0),
+            "x<tspan dy=\"3.00\" font-size=\"9.00\">&lt;b&gt;</tspan>");
+  EXPECT_EQ(PlainText("\u03bb_{y} and sl^{IG}"), "\u03bb_y and sl^IG");
+  EXPECT_EQ(VisibleLength("\u03c4_{2F} (N)"), 7u);
+  SvgPlot plot(400, 300);
+  plot.set_title("Angles at P_{k}");
+  plot.x_axis().label = "t_{c} (s)";
+  plot.AddSeries({"\u03bb_{y}", "#000", {0, 1}, {0, 1}});
+  plot.AddMarker({0.5, "t_{c}"});
+  const std::string svg = plot.Render();
+  EXPECT_NE(svg.find("<title>Angles at P_k</title>"), std::string::npos);
+  for (const char* text : {"Angles at Pk", "tc (s)", "\u03bby", "tc"}) {
+    EXPECT_TRUE(HasText(svg, text)) << text;
+  }
+  EXPECT_EQ(svg.find("_{"), std::string::npos);
+}
+
+// Close markers with long labels (restarts a few iterations apart): the
+// labels go in rows above the plot box, apart from each other, and the
+// figure grows by those rows instead of shrinking the plot.
+TEST(SvgPlotTest, MarkerLabelsStackAboveThePlotWithoutOverlapping) {
+  SvgPlot plot(600, 300);
+  plot.set_title("Convergence");
+  plot.x_axis().min = 0.0;
+  plot.x_axis().max = 20.0;
+  plot.AddSeries({"s", "#000", {0, 20}, {0, 1}});
+  const SvgPlot bare = plot;
+  for (int k : {0, 1, 2, 12, 19, 20}) {
+    plot.AddMarker({static_cast<double>(k),
+                    "stage " + std::to_string(k) + ": a = 1e+05, b = 100"});
+  }
+  const std::string svg = plot.Render();
+  const std::vector<double> box = ClipBox(svg),
+                            bare_box = ClipBox(bare.Render());
+  ASSERT_EQ(box.size(), 4u);
+  EXPECT_DOUBLE_EQ(box[3], bare_box[3]);
+  EXPECT_GT(plot.Height(), 300);
+  EXPECT_EQ(Attribute(svg, "height"), std::to_string(plot.Height()));
+  const std::vector<Label> labels = Labels(svg, "marker-label");
+  ASSERT_EQ(labels.size(), 6u);
+  std::set<double> rows;
+  // 6.2 px a character of 11 px Helvetica, as the plot estimates it.
+  auto extent = [](const Label& l) {
+    const double w = 6.2 * VisibleLength(l.text);
+    return l.anchor == "end" ? std::make_pair(l.x - w, l.x)
+                             : std::make_pair(l.x, l.x + w);
+  };
+  for (size_t i = 0; i < labels.size(); ++i) {
+    rows.insert(labels[i].y);
+    EXPECT_LT(labels[i].y, box[1]) << labels[i].text;  // above the data
+    EXPECT_GT(labels[i].y, 20.0) << labels[i].text;    // below the title
+    EXPECT_GE(extent(labels[i]).first, 0.0) << labels[i].text;
+    EXPECT_LE(extent(labels[i]).second, 600.0) << labels[i].text;
+    for (size_t j = 0; j < i; ++j) {
+      if (labels[j].y != labels[i].y) continue;
+      EXPECT_TRUE(extent(labels[j]).second < extent(labels[i]).first ||
+                  extent(labels[i]).second < extent(labels[j]).first)
+          << labels[j].text << " / " << labels[i].text;
+    }
+  }
+  EXPECT_GE(rows.size(), 3u);
+  EXPECT_EQ(svg, plot.Render());  // deterministic
+}
+
+TEST(SvgPlotTest, LegendListsOnlyWhatIsDrawn) {
+  SvgPlot plot(500, 300);
+  plot.x_axis().min = 0.0;
+  plot.x_axis().max = 0.4;
+  plot.AddInterval({0.0, 0.4, "#eee", "single support"});
+  plot.AddInterval({0.4, 0.4, "#fed", "double support"});  // contact at T
+  plot.AddSeries({"drawn", "#000", {0.0, 0.4}, {1.0, 2.0}});
+  plot.AddSeries({"no data", "#000", {}, {}});
+  plot.AddSeries({"all NaN", "#000", {0.0, 0.4}, {std::nan(""), std::nan("")}});
+  const std::string svg = plot.Render();
+  EXPECT_TRUE(HasText(svg, "single support"));
+  EXPECT_TRUE(HasText(svg, "drawn"));
+  for (const char* absent : {"double support", "no data", "all NaN"}) {
+    EXPECT_FALSE(HasText(svg, absent)) << absent;
+  }
+}
+
 TEST(SvgPlotTest, EqualAspectGivesEqualScales) {
   SvgPlot plot(580, 420);
   plot.set_equal_aspect(true);
@@ -310,11 +505,22 @@ TEST(ReportDataTest, ReadsTheFixtureFolder) {
   EXPECT_EQ(a.tip_link, 3);
   EXPECT_DOUBLE_EQ(a.links[2].length, 0.4);
   ASSERT_EQ(a.stages.size(), 3u);
-  EXPECT_EQ(a.stages[0].iterations.size(), 9u);
+  EXPECT_EQ(a.stages[0].iterations.size(), 10u);  // iterations 0 to 9
   EXPECT_DOUBLE_EQ(a.stages[2].contact_sharpness, 1e5);
+  EXPECT_DOUBLE_EQ(a.stages[2].complementarity_penalty, 1e3);
+  EXPECT_EQ(a.stages[2].num_nodes, 19);
   EXPECT_EQ(a.nodes.rows.size(), 19u);
   EXPECT_EQ(a.trajectory.rows.size(), 41u);
-  EXPECT_EQ(study.cases[1].status, "acceptable");
+  EXPECT_EQ(a.warm_start_from, "");
+  ASSERT_EQ(a.swept.size(), 2u);
+  EXPECT_EQ(a.swept[1].first, "task.sl_guess");
+  const CaseReportData& b = study.cases[1];
+  EXPECT_EQ(b.status, "iteration_limit");
+  EXPECT_FALSE(b.converged);
+  ASSERT_EQ(b.stages.size(), 5u);
+  EXPECT_EQ(b.stages[2].restart, 0);
+  EXPECT_EQ(b.stages[3].restart, 1);
+  EXPECT_EQ(b.stages[4].restart, 2);
 }
 
 TEST(ReportDataTest, NotAResultsFolder) {
@@ -451,11 +657,15 @@ TEST(ReportTest, WritesReportAndEveryFigureFile) {
        {"t (s)", "force (N)", "angle (deg)", "torque (N m)", "height (mm)",
         "x (m)", "y (m)", "value (log scale)", "single support",
         "double support", "swing-foot path (P4)", "right leg (stance)",
-        "left leg (swing)", "primal infeasibility", "dual infeasibility"}) {
-    EXPECT_NE(html.find(">" + std::string(text) + "</text>"), std::string::npos)
-        << text;
+        "left leg (swing)", "primal infeasibility", "dual infeasibility",
+        "tc = 0.356 s (88.9 % T)", "right_thigh (P1)", "left_shank (P3)"}) {
+    EXPECT_TRUE(HasText(html, text)) << text;
   }
-  EXPECT_NE(html.find("t_c = 0.356 s (88.9 % T)"), std::string::npos);
+  // The seed biped's colour key, from its links.
+  EXPECT_NE(html.find("right (stance) leg, links 0-1, stance-foot reactions"),
+            std::string::npos);
+  EXPECT_NE(html.find("left (swing) leg, links 2-3, swing-foot reactions"),
+            std::string::npos);
   // Self-contained: no network reference, nothing loaded from elsewhere.
   std::string stripped = html;
   const std::string ns = "xmlns=\"http://www.w3.org/2000/svg\"";
@@ -523,29 +733,303 @@ TEST(ReportTest, CaseWithoutContactAndWrongLinksIsDrawnWithNotes) {
   const std::string grf = ReadText(dir + "/cases/A/figures/grf.svg");
   EXPECT_NE(grf.find("single support (no contact predicted)"),
             std::string::npos);
-  EXPECT_EQ(grf.find("t_c ="), std::string::npos);
+  EXPECT_EQ(Texts(grf).find("tc ="), std::string::npos);
+  // Said in words, not with placeholder dashes.
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("m/s, no contact predicted, f<sub>0</sub> ="),
+            std::string::npos);
+  EXPECT_EQ(html.find("t<sub>c</sub> = \u2013"), std::string::npos);
+  EXPECT_NE(html.find("<td title=\"no contact predicted\">none</td>"),
+            std::string::npos);
 }
 
-// A grid-sequenced case's stage markers name each stage's grid; a case on
-// one grid keeps the short labels.
-TEST(ReportTest, ConvergenceMarkersNameTheGridsOfGridSequencing) {
+// Contact at T: no double support, so none in the legends; the t_c label
+// sits above the plot box, off the curves.
+TEST(ReportTest, ContactAtTheEndHasNoDoubleSupportAndLabelsStayOffTheData) {
+  const std::string dir = FixtureCopy("contact_at_t");
+  const std::string solution = dir + "/cases/A/solution.json";
+  ReplaceAllInFile(solution, "\"tc\": 0.355556", "\"tc\": 0.4");
+  ReplaceAllInFile(solution, "\"tc_percent\": 88.8889", "\"tc_percent\": 100");
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  for (const char* name :
+       {"grf", "joint_angles", "joint_torques", "clearance"}) {
+    const std::string svg = Figure(dir, "A", name);
+    EXPECT_TRUE(HasText(svg, "single support")) << name;
+    EXPECT_FALSE(HasText(svg, "double support")) << name;
+    const std::vector<Label> labels = Labels(svg, "marker-label");
+    ASSERT_EQ(labels.size(), 1u) << name;
+    EXPECT_EQ(labels[0].text, "tc = 0.4 s (100 % T)");
+    EXPECT_LT(labels[0].y, ClipBox(svg)[1]) << name;
+  }
+  // Case B, contact before T: both phases, and its label above the box too.
+  const std::string angles = Figure(dir, "B", "joint_angles");
+  EXPECT_TRUE(HasText(angles, "double support"));
+  const std::vector<Label> labels = Labels(angles, "marker-label");
+  ASSERT_EQ(labels.size(), 1u);
+  EXPECT_LT(labels[0].y, ClipBox(angles)[1]);
+}
+
+// Case B of the fixture did not converge: the page says so at the top, its
+// Table 1 values are greyed, and each of its figures says so in its title,
+// in the page and in the figure files.
+TEST(ReportTest, FailedCasesAreFlaggedEverywhere) {
+  const std::string dir = FixtureCopy("failed");
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  std::string html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("<p class=\"outcome warn\"><b>1 of 2 cases "
+                      "converged.</b> Not converged: B (iteration_limit).</p>"),
+            std::string::npos);
+  EXPECT_LT(html.find("class=\"outcome"), html.find("<h2>Summary"));
+  EXPECT_NE(html.find("(B) T = 0.5 s<br><span class=\"fail\">not "
+                      "converged</span></th>"),
+            std::string::npos);
+  EXPECT_NE(html.find("(A) T = 0.4 s</th>"), std::string::npos);
+  // Five figures of merit of B, none of A.
+  EXPECT_EQ(Count(html, "<td class=\"unconverged\" title=\"not converged\">"),
+            5);
+  EXPECT_NE(html.find("<td class=\"unconverged\" title=\"not "
+                      "converged\">0.350</td>"),
+            std::string::npos);
+  for (const char* name : kFigureNames) {
+    const std::string b = Figure(dir, "B", name);
+    EXPECT_NE(b.find(" (not converged)</title>"), std::string::npos) << name;
+    EXPECT_NE(Texts(b).find(" (not converged)\n"), std::string::npos) << name;
+    EXPECT_EQ(Figure(dir, "A", name).find("not converged"), std::string::npos)
+        << name;
+  }
+  ReplaceAllInFile(dir + "/cases/B/solution.json", "\"converged\": false",
+                   "\"converged\": true");
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  html = ReadText(dir + "/report.html");
+  EXPECT_NE(
+      html.find("<p class=\"outcome\"><b>2 of 2 cases converged.</b></p>"),
+      std::string::npos);
+  EXPECT_EQ(html.find("not converged"), std::string::npos);
+}
+
+// A case without results still shows its period: from its own config.yaml,
+// else from the study's config file when that lists the same cases.
+TEST(ReportTest, CasesWithoutResultsKeepTheirPeriod) {
+  const std::string dir = FixtureCopy("period");
+  fs::remove(dir + "/cases/B/solution.json");
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  std::string html = ReadText(dir + "/report.html");
+  const std::string head =
+      "(B) T = 0.5 s<br><span class=\"fail\">no results</span></th>";
+  EXPECT_NE(html.find(head), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"id\">B</td><td>0.5</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<p class=\"outcome warn\"><b>1 of 2 cases "
+                      "converged.</b> Without results: B.</p>"),
+            std::string::npos);
+
+  // No case folder at all (another shard): the study's config, named as
+  // given to walkopt run, here relative to the folder above the results.
+  fs::remove_all(dir + "/cases/B");
+  const std::string config =
+      fs::path(dir).parent_path().string() + "/report_test_period.yaml";
+  WriteText(config,
+            "name: table1\ncases:\n  - id: A\n    task: {period: 0.4}\n"
+            "  - id: B\n    task: {period: 0.5, sl_guess: 0.4}\n");
+  ReplaceInFile(dir + "/study.json", "configs/table1.yaml",
+                "report_test_period.yaml");
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find(head), std::string::npos);
+
+  // A config that is no longer this study's (other cases) is not used.
+  WriteText(config,
+            "name: table1\ncases:\n  - id: A\n    task: {period: 0.4}\n"
+            "  - id: B\n    task: {period: 0.5}\n  - id: C\n");
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("(B) T = \u2013 s<br>"), std::string::npos);
+  fs::remove(config);
+}
+
+// The case heading names the swept keys and values, the info line the case
+// a warm start came from.
+TEST(ReportTest, CaseHeadingsNameSweptValuesAndWarmStarts) {
+  const std::string dir = FixtureCopy("swept");
+  const std::string solution = dir + "/cases/B/solution.json";
+  ReplaceInFile(solution, "\"task.sl_guess\": 0.4\n",
+                "\"task.sl_guess\": 0.4,\n   \"contact.mu_static\": 0.65\n");
+  ReplaceInFile(solution, "\"warm_start_from\": null",
+                "\"warm_start_from\": \"A\"");
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("<h2>Case A: T = 0.4 s, sl<sup>IG</sup> = 0.3 m, <span"),
+            std::string::npos);
+  EXPECT_NE(html.find("<h2>Case B: T = 0.5 s, sl<sup>IG</sup> = 0.4 m, "
+                      "contact.mu_static = 0.65, <span"),
+            std::string::npos);
+  EXPECT_NE(html.find("<p class=\"meta\">Warm-started from <a "
+                      "href=\"#case-A\">A</a>. Model seed_biped"),
+            std::string::npos);
+  EXPECT_EQ(Count(html, "Warm-started from"), 1);
+}
+
+// Symbols are set alike in the figures and the page (subscripts, no raw
+// "t_c"), a zero is never signed, and figures of merit have three
+// significant figures whatever their size.
+TEST(ReportTest, TypographyIsConsistent) {
+  const std::string dir = FixtureCopy("typography");
+  const std::string solution = dir + "/cases/A/solution.json";
+  ReplaceInFile(solution, "\"friction_cone\": 0,", "\"friction_cone\": -0.0,");
+  ReplaceAllInFile(solution, "\"cot\": 0.641895", "\"cot\": 0.0396");
+  ReplaceAllInFile(solution, "\"f0\": 1.92547", "\"f0\": 0.04");
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("<td>0.0e+00</td>"), std::string::npos);
+  EXPECT_EQ(html.find("-0.0e+00"), std::string::npos);
+  EXPECT_NE(html.find("<td>0.0400</td><td>0.0396</td>"), std::string::npos);
+  EXPECT_NE(html.find("f<sub>0</sub> = 0.0400, COT = 0.0396."),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>0.145</td>"), std::string::npos);  // the seed's f0
+  EXPECT_NE(html.find("ground reaction torque \u03c4<sub>3F</sub>"),
+            std::string::npos);
+  // What a reader sees; an SVG's <title> (a tooltip) is plain text.
+  std::vector<std::string> texts = {WithoutTitles(html)};
+  for (const char* id : {"A", "B"}) {
+    for (const char* name : kFigureNames) {
+      texts.push_back(WithoutTitles(Figure(dir, id, name)));
+    }
+  }
+  for (const std::string& text : texts) {
+    for (const char* raw : {"t_c", "\u03bb_y", "\u03bb_x", "P_k", "tau_3F",
+                            "tau_i", "q_i", "\u2082", "\u2084", "_{", "^{"}) {
+      EXPECT_EQ(text.find(raw), std::string::npos) << raw;
+    }
+  }
+  const std::string grf = Figure(dir, "A", "grf");
+  for (const char* label : {"right normal \u03c42F", "left normal \u03bby",
+                            "left tangential \u03bbx"}) {
+    EXPECT_TRUE(HasText(grf, label)) << label;
+  }
+}
+
+std::vector<std::string> MarkerTexts(const std::string& svg) {
+  std::vector<std::string> texts;
+  for (const Label& l : Labels(svg, "marker-label")) texts.push_back(l.text);
+  return texts;
+}
+
+// A grid-sequenced case's markers name each solve's grid, a raised
+// complementarity penalty is named, and (a, b) only where a stage starts.
+TEST(ReportTest, ConvergenceMarkersNameGridsAndPenalties) {
   CaseReportData data;
-  data.stages.resize(2);
-  data.stages[0].contact_sharpness = data.stages[1].contact_sharpness = 1e5;
-  data.stages[0].sliding_sharpness = data.stages[1].sliding_sharpness = 100;
-  data.stages[0].num_nodes = 19;
-  data.stages[1].num_nodes = 50;
+  data.converged = true;
+  data.stages.resize(3);
   for (ReportStage& stage : data.stages) {
+    stage.contact_sharpness = 1e5;
+    stage.sliding_sharpness = 100;
+    stage.complementarity_penalty = 1e3;
+    stage.num_nodes = 19;
+    stage.num_iterations = 1;
     stage.iterations.push_back({0, 1.0, 1e-2, 1.0});
     stage.iterations.push_back({1, 0.5, 1e-6, 1e-3});
   }
-  std::string svg = ConvergenceFigure(data, "c");
-  EXPECT_NE(svg.find("stage 1: a = 1e+05, b = 100, N = 19"), std::string::npos);
-  EXPECT_NE(svg.find("stage 2: a = 1e+05, b = 100, N = 50"), std::string::npos);
-  data.stages[1].num_nodes = 19;
-  svg = ConvergenceFigure(data, "c");
-  EXPECT_NE(svg.find("stage 2: a = 1e+05, b = 100<"), std::string::npos);
-  EXPECT_EQ(svg.find("N = 19"), std::string::npos);
+  data.stages[1].num_nodes = data.stages[2].num_nodes = 50;
+  data.stages[2].restart = 1;
+  EXPECT_EQ(MarkerTexts(ConvergenceFigure(data, "c")),
+            (std::vector<std::string>{"stage 1, N = 19: a = 1e+05, b = 100",
+                                      "stage 1, N = 50",
+                                      "stage 1, N = 50, restart 1"}));
+  for (ReportStage& stage : data.stages) stage.num_nodes = 19;
+  data.stages[1].complementarity_penalty = 1e4;
+  data.stages[2].complementarity_penalty = 1e4;
+  EXPECT_EQ(MarkerTexts(ConvergenceFigure(data, "c")),
+            (std::vector<std::string>{"stage 1: a = 1e+05, b = 100",
+                                      "stage 1, \u03c0 = 1e+04",
+                                      "stage 1, \u03c0 = 1e+04, restart 1"}));
+}
+
+// The fixture's case B restarted its last stage twice: "stage 3, restart
+// k", three stages counted, and one x per iteration as the summary counts
+// them (a solve's iteration 0 where the solve before ended).
+TEST(ReportTest, ConvergenceNamesRestartsAndCountsIterationsOnce) {
+  const std::string dir = FixtureCopy("restarts");
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  const std::string svg = Figure(dir, "B", "convergence");
+  EXPECT_EQ(MarkerTexts(svg),
+            (std::vector<std::string>{
+                "stage 1: a = 1e+03, b = 20", "stage 2: a = 1e+04, b = 44.7",
+                "stage 3: a = 1e+05, b = 100", "stage 3, restart 1",
+                "stage 3, restart 2"}));
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("; 24 iterations in 3 continuation stages and 2 "
+                      "restarts; "),
+            std::string::npos);
+  EXPECT_NE(html.find("; 18 iterations in 3 continuation stages; "),
+            std::string::npos);
+  const std::vector<double> box = ClipBox(svg);
+  const std::vector<std::pair<double, double>> objective = Polyline(svg, 0);
+  ASSERT_EQ(objective.size(), 24u + 5u);  // 0..n of each solve
+  EXPECT_NEAR(objective.front().first, box[0], 0.01);
+  EXPECT_NEAR(objective.back().first, box[0] + box[2], 0.01);
+  // Solves of 11, 6, 2, 2 and 3 iterations: each starts where one ended.
+  for (size_t start : {12u, 19u, 22u, 25u}) {
+    EXPECT_DOUBLE_EQ(objective[start].first, objective[start - 1].first)
+        << start;
+  }
+}
+
+// The audit's run: Table 1's case A with every solve capped at 3
+// iterations fails, its last stage restarted twice.
+TEST(ReportTest, ConvergenceOfARealFailedSolve) {
+  const std::string dir =
+      SolvedFolder("restarts", "table1.yaml", {"solver.max_iterations=3"}, 1);
+  const std::string svg = Figure(dir, "A", "convergence");
+  const std::vector<std::string> labels = MarkerTexts(svg);
+  ASSERT_EQ(labels.size(), 5u);
+  EXPECT_EQ(labels[3], "stage 3, restart 1");
+  EXPECT_EQ(labels[4], "stage 3, restart 2");
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("; 15 iterations in 3 continuation stages and 2 "
+                      "restarts; "),
+            std::string::npos);
+  EXPECT_NE(html.find("<b>0 of 1 cases converged.</b>"), std::string::npos);
+  const std::vector<double> box = ClipBox(svg);
+  const std::vector<std::pair<double, double>> objective = Polyline(svg, 0);
+  ASSERT_EQ(objective.size(), 15u + 5u);
+  EXPECT_NEAR(objective.back().first, box[0] + box[2], 0.01);
+}
+
+// The five-link biped, solved for real (capped: the labels do not depend
+// on convergence): colours, legends and points follow its links, not the
+// four-link layout.
+TEST(ReportTest, FiveLinkLabelsComeFromTheModel) {
+  const std::string dir = SolvedFolder("five_link", "five_link.yaml",
+                                       {"solver.max_iterations=5"}, 1);
+  const std::string html = ReadText(dir + "/report.html");
+  for (const char* key :
+       {"</span>right (stance) leg, links 0-1, stance-foot reactions",
+        "</span>trunk, link 2<span", "</span>left (swing) leg, links 3-4, "}) {
+    EXPECT_NE(html.find(key), std::string::npos) << key;
+  }
+  EXPECT_EQ(html.find("links 2-3"), std::string::npos);
+  EXPECT_NE(html.find("P<sub>5</sub> the swing foot (the end of left_shank)"),
+            std::string::npos);
+  for (const char* name : {"snapshots", "animation"}) {
+    const std::string svg = Figure(dir, "T0.4", name);
+    for (const char* label : {"right leg (stance)", "trunk", "left leg (swing)",
+                              "swing-foot path (P5)"}) {
+      EXPECT_TRUE(HasText(svg, label)) << name << ": " << label;
+    }
+    EXPECT_FALSE(HasText(svg, "swing-foot path (P4)")) << name;
+  }
+  const std::string angles = Figure(dir, "T0.4", "joint_angles");
+  for (const char* label : {"right_thigh (P1)", "trunk (P2)", "left_thigh (P2)",
+                            "left_shank (P4)"}) {
+    EXPECT_TRUE(HasText(angles, label)) << label;
+  }
+  EXPECT_TRUE(HasText(Figure(dir, "T0.4", "clearance"), "swing foot y5(t)"));
 }
 
 TEST(ReportTest, LargeStudiesDrawOnlyTheFirstCasesInline) {
@@ -662,6 +1146,22 @@ TEST(BrowserTest, SelfCheckReportsScriptErrors) {
   const std::string check = Attribute(run.out, "data-report-check");
   EXPECT_EQ(check.rfind("fail: ", 0), 0u) << check;
   EXPECT_NE(check.find("notAFunction"), std::string::npos) << check;
+}
+
+TEST(BrowserTest, SelfCheckReportsOverlappingLabels) {
+  // Measured with the browser's fonts: a label put on another is caught.
+  const std::string page =
+      BrowserReport(::testing::TempDir() + "/report_test_browser_overlap");
+  std::string html = ReadText(page);
+  const size_t at = html.find("<text class=\"marker-label\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::string label = html.substr(at, html.find("</text>", at) + 7 - at);
+  html.insert(at, label);
+  WriteText(page, html);
+  const BrowserRun run = RunChromium("overlap", "--dump-dom", page);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string check = Attribute(run.out, "data-report-check");
+  EXPECT_EQ(check.rfind("fail: overlapping labels in A-", 0), 0u) << check;
 }
 
 TEST(BrowserTest, ScreenshotIsNotBlank) {

@@ -14,8 +14,11 @@ physically consistent: tau from tau = sum_i J_i^T m_i (a_i + g) - J_tip^T
 lambda, lambda carrying a smoothly growing share of the body's weight after
 touch-down, t_c the first node with lambda_y > 0.1 N, f0 and COT by the
 trapezoidal rule on the nodes. The iteration histories are made up (three
-continuation stages converging geometrically). Numbers carry 6 significant
-digits to keep the fixture small.
+continuation stages converging geometrically); as in a real solve, each
+solve's history runs from iteration 0 to its iteration count. Case B did not
+converge: its last stage ran into the iteration limit and was restarted
+twice, each restart failing too. Numbers carry 6 significant digits to keep
+the fixture small.
 """
 import json
 import math
@@ -190,12 +193,12 @@ def trapezoid(values, ts):
                for i in range(len(ts) - 1))
 
 
-def history(stage, count, objective, start):
+def history(stage, count, objective):
     rows = []
-    for k in range(count):
+    for k in range(count + 1):
         decay = 0.35 ** k
         rows.append({
-            "iteration": start + k,
+            "iteration": k,
             "objective": round_sig(objective * (1 + 0.8 * decay / (stage + 1))),
             "primal_infeasibility": round_sig(3e-1 * decay / 10 ** stage),
             "dual_infeasibility": round_sig(2e0 * 0.45 ** k / 10 ** stage),
@@ -221,8 +224,9 @@ def write(path, text):
         f.write(text)
 
 
-def make_case(root, case_id, period, sl_guess, sl, land, status,
-              stage_iterations):
+def make_case(root, case_id, period, sl_guess, sl, land, status, solves):
+    """solves: (stage index, restart, iterations) of each solve, in order."""
+    converged = status in ("converged", "acceptable")
     nodes = [sample(period * k / (NUM_NODES - 1), period, sl, land)
              for k in range(NUM_NODES)]
     fine = [sample(period * k / (NUM_SAMPLES - 1), period, sl, land)
@@ -239,18 +243,23 @@ def make_case(root, case_id, period, sl_guess, sl, land, status,
         "speed": round_sig(sl / period), "tc": round_sig(tc),
         "tc_percent": round_sig(100 * tc / period), "f0": round_sig(f0),
         "cot": round_sig(cot), "status": status,
-        "iterations": sum(stage_iterations), "solve_seconds": 1.5,
-        "max_violation": 4.2e-9, "converged": True, "swept": {},
+        "iterations": sum(count for _, _, count in solves),
+        "solve_seconds": 1.5, "max_violation": 4.2e-9,
+        "converged": converged,
+        "swept": {"task.period": period, "task.sl_guess": sl_guess},
     }
     stages = []
-    start = 0
     sharp = [(1e3, 20), (1e4, 44.7214), (1e5, 100)]
-    for k, count in enumerate(stage_iterations):
+    for n, (k, restart, count) in enumerate(solves):
+        last = n == len(solves) - 1
         stages.append({
             "contact_sharpness": sharp[k][0], "sliding_sharpness": sharp[k][1],
+            "complementarity_penalty": 1000, "restart": restart,
+            "num_nodes": NUM_NODES, "num_control_points": 9,
             "summary": {
-                "backend": "sqp", "termination_type": status if k == 2 else
-                "converged", "message": "fixture", "objective": row["f0"],
+                "backend": "sqp", "termination_type": status if last or k == 2
+                else "converged", "message": "fixture",
+                "objective": row["f0"],
                 "max_constraint_violation": 4.2e-9, "stationarity": 1e-9,
                 "complementarity": 0, "unscaled_stationarity": 1e-9,
                 "unscaled_complementarity": 0, "num_iterations": count,
@@ -263,9 +272,8 @@ def make_case(root, case_id, period, sl_guess, sl, land, status,
                 "linear_solver_seconds": 0.1, "other_seconds": 0.1,
                 "total_seconds": 0.5, "x": [], "constraint_multipliers": [],
                 "bound_multipliers": [],
-                "iterations": history(k, count, row["f0"], start),
+                "iterations": history(k, count, row["f0"]),
             }})
-        start += count
     links = [{"name": n, "parent": p, "length": l, "mass": m,
               "mass_position": round_sig(mp), "inertia": 0,
               "joint_min": round_sig(lo), "joint_max": round_sig(hi),
@@ -292,7 +300,7 @@ def make_case(root, case_id, period, sl_guess, sl, land, status,
         "case": case_id, "study": "table1", "fingerprint": "0123456789abcdef",
         "warm_start_from": None, "summary": row, "termination_type": status,
         "message": "fixture: hand-made gait, not a solver result",
-        "converged": True, "total_mass": MASS, "sl": sl,
+        "converged": converged, "total_mass": MASS, "sl": sl,
         "sl_lower": row["sl_lower"], "speed": row["speed"],
         "contact_time": row["tc"], "contact_time_percent": row["tc_percent"],
         "f0": row["f0"], "cot": row["cot"], "max_violation": 4.2e-9,
@@ -308,8 +316,10 @@ def make_case(root, case_id, period, sl_guess, sl, land, status,
     write(os.path.join(d, "nodes.csv"), csv(nodes))
     write(os.path.join(d, "solver.log"), "fixture: no solver ran\n")
     write(os.path.join(d, "config.yaml"),
-          "# fixture case %s\nname: table1\ncases:\n  - id: %s\n" %
-          (case_id, case_id))
+          "# fixture case %s: the keys that set it apart\nname: table1\n"
+          "task:\n  period: %s\n  sl_guess: %s\n  min_speed: 0.5\n"
+          "cases:\n  - id: %s\n" % (case_id, fmt(period), fmt(sl_guess),
+                                    case_id))
     write(os.path.join(d, "solution.json"), json.dumps(solution, indent=1) +
           "\n")
     return row
@@ -318,14 +328,18 @@ def make_case(root, case_id, period, sl_guess, sl, land, status,
 def main():
     root = os.path.join(os.path.dirname(os.path.abspath(__file__)),
                         "report_fixture")
-    rows = [make_case(root, "A", 0.4, 0.3, 0.3, 15.5 / 18, "converged", [9, 5, 4]),
-            make_case(root, "B", 0.5, 0.4, 0.35, 14.5 / 18, "acceptable", [11, 6, 6])]
+    rows = [make_case(root, "A", 0.4, 0.3, 0.3, 15.5 / 18, "converged",
+                      [(0, 0, 9), (1, 0, 5), (2, 0, 4)]),
+            make_case(root, "B", 0.5, 0.4, 0.35, 14.5 / 18, "iteration_limit",
+                      [(0, 0, 11), (1, 0, 6), (2, 0, 2), (2, 1, 2),
+                       (2, 2, 3)])]
     write(os.path.join(root, "study.json"), json.dumps({
         "study": "table1", "source": "configs/table1.yaml",
         "fingerprint": "fedcba9876543210", "shard": {"index": 1, "count": 1},
         "cases": ["A", "B"], "shard_cases": ["A", "B"]}, indent=2) + "\n")
     write(os.path.join(root, "summary.json"), json.dumps({
-        "study": "table1", "num_cases": 2, "num_converged": 2,
+        "study": "table1", "num_cases": 2,
+        "num_converged": sum(r["converged"] for r in rows),
         "cases": rows}, indent=2) + "\n")
     keys = ["case", "period", "sl_guess", "sl_lower", "sl", "speed", "tc",
             "tc_percent", "f0", "cot", "status", "iterations",
