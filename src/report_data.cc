@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <map>
 #include <set>
 #include <sstream>
 
@@ -249,76 +248,23 @@ std::vector<std::string> RequiredColumns(const CaseReportData& data) {
   return columns;
 }
 
-// The periods of a study config's cases by id (a case's config.yaml or
-// the study's own file); empty when it does not load.
-std::map<std::string, double> ConfiguredPeriods(const std::string& path) {
-  std::map<std::string, double> periods;
+// A case without results keeps the period its own config.yaml gives it,
+// so that the report can still say which step it was (NaN without one).
+double ConfiguredPeriod(const std::string& run_dir, const std::string& id) {
+  const std::string path =
+      (fs::path(run_dir) / "cases" / id / "config.yaml").string();
   std::error_code code;
-  if (path.empty() || !fs::is_regular_file(path, code)) return periods;
+  if (!fs::is_regular_file(path, code)) return kNaN;
   try {
     for (const StudyCase& c : LoadStudy(path, {}).cases) {
-      periods[c.id] = c.options.task.period;
+      if (c.id == id) return c.options.task.period;
     }
   } catch (const std::exception&) {
-    periods.clear();
   }
-  return periods;
-}
-
-double Lookup(const std::map<std::string, double>& periods,
-              const std::string& id) {
-  const auto it = periods.find(id);
-  return it != periods.end() ? it->second : kNaN;
-}
-
-// The study's config file, read only when a case needs it, and used only
-// while it is still the study of this folder: the same cases. Its name is
-// as given to `walkopt run`: relative to the folder that ran it, which is
-// most often the working folder or the one above results/<study>.
-std::map<std::string, double> StudyConfigPeriods(const std::string& run_dir,
-                                                 const StudyReportData& study) {
-  std::vector<fs::path> candidates = {fs::path(study.source)};
-  if (fs::path(study.source).is_relative()) {
-    fs::path folder = fs::absolute(run_dir).lexically_normal();
-    if (folder.filename().empty()) folder = folder.parent_path();  // "dir/"
-    const fs::path parent = folder.parent_path();
-    candidates.push_back(parent / study.source);
-    candidates.push_back(parent.parent_path() / study.source);
-  }
-  for (const fs::path& path : candidates) {
-    const std::map<std::string, double> periods =
-        ConfiguredPeriods(path.string());
-    bool same = !periods.empty() && periods.size() == study.cases.size();
-    for (const CaseReportData& c : study.cases) {
-      same = same && periods.count(c.id) > 0;
-    }
-    if (same) return periods;
-  }
-  return {};
-}
-
-// Cases without results keep the period their configs give them, so that
-// the report can still say which step they were.
-void FillMissingPeriods(const std::string& run_dir, StudyReportData* study) {
-  bool study_config_read = false;
-  std::map<std::string, double> study_periods;
-  for (CaseReportData& c : study->cases) {
-    if (c.available) continue;
-    const std::string own =
-        (fs::path(run_dir) / "cases" / c.id / "config.yaml").string();
-    c.period = Lookup(ConfiguredPeriods(own), c.id);
-    if (std::isfinite(c.period)) continue;
-    if (!study_config_read) {
-      study_periods = StudyConfigPeriods(run_dir, *study);
-      study_config_read = true;
-    }
-    c.period = Lookup(study_periods, c.id);
-  }
+  return kNaN;
 }
 
 }  // namespace
-
-ReportStage::ReportStage() : complementarity_penalty(kNaN) {}
 
 int CsvTable::Find(const std::string& name) const {
   for (size_t i = 0; i < columns.size(); ++i) {
@@ -450,7 +396,9 @@ bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
     }
     study->cases.push_back(std::move(data));
   }
-  FillMissingPeriods(run_dir, study);
+  for (CaseReportData& c : study->cases) {
+    if (!c.available) c.period = ConfiguredPeriod(run_dir, c.id);
+  }
   return true;
 }
 

@@ -10,13 +10,12 @@
 //
 // A case that is missing or unreadable does not fail the study: it is kept
 // with available = false and the reason in `problem`, so the report can say
-// so; its period still comes from its config.yaml or, failing that, from
-// the study's config file (study.json's `source`, relative to the working
-// folder) when that still lists the study's cases. Only a folder without a
-// readable study.json is an error.
+// so; its period still comes from its config.yaml when that is there.
+// Only a folder without a readable study.json is an error.
 #ifndef WALKOPT_REPORT_DATA_H_
 #define WALKOPT_REPORT_DATA_H_
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -65,13 +64,13 @@ struct ReportIteration {
 struct ReportStage {
   double contact_sharpness = 0.0;  // a
   double sliding_sharpness = 0.0;  // b
-  double complementarity_penalty;  // pi (NaN: not recorded)
-  int restart = 0;                 // k: the k-th restart at this pi
-  int num_nodes = 0;               // the grid solved on (0: not recorded)
+  double complementarity_penalty =
+      std::numeric_limits<double>::quiet_NaN();  // pi (NaN: not recorded)
+  int restart = 0;    // k: the k-th restart at this pi
+  int num_nodes = 0;  // the grid solved on (0: not recorded)
   std::string termination_type;
   int num_iterations = 0;
   std::vector<ReportIteration> iterations;
-  ReportStage();
 };
 
 struct CaseReportData {

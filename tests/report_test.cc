@@ -826,28 +826,12 @@ TEST(ReportTest, CasesWithoutResultsKeepTheirPeriod) {
                       "converged.</b> Without results: B.</p>"),
             std::string::npos);
 
-  // No case folder at all (another shard): the study's config, named as
-  // given to walkopt run, here relative to the folder above the results.
+  // No case folder at all (another shard): nothing says which step it was,
+  // and nothing outside the folder is read.
   fs::remove_all(dir + "/cases/B");
-  const std::string config =
-      fs::path(dir).parent_path().string() + "/report_test_period.yaml";
-  WriteText(config,
-            "name: table1\ncases:\n  - id: A\n    task: {period: 0.4}\n"
-            "  - id: B\n    task: {period: 0.5, sl_guess: 0.4}\n");
-  ReplaceInFile(dir + "/study.json", "configs/table1.yaml",
-                "report_test_period.yaml");
-  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
-  html = ReadText(dir + "/report.html");
-  EXPECT_NE(html.find(head), std::string::npos);
-
-  // A config that is no longer this study's (other cases) is not used.
-  WriteText(config,
-            "name: table1\ncases:\n  - id: A\n    task: {period: 0.4}\n"
-            "  - id: B\n    task: {period: 0.5}\n  - id: C\n");
   ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
   html = ReadText(dir + "/report.html");
   EXPECT_NE(html.find("(B) T = \u2013 s<br>"), std::string::npos);
-  fs::remove(config);
 }
 
 // The case heading names the swept keys and values, the info line the case
