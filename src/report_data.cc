@@ -189,6 +189,7 @@ bool ReadSolution(const std::string& path, CaseReportData* data,
   if (data->status.empty()) data->status = Text(summary["status"]);
   data->message = Text(root["message"]);
   data->warm_start_from = Text(root["warm_start_from"]);
+  data->num_samples = Integer(root["num_trajectory_samples"]);
   data->converged = Bool(root["converged"]);
   data->period = Number(summary["period"]);
   data->sl_guess = Number(summary["sl_guess"]);
@@ -337,6 +338,13 @@ bool ReadCaseReportData(const std::string& case_dir, const std::string& id,
   if (!ReadSolution((fs::path(case_dir) / "solution.json").string(), data,
                     &error)) {
     data->problem = error;
+    return false;
+  }
+  if (data->num_samples == 0) {
+    // Invalid input or a start that cannot be evaluated: a reported
+    // outcome without a motion to draw.
+    data->problem = "no solution: " + data->status +
+                    (data->message.empty() ? "" : " (" + data->message + ")");
     return false;
   }
   const std::vector<std::string> required = RequiredColumns(*data);

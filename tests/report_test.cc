@@ -985,6 +985,20 @@ TEST(ReportTest, ConvergenceOfARealFailedSolve) {
   EXPECT_NEAR(objective.back().first, box[0] + box[2], 0.01);
 }
 
+// A case whose input the solve refused has no motion: the report names the
+// outcome and its reason instead of a missing-file complaint.
+TEST(ReportTest, ACaseWithoutASolutionGivesItsReason) {
+  const std::string dir =
+      SolvedFolder("invalid", "table1.yaml", {"task.min_speed=5"}, 1);
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("no solution: invalid_input (the guessed half step "
+                      "max(task.sl_guess, task.min_speed * task.period) = 2 "
+                      "m is too long for the model&#39;s legs"),
+            std::string::npos)
+      << html.substr(0, 2000);
+  EXPECT_EQ(html.find("time samples"), std::string::npos);
+}
+
 // The five-link biped, solved for real (capped: the labels do not depend
 // on convergence): colours, legends and points follow its links, not the
 // four-link layout.
