@@ -375,6 +375,13 @@ double ReadNumber(const Context& context, const YAML::Node& value,
   return number;
 }
 
+// model.gravity, in the file and in sweeps and overrides alike.
+double ReadGravity(const Context& context, const YAML::Node& value,
+                   const YAML::Node& where, const std::string& path) {
+  return ReadNumber(context, value, where, path, {0.0, 1e308, false, true},
+                    "a number > 0 (m/s^2; f0 and COT divide by it)");
+}
+
 int ReadInteger(const Context& context, const YAML::Node& value,
                 const YAML::Node& where, const std::string& path,
                 const OptionRange& range, const std::string& allowed) {
@@ -715,9 +722,7 @@ void ReadModel(const Context& context, const Entry& section, bool top_level,
                               "model.name", "a string");
     } else if (entry.key == "gravity") {
       model.gravity =
-          ReadNumber(context, entry.value, WhereOf(entry), "model.gravity",
-                     {0.0, 1e308, false, true},
-                     "a number > 0 (m/s^2; f0 and COT divide by it)");
+          ReadGravity(context, entry.value, WhereOf(entry), "model.gravity");
       build->origins["model.gravity"] = context.At(WhereOf(entry));
     }
   }
@@ -836,9 +841,7 @@ double AssignPath(const Context& context, const std::string& path,
   ModelBuild model = ModelBuild::From(build->options.model);
   double number = std::nan("");
   if (path == "model.gravity") {
-    number =
-        ReadNumber(context, value, where, error_path, {0.0, 1e308, false, true},
-                   "a number > 0 (m/s^2; f0 and COT divide by it)");
+    number = ReadGravity(context, value, where, error_path);
     model.gravity = number;
   } else if (path.rfind("model.links.", 0) == 0 &&
              path.find('.', 12) != std::string::npos) {
