@@ -88,7 +88,8 @@ GuessPostures SymmetricPostures(const PlanarModel& model, double sl) {
         "the automatic initial guess needs a biped: two 2-link legs from P0 "
         "to the tip, mirrored and reversed (model '" +
         model.name() + "' has " + std::to_string(p.path.size()) +
-        " such links)");
+        " links with mirror_reversed: true between P0 and its tip link; the "
+        "four leg links need it, docs/model.md)");
   }
   const std::vector<Link>& links = model.links();
   const double l[4] = {links[p.path[0]].length, links[p.path[1]].length,

@@ -302,7 +302,8 @@ TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
   const BadInput inputs[] = {
       {"task.period", [](WalkingStepOptions* o) { o->task.period = -1.0; }},
       // longer than the legs
-      {"sl_guess", [](WalkingStepOptions* o) { o->task.sl_guess = 5.0; }},
+      {"max(task.sl_guess, task.min_speed * task.period) = 5 m",
+       [](WalkingStepOptions* o) { o->task.sl_guess = 5.0; }},
       {"continuation.coarse_num_nodes",
        [](WalkingStepOptions* o) { o->continuation.coarse_num_nodes = 1; }},
       {"continuation.grid_levels",
@@ -312,8 +313,8 @@ TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
        [](WalkingStepOptions* o) {
          o->contact.max_complementarity_penalty = 10.0;
        }},
-      // not a biped
-      {"biped", [](WalkingStepOptions* o) {
+      // not a biped: the message says which field makes one
+      {"mirror_reversed: true", [](WalkingStepOptions* o) {
          o->model = PlanarModel::DoublePendulum();
        }}};
   for (const BadInput& input : inputs) {
