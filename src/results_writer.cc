@@ -577,34 +577,61 @@ void RunFolder::Prepare() const {
   for (const fs::path& path : stale) fs::remove(path, error);
 }
 
-void RunFolder::WriteManifest(const Study& study, const Shard& shard,
-                              const std::vector<int>& case_indices) const {
+namespace {
+
+// study.json, what a run and a merge write alike.
+struct Manifest {
+  std::string path;
+  std::string study;
+  std::string source;
+  std::string fingerprint;
+  Shard shard;
+  std::vector<std::string> cases;
+  std::vector<std::string> case_fingerprints;  // parallel to cases
+  std::vector<std::string> shard_cases;
+};
+
+void WriteStrings(const char* key, const std::vector<std::string>& values,
+                  JsonWriter* json) {
+  json->Key(key);
+  json->BeginArray();
+  for (const std::string& value : values) json->String(value);
+  json->EndArray();
+}
+
+void WriteManifestFile(const Manifest& m, const std::string& folder) {
   JsonWriter json;
   json.BeginObject();
-  json.Field("study", study.name);
-  json.Field("source", study.source);
-  json.Field("fingerprint", StudyFingerprint(study));
+  json.Field("study", m.study);
+  json.Field("source", m.source);
+  json.Field("fingerprint", m.fingerprint);
   json.Key("shard");
   json.BeginObject();
-  json.Field("index", shard.index);
-  json.Field("count", shard.count);
+  json.Field("index", m.shard.index);
+  json.Field("count", m.shard.count);
   json.EndObject();
-  json.Key("cases");
-  json.BeginArray();
-  for (const StudyCase& c : study.cases) json.String(c.id);
-  json.EndArray();
-  json.Key("case_fingerprints");
-  json.BeginArray();
+  WriteStrings("cases", m.cases, &json);
+  WriteStrings("case_fingerprints", m.case_fingerprints, &json);
+  WriteStrings("shard_cases", m.shard_cases, &json);
+  json.EndObject();
+  WriteFileAtomically((fs::path(folder) / "study.json").string(), json.str());
+}
+
+}  // namespace
+
+void RunFolder::WriteManifest(const Study& study, const Shard& shard,
+                              const std::vector<int>& case_indices) const {
+  Manifest m;
+  m.study = study.name;
+  m.source = study.source;
+  m.fingerprint = StudyFingerprint(study);
+  m.shard = shard;
   for (size_t i = 0; i < study.cases.size(); ++i) {
-    json.String(CaseFingerprint(study, static_cast<int>(i)));
+    m.cases.push_back(study.cases[i].id);
+    m.case_fingerprints.push_back(CaseFingerprint(study, static_cast<int>(i)));
   }
-  json.EndArray();
-  json.Key("shard_cases");
-  json.BeginArray();
-  for (int i : case_indices) json.String(study.cases[i].id);
-  json.EndArray();
-  json.EndObject();
-  WriteFileAtomically((fs::path(root_) / "study.json").string(), json.str());
+  for (int i : case_indices) m.shard_cases.push_back(study.cases[i].id);
+  WriteManifestFile(m, root_);
 }
 
 void RunFolder::WriteCase(const Study& study, int case_index,
@@ -685,16 +712,6 @@ void RunFolder::WriteSummaries(const std::string& study_name,
 // Merge.
 
 namespace {
-
-struct Manifest {
-  std::string path;
-  std::string study;
-  std::string source;
-  std::string fingerprint;
-  std::vector<std::string> cases;
-  std::vector<std::string> case_fingerprints;  // parallel to cases
-  std::vector<std::string> shard_cases;
-};
 
 Manifest ReadManifest(const std::string& folder) {
   Manifest manifest;
@@ -833,31 +850,10 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
     }
     CopyCaseFolder(copy.first, copy.second);
   }
-  JsonWriter json;
-  json.BeginObject();
-  json.Field("study", manifests[0].study);
-  json.Field("source", manifests[0].source);
-  json.Field("fingerprint", manifests[0].fingerprint);
-  json.Key("shard");
-  json.BeginObject();
-  json.Field("index", 1);
-  json.Field("count", 1);
-  json.EndObject();
-  json.Key("cases");
-  json.BeginArray();
-  for (const std::string& id : manifests[0].cases) json.String(id);
-  json.EndArray();
-  json.Key("case_fingerprints");
-  json.BeginArray();
-  for (const std::string& f : manifests[0].case_fingerprints) json.String(f);
-  json.EndArray();
-  json.Key("shard_cases");
-  json.BeginArray();
-  for (const std::string& id : manifests[0].cases) json.String(id);
-  json.EndArray();
-  json.EndObject();
-  WriteFileAtomically((fs::path(output_dir) / "study.json").string(),
-                      json.str());
+  Manifest merged = manifests[0];
+  merged.shard = Shard{1, 1};
+  merged.shard_cases = merged.cases;
+  WriteManifestFile(merged, output_dir);
   out.WriteSummaries(manifests[0].study, rows);
   return rows;
 }
