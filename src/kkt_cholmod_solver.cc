@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "kkt_solver.h"
 
@@ -69,6 +70,7 @@ class CholmodKktSolver : public KktSolver {
     residual_.resize(n);
     correction_.resize(n);
     product_.resize(n);
+    row_norm_.resize(n);
     return true;
   }
 
@@ -77,22 +79,32 @@ class CholmodKktSolver : public KktSolver {
     SwapWithPrevious();  // the new factorization overwrites the older one
     factorized_ = false;
     pattern_.Gather(values, slots_.data());
-    norm_a_ = RowSumNorm(slots_.data());
-    if (!std::isfinite(norm_a_)) return Fail("non-finite matrix entry");
+    slots_matrix_ = ++matrix_;
     double* upper_values = static_cast<double*>(upper_->x);
     for (int s = 0; s < pattern_.num_slots(); ++s) {
       upper_values[upper_slot_[s]] = slots_[s];
     }
-    cholmod_factorize(upper_, factor_, &common_);
-    // CHOLMOD_NOT_POSDEF is a warning in LDL' mode: a zero pivot, counted
-    // in the inertia below.
-    if (common_.status < CHOLMOD_OK) return Fail("cholmod_factorize failed");
-    if (factor_->is_super || factor_->is_ll) {
-      return Fail("CHOLMOD returned a factor other than simplicial LDL'");
+    return FactorizeSlots();
+  }
+
+  // upper_ keeps the last Factorize's entries; of the two slot vectors at
+  // least one does, since only Factorize writes another matrix.
+  bool FactorizeDiagonal(const double* diagonal) override {
+    if (matrix_ == 0) return Fail("FactorizeDiagonal before Factorize");
+    SwapWithPrevious();
+    factorized_ = false;
+    if (slots_matrix_ != matrix_) {
+      std::copy(previous_slots_.begin(), previous_slots_.end(), slots_.begin());
+      slots_matrix_ = matrix_;
     }
-    CountInertia();
-    factorized_ = true;
-    return true;
+    if (!pattern_.SetDiagonal(diagonal, slots_.data())) {
+      return Fail("a nonzero diagonal entry outside the pattern");
+    }
+    double* upper_values = static_cast<double*>(upper_->x);
+    for (int s : pattern_.diagonal_slot) {
+      if (s >= 0) upper_values[upper_slot_[s]] = slots_[s];
+    }
+    return FactorizeSlots();
   }
 
   Inertia inertia() const override { return inertia_; }
@@ -159,10 +171,27 @@ class CholmodKktSolver : public KktSolver {
     return false;
   }
 
+  // The numeric factorization of the matrix in slots_ and upper_.
+  bool FactorizeSlots() {
+    norm_a_ = RowSumNorm(slots_.data());
+    if (!std::isfinite(norm_a_)) return Fail("non-finite matrix entry");
+    cholmod_factorize(upper_, factor_, &common_);
+    // CHOLMOD_NOT_POSDEF is a warning in LDL' mode: a zero pivot, counted
+    // in the inertia below.
+    if (common_.status < CHOLMOD_OK) return Fail("cholmod_factorize failed");
+    if (factor_->is_super || factor_->is_ll) {
+      return Fail("CHOLMOD returned a factor other than simplicial LDL'");
+    }
+    CountInertia();
+    factorized_ = true;
+    return true;
+  }
+
   // Two factorizations are kept, the last and the one before it.
   void SwapWithPrevious() {
     std::swap(factor_, previous_factor_);
     slots_.swap(previous_slots_);
+    std::swap(slots_matrix_, previous_slots_matrix_);
     std::swap(norm_a_, previous_norm_a_);
     std::swap(inertia_, previous_inertia_);
     std::swap(factorized_, previous_factorized_);
@@ -180,6 +209,7 @@ class CholmodKktSolver : public KktSolver {
     if (upper_ != nullptr) cholmod_free_sparse(&upper_, &common_);
     factorized_ = false;
     previous_factorized_ = false;
+    matrix_ = slots_matrix_ = previous_slots_matrix_ = 0;
   }
 
   // The fill-reducing order (AMD, postordered) of the lower triangle:
@@ -263,19 +293,19 @@ class CholmodKktSolver : public KktSolver {
   }
 
   double RowSumNorm(const double* slots) {
-    std::vector<double>& sums = product_;
+    std::vector<double>& sums = row_norm_;
     std::fill(sums.begin(), sums.end(), 0.0);
     for (int j = 0; j < pattern_.dimension; ++j) {
       // sums[j] in a register, as in SymmetricPattern::Multiply.
       double sum_j = sums[j];
-      for (int s = pattern_.col_start[j]; s < pattern_.col_start[j + 1]; ++s) {
-        const int i = pattern_.row_index[s];
-        if (i != j) sums[i] += std::abs(slots[s]);
+      int s = pattern_.col_start[j];
+      if (s == pattern_.diagonal_slot[j]) sum_j += std::abs(slots[s++]);
+      for (; s < pattern_.col_start[j + 1]; ++s) {
+        sums[pattern_.row_index[s]] += std::abs(slots[s]);
         sum_j += std::abs(slots[s]);
       }
       sums[j] = sum_j;
     }
-    row_norm_ = sums;
     double norm = 0.0;
     for (double v : sums) {
       if (!std::isfinite(v)) return v;
@@ -383,6 +413,9 @@ class CholmodKktSolver : public KktSolver {
   std::vector<int> pivot_of_;    // the inverse of perm_
   std::vector<int> upper_slot_;  // slot of A's lower triangle -> upper_
   std::vector<double> slots_;    // A's lower triangle, pattern_'s slots
+  // Factorize calls so far, and the call whose off-diagonal entries each
+  // slot vector holds (FactorizeDiagonal).
+  uint64_t matrix_ = 0, slots_matrix_ = 0, previous_slots_matrix_ = 0;
   // The factorization before the last (RevertFactorization).
   cholmod_factor* previous_factor_ = nullptr;
   std::vector<double> previous_slots_;

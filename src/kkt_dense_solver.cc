@@ -24,43 +24,27 @@ class DenseKktSolver : public KktSolver {
       error_ = "Factorize before Analyze";
       return false;
     }
+    matrix_slots_.resize(pattern_.num_slots());
+    pattern_.Gather(values, matrix_slots_.data());
+    has_matrix_ = true;
     std::swap(current_, previous_);  // overwrite the older one
-    current_.factorized = false;
-    const int n = pattern_.dimension;
-    std::vector<double>& slots = current_.slots;
-    slots.resize(pattern_.num_slots());
-    pattern_.Gather(values, slots.data());
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
-    for (int j = 0; j < n; ++j) {
-      for (int s = pattern_.col_start[j]; s < pattern_.col_start[j + 1]; ++s) {
-        a(pattern_.row_index[s], j) = slots[s];
-        a(j, pattern_.row_index[s]) = slots[s];
-      }
-    }
-    if (!a.allFinite()) {
-      error_ = "non-finite matrix entry";
+    current_.slots = matrix_slots_;
+    return Decompose();
+  }
+
+  bool FactorizeDiagonal(const double* diagonal) override {
+    if (!has_matrix_) {
+      error_ = "FactorizeDiagonal before Factorize";
       return false;
     }
-    current_.eigen.compute(a);
-    if (current_.eigen.info() != Eigen::Success) {
-      error_ = "eigendecomposition failed";
+    std::swap(current_, previous_);
+    current_.slots = matrix_slots_;
+    if (!pattern_.SetDiagonal(diagonal, current_.slots.data())) {
+      current_.factorized = false;
+      error_ = "a nonzero diagonal entry outside the pattern";
       return false;
     }
-    const Eigen::VectorXd& lambda = current_.eigen.eigenvalues();
-    const double scale = n > 0 ? lambda.cwiseAbs().maxCoeff() : 0.0;
-    current_.threshold = 1e-13 * std::max(scale, 1e-300);
-    current_.inertia = Inertia();
-    for (int i = 0; i < n; ++i) {
-      if (lambda[i] > current_.threshold) {
-        ++current_.inertia.positive;
-      } else if (lambda[i] < -current_.threshold) {
-        ++current_.inertia.negative;
-      } else {
-        ++current_.inertia.zero;
-      }
-    }
-    current_.factorized = true;
-    return true;
+    return Decompose();
   }
 
   Inertia inertia() const override { return current_.inertia; }
@@ -126,6 +110,45 @@ class DenseKktSolver : public KktSolver {
   const std::string& error() const override { return error_; }
 
  private:
+  // The eigendecomposition and inertia of the matrix in current_.slots.
+  bool Decompose() {
+    current_.factorized = false;
+    const int n = pattern_.dimension;
+    const std::vector<double>& slots = current_.slots;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+    for (int j = 0; j < n; ++j) {
+      for (int s = pattern_.col_start[j]; s < pattern_.col_start[j + 1]; ++s) {
+        a(pattern_.row_index[s], j) = slots[s];
+        a(j, pattern_.row_index[s]) = slots[s];
+      }
+    }
+    if (!a.allFinite()) {
+      error_ = "non-finite matrix entry";
+      return false;
+    }
+    current_.eigen.compute(a);
+    if (current_.eigen.info() != Eigen::Success) {
+      error_ = "eigendecomposition failed";
+      return false;
+    }
+    const Eigen::VectorXd& lambda = current_.eigen.eigenvalues();
+    const double scale = n > 0 ? lambda.cwiseAbs().maxCoeff() : 0.0;
+    current_.threshold = 1e-13 * std::max(scale, 1e-300);
+    current_.inertia = Inertia();
+    for (int i = 0; i < n; ++i) {
+      if (lambda[i] > current_.threshold) {
+        ++current_.inertia.positive;
+      } else if (lambda[i] < -current_.threshold) {
+        ++current_.inertia.negative;
+      } else {
+        ++current_.inertia.zero;
+      }
+    }
+    current_.factorized = true;
+    return true;
+  }
+
+
   SymmetricPattern pattern_;
   // One factorization: the matrix, its eigendecomposition and inertia.
   struct Factorization {
@@ -136,6 +159,8 @@ class DenseKktSolver : public KktSolver {
     bool factorized = false;
   };
   Factorization current_, previous_;  // the last and the one before
+  std::vector<double> matrix_slots_;   // the last Factorize's matrix
+  bool has_matrix_ = false;
   bool analyzed_ = false;
   std::string error_;
 };

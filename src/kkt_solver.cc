@@ -62,6 +62,13 @@ bool SymmetricPattern::Build(int n, const std::vector<int>& rows,
     slot_of_triplet[k] = num_slots() - 1;
   }
   for (int j = 0; j < n; ++j) col_start[j + 1] += col_start[j];
+  // Rows are sorted within a column and none lies above the diagonal, so a
+  // column's diagonal entry, if any, is its first.
+  diagonal_slot.assign(n, -1);
+  for (int j = 0; j < n; ++j) {
+    const int s = col_start[j];
+    if (s < col_start[j + 1] && row_index[s] == j) diagonal_slot[j] = s;
+  }
   return true;
 }
 
@@ -73,6 +80,18 @@ void SymmetricPattern::Gather(const double* triplet_values,
   }
 }
 
+bool SymmetricPattern::SetDiagonal(const double* diagonal,
+                                   double* slot_values) const {
+  for (int j = 0; j < dimension; ++j) {
+    if (diagonal_slot[j] >= 0) {
+      slot_values[diagonal_slot[j]] = diagonal[j];
+    } else if (diagonal[j] != 0.0) {
+      return false;
+    }
+  }
+  return true;
+}
+
 void SymmetricPattern::Multiply(const double* slot_values, const double* x,
                                 double* y) const {
   std::fill(y, y + dimension, 0.0);
@@ -81,14 +100,12 @@ void SymmetricPattern::Multiply(const double* slot_values, const double* x,
     // compiler cannot keep it there itself. The additions keep their order.
     const double xj = x[j];
     double yj = y[j];
-    for (int s = col_start[j]; s < col_start[j + 1]; ++s) {
+    int s = col_start[j];
+    if (s == diagonal_slot[j]) yj += slot_values[s++] * xj;  // the first
+    for (; s < col_start[j + 1]; ++s) {
       const int i = row_index[s];
-      if (i == j) {
-        yj += slot_values[s] * xj;
-      } else {
-        y[i] += slot_values[s] * xj;
-        yj += slot_values[s] * x[i];
-      }
+      y[i] += slot_values[s] * xj;
+      yj += slot_values[s] * x[i];
     }
     y[j] = yj;
   }

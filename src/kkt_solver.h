@@ -6,6 +6,7 @@
 //   auto solver = CreateKktSolver(KktBackend::kCholmod);
 //   solver->Analyze(n, rows, cols);        // once: symbolic analysis
 //   solver->Factorize(values);             // per system: numeric LDL'
+//   solver->FactorizeDiagonal(diagonal);   // the same, a new diagonal
 //   Inertia in = solver->inertia();        // signs of D
 //   solver->Solve(rhs, x);                 // with iterative refinement
 //
@@ -56,6 +57,14 @@ class KktSolver {
   // false when the factorization broke down (non-finite values or pivots);
   // a singular matrix is not a breakdown: it shows in inertia().zero.
   virtual bool Factorize(const double* values) = 0;
+  // Numeric factorization of the last Factorize's matrix with its diagonal
+  // replaced by `diagonal` (dimension() entries). An interior point's
+  // systems and an inertia correction's trials differ only there, so the
+  // other entries stay in their slots instead of being gathered again. The
+  // result is that of Factorize with the corresponding values, to the bit.
+  // False as Factorize, and before any Factorize or when the pattern lacks
+  // a diagonal entry that `diagonal` makes nonzero.
+  virtual bool FactorizeDiagonal(const double* diagonal) = 0;
   virtual Inertia inertia() const = 0;
   // Back to the factorization the last Factorize replaced, its matrix and
   // inertia: a caller that rejects a factorization by its inertia keeps the
@@ -94,6 +103,7 @@ struct SymmetricPattern {
   std::vector<int> col_start;  // dimension + 1
   std::vector<int> row_index;  // one per slot, sorted within a column
   std::vector<int> slot_of_triplet;
+  std::vector<int> diagonal_slot;  // per row; -1 where the pattern has none
 
   // Returns false with *error set when an index is out of range or above
   // the diagonal.
@@ -101,6 +111,9 @@ struct SymmetricPattern {
              std::string* error);
   // slot_values[s] = sum of triplet values mapped to s.
   void Gather(const double* triplet_values, double* slot_values) const;
+  // Writes `diagonal` into the diagonal slots. False when a nonzero entry
+  // has no slot.
+  bool SetDiagonal(const double* diagonal, double* slot_values) const;
   // y = A x for the full symmetric matrix stored as its lower triangle.
   void Multiply(const double* slot_values, const double* x, double* y) const;
   int num_slots() const { return static_cast<int>(row_index.size()); }

@@ -33,10 +33,16 @@ bool SqpKktSystem::Initialize(int n, int m,
   std::vector<int> rows, cols;
   rows.reserve(nnz_h_ + n + nnz_j_ + m);
   cols.reserve(rows.capacity());
+  hessian_diagonal_triplets_.clear();
   for (int k = 0; k < nnz_h_; ++k) {
     rows.push_back(std::max(hessian_rows[k], hessian_cols[k]));
     cols.push_back(std::min(hessian_rows[k], hessian_cols[k]));
+    if (hessian_rows[k] == hessian_cols[k]) {
+      hessian_diagonal_triplets_.emplace_back(k, hessian_rows[k]);
+    }
   }
+  hessian_diagonal_.assign(n, 0.0);
+  diagonal_.assign(n + m, 0.0);
   for (int j = 0; j < n; ++j) {
     rows.push_back(j);
     cols.push_back(j);
@@ -58,6 +64,18 @@ bool SqpKktSystem::Initialize(int n, int m,
   return true;
 }
 
+double SqpKktSystem::PrimalDiagonal(const Values& v, double delta_w,
+                                    int j) const {
+  if (v.fixed != nullptr && v.fixed[j]) return 1.0;
+  return delta_w + (v.primal_diagonal != nullptr ? v.primal_diagonal[j] : 0.0);
+}
+
+double SqpKktSystem::DualDiagonal(const Values& v, int i) const {
+  if (v.dropped != nullptr && v.dropped[i]) return -1.0;
+  return -(regularization_.constraint +
+           (v.dual_diagonal != nullptr ? v.dual_diagonal[i] : 0.0));
+}
+
 void SqpKktSystem::Assemble(const Values& v, double delta_w) {
   double* h = values_.data();
   double* diag_x = h + nnz_h_;
@@ -70,31 +88,40 @@ void SqpKktSystem::Assemble(const Values& v, double delta_w) {
                ? 0.0
                : v.hessian[k];
   }
-  for (int j = 0; j < n_; ++j) {
-    diag_x[j] = is_fixed(j) ? 1.0
-                            : delta_w + (v.primal_diagonal != nullptr
-                                             ? v.primal_diagonal[j]
-                                             : 0.0);
+  std::fill(hessian_diagonal_.begin(), hessian_diagonal_.end(), 0.0);
+  for (const auto& [k, j] : hessian_diagonal_triplets_) {
+    hessian_diagonal_[j] += h[k];
   }
+  for (int j = 0; j < n_; ++j) diag_x[j] = PrimalDiagonal(v, delta_w, j);
   for (int k = 0; k < nnz_j_; ++k) {
     jac[k] = (is_fixed(jacobian_cols_[k]) || is_dropped(jacobian_rows_[k]))
                  ? 0.0
                  : v.jacobian[k];
   }
-  for (int i = 0; i < m_; ++i) {
-    diag_c[i] =
-        is_dropped(i)
-            ? -1.0
-            : -(regularization_.constraint +
-                (v.dual_diagonal != nullptr ? v.dual_diagonal[i] : 0.0));
+  for (int i = 0; i < m_; ++i) diag_c[i] = DualDiagonal(v, i);
+}
+
+// The diagonal as the backend would sum it from Assemble's triplets: a
+// slot starts at 0 and adds its triplets in order, the Hessian's first.
+void SqpKktSystem::AssembleDiagonal(const Values& v, double delta_w) {
+  for (int j = 0; j < n_; ++j) {
+    diagonal_[j] = hessian_diagonal_[j] + PrimalDiagonal(v, delta_w, j);
   }
+  for (int i = 0; i < m_; ++i) diagonal_[n_ + i] = 0.0 + DualDiagonal(v, i);
 }
 
 bool SqpKktSystem::FactorizeOnce(const Values& values, double delta_w,
-                                 bool* correct) {
-  Assemble(values, delta_w);
+                                 bool same_blocks, bool* correct) {
   ++num_factorizations_;
-  if (!solver_->Factorize(values_.data())) {
+  bool factorized;
+  if (same_blocks) {
+    AssembleDiagonal(values, delta_w);
+    factorized = solver_->FactorizeDiagonal(diagonal_.data());
+  } else {
+    Assemble(values, delta_w);
+    factorized = solver_->Factorize(values_.data());
+  }
+  if (!factorized) {
     error_ = "KKT factorization failed: " + solver_->error();
     return false;
   }
@@ -107,7 +134,9 @@ bool SqpKktSystem::Factorize(const Values& values, double initial_delta_w) {
   ScopedTimer timer(&seconds_);
   bool correct = false;
   delta_w_ = std::max(0.0, initial_delta_w);
-  if (!FactorizeOnce(values, delta_w_, &correct)) return false;
+  if (!FactorizeOnce(values, delta_w_, values.same_blocks, &correct)) {
+    return false;
+  }
   if (correct) return true;
   // IPOPT's inertia correction (Waechter & Biegler 2006, Algorithm IC).
   double growth = 8.0;
@@ -123,7 +152,9 @@ bool SqpKktSystem::Factorize(const Values& values, double initial_delta_w) {
   // value at or below one that failed needs a factorization.
   double failed = initial_delta_w;
   while (true) {
-    if (!FactorizeOnce(values, delta_w_, &correct)) return false;
+    if (!FactorizeOnce(values, delta_w_, /*same_blocks=*/true, &correct)) {
+      return false;
+    }
     if (correct) {
       if (!Decrease(values, failed)) return false;
       last_delta_w_ = delta_w_;
@@ -149,7 +180,9 @@ bool SqpKktSystem::Decrease(const Values& values, double floor) {
     const double trial = least / 4.0;
     if (trial <= floor || trial < regularization_.min) break;
     bool correct = false;
-    if (!FactorizeOnce(values, trial, &correct)) return false;
+    if (!FactorizeOnce(values, trial, /*same_blocks=*/true, &correct)) {
+      return false;
+    }
     if (!correct) {
       if (!solver_->RevertFactorization()) {
         error_ = "KKT factorization lost: " + solver_->error();

@@ -26,6 +26,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kkt_solver.h"
@@ -60,6 +61,10 @@ class SqpKktSystem {
     const double* dual_diagonal = nullptr;    // D, m (nullptr: zero)
     const char* fixed = nullptr;              // n flags (nullptr: none)
     const char* dropped = nullptr;            // m flags (nullptr: none)
+    // True when hessian, jacobian, fixed and dropped hold what they held at
+    // the last Factorize, so that only the diagonals are new (an interior
+    // point's systems): the off-diagonal entries then stay in their slots.
+    bool same_blocks = false;
   };
   // Factorizes with inertia correction. False on breakdown or when
   // delta_w exceeds its maximum (the error says which).
@@ -91,8 +96,12 @@ class SqpKktSystem {
   const std::string& error() const { return error_; }
 
  private:
+  double PrimalDiagonal(const Values& values, double delta_w, int j) const;
+  double DualDiagonal(const Values& values, int i) const;
   void Assemble(const Values& values, double delta_w);
-  bool FactorizeOnce(const Values& values, double delta_w, bool* correct);
+  void AssembleDiagonal(const Values& values, double delta_w);
+  bool FactorizeOnce(const Values& values, double delta_w, bool same_blocks,
+                     bool* correct);
   bool Decrease(const Values& values, double floor);
 
   int n_ = 0, m_ = 0;
@@ -100,6 +109,11 @@ class SqpKktSystem {
   std::vector<int> hessian_rows_, hessian_cols_;
   std::vector<int> jacobian_rows_, jacobian_cols_;
   std::vector<double> values_;  // one per KKT triplet
+  // The Hessian's diagonal triplets (index, row) and their sums per row at
+  // the last Assemble, added up in triplet order as the backend does.
+  std::vector<std::pair<int, int>> hessian_diagonal_triplets_;
+  std::vector<double> hessian_diagonal_;
+  std::vector<double> diagonal_;  // the KKT matrix's, n + m
   KktRegularization regularization_;
   std::unique_ptr<KktSolver> solver_;
   double delta_w_ = 0.0;

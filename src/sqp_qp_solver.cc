@@ -140,8 +140,15 @@ void QpSolver::JacobianTimes(const double* jacobian, const double* x,
   const std::vector<int>& rows = kkt_->jacobian_rows();
   const std::vector<int>& cols = kkt_->jacobian_cols();
   std::fill(y, y + m_, 0.0);
-  for (size_t k = 0; k < rows.size(); ++k)
-    y[rows[k]] += jacobian[k] * x[cols[k]];
+  // A row's triplets mostly come in runs: each run sums in a register, in
+  // the triplets' order, instead of through memory at every entry.
+  const size_t nnz = rows.size();
+  for (size_t k = 0; k < nnz;) {
+    const int r = rows[k];
+    double sum = y[r];
+    for (; k < nnz && rows[k] == r; ++k) sum += jacobian[k] * x[cols[k]];
+    y[r] = sum;
+  }
 }
 
 void QpSolver::JacobianTransposeTimes(const double* jacobian, const double* x,
@@ -1005,6 +1012,7 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
       error_ = kkt_->error();
       return false;
     }
+    values.same_blocks = true;  // only Sigma and D change from here on
     if (kkt_->hessian_regularization() > delta_w_) {
       // The QP was not convex here: continue on the convexified QP.
       delta_w_ = kkt_->hessian_regularization();

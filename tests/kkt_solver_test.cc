@@ -253,6 +253,98 @@ TEST(KktSolver, RevertGoesBackToTheFactorizationBefore) {
   }
 }
 
+// A's triplet values with its diagonal set to `diagonal`: the diagonal
+// triplets of QuasiDefinite and Indefinite are one per row.
+std::vector<double> WithDiagonal(const Triplets& t,
+                                 const std::vector<double>& diagonal) {
+  std::vector<double> values = t.values;
+  for (size_t k = 0; k < values.size(); ++k) {
+    if (t.rows[k] == t.cols[k]) values[k] = diagonal[t.rows[k]];
+  }
+  return values;
+}
+
+// FactorizeDiagonal takes the off-diagonal entries of the last Factorize,
+// whichever factorization is current, and gives Factorize's result to the
+// bit: the same inertia and the same solutions.
+TEST(KktSolver, FactorizeDiagonalIsFactorizeWithThatDiagonal) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Triplets first = QuasiDefinite(9, 4, 1e-8, &rng);
+  Triplets second = first;  // the same pattern, other values
+  for (double& v : second.values) v *= 1.0 + 0.5 * u(rng);
+  std::vector<double> rhs(first.n);
+  for (double& v : rhs) v = u(rng);
+  auto diagonal_of = [&](double shift) {
+    std::vector<double> d(first.n);
+    for (int j = 0; j < first.n; ++j) d[j] = (j < 9 ? 12.0 : -1e-6) + shift * u(rng);
+    return d;
+  };
+  const std::vector<double> d1 = diagonal_of(1.0), d2 = diagonal_of(30.0);
+  for (KktBackend backend : {KktBackend::kCholmod, KktBackend::kDense}) {
+    auto solver = CreateKktSolver(backend);
+    auto reference = CreateKktSolver(backend);
+    ASSERT_TRUE(solver->Analyze(first.n, first.rows, first.cols));
+    ASSERT_TRUE(reference->Analyze(first.n, first.rows, first.cols));
+    EXPECT_FALSE(solver->FactorizeDiagonal(d1.data()));  // no matrix yet
+    auto expect_same = [&](const std::vector<double>& values) {
+      ASSERT_TRUE(reference->Factorize(values.data()));
+      EXPECT_EQ(solver->inertia().positive, reference->inertia().positive);
+      EXPECT_EQ(solver->inertia().negative, reference->inertia().negative);
+      EXPECT_EQ(solver->inertia().zero, reference->inertia().zero);
+      if (reference->inertia().zero > 0) return;
+      std::vector<double> x(first.n), x_reference(first.n);
+      double r = 0.0, r_reference = 0.0;
+      ASSERT_TRUE(solver->Solve(rhs.data(), x.data(), &r)) << solver->error();
+      ASSERT_TRUE(reference->Solve(rhs.data(), x_reference.data(), &r_reference));
+      EXPECT_EQ(x, x_reference);
+      EXPECT_EQ(r, r_reference);
+    };
+    ASSERT_TRUE(solver->Factorize(first.values.data()));
+    ASSERT_TRUE(solver->Factorize(second.values.data()));
+    ASSERT_TRUE(solver->FactorizeDiagonal(d1.data())) << solver->error();
+    expect_same(WithDiagonal(second, d1));
+    ASSERT_TRUE(solver->FactorizeDiagonal(d2.data()));
+    expect_same(WithDiagonal(second, d2));
+    ASSERT_TRUE(solver->RevertFactorization());
+    expect_same(WithDiagonal(second, d1));
+    // Back to the first matrix; the next diagonal still goes with the
+    // last Factorize's, the second.
+    ASSERT_TRUE(solver->Factorize(first.values.data()));
+    ASSERT_TRUE(solver->FactorizeDiagonal(d2.data()));
+    expect_same(WithDiagonal(first, d2));
+    ASSERT_TRUE(solver->Factorize(second.values.data()));
+    ASSERT_TRUE(solver->RevertFactorization());
+    ASSERT_TRUE(solver->FactorizeDiagonal(d1.data()));
+    expect_same(WithDiagonal(second, d1));
+    // A negative primal diagonal: the inertia follows it.
+    std::vector<double> negative = d1;
+    for (int j = 0; j < 3; ++j) negative[j] = -40.0;
+    ASSERT_TRUE(solver->FactorizeDiagonal(negative.data()));
+    expect_same(WithDiagonal(second, negative));
+    std::vector<double> bad = d1;
+    bad[4] = std::nan("");
+    EXPECT_FALSE(solver->FactorizeDiagonal(bad.data()));
+  }
+}
+
+TEST(KktSolver, FactorizeDiagonalRefusesAnEntryOutsideThePattern) {
+  // [[2, 1], [1, .]]: the pattern has no (1, 1) entry.
+  const std::vector<int> rows = {0, 1}, cols = {0, 0};
+  const std::vector<double> values = {2.0, 1.0};
+  for (KktBackend backend : {KktBackend::kCholmod, KktBackend::kDense}) {
+    auto solver = CreateKktSolver(backend);
+    ASSERT_TRUE(solver->Analyze(2, rows, cols));
+    ASSERT_TRUE(solver->Factorize(values.data()));
+    const double zero[2] = {3.0, 0.0}, nonzero[2] = {3.0, -1.0};
+    EXPECT_TRUE(solver->FactorizeDiagonal(zero)) << solver->error();
+    EXPECT_EQ(solver->inertia().negative, 1);
+    EXPECT_FALSE(solver->FactorizeDiagonal(nonzero));
+    EXPECT_NE(solver->error().find("outside the pattern"), std::string::npos)
+        << solver->error();
+  }
+}
+
 TEST(KktSolver, SingularMatrixReportsZeroPivotAndRefusesToSolve) {
   // [[1, 1], [1, 1]] is singular: LDL' gives D = (1, 0).
   const std::vector<int> rows = {0, 1, 1}, cols = {0, 0, 1};

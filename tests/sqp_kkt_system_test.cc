@@ -98,6 +98,50 @@ TEST_P(InertiaCorrectionTest, ConvexOnTheNullSpaceNeedsNone) {
   EXPECT_EQ(kkt_.num_factorizations(), 1);
 }
 
+// An interior point's systems share the blocks and change the diagonals
+// (same_blocks): the factorizations, inertia corrections included, are
+// those of a system given every entry, to the bit. The Hessian has two
+// triplets on one diagonal entry, a variable is fixed and a row dropped.
+TEST_P(InertiaCorrectionTest, SameBlocksGiveTheFullAssemblysResult) {
+  const int n = 4, m = 2;
+  const std::vector<int> h_rows = {0, 1, 1, 2, 3, 3, 2}, h_cols = {0, 0, 1, 2, 3, 1, 2};
+  const std::vector<double> h = {-2.0, 0.5, 3.0, 1.0, 2.0, 0.25, -6.0};
+  const std::vector<int> j_rows = {0, 0, 1, 1}, j_cols = {0, 2, 1, 3};
+  const std::vector<double> jac = {1.0, -1.0, 2.0, 0.5};
+  const std::vector<char> fixed = {0, 0, 0, 1}, dropped = {0, 1};
+  std::string error;
+  SqpKktSystem reference;
+  ASSERT_TRUE(kkt_.Initialize(n, m, h_rows, h_cols, j_rows, j_cols,
+                              KktRegularization(), GetParam(), &error));
+  ASSERT_TRUE(reference.Initialize(n, m, h_rows, h_cols, j_rows, j_cols,
+                                   KktRegularization(), GetParam(), &error));
+  SqpKktSystem::Values values;
+  values.hessian = h.data();
+  values.jacobian = jac.data();
+  values.fixed = fixed.data();
+  values.dropped = dropped.data();
+  std::vector<double> sigma = {0.1, 0.2, 0.3, 0.4}, d = {1e-3, 2e-3};
+  values.primal_diagonal = sigma.data();
+  values.dual_diagonal = d.data();
+  ASSERT_TRUE(kkt_.Factorize(values)) << kkt_.error();
+  ASSERT_TRUE(reference.Factorize(values)) << reference.error();
+  const std::vector<double> rhs = {1.0, -2.0, 3.0, 0.5, 4.0, -1.0};
+  for (double scale : {0.5, 4.0, 1e-3}) {
+    for (double& v : sigma) v *= scale;
+    for (double& v : d) v *= scale;
+    values.same_blocks = true;
+    ASSERT_TRUE(kkt_.Factorize(values, 1e-3)) << kkt_.error();
+    values.same_blocks = false;
+    ASSERT_TRUE(reference.Factorize(values, 1e-3)) << reference.error();
+    EXPECT_EQ(kkt_.hessian_regularization(), reference.hessian_regularization());
+    std::vector<double> x(n + m), x_reference(n + m);
+    ASSERT_TRUE(kkt_.Solve(rhs.data(), x.data())) << kkt_.error();
+    ASSERT_TRUE(reference.Solve(rhs.data(), x_reference.data()));
+    EXPECT_EQ(x, x_reference);
+  }
+  EXPECT_GT(kkt_.hessian_regularization(), 0.0);  // a correction was needed
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, InertiaCorrectionTest,
                          ::testing::Values(KktBackend::kCholmod,
                                            KktBackend::kDense),

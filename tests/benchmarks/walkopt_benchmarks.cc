@@ -15,10 +15,12 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "kkt_solver.h"
 #include "spline_fit.h"
+#include "sqp_kkt_system.h"
 #include "walking_step_blocks.h"
 #include "walkopt/cubic_bspline.h"
 #include "walkopt/sqp_solver.h"
@@ -289,6 +291,45 @@ void BM_KktFactorizeAndSolve(benchmark::State& state) {
   state.counters["dimension"] = n + m;
 }
 BENCHMARK(BM_KktFactorizeAndSolve)->Apply(GridArguments);
+
+// An interior point's KKT systems differ from one another only in their
+// diagonals: the full assembly (Hessian, Jacobian and diagonals gathered
+// into CHOLMOD's matrix) against the diagonals alone (Values::same_blocks),
+// each with its numeric factorization.
+template <bool kSameBlocks>
+void BM_KktSystemFactorize(benchmark::State& state) {
+  auto problem = MakeProblem(state.range(0));
+  Nlp& nlp = problem->nlp();
+  const int n = nlp.num_variables(), m = nlp.num_constraints();
+  const int hnz = nlp.num_hessian_nonzeros(), jnz = nlp.num_jacobian_nonzeros();
+  std::vector<int> hr(hnz), hc(hnz), jr(jnz), jc(jnz);
+  std::vector<double> hv(hnz), jv(jnz);
+  nlp.GetHessianStructure(hr.data(), hc.data());
+  nlp.GetJacobianStructure(jr.data(), jc.data());
+  const std::vector<double> x = problem->InitialGuess(), y(m, 0.1);
+  nlp.EvalHessian(x.data(), 1.0, y.data(), hv.data());
+  nlp.EvalJacobian(x.data(), jv.data());
+  SqpKktSystem kkt;
+  std::string error;
+  if (!kkt.Initialize(n, m, hr, hc, jr, jc, KktRegularization(),
+                      KktBackend::kCholmod, &error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  std::vector<double> sigma(n, 1.0), d(m, 1e-6);
+  SqpKktSystem::Values values;
+  values.hessian = hv.data();
+  values.jacobian = jv.data();
+  values.primal_diagonal = sigma.data();
+  values.dual_diagonal = d.data();
+  kkt.Factorize(values, 1.0);
+  values.same_blocks = kSameBlocks;
+  for (auto _ : state) benchmark::DoNotOptimize(kkt.Factorize(values, 1.0));
+  state.counters["factorizations"] = benchmark::Counter(
+      kkt.num_factorizations() - 1, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_KktSystemFactorize<false>)->Apply(GridArguments);
+BENCHMARK(BM_KktSystemFactorize<true>)->Apply(GridArguments);
 
 // ---- The initial guess's spline fit ----------------------------------------
 //
