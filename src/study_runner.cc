@@ -21,7 +21,7 @@ void SolveStudyCase(const StudyCase& study_case, const WarmStart* warm_start,
                     WalkingStepResult* result) {
   WalkingStepOptions options = study_case.options;
   options.solver.log = log;
-  options.solver.verbose = options.solver.verbose || verbose;
+  options.solver.verbose = verbose;
   const auto start = std::chrono::steady_clock::now();
   SolveWalkingStep(options, warm_start, result);
   const std::chrono::duration<double> elapsed =
@@ -182,7 +182,9 @@ class Runner {
     const StudyCase& c = study_.cases[index];
     std::ostringstream log;
     WalkingStepResult result;
-    const bool live = options_.verbose && threads_ == 1;
+    const bool print =
+        !options_.quiet && (options_.verbose || c.options.solver.verbose);
+    const bool live = print && threads_ == 1;
     SolveStudyCase(c, warm_start, live, &log, &result);
     folder_.WriteCase(study_, index, result, log.str());
     SummaryRow row = MakeSummaryRow(c, result);
@@ -199,7 +201,7 @@ class Runner {
     slots_[slot].done = true;
     slots_[slot].running = false;
     if (observer_ != nullptr) {
-      if (options_.verbose && !live) observer_->OnLog(c.id, log.str());
+      if (print && !live) observer_->OnLog(c.id, log.str());
       observer_->OnCaseFinished(row, false);
     }
   }

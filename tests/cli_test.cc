@@ -485,6 +485,45 @@ TEST(CliRunTest, ThreadCountDoesNotChangeTheResults) {
   }
 }
 
+// A config's solver.verbose prints its log as --verbose does (one block
+// per case with several threads, never interleaved), and --quiet silences
+// it; the solver.log files hold the log either way.
+TEST(CliRunTest, ConfigVerboseFollowsTheRunsOutputRules) {
+  for (const bool quiet : {false, true}) {
+    const std::string dir = Scratch(quiet ? "verbose_quiet" : "verbose_j2");
+    std::vector<std::string> args = {"run", SmallStudy(), "--out", dir,
+                                     "--threads", "2", "--set",
+                                     "solver.verbose=true"};
+    if (quiet) args.push_back("--quiet");
+    const Outcome outcome = Walkopt(args);
+    EXPECT_EQ(outcome.exit_code,
+              ExpectedExitCode(ReadFile(dir + "/summary.csv")))
+        << outcome.err;
+    const std::string a_log = ReadFile(dir + "/cases/A/solver.log");
+    EXPECT_NE(a_log.find("walkopt SQP"), std::string::npos);
+    if (quiet) {
+      EXPECT_EQ(outcome.out, "");
+      continue;
+    }
+    auto count = [](const std::string& text) {
+      int n = 0;
+      for (size_t at = text.find("walkopt SQP:"); at != std::string::npos;
+           at = text.find("walkopt SQP:", at + 1)) {
+        ++n;
+      }
+      return n;
+    };
+    int solves = 0;
+    for (const char* id : {"A", "B", "C"}) {
+      const std::string log = ReadFile(dir + "/cases/" + id + "/solver.log");
+      const std::string block = std::string("==== case ") + id + " ====\n" + log;
+      EXPECT_NE(outcome.out.find(block), std::string::npos) << id;
+      solves += count(log);
+    }
+    EXPECT_EQ(count(outcome.out), solves) << "each log once, in its block";
+  }
+}
+
 TEST(CliRunTest, ThreeShardsMergeToTheSingleRun) {
   std::vector<std::string> shards;
   for (int k = 1; k <= 3; ++k) {

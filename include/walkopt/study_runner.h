@@ -38,7 +38,11 @@ struct RunOptions {
   bool resume = false;
   // Print each case's solver log on stdout: live with one thread, as one
   // block when the case finishes with several (so logs never interleave).
+  // A case whose config sets solver.verbose prints its log the same way.
   bool verbose = false;
+  // Print no solver log, whatever the configs' solver.verbose says (the
+  // logs still go to each case's solver.log).
+  bool quiet = false;
 };
 
 // Progress of a run; calls are serialized by the runner.
@@ -77,7 +81,8 @@ RunReport RunStudy(const Study& study, const RunOptions& options,
                    RunObserver* observer);
 
 // Solves one case: the only place where a study calls SolveWalkingStep.
-// The per-iteration log goes to `log` (and to stdout with `verbose`).
+// The per-iteration log goes to `log`, and to stdout exactly when `verbose`
+// (the case's own solver.verbose is the caller's to weigh).
 // `result->solve_seconds` is the wall time when the solver leaves it 0.
 void SolveStudyCase(const StudyCase& study_case, const WarmStart* warm_start,
                     bool verbose, std::ostream* log, WalkingStepResult* result);

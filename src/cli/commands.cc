@@ -106,6 +106,7 @@ int RunCommand(const RunArguments& arguments) {
     options.threads = arguments.threads;
     options.resume = arguments.resume;
     options.verbose = arguments.verbose;
+    options.quiet = arguments.quiet;
     ProgressDisplay progress(::isatty(STDERR_FILENO) != 0);
     RunReport report =
         RunStudy(study, options, arguments.quiet ? nullptr : &progress);
