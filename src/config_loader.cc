@@ -26,6 +26,7 @@
 #include "number_format.h"
 #include "option_keys.h"
 #include "walkopt/config_error.h"
+#include "walkopt/walking_step_problem.h"
 
 namespace walkopt {
 
@@ -1076,6 +1077,21 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
   if (!o.IsValid(&error)) {
     throw ConfigError(file, "", "invalid options" + in_case, error,
                       "options as described in docs/config.md");
+  }
+  // Every stage starts from the automatic guess's problem, so a case
+  // without one could only end as invalid_input.
+  std::string key;
+  if (!WalkingStepProblem::CanGuess(o, &error, &key)) {
+    const bool model = key == "model";
+    const std::vector<std::string> keys =
+        model ? std::vector<std::string>{"model"}
+              : std::vector<std::string>{key, "task.period"};
+    throw ConfigError(
+        OriginOf(build, keys, OriginOf(build, {"model", "task"}, file)),
+        key, "no automatic initial guess" + in_case, error,
+        model ? "a biped model (docs/model.md)"
+              : "a half step the legs reach (lower task.sl_guess, "
+                "task.min_speed or task.period)");
   }
 }
 

@@ -45,6 +45,14 @@ std::vector<int> LegPath(const PlanarModel& model) {
   return path;
 }
 
+// How far the hip may be from either foot: the shorter leg, nearly
+// straight.
+double LegReach(const PlanarModel& model, const std::vector<int>& path) {
+  const std::vector<Link>& links = model.links();
+  return kLegExtension * std::min(links[path[0]].length + links[path[1]].length,
+                                  links[path[2]].length + links[path[3]].length);
+}
+
 // Two-link inverse kinematics from a to b with the knee on the +x side of
 // the segment: the absolute angles of the two links.
 void TwoLinkAngles(Vec2 a, Vec2 b, double l1, double l2, double* phi1,
@@ -80,30 +88,41 @@ struct GuessPostures {
   std::vector<int> path;
 };
 
+// Why the guess cannot be built for this model and half step sl (its leg
+// path, the four links mirror_reversed), or "" when it can; `key` receives
+// the config key the reason is about.
+std::string GuessError(const PlanarModel& model, const std::vector<int>& path,
+                       double sl, std::string* key) {
+  if (path.size() != 4) {
+    *key = "model";
+    return "the automatic initial guess needs a biped: two 2-link legs from "
+           "P0 to the tip, mirrored and reversed (model '" +
+           model.name() + "' has " + std::to_string(path.size()) +
+           " links with mirror_reversed: true between P0 and its tip link; "
+           "the four leg links need it, docs/model.md)";
+  }
+  const double reach = LegReach(model, path);
+  if (!(0.5 * sl < reach)) {
+    *key = "task.sl_guess";
+    return "the guessed half step max(task.sl_guess, task.min_speed * "
+           "task.period) = " +
+           FormatPrintf("%.6g", sl) +
+           " m is too long for the model's legs (at most " +
+           FormatPrintf("%.6g", 2.0 * reach) + " m)";
+  }
+  return "";
+}
+
 GuessPostures SymmetricPostures(const PlanarModel& model, double sl) {
   GuessPostures p;
   p.path = LegPath(model);
-  if (p.path.size() != 4) {
-    throw std::invalid_argument(
-        "the automatic initial guess needs a biped: two 2-link legs from P0 "
-        "to the tip, mirrored and reversed (model '" +
-        model.name() + "' has " + std::to_string(p.path.size()) +
-        " links with mirror_reversed: true between P0 and its tip link; the "
-        "four leg links need it, docs/model.md)");
-  }
+  std::string key;
+  const std::string error = GuessError(model, p.path, sl, &key);
+  if (!error.empty()) throw std::invalid_argument(error);
   const std::vector<Link>& links = model.links();
   const double l[4] = {links[p.path[0]].length, links[p.path[1]].length,
                        links[p.path[2]].length, links[p.path[3]].length};
-  const double reach = kLegExtension * std::min(l[0] + l[1], l[2] + l[3]);
-  if (!(0.5 * sl < reach)) {
-    // sl is the larger of task.sl_guess and its lower bound v_min T.
-    throw std::invalid_argument(
-        "the guessed half step max(task.sl_guess, task.min_speed * "
-        "task.period) = " +
-        FormatPrintf("%.6g", sl) +
-        " m is too long for the model's legs (at most " +
-        FormatPrintf("%.6g", 2.0 * reach) + " m)");
-  }
+  const double reach = LegReach(model, p.path);
   const Vec2 hip{-0.5 * sl, std::sqrt(reach * reach - 0.25 * sl * sl)};
   const int n = model.num_links();
   // Links off the leg path (a trunk) stand upright and still.
@@ -124,6 +143,19 @@ GuessPostures SymmetricPostures(const PlanarModel& model, double sl) {
 }
 
 }  // namespace
+
+bool WalkingStepProblem::CanGuess(const WalkingStepOptions& options,
+                                  std::string* error, std::string* key) {
+  const double sl = std::max(options.task.sl_guess, SlLower(options.task));
+  std::string error_key;
+  *error = GuessError(options.model, LegPath(options.model), sl, &error_key);
+  // The step is the larger of the two; the other key is not to blame.
+  if (error_key == "task.sl_guess" && options.task.sl_guess < sl) {
+    error_key = "task.min_speed";
+  }
+  if (key != nullptr) *key = error_key;
+  return error->empty();
+}
 
 std::vector<double> WalkingStepProblem::InitialGuess() const {
   const PlanarModel& model = options_.model;

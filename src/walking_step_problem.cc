@@ -79,6 +79,10 @@ WalkingStepProblem::WalkingStepProblem(const WalkingStepOptions& options,
   }
 }
 
+double WalkingStepProblem::SlLower(const StepTask& task) {
+  return std::max(task.min_speed * task.period, kMinHalfStep);
+}
+
 double WalkingStepProblem::node_time(int h) const {
   if (h == num_nodes() - 1) return options_.task.period;
   return options_.task.period * h / (num_nodes() - 1);
@@ -107,7 +111,7 @@ void WalkingStepProblem::AddVariables() {
     nlp_->AddVariables(1, 0.0, kInf, 0.0, "lambda_y/Mg");
   }
   const StepTask& task = options_.task;
-  sl_lower_ = std::max(task.min_speed * task.period, kMinHalfStep);
+  sl_lower_ = SlLower(task);
   sl_index_ = nlp_->AddVariables(1, sl_lower_, kInf,
                                  std::max(task.sl_guess, sl_lower_), "sl");
   slack_index_ = nlp_->AddVariables(1, 0.0, kInf, 0.0, "complementarity_slack");

@@ -177,6 +177,27 @@ const BadConfig kBadConfigs[] = {
     {"only a comma", ",",
      "test.yaml:1:1: YAML syntax error: unexpected ','; allowed: well-formed "
      "YAML (https://yaml.org/spec/1.2/)"},
+    {"a half step the legs cannot reach", "task:\n  sl_guess: 2.5\n",
+     "test.yaml:2:13: task.sl_guess: no automatic initial guess: found the "
+     "guessed half step max(task.sl_guess, task.min_speed * task.period) = "
+     "2.5 m is too long for the model's legs (at most 1.52 m); allowed: a "
+     "half step the legs reach (lower task.sl_guess, task.min_speed or "
+     "task.period)"},
+    {"a least speed the legs cannot reach",
+     "task:\n  period: 0.5\n  min_speed: 4\n",
+     "test.yaml:3:14: task.min_speed: no automatic initial guess: found the "
+     "guessed half step max(task.sl_guess, task.min_speed * task.period) = "
+     "2 m is too long for the model's legs (at most 1.52 m); allowed: a half "
+     "step the legs reach (lower task.sl_guess, task.min_speed or "
+     "task.period)"},
+    {"a model that is not a biped",
+     "model:\n  tip_link: a\n  links:\n    - {name: a, parent: root, length: "
+     "1, mass: 1, mass_position: 0.5}\n",
+     "test.yaml:1:1: model: no automatic initial guess: found the automatic "
+     "initial guess needs a biped: two 2-link legs from P0 to the tip, "
+     "mirrored and reversed (model 'custom' has 0 links with "
+     "mirror_reversed: true between P0 and its tip link; the four leg links "
+     "need it, docs/model.md); allowed: a biped model (docs/model.md)"},
     {"unknown preset", "model:\n  preset: seed_bipd\n",
      "test.yaml:2:11: model.preset: value not allowed: found 'seed_bipd'; "
      "allowed: seed_biped | five_link_biped (did you mean 'seed_biped'?)"},
@@ -594,21 +615,28 @@ TEST(ConfigLoaderTest, SqpKeysReachTheSolverOptions) {
 
 TEST(ConfigLoaderTest, ExplicitModelDefinition) {
   const Study study = LoadStudyFromString(
-      "model:\n  name: pendulum\n  tip_link: lower\n  gravity: 1.62\n  links:\n"
-      "    - {name: upper, parent: root, length: 1, mass: 2, mass_position: "
-      "0.5, joint_min: -1, joint_max: .inf}\n"
-      "    - {name: lower, parent: upper, length: 0.8, mass: 1, "
-      "mass_position: 0.8, inertia: 0.01}\n",
+      "model:\n  name: moon_biped\n  tip_link: d\n  gravity: 1.62\n  links:\n"
+      "    - {name: a, parent: root, length: 0.5, mass: 2, mass_position: "
+      "0.25, joint_min: -1, joint_max: .inf, mirror: d, mirror_reversed: "
+      "true}\n"
+      "    - {name: b, parent: a, length: 0.4, mass: 1, mass_position: 0.2, "
+      "inertia: 0.01, mirror: c, mirror_reversed: true}\n"
+      "    - {name: c, parent: b, length: 0.4, mass: 1, mass_position: 0.2, "
+      "mirror: b, mirror_reversed: true}\n"
+      "    - {name: d, parent: c, length: 0.5, mass: 2, mass_position: 0.25, "
+      "mirror: a, mirror_reversed: true}\n",
       "p.yaml", {});
   const PlanarModel& model = study.cases[0].options.model;
-  EXPECT_EQ(model.name(), "pendulum");
-  ASSERT_EQ(model.num_links(), 2);
-  EXPECT_EQ(model.tip_link(), 1);
+  EXPECT_EQ(model.name(), "moon_biped");
+  ASSERT_EQ(model.num_links(), 4);
+  EXPECT_EQ(model.tip_link(), 3);
   EXPECT_EQ(model.gravity(), 1.62);
   EXPECT_EQ(model.links()[1].parent, 0);
   EXPECT_EQ(model.links()[0].joint_min, -1.0);
   EXPECT_TRUE(std::isinf(model.links()[0].joint_max));
   EXPECT_EQ(model.links()[1].inertia, 0.01);
+  EXPECT_EQ(model.links()[2].mirror, 1);
+  EXPECT_TRUE(model.links()[3].mirror_reversed);
 }
 
 TEST(ConfigLoaderTest, ResolvedCaseConfigReloadsToTheSameCase) {

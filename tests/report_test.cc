@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -116,9 +117,11 @@ std::vector<double> ClipBox(const std::string& svg) {
 // configs/<config> with `overrides`, and its report.
 std::string SolvedFolder(const std::string& name, const std::string& config,
                          const std::vector<std::string>& overrides,
-                         int num_cases) {
+                         int num_cases,
+                         const std::function<void(Study*)>& edit = nullptr) {
   Study study = LoadStudy(SourceDir() + "/configs/" + config, overrides);
   study.cases.resize(num_cases);
+  if (edit) edit(&study);
   RunOptions options;
   options.output_dir = ::testing::TempDir() + "/report_test_solved_" + name;
   options.threads = 1;
@@ -986,10 +989,12 @@ TEST(ReportTest, ConvergenceOfARealFailedSolve) {
 }
 
 // A case whose input the solve refused has no motion: the report names the
-// outcome and its reason instead of a missing-file complaint.
+// outcome and its reason instead of a missing-file complaint. (The config
+// loader refuses such a step; a program can still build one.)
 TEST(ReportTest, ACaseWithoutASolutionGivesItsReason) {
-  const std::string dir =
-      SolvedFolder("invalid", "table1.yaml", {"task.min_speed=5"}, 1);
+  const std::string dir = SolvedFolder(
+      "invalid", "table1.yaml", {}, 1,
+      [](Study* study) { study->cases[0].options.task.min_speed = 5.0; });
   const std::string html = ReadText(dir + "/report.html");
   EXPECT_NE(html.find("no solution: invalid_input (the guessed half step "
                       "max(task.sl_guess, task.min_speed * task.period) = 2 "

@@ -24,9 +24,9 @@
 // three root coordinates (x0, y0, rot0) are held at 0: the stance foot is
 // fixed and flat.
 //
-// The constructor requires options.IsValid() and a biped model (a path of
-// four links from P0 to the tip, see InitialGuess); it throws
-// std::invalid_argument otherwise.
+// The constructor requires options.IsValid() and CanGuess(options) (a
+// biped model whose legs reach the guessed step, see InitialGuess); it
+// throws std::invalid_argument otherwise.
 #ifndef WALKOPT_WALKING_STEP_PROBLEM_H_
 #define WALKOPT_WALKING_STEP_PROBLEM_H_
 
@@ -62,6 +62,17 @@ class WalkingStepProblem {
   int sl_index() const { return sl_index_; }
   int slack_index() const { return slack_index_; }
   double sl_lower() const { return sl_lower_; }
+  // The half step's lower bound sl_LB = max(v_min T, 1 mm).
+  static double SlLower(const StepTask& task);
+
+  // Whether InitialGuess can be built for valid `options`: the model must be
+  // a biped (four links with mirror_reversed: true from P0 to the tip) whose
+  // legs reach the half step max(task.sl_guess, SlLower). Else false, with
+  // the reason in *error (what the constructor would throw) and in *key,
+  // when given, the config key it is about: "model", "task.sl_guess" or
+  // "task.min_speed" (whichever sets the step).
+  static bool CanGuess(const WalkingStepOptions& options, std::string* error,
+                       std::string* key = nullptr);
 
   // The automatic initial guess (docs/formulation.md): symmetric start and
   // end postures by inverse kinematics for a step of options.task.sl_guess,
