@@ -160,6 +160,26 @@ void QpSolver::JacobianTransposeTimes(const double* jacobian, const double* x,
     y[cols[k]] += jacobian[k] * x[rows[k]];
 }
 
+void QpSolver::JacobianProducts(const double* jacobian, const double* d,
+                                const double* y, double* jd,
+                                double* jty) const {
+  const std::vector<int>& rows = kkt_->jacobian_rows();
+  const std::vector<int>& cols = kkt_->jacobian_cols();
+  std::fill(jd, jd + m_, 0.0);
+  std::fill(jty, jty + n_, 0.0);
+  const size_t nnz = rows.size();
+  for (size_t k = 0; k < nnz;) {
+    const int r = rows[k];
+    const double yr = y[r];
+    double sum = jd[r];
+    for (; k < nnz && rows[k] == r; ++k) {
+      sum += jacobian[k] * d[cols[k]];
+      jty[cols[k]] += jacobian[k] * yr;
+    }
+    jd[r] = sum;
+  }
+}
+
 void QpSolver::Classify(const QpProblem& qp) {
   for (int i = 0; i < m_; ++i) {
     const bool lower = std::isfinite(qp.c_lower[i]);
@@ -344,8 +364,8 @@ bool QpSolver::SolveOnPrediction(const QpProblem& qp, double delta_w,
 
   std::vector<double> rhs(n_ + m_), hd(n_), jty(n_), jd(m_);
   HessianTimes(qp.hessian, d_fixed.data(), hd.data());
-  JacobianTransposeTimes(qp.jacobian, eqp->y_base.data(), jty.data());
-  JacobianTimes(qp.jacobian, d_fixed.data(), jd.data());
+  JacobianProducts(qp.jacobian, d_fixed.data(), eqp->y_base.data(), jd.data(),
+                   jty.data());
   for (int j = 0; j < n_; ++j) {
     rhs[j] = fixed[j] ? d_fixed[j] : -(qp.g[j] + hd[j] + jty[j]);
   }
@@ -372,13 +392,12 @@ QpSolver::EqpOutcome QpSolver::CheckOptimality(const QpProblem& qp,
   std::vector<double>& z = solution->z;
   std::vector<double> hd(n_), jty(n_), jd(m_);
   HessianTimes(qp.hessian, d.data(), hd.data());
-  JacobianTransposeTimes(qp.jacobian, y.data(), jty.data());
+  JacobianProducts(qp.jacobian, d.data(), y.data(), jd.data(), jty.data());
   double scale = 1.0;
   for (int j = 0; j < n_; ++j) scale = std::max(scale, std::abs(qp.g[j]));
   for (int j = 0; j < n_; ++j) {
     z[j] = fixed[j] ? qp.g[j] + hd[j] + jty[j] : 0.0;
   }
-  JacobianTimes(qp.jacobian, d.data(), jd.data());
   // |y| <= rho or, up to max_shortcut_penalty, the larger penalty max |y|
   // that the caller then adopts (the multipliers of rows that were
   // inconsistent in the previous, elastic QP start on the box |y| = rho and
@@ -733,8 +752,8 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   const double delta_c = kkt_->constraint_regularization();
   auto residuals = [&](double* mu) {
     HessianTimes(qp.hessian, x.d.data(), hd.data());
-    JacobianTransposeTimes(qp.jacobian, x.y.data(), jty.data());
-    JacobianTimes(qp.jacobian, x.d.data(), jd.data());
+    JacobianProducts(qp.jacobian, x.d.data(), x.y.data(), jd.data(),
+                     jty.data());
     double sum = 0.0;
     int pairs = 0;
     for (int j = 0; j < n; ++j) {
@@ -767,9 +786,12 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
 
   // The Newton direction for complementarity target sigma_mu; with
   // `corrector`, Mehrotra's second-order term from the affine direction.
+  // The corrector keeps the predictor's matrix (Sigma and D depend on x
+  // alone), so only the predictor computes sigma_d, sig_* and dual_diag.
   auto direction = [&](double sigma_mu, const IpState* corrector) {
+    const bool matrix = corrector == nullptr;
     for (int j = 0; j < n; ++j) {
-      sigma_d[j] = 0.0;
+      if (matrix) sigma_d[j] = 0.0;
       if (fixed[j]) {
         rhs[j] = 0.0;
         continue;
@@ -779,32 +801,32 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
         const double w = x.wl[j];
         tl[j] = sigma_mu - w * x.zl[j] -
                 (corrector ? corrector->d[j] * corrector->zl[j] : 0.0);
-        sigma_d[j] += x.zl[j] / w;
+        if (matrix) sigma_d[j] += x.zl[j] / w;
         b -= tl[j] / w;
       }
       if (std::isfinite(u[j])) {
         const double w = x.wu[j];
         tu[j] = sigma_mu - w * x.zu[j] -
                 (corrector ? -corrector->d[j] * corrector->zu[j] : 0.0);
-        sigma_d[j] += x.zu[j] / w;
+        if (matrix) sigma_d[j] += x.zu[j] / w;
         b += tu[j] / w;
       }
       rhs[j] = -b;
     }
     for (int i = 0; i < m; ++i) {
-      dual_diag[i] = 0.0;
+      if (matrix) dual_diag[i] = 0.0;
       rhs[n + i] = 0.0;
       if (!active_row(i)) continue;
       double r = -rc[i];
       tp[i] = sigma_mu - x.p[i] * x.zp[i] -
               (corrector ? corrector->p[i] * corrector->zp[i] : 0.0);
-      sig_p[i] = x.zp[i] / x.p[i];
+      if (matrix) sig_p[i] = x.zp[i] / x.p[i];
       bp[i] = rp[i] - tp[i] / x.p[i];
       tq[i] = sigma_mu - x.q[i] * x.zq[i] -
               (corrector ? corrector->q[i] * corrector->zq[i] : 0.0);
-      sig_q[i] = x.zq[i] / x.q[i];
+      if (matrix) sig_q[i] = x.zq[i] / x.q[i];
       bq[i] = rq[i] - tq[i] / x.q[i];
-      double diag = 1.0 / sig_p[i] + 1.0 / sig_q[i];
+      double diag = matrix ? 1.0 / sig_p[i] + 1.0 / sig_q[i] : 0.0;
       r += -bp[i] / sig_p[i] + bq[i] / sig_q[i];
       if (has_s(i)) {
         double sig = 0.0, b = rs[i];
@@ -812,22 +834,24 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
           const double w = x.wsl[i];
           tsl[i] = sigma_mu - w * x.zsl[i] -
                    (corrector ? corrector->s[i] * corrector->zsl[i] : 0.0);
-          sig += x.zsl[i] / w;
+          if (matrix) sig += x.zsl[i] / w;
           b -= tsl[i] / w;
         }
         if (std::isfinite(cu[i])) {
           const double w = x.wsu[i];
           tsu[i] = sigma_mu - w * x.zsu[i] -
                    (corrector ? -corrector->s[i] * corrector->zsu[i] : 0.0);
-          sig += x.zsu[i] / w;
+          if (matrix) sig += x.zsu[i] / w;
           b += tsu[i] / w;
         }
-        sig_s[i] = sig;
+        if (matrix) {
+          sig_s[i] = sig;
+          diag += 1.0 / sig;
+        }
         bs[i] = b;
-        diag += 1.0 / sig;
-        r -= b / sig;
+        r -= b / sig_s[i];
       }
-      dual_diag[i] = diag;
+      if (matrix) dual_diag[i] = diag;
       rhs[n + i] = r;
     }
   };

@@ -187,6 +187,10 @@ class QpSolver {
   void JacobianTimes(const double* jacobian, const double* x, double* y) const;
   void JacobianTransposeTimes(const double* jacobian, const double* x,
                               double* y) const;
+  // jd = J d and jty = J' y in one pass over J, each entry summed in the
+  // order of the two products above.
+  void JacobianProducts(const double* jacobian, const double* d,
+                        const double* y, double* jd, double* jty) const;
 
   int n_ = 0, m_ = 0;
   QpOptions options_;
