@@ -1087,8 +1087,8 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
         model ? std::vector<std::string>{"model"}
               : std::vector<std::string>{key, "task.period"};
     throw ConfigError(
-        OriginOf(build, keys, OriginOf(build, {"model", "task"}, file)),
-        key, "no automatic initial guess" + in_case, error,
+        OriginOf(build, keys, OriginOf(build, {"model", "task"}, file)), key,
+        "no automatic initial guess" + in_case, error,
         model ? "a biped model (docs/model.md)"
               : "a half step the legs reach (lower task.sl_guess, "
                 "task.min_speed or task.period)");

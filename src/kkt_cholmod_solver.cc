@@ -87,8 +87,9 @@ class CholmodKktSolver : public KktSolver {
     return FactorizeSlots();
   }
 
-  // upper_ keeps the last Factorize's entries; of the two slot vectors at
-  // least one does, since only Factorize writes another matrix.
+  // upper_ keeps the last Factorize's off-diagonal entries; of the two slot
+  // vectors at least one does, since only Factorize writes another matrix.
+  // Both get every diagonal entry anew.
   bool FactorizeDiagonal(const double* diagonal) override {
     if (matrix_ == 0) return Fail("FactorizeDiagonal before Factorize");
     SwapWithPrevious();

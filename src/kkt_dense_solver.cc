@@ -16,6 +16,8 @@ class DenseKktSolver : public KktSolver {
   bool Analyze(int dimension, const std::vector<int>& rows,
                const std::vector<int>& cols) override {
     analyzed_ = pattern_.Build(dimension, rows, cols, &error_);
+    has_matrix_ = false;
+    current_ = previous_ = Factorization();
     return analyzed_;
   }
 
@@ -148,7 +150,6 @@ class DenseKktSolver : public KktSolver {
     return true;
   }
 
-
   SymmetricPattern pattern_;
   // One factorization: the matrix, its eigendecomposition and inertia.
   struct Factorization {
@@ -159,7 +160,7 @@ class DenseKktSolver : public KktSolver {
     bool factorized = false;
   };
   Factorization current_, previous_;  // the last and the one before
-  std::vector<double> matrix_slots_;   // the last Factorize's matrix
+  std::vector<double> matrix_slots_;  // the last Factorize's matrix
   bool has_matrix_ = false;
   bool analyzed_ = false;
   std::string error_;

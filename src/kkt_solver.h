@@ -61,7 +61,8 @@ class KktSolver {
   // replaced by `diagonal` (dimension() entries). An interior point's
   // systems and an inertia correction's trials differ only there, so the
   // other entries stay in their slots instead of being gathered again. The
-  // result is that of Factorize with the corresponding values, to the bit.
+  // result is, to the bit, Factorize's for values that sum to the same
+  // matrix (a gather never sums to -0.0, which `diagonal` may hold).
   // False as Factorize, and before any Factorize or when the pattern lacks
   // a diagonal entry that `diagonal` makes nonzero.
   virtual bool FactorizeDiagonal(const double* diagonal) = 0;

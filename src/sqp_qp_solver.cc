@@ -789,9 +789,9 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   // The corrector keeps the predictor's matrix (Sigma and D depend on x
   // alone), so only the predictor computes sigma_d, sig_* and dual_diag.
   auto direction = [&](double sigma_mu, const IpState* corrector) {
-    const bool matrix = corrector == nullptr;
+    const bool predictor = corrector == nullptr;
     for (int j = 0; j < n; ++j) {
-      if (matrix) sigma_d[j] = 0.0;
+      if (predictor) sigma_d[j] = 0.0;
       if (fixed[j]) {
         rhs[j] = 0.0;
         continue;
@@ -801,32 +801,33 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
         const double w = x.wl[j];
         tl[j] = sigma_mu - w * x.zl[j] -
                 (corrector ? corrector->d[j] * corrector->zl[j] : 0.0);
-        if (matrix) sigma_d[j] += x.zl[j] / w;
+        if (predictor) sigma_d[j] += x.zl[j] / w;
         b -= tl[j] / w;
       }
       if (std::isfinite(u[j])) {
         const double w = x.wu[j];
         tu[j] = sigma_mu - w * x.zu[j] -
                 (corrector ? -corrector->d[j] * corrector->zu[j] : 0.0);
-        if (matrix) sigma_d[j] += x.zu[j] / w;
+        if (predictor) sigma_d[j] += x.zu[j] / w;
         b += tu[j] / w;
       }
       rhs[j] = -b;
     }
     for (int i = 0; i < m; ++i) {
-      if (matrix) dual_diag[i] = 0.0;
+      if (predictor) dual_diag[i] = 0.0;
       rhs[n + i] = 0.0;
       if (!active_row(i)) continue;
       double r = -rc[i];
       tp[i] = sigma_mu - x.p[i] * x.zp[i] -
               (corrector ? corrector->p[i] * corrector->zp[i] : 0.0);
-      if (matrix) sig_p[i] = x.zp[i] / x.p[i];
+      if (predictor) sig_p[i] = x.zp[i] / x.p[i];
       bp[i] = rp[i] - tp[i] / x.p[i];
       tq[i] = sigma_mu - x.q[i] * x.zq[i] -
               (corrector ? corrector->q[i] * corrector->zq[i] : 0.0);
-      if (matrix) sig_q[i] = x.zq[i] / x.q[i];
+      if (predictor) sig_q[i] = x.zq[i] / x.q[i];
       bq[i] = rq[i] - tq[i] / x.q[i];
-      double diag = matrix ? 1.0 / sig_p[i] + 1.0 / sig_q[i] : 0.0;
+      double diag = 0.0;
+      if (predictor) diag = 1.0 / sig_p[i] + 1.0 / sig_q[i];
       r += -bp[i] / sig_p[i] + bq[i] / sig_q[i];
       if (has_s(i)) {
         double sig = 0.0, b = rs[i];
@@ -834,24 +835,24 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
           const double w = x.wsl[i];
           tsl[i] = sigma_mu - w * x.zsl[i] -
                    (corrector ? corrector->s[i] * corrector->zsl[i] : 0.0);
-          if (matrix) sig += x.zsl[i] / w;
+          if (predictor) sig += x.zsl[i] / w;
           b -= tsl[i] / w;
         }
         if (std::isfinite(cu[i])) {
           const double w = x.wsu[i];
           tsu[i] = sigma_mu - w * x.zsu[i] -
                    (corrector ? -corrector->s[i] * corrector->zsu[i] : 0.0);
-          if (matrix) sig += x.zsu[i] / w;
+          if (predictor) sig += x.zsu[i] / w;
           b += tsu[i] / w;
         }
-        if (matrix) {
+        if (predictor) {
           sig_s[i] = sig;
           diag += 1.0 / sig;
         }
         bs[i] = b;
         r -= b / sig_s[i];
       }
-      if (matrix) dual_diag[i] = diag;
+      if (predictor) dual_diag[i] = diag;
       rhs[n + i] = r;
     }
   };

@@ -49,8 +49,9 @@ std::vector<int> LegPath(const PlanarModel& model) {
 // straight.
 double LegReach(const PlanarModel& model, const std::vector<int>& path) {
   const std::vector<Link>& links = model.links();
-  return kLegExtension * std::min(links[path[0]].length + links[path[1]].length,
-                                  links[path[2]].length + links[path[3]].length);
+  return kLegExtension *
+         std::min(links[path[0]].length + links[path[1]].length,
+                  links[path[2]].length + links[path[3]].length);
 }
 
 // Two-link inverse kinematics from a to b with the knee on the +x side of

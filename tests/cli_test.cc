@@ -491,9 +491,8 @@ TEST(CliRunTest, ThreadCountDoesNotChangeTheResults) {
 TEST(CliRunTest, ConfigVerboseFollowsTheRunsOutputRules) {
   for (const bool quiet : {false, true}) {
     const std::string dir = Scratch(quiet ? "verbose_quiet" : "verbose_j2");
-    std::vector<std::string> args = {"run", SmallStudy(), "--out", dir,
-                                     "--threads", "2", "--set",
-                                     "solver.verbose=true"};
+    std::vector<std::string> args = {"run", SmallStudy(), "--out", dir};
+    args.insert(args.end(), {"--threads", "2", "--set", "solver.verbose=true"});
     if (quiet) args.push_back("--quiet");
     const Outcome outcome = Walkopt(args);
     EXPECT_EQ(outcome.exit_code,
@@ -516,7 +515,8 @@ TEST(CliRunTest, ConfigVerboseFollowsTheRunsOutputRules) {
     int solves = 0;
     for (const char* id : {"A", "B", "C"}) {
       const std::string log = ReadFile(dir + "/cases/" + id + "/solver.log");
-      const std::string block = std::string("==== case ") + id + " ====\n" + log;
+      const std::string block =
+          std::string("==== case ") + id + " ====\n" + log;
       EXPECT_NE(outcome.out.find(block), std::string::npos) << id;
       solves += count(log);
     }

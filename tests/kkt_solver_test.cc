@@ -277,7 +277,8 @@ TEST(KktSolver, FactorizeDiagonalIsFactorizeWithThatDiagonal) {
   for (double& v : rhs) v = u(rng);
   auto diagonal_of = [&](double shift) {
     std::vector<double> d(first.n);
-    for (int j = 0; j < first.n; ++j) d[j] = (j < 9 ? 12.0 : -1e-6) + shift * u(rng);
+    for (int j = 0; j < first.n; ++j)
+      d[j] = (j < 9 ? 12.0 : -1e-6) + shift * u(rng);
     return d;
   };
   const std::vector<double> d1 = diagonal_of(1.0), d2 = diagonal_of(30.0);
@@ -296,7 +297,8 @@ TEST(KktSolver, FactorizeDiagonalIsFactorizeWithThatDiagonal) {
       std::vector<double> x(first.n), x_reference(first.n);
       double r = 0.0, r_reference = 0.0;
       ASSERT_TRUE(solver->Solve(rhs.data(), x.data(), &r)) << solver->error();
-      ASSERT_TRUE(reference->Solve(rhs.data(), x_reference.data(), &r_reference));
+      ASSERT_TRUE(
+          reference->Solve(rhs.data(), x_reference.data(), &r_reference));
       EXPECT_EQ(x, x_reference);
       EXPECT_EQ(r, r_reference);
     };
@@ -308,11 +310,11 @@ TEST(KktSolver, FactorizeDiagonalIsFactorizeWithThatDiagonal) {
     expect_same(WithDiagonal(second, d2));
     ASSERT_TRUE(solver->RevertFactorization());
     expect_same(WithDiagonal(second, d1));
-    // Back to the first matrix; the next diagonal still goes with the
-    // last Factorize's, the second.
     ASSERT_TRUE(solver->Factorize(first.values.data()));
     ASSERT_TRUE(solver->FactorizeDiagonal(d2.data()));
     expect_same(WithDiagonal(first, d2));
+    // Reverted to the first matrix, the next diagonal still goes with the
+    // last Factorize's, the second.
     ASSERT_TRUE(solver->Factorize(second.values.data()));
     ASSERT_TRUE(solver->RevertFactorization());
     ASSERT_TRUE(solver->FactorizeDiagonal(d1.data()));
@@ -322,9 +324,18 @@ TEST(KktSolver, FactorizeDiagonalIsFactorizeWithThatDiagonal) {
     for (int j = 0; j < 3; ++j) negative[j] = -40.0;
     ASSERT_TRUE(solver->FactorizeDiagonal(negative.data()));
     expect_same(WithDiagonal(second, negative));
+    // After failures, a diagonal and a matrix factorize as before.
     std::vector<double> bad = d1;
     bad[4] = std::nan("");
     EXPECT_FALSE(solver->FactorizeDiagonal(bad.data()));
+    ASSERT_TRUE(solver->FactorizeDiagonal(d2.data())) << solver->error();
+    expect_same(WithDiagonal(second, d2));
+    std::vector<double> nan_values = first.values;
+    nan_values[0] = std::nan("");
+    EXPECT_FALSE(solver->Factorize(nan_values.data()));
+    ASSERT_TRUE(solver->Factorize(first.values.data()));
+    ASSERT_TRUE(solver->FactorizeDiagonal(d1.data()));
+    expect_same(WithDiagonal(first, d1));
   }
 }
 
@@ -342,6 +353,8 @@ TEST(KktSolver, FactorizeDiagonalRefusesAnEntryOutsideThePattern) {
     EXPECT_FALSE(solver->FactorizeDiagonal(nonzero));
     EXPECT_NE(solver->error().find("outside the pattern"), std::string::npos)
         << solver->error();
+    EXPECT_TRUE(solver->FactorizeDiagonal(zero)) << solver->error();
+    EXPECT_EQ(solver->inertia().negative, 1);
   }
 }
 

@@ -99,22 +99,22 @@ TEST_P(InertiaCorrectionTest, ConvexOnTheNullSpaceNeedsNone) {
 }
 
 // An interior point's systems share the blocks and change the diagonals
-// (same_blocks): the factorizations, inertia corrections included, are
-// those of a system given every entry, to the bit. The Hessian has two
-// triplets on one diagonal entry, a variable is fixed and a row dropped.
+// (same_blocks): the factorization kept, found by inertia corrections on
+// the diagonal path, is the full assembly's at the same delta_w, to the
+// bit. The Hessian has three triplets on one diagonal entry (whose sum
+// depends on its order), a variable is fixed and a row dropped.
 TEST_P(InertiaCorrectionTest, SameBlocksGiveTheFullAssemblysResult) {
   const int n = 4, m = 2;
-  const std::vector<int> h_rows = {0, 1, 1, 2, 3, 3, 2}, h_cols = {0, 0, 1, 2, 3, 1, 2};
-  const std::vector<double> h = {-2.0, 0.5, 3.0, 1.0, 2.0, 0.25, -6.0};
+  const std::vector<int> h_rows = {0, 1, 1, 2, 3, 3, 2, 2},
+                         h_cols = {0, 0, 1, 2, 3, 1, 2, 2};
+  // In triplet order the three on (2, 2) sum to 1; in reverse, to 0.
+  const std::vector<double> h = {-2.3, 0.51, 3.07, 1e16, 2.2, 0.25, -1e16, 1.0};
   const std::vector<int> j_rows = {0, 0, 1, 1}, j_cols = {0, 2, 1, 3};
   const std::vector<double> jac = {1.0, -1.0, 2.0, 0.5};
   const std::vector<char> fixed = {0, 0, 0, 1}, dropped = {0, 1};
   std::string error;
-  SqpKktSystem reference;
   ASSERT_TRUE(kkt_.Initialize(n, m, h_rows, h_cols, j_rows, j_cols,
                               KktRegularization(), GetParam(), &error));
-  ASSERT_TRUE(reference.Initialize(n, m, h_rows, h_cols, j_rows, j_cols,
-                                   KktRegularization(), GetParam(), &error));
   SqpKktSystem::Values values;
   values.hessian = h.data();
   values.jacobian = jac.data();
@@ -124,22 +124,29 @@ TEST_P(InertiaCorrectionTest, SameBlocksGiveTheFullAssemblysResult) {
   values.primal_diagonal = sigma.data();
   values.dual_diagonal = d.data();
   ASSERT_TRUE(kkt_.Factorize(values)) << kkt_.error();
-  ASSERT_TRUE(reference.Factorize(values)) << reference.error();
   const std::vector<double> rhs = {1.0, -2.0, 3.0, 0.5, 4.0, -1.0};
+  int corrections = 0;
   for (double scale : {0.5, 4.0, 1e-3}) {
     for (double& v : sigma) v *= scale;
     for (double& v : d) v *= scale;
     values.same_blocks = true;
+    const int before = kkt_.num_factorizations();
     ASSERT_TRUE(kkt_.Factorize(values, 1e-3)) << kkt_.error();
+    corrections += kkt_.num_factorizations() - before - 1;
+    // The reference assembles everything, once, at the delta_w found.
+    SqpKktSystem reference;
+    ASSERT_TRUE(reference.Initialize(n, m, h_rows, h_cols, j_rows, j_cols,
+                                     KktRegularization(), GetParam(), &error));
     values.same_blocks = false;
-    ASSERT_TRUE(reference.Factorize(values, 1e-3)) << reference.error();
-    EXPECT_EQ(kkt_.hessian_regularization(), reference.hessian_regularization());
+    ASSERT_TRUE(reference.Factorize(values, kkt_.hessian_regularization()))
+        << reference.error();
+    ASSERT_EQ(reference.num_factorizations(), 1);
     std::vector<double> x(n + m), x_reference(n + m);
     ASSERT_TRUE(kkt_.Solve(rhs.data(), x.data())) << kkt_.error();
     ASSERT_TRUE(reference.Solve(rhs.data(), x_reference.data()));
     EXPECT_EQ(x, x_reference);
   }
-  EXPECT_GT(kkt_.hessian_regularization(), 0.0);  // a correction was needed
+  EXPECT_GT(corrections, 0);  // the diagonal path's trials were exercised
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, InertiaCorrectionTest,

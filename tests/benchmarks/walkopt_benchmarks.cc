@@ -322,9 +322,18 @@ void BM_KktSystemFactorize(benchmark::State& state) {
   values.jacobian = jv.data();
   values.primal_diagonal = sigma.data();
   values.dual_diagonal = d.data();
-  kkt.Factorize(values, 1.0);
+  if (!kkt.Factorize(values, 1.0)) {  // the blocks, once
+    state.SkipWithError(kkt.error().c_str());
+    return;
+  }
   values.same_blocks = kSameBlocks;
-  for (auto _ : state) benchmark::DoNotOptimize(kkt.Factorize(values, 1.0));
+  for (auto _ : state) {
+    // delta_w = 1 needs no correction on these systems: one factorization.
+    if (!kkt.Factorize(values, 1.0)) {
+      state.SkipWithError(kkt.error().c_str());
+      return;
+    }
+  }
   state.counters["factorizations"] = benchmark::Counter(
       kkt.num_factorizations() - 1, benchmark::Counter::kAvgIterations);
 }
