@@ -601,6 +601,40 @@ std::string Page(const StudyReportData& study, const std::string& body,
   return out + body + "</main>\n" + kScript + "</body>\n</html>\n";
 }
 
+// Folders in cases/ that are not the study's cases: left by a run of an
+// earlier version of the study (fewer cases, other ids) or of another
+// study written to the same folder. They are not the run's to delete; the
+// report names them so that no reader takes them for its cases.
+std::vector<std::string> ForeignCaseFolders(const std::string& run_dir,
+                                            const StudyReportData& study) {
+  std::set<std::string> ids;
+  for (const CaseReportData& c : study.cases) ids.insert(c.id);
+  std::vector<std::string> foreign;
+  std::error_code code;
+  for (fs::directory_iterator it(fs::path(run_dir) / "cases", code), end;
+       !code && it != end; it.increment(code)) {
+    const std::string name = it->path().filename().string();
+    if (it->is_directory(code) && !ids.count(name)) foreign.push_back(name);
+  }
+  std::sort(foreign.begin(), foreign.end());
+  return foreign;
+}
+
+std::string ForeignCaseWarning(const std::vector<std::string>& foreign) {
+  constexpr size_t kNamed = 5;
+  std::string names;
+  for (size_t k = 0; k < foreign.size() && k < kNamed; ++k) {
+    names += (k > 0 ? ", " : "") + foreign[k];
+  }
+  if (foreign.size() > kNamed) {
+    names += " and " + std::to_string(foreign.size() - kNamed) + " more";
+  }
+  return "cases/ holds " + std::to_string(foreign.size()) +
+         (foreign.size() == 1 ? " folder" : " folders") +
+         " that study.json does not list, left by another run (" + names +
+         "): not in this report";
+}
+
 }  // namespace
 
 bool ReportOptions::IsValid(std::string* error) const {
@@ -623,6 +657,8 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
   result = ReportOutcome();
   StudyReportData study;
   if (!ReadStudyReportData(run_dir, &study, error)) return false;
+  const std::vector<std::string> foreign = ForeignCaseFolders(run_dir, study);
+  if (!foreign.empty()) result.warnings.push_back(ForeignCaseWarning(foreign));
   const bool table1 = IsTable1Study(study);
   std::set<std::string> inline_cases;
   int not_inline = 0;

@@ -721,6 +721,29 @@ TEST(ReportTest, MissingAndBrokenCasesAreListedNotFatal) {
             "case B: trajectory.csv:3: 2 fields, the header has 38");
 }
 
+// Case folders that study.json does not list (a run of another version of
+// the study) are named in a warning and left out of the page.
+TEST(ReportTest, CaseFoldersOfAnotherRunAreNamedNotDrawn) {
+  const std::string dir = FixtureCopy("foreign");
+  fs::create_directories(dir + "/cases/case-007");
+  fs::copy(FixtureDir() + "/cases/B", dir + "/cases/old-B",
+           fs::copy_options::recursive);
+  WriteText(dir + "/cases/notes.txt", "not a folder\n");
+  ReportOutcome outcome;
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, ReportOptions(), &outcome, &error))
+      << error;
+  EXPECT_EQ(outcome.num_cases, 2);
+  ASSERT_EQ(outcome.warnings.size(), 1u);
+  EXPECT_EQ(outcome.warnings[0],
+            "cases/ holds 2 folders that study.json does not list, left by "
+            "another run (case-007, old-B): not in this report");
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("left by another run (case-007, old-B)"),
+            std::string::npos);
+  EXPECT_EQ(html.find("id=\"case-old-B\""), std::string::npos);
+}
+
 TEST(ReportTest, CaseWithoutContactAndWrongLinksIsDrawnWithNotes) {
   const std::string dir = FixtureCopy("nocontact");
   const std::string solution = dir + "/cases/A/solution.json";
