@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "config_loader.h"
 #include "json_writer.h"
@@ -82,7 +83,15 @@ bool ShardFromEnvironment(Shard* shard, std::string* error) {
   return true;
 }
 
+bool Shard::IsValid(std::string* error) const {
+  if (count >= 1 && index >= 1 && index <= count) return true;
+  return Fail(error, "shard " + std::to_string(index) + "/" +
+                         std::to_string(count) + ": need 1 <= K <= N");
+}
+
 std::vector<int> ShardCaseIndices(const Study& study, const Shard& shard) {
+  std::string error;
+  if (!shard.IsValid(&error)) throw std::invalid_argument(error);
   // Each case belongs to the chain of its first warm-start ancestor; chains
   // are dealt round-robin in the order of their first case, so cases
   // without warm starts are simply dealt one by one.

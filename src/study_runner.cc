@@ -7,9 +7,27 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 namespace walkopt {
+
+bool RunOptions::IsValid(std::string* error) const {
+  if (output_dir.empty()) {
+    *error = "RunOptions: no output folder given";
+    return false;
+  }
+  if (threads < 0) {
+    *error = "RunOptions: threads = " + std::to_string(threads) +
+             ": need 0 (every core) or more";
+    return false;
+  }
+  if (!shard.IsValid(error)) {
+    *error = "RunOptions: " + *error;
+    return false;
+  }
+  return true;
+}
 
 int DefaultThreadCount() {
   const unsigned cores = std::thread::hardware_concurrency();
@@ -54,7 +72,8 @@ class Runner {
         folder_(options.output_dir) {}
 
   RunReport Run() {
-    if (options_.output_dir.empty()) throw IoError("no output folder given");
+    std::string error;
+    if (!options_.IsValid(&error)) throw std::invalid_argument(error);
     folder_.Prepare();
     const std::vector<int> indices = ShardCaseIndices(study_, options_.shard);
     MakeSlots(indices);

@@ -231,9 +231,9 @@ std::vector<double> WalkingStepProblem::InitialGuess() const {
 
 std::vector<double> WalkingStepProblem::Resample(
     const WalkingStepProblem& source, const std::vector<double>& x) {
+  source.CheckSize(x, "Resample");
   if (source.num_joints_ != num_joints_ ||
-      source.options_.task.period != options_.task.period ||
-      static_cast<int>(x.size()) != source.nlp_->num_variables()) {
+      source.options_.task.period != options_.task.period) {
     throw std::invalid_argument(
         "resampling needs a solution of the same model and period");
   }

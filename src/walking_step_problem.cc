@@ -319,8 +319,22 @@ void WalkingStepProblem::AddJointLimitBlocks() {
   }
 }
 
+void WalkingStepProblem::CheckSize(const std::vector<double>& x,
+                                   const char* function) const {
+  if (static_cast<int>(x.size()) != nlp_->num_variables()) {
+    throw std::invalid_argument(
+        std::string("WalkingStepProblem::") + function + ": x has " +
+        std::to_string(x.size()) + " entries, the problem " +
+        std::to_string(nlp_->num_variables()) + " variables");
+  }
+}
+
 TrajectorySample WalkingStepProblem::Sample(const std::vector<double>& x,
                                             double t) const {
+  CheckSize(x, "Sample");
+  if (std::isnan(t)) {
+    throw std::invalid_argument("WalkingStepProblem::Sample: t is NaN");
+  }
   const PlanarModel& model = options_.model;
   const int nc = model.num_coordinates();
   TrajectorySample s;
@@ -369,6 +383,7 @@ std::array<double, 2> WalkingStepProblem::Lambda(const std::vector<double>& x,
 }
 
 double WalkingStepProblem::TorqueCost(const std::vector<double>& x) const {
+  CheckSize(x, "TorqueCost");
   const double mass = options_.model.total_mass();
   const double g = options_.model.gravity();
   const double sl = x[sl_index_];
@@ -385,6 +400,7 @@ double WalkingStepProblem::TorqueCost(const std::vector<double>& x) const {
 }
 
 double WalkingStepProblem::CostOfTransport(const std::vector<double>& x) const {
+  CheckSize(x, "CostOfTransport");
   const double mass = options_.model.total_mass();
   const double g = options_.model.gravity();
   double integral = 0.0;
@@ -400,6 +416,7 @@ double WalkingStepProblem::CostOfTransport(const std::vector<double>& x) const {
 }
 
 double WalkingStepProblem::ComplementarityResidual(std::vector<double> x) {
+  CheckSize(x, "ComplementarityResidual");
   x[slack_index_] = 0.0;
   std::vector<double> c(nlp_->num_constraints());
   if (!nlp_->EvalConstraints(x.data(), c.data())) return 0.0;
@@ -415,6 +432,7 @@ double WalkingStepProblem::ComplementarityResidual(std::vector<double> x) {
 
 std::vector<ConstraintFamilyViolation> WalkingStepProblem::Violations(
     std::vector<double> x) {
+  CheckSize(x, "Violations");
   x[slack_index_] = 0.0;  // the violations of the unrelaxed rows
   const int m = nlp_->num_constraints();
   const int n = nlp_->num_variables();

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -746,6 +747,14 @@ TEST(ShardTest, ShardsPartitionTheCases) {
   EXPECT_EQ(ShardCaseIndices(plain, {2, 5}), (std::vector<int>{1, 6, 11}));
   // With them, each row of the grid (a chain along the last key) is dealt.
   EXPECT_EQ(ShardCaseIndices(chained, {2, 2}), (std::vector<int>{4, 5, 6, 7}));
+  // A shard built in code is checked as --shard is: no division by zero.
+  for (const Shard bad :
+       {Shard{1, 0}, Shard{5, 2}, Shard{0, 2}, Shard{-1, 2}}) {
+    std::string error;
+    EXPECT_FALSE(bad.IsValid(&error));
+    EXPECT_NE(error.find("need 1 <= K <= N"), std::string::npos) << error;
+    EXPECT_THROW(ShardCaseIndices(plain, bad), std::invalid_argument);
+  }
 }
 
 TEST(OptionKeysTest, DocsDescribeEveryKey) {

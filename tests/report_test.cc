@@ -16,6 +16,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -130,6 +131,27 @@ std::string SolvedFolder(const std::string& name, const std::string& config,
   std::string error;
   EXPECT_TRUE(WriteStudyReport(options.output_dir, &error)) << error;
   return options.output_dir;
+}
+
+// Options built in code are checked before the folder is touched.
+TEST(RunStudyTest, InvalidOptionsThrowBeforeWriting) {
+  const Study study = LoadStudy(SourceDir() + "/configs/table1.yaml", {});
+  const std::string dir = ::testing::TempDir() + "/run_study_invalid";
+  fs::remove_all(dir);
+  RunOptions no_folder;
+  RunOptions threads;
+  threads.output_dir = dir;
+  threads.threads = -3;
+  RunOptions shard;
+  shard.output_dir = dir;
+  shard.shard = {1, 0};
+  for (const RunOptions& options : {no_folder, threads, shard}) {
+    std::string error;
+    EXPECT_FALSE(options.IsValid(&error));
+    EXPECT_EQ(error.rfind("RunOptions: ", 0), 0u) << error;
+    EXPECT_THROW(RunStudy(study, options, nullptr), std::invalid_argument);
+  }
+  EXPECT_FALSE(fs::exists(dir));
 }
 
 // The text of every <text> element, markup removed, one a line: what a

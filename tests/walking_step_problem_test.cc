@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "finite_difference.h"
 #include "walkopt/walking_step_gradients.h"
@@ -179,6 +181,27 @@ TEST_P(WalkingStepProblemTest, InitialGuessIsSymmetricAndOnTheGround) {
 // Onto its own grid the refit is exact (the spline represents itself);
 // onto a finer one it follows the motion to the fit's accuracy, and lambda is
 // the source's piecewise-linear profile at the new nodes.
+// A decision vector of another size is refused, not read out of bounds.
+TEST_P(WalkingStepProblemTest, WrongSizeDecisionVectorsThrow) {
+  const std::vector<double> x(3, 0.1);
+  WalkingStepProblem& p = *problem_;
+  EXPECT_THROW(p.Sample(x, 0.1), std::invalid_argument);
+  EXPECT_THROW(p.TorqueCost(x), std::invalid_argument);
+  EXPECT_THROW(p.CostOfTransport(x), std::invalid_argument);
+  EXPECT_THROW(p.Violations(x), std::invalid_argument);
+  EXPECT_THROW(p.ComplementarityResidual(x), std::invalid_argument);
+  EXPECT_THROW(p.Resample(p, x), std::invalid_argument);
+  const std::vector<double> guess = p.InitialGuess();
+  EXPECT_THROW(p.Sample(guess, std::nan("")), std::invalid_argument);
+  try {
+    p.TorqueCost(x);
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "WalkingStepProblem::TorqueCost: x has 3 entries, the problem " +
+                  std::to_string(p.nlp().num_variables()) + " variables");
+  }
+}
+
 TEST_P(WalkingStepProblemTest, ResampleCarriesTheMotionAcrossGrids) {
   std::mt19937 rng(11);
   const Eigen::VectorXd point = RandomPoint(problem_.get(), &rng);

@@ -6,7 +6,7 @@
 //   walkopt::NlpSolverOptions options;        // backend sqp by default
 //   options.backend = walkopt::SolverBackend::kIpopt;
 //   walkopt::SolverSummary summary;
-//   walkopt::SolveNlp(&nlp, options, &summary);
+//   walkopt::SolveNlp(&nlp, options, walkopt::WarmStart{}, &summary);
 //
 // The common options below are mapped onto each backend's own Options
 // (SqpSolver::Options, IpoptSolver::Options) with equivalent meaning, so that

@@ -14,7 +14,7 @@
 // at worst hidden ".<name>.tmp.*" files that the next run removes.
 //
 //   walkopt::RunFolder folder("results/table1");
-//   folder.WriteCase(study, study.cases[0], result, log_text);
+//   folder.WriteCase(study, /*case_index=*/0, result, log_text);
 //   walkopt::StoredCase stored;
 //   std::string error;
 //   if (folder.ReadCase("A", &stored, &error)) { ... stored.row.sl ... }

@@ -5,7 +5,7 @@
 //
 //   walkopt::SqpSolver solver(options);
 //   walkopt::SolverSummary summary;
-//   solver.Solve(&nlp, &summary);
+//   solver.Solve(&nlp, walkopt::WarmStart{}, &summary);  // nlp's start
 //   std::cout << summary.FullReport();
 //   if (summary.termination_type != walkopt::TerminationType::kConverged) ...
 #ifndef WALKOPT_SOLVER_SUMMARY_H_

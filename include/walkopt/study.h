@@ -87,6 +87,8 @@ std::string CaseConfigJson(const StudyCase& study_case);
 struct Shard {
   int index = 1;
   int count = 1;
+  // 1 <= index <= count; else false with the reason.
+  bool IsValid(std::string* error) const;
 };
 
 // Parses "K/N" (1 <= K <= N). False, with a message, otherwise.
@@ -100,7 +102,8 @@ bool ShardFromEnvironment(Shard* shard, std::string* error);
 
 // The indices (in study order) of the cases of `shard`. Cases are dealt
 // round-robin, or whole warm-start chains when they are linked, so that
-// every index appears in exactly one shard.
+// every index appears in exactly one shard. Throws std::invalid_argument
+// for a shard that is not valid.
 std::vector<int> ShardCaseIndices(const Study& study, const Shard& shard);
 
 }  // namespace walkopt

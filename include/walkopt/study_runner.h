@@ -15,10 +15,12 @@
 // `resume`, a case whose solution.json is present and was computed from the
 // same config and warm start is read back instead of solved again.
 //
-// Pitfalls: RunStudy throws IoError when a file cannot be written (the cases
-// finished so far stay on disk, and --resume picks up from there), and
-// ConfigError when `resume` finds results of a different config in the
-// folder. Observer callbacks come from worker threads, one at a time.
+// Pitfalls: RunStudy throws std::invalid_argument for options that are not
+// valid (RunOptions::IsValid), before it touches the folder; IoError when a
+// file cannot be written (the cases finished so far stay on disk, and
+// --resume picks up from there); and ConfigError when `resume` finds
+// results of a different config in the folder. Observer callbacks come from
+// worker threads, one at a time.
 #ifndef WALKOPT_STUDY_RUNNER_H_
 #define WALKOPT_STUDY_RUNNER_H_
 
@@ -43,6 +45,9 @@ struct RunOptions {
   // Print no solver log, whatever the configs' solver.verbose says (the
   // logs still go to each case's solver.log).
   bool quiet = false;
+
+  // A folder, threads >= 0 and a valid shard; else false with the reason.
+  bool IsValid(std::string* error) const;
 };
 
 // Progress of a run; calls are serialized by the runner.

@@ -6,7 +6,7 @@
 //   walkopt::WalkingStepResult result;
 //   walkopt::SolveWalkingStep(options, nullptr, &result);
 //   std::cout << result.sl << " m, t_c = " << result.contact_time_percent
-//             << " % of T\n";
+//             << " % of T\n";   // NaN: no contact predicted (as for B)
 //
 // SolveWalkingStep builds the transcription (docs/formulation.md), the
 // automatic initial guess, runs the continuation on the smoothing parameters

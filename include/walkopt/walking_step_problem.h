@@ -92,7 +92,9 @@ class WalkingStepProblem {
 
   // The biped at time t in [0, T] for decision vector x: q, qd, qdd from the
   // splines, lambda interpolated linearly between nodes, tau from inverse
-  // dynamics with that lambda.
+  // dynamics with that lambda. A t outside [0, T] is clamped to it. This and
+  // the functions below throw std::invalid_argument when x does not have
+  // nlp().num_variables() entries (or t is NaN).
   TrajectorySample Sample(const std::vector<double>& x, double t) const;
 
   // f0 and COT of decision vector x (trapezoidal rule over the nodes, the
@@ -111,6 +113,7 @@ class WalkingStepProblem {
   double ComplementarityResidual(std::vector<double> x);
 
  private:
+  void CheckSize(const std::vector<double>& x, const char* function) const;
   void AddVariables();
   void AddNodeBlocks();
   void AddBoundaryBlocks();
