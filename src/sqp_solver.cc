@@ -357,7 +357,8 @@ bool Minimizer::CheckTermination(const KktErrors& e) {
   if (infeasible_stall_ >= kInfeasibleStallIterations) {
     Finish(TerminationType::kLocallyInfeasible,
            "locally infeasible: the linearized constraints admit no "
-           "reduction of the violation at the maximal penalty");
+           "reduction of the violation, at the maximal penalty or at any "
+           "larger one");
     return true;
   }
   if (iteration_ >= options_.max_iterations) {
@@ -429,6 +430,11 @@ bool Minimizer::SolveQp(const KktErrors& errors, QpSolution* qp) {
     penalty_ = std::min(kPenaltyMarginOverMultipliers * qp->required_penalty,
                         options_.max_penalty);
   }
+  // Whether a tenfold penalty was tried and bought no smaller linearized
+  // violation: then no penalty would (the violation is piecewise linear in
+  // the step), and the point counts toward local infeasibility as one at
+  // the maximal penalty does.
+  bool raise_futile = false;
   if (IsElastic(*qp, violation) && penalty_ < options_.max_penalty) {
     // Steering: a tenfold penalty is kept only when it buys a substantially
     // smaller linearized violation. When the linearization is inconsistent
@@ -449,6 +455,7 @@ bool Minimizer::SolveQp(const KktErrors& errors, QpSolution* qp) {
         kSteeringFraction * qp->linearized_violation) {
       *qp = std::move(raised);
     } else {
+      raise_futile = !(raised.linearized_violation < qp->linearized_violation);
       penalty_ = old_penalty;
       qp_solver_.set_active_set(prediction);
     }
@@ -458,10 +465,10 @@ bool Minimizer::SolveQp(const KktErrors& errors, QpSolution* qp) {
       violation - qp->linearized_violation <= 1e-6 * violation;
   const bool infeasible_here =
       errors.max_violation > options_.constraint_tolerance;
-  infeasible_stall_ =
-      penalty_ >= options_.max_penalty && no_progress && infeasible_here
-          ? infeasible_stall_ + 1
-          : 0;
+  infeasible_stall_ = (penalty_ >= options_.max_penalty || raise_futile) &&
+                              no_progress && infeasible_here
+                          ? infeasible_stall_ + 1
+                          : 0;
   return true;
 }
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -127,6 +128,36 @@ TEST(SqpSolver, InfeasibleProblemIsReportedLocallyInfeasible) {
     EXPECT_NEAR(summary.x[1], problem.x_star[1], 1e-4);
     EXPECT_GT(summary.max_constraint_violation, 0.1);
   }
+}
+
+// x >= 1 and x <= 0 as two rows: every x in [0, 1] violates them by 1, so
+// no penalty makes the linearization any less violated, and the penalty
+// stays below its maximum. Reported as locally infeasible, not run into
+// the iteration limit.
+TEST(SqpSolver, ContradictoryRowsAreLocallyInfeasibleBelowTheMaximalPenalty) {
+  const double inf = std::numeric_limits<double>::infinity();
+  AutoDiffNlp nlp;
+  const int x = nlp.AddVariables(1, -inf, inf, 0.5);
+  nlp.AddObjectiveTerm<1>(
+      [](const auto* u, auto* f) {
+        f[0] = u[0] * u[0];
+        return true;
+      },
+      {x});
+  nlp.AddConstraintBlock<1, 2>("contradiction",
+                               [](const auto* u, auto* c) {
+                                 c[0] = u[0];
+                                 c[1] = u[0];
+                                 return true;
+                               },
+                               {x}, {1.0, -inf}, {inf, 0.0});
+  nlp.Finalize();
+  SolverSummary summary;
+  SqpSolver(SqpSolver::Options()).Solve(&nlp, WarmStart{}, &summary);
+  EXPECT_EQ(summary.termination_type, TerminationType::kLocallyInfeasible)
+      << Describe(summary);
+  EXPECT_LE(summary.num_iterations, 20);
+  EXPECT_NEAR(summary.max_constraint_violation, 1.0, 1e-3);  // 1 - x, x near 0
 }
 
 TEST(SqpSolver, UnboundedProblemIsReportedDiverging) {
