@@ -49,8 +49,9 @@ std::string FormatNumber(double v) {
   return buffer;
 }
 
-// Consecutive iterations at ρ = ρ_max without predicted progress on the
-// violation after which the point is declared locally infeasible.
+// Consecutive iterations without predicted progress on the violation, at
+// ρ = ρ_max or with a tenfold ρ found futile, after which the point is
+// declared locally infeasible.
 constexpr int kInfeasibleStallIterations = 5;
 // Consecutive steps of relative length below 1e-14 before giving up.
 constexpr int kMaxTinySteps = 5;
