@@ -415,7 +415,8 @@ double WalkingStepProblem::CostOfTransport(const std::vector<double>& x) const {
   return integral / (mass * g * x[sl_index_]);
 }
 
-double WalkingStepProblem::ComplementarityResidual(std::vector<double> x) {
+double WalkingStepProblem::ComplementarityResidual(
+    std::vector<double> x) const {
   CheckSize(x, "ComplementarityResidual");
   x[slack_index_] = 0.0;
   std::vector<double> c(nlp_->num_constraints());
@@ -431,7 +432,7 @@ double WalkingStepProblem::ComplementarityResidual(std::vector<double> x) {
 }
 
 std::vector<ConstraintFamilyViolation> WalkingStepProblem::Violations(
-    std::vector<double> x) {
+    std::vector<double> x) const {
   CheckSize(x, "Violations");
   x[slack_index_] = 0.0;  // the violations of the unrelaxed rows
   const int m = nlp_->num_constraints();

@@ -107,10 +107,11 @@ class WalkingStepProblem {
   const std::string& row_family(int i) const { return row_families_[i]; }
 
   // The worst violation of each constraint family (and "bounds") at x.
-  std::vector<ConstraintFamilyViolation> Violations(std::vector<double> x);
+  std::vector<ConstraintFamilyViolation> Violations(
+      std::vector<double> x) const;
 
   // max |r| over the complementarity rows (6), (7), (8) at x, unrelaxed.
-  double ComplementarityResidual(std::vector<double> x);
+  double ComplementarityResidual(std::vector<double> x) const;
 
  private:
   void CheckSize(const std::vector<double>& x, const char* function) const;
