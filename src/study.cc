@@ -49,11 +49,11 @@ bool ParseShard(const std::string& text, Shard* shard, std::string* error) {
                            "': expected K/N with integers 1 <= K <= N <= "
                            "2147483647, e.g. 2/8");
   }
-  if (count < 1 || index < 1 || index > count) {
+  const Shard parsed{index, count};
+  if (!parsed.IsValid(nullptr)) {
     return Fail(error, "--shard '" + text + "': need 1 <= K <= N");
   }
-  shard->index = index;
-  shard->count = count;
+  *shard = parsed;
   return true;
 }
 

@@ -90,12 +90,12 @@ struct GuessPostures {
 };
 
 // Why the guess cannot be built for this model and half step sl (its leg
-// path, the four links mirror_reversed), or "" when it can; `key` receives
-// the config key the reason is about.
+// path, the four links mirror_reversed), or "" when it can; `key`, when
+// given, receives the config key the reason is about.
 std::string GuessError(const PlanarModel& model, const std::vector<int>& path,
                        double sl, std::string* key) {
   if (path.size() != 4) {
-    *key = "model";
+    if (key != nullptr) *key = "model";
     return "the automatic initial guess needs a biped: two 2-link legs from "
            "P0 to the tip, mirrored and reversed (model '" +
            model.name() + "' has " + std::to_string(path.size()) +
@@ -104,7 +104,7 @@ std::string GuessError(const PlanarModel& model, const std::vector<int>& path,
   }
   const double reach = LegReach(model, path);
   if (!(0.5 * sl < reach)) {
-    *key = "task.sl_guess";
+    if (key != nullptr) *key = "task.sl_guess";
     return "the guessed half step max(task.sl_guess, task.min_speed * "
            "task.period) = " +
            FormatPrintf("%.6g", sl) +
@@ -117,8 +117,7 @@ std::string GuessError(const PlanarModel& model, const std::vector<int>& path,
 GuessPostures SymmetricPostures(const PlanarModel& model, double sl) {
   GuessPostures p;
   p.path = LegPath(model);
-  std::string key;
-  const std::string error = GuessError(model, p.path, sl, &key);
+  const std::string error = GuessError(model, p.path, sl, nullptr);
   if (!error.empty()) throw std::invalid_argument(error);
   const std::vector<Link>& links = model.links();
   const double l[4] = {links[p.path[0]].length, links[p.path[1]].length,
