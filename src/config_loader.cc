@@ -15,6 +15,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -58,7 +59,36 @@ std::string ComposeMessage(const ConfigLocation& location,
   if (!found.empty()) message += ": found " + found;
   if (!allowed.empty()) message += "; allowed: " + allowed;
   if (!hint.empty()) message += " (" + hint + ")";
+  // One line, whatever yaml-cpp's text or a quoted value holds.
+  for (char& c : message) {
+    if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+  }
   return message;
+}
+
+// The length of the UTF-8 sequence at text[i], or 0 when it is not one
+// (overlong forms, surrogates and code points above U+10FFFF included).
+size_t Utf8Length(const std::string& text, size_t i) {
+  const auto byte = [&](size_t k) {
+    return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u;
+  };
+  const unsigned c = byte(i);
+  if (c < 0x80) return 1;
+  const auto continuation = [&](size_t k) { return (byte(k) & 0xC0) == 0x80; };
+  if (c >= 0xC2 && c <= 0xDF) return continuation(i + 1) ? 2 : 0;
+  if (c >= 0xE0 && c <= 0xEF) {
+    const unsigned c1 = byte(i + 1);
+    if ((c == 0xE0 && c1 < 0xA0) || (c == 0xED && c1 > 0x9F)) return 0;
+    return continuation(i + 1) && continuation(i + 2) ? 3 : 0;
+  }
+  if (c >= 0xF0 && c <= 0xF4) {
+    const unsigned c1 = byte(i + 1);
+    if ((c == 0xF0 && c1 < 0x90) || (c == 0xF4 && c1 > 0x8F)) return 0;
+    return continuation(i + 1) && continuation(i + 2) && continuation(i + 3)
+               ? 4
+               : 0;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -530,6 +560,16 @@ int ReadLinkReference(const Context& context, const Entry& entry,
   for (int i = 0; i < limit; ++i) {
     if (names[i] == text) return i;
   }
+  // Only a parent has limit < names.size(): it must precede its link.
+  const auto later = std::find(names.begin() + limit, names.end(), text);
+  if (later != names.end()) {
+    const bool itself = later == names.begin() + limit;
+    throw ConfigError(context.At(WhereOf(entry)), path,
+                      "a parent must come before its link",
+                      Describe(entry.value) +
+                          (itself ? ", the link itself" : ", listed after it"),
+                      allowed);
+  }
   const std::string match = ClosestMatch(text, candidates);
   throw ConfigError(context.At(WhereOf(entry)), path, "unknown link",
                     Describe(entry.value), allowed,
@@ -795,6 +835,24 @@ void ReadSection(const Context& context, const Entry& section,
 }
 
 // Assignable paths for sweeps and --set.
+// Keys of the model section that define its structure: the config file
+// sets them, --set and sweeps do not (docs/config.md).
+bool IsModelStructureKey(const std::string& path) {
+  for (const char* key :
+       {"model.preset", "model.name", "model.tip_link", "model.links"}) {
+    if (path == key) return true;
+  }
+  if (path.rfind("model.links.", 0) != 0) return false;
+  const size_t dot = path.find('.', 12);
+  if (dot == std::string::npos) return false;
+  const std::string field = path.substr(dot + 1);
+  for (const char* f : {"name", "parent", "mirror", "mirror_reversed",
+                        "attach_to_parent_proximal"}) {
+    if (field == f) return true;
+  }
+  return false;
+}
+
 std::vector<std::string> AssignablePaths(const WalkingStepOptions& options,
                                          bool numeric_only) {
   std::vector<std::string> paths;
@@ -859,6 +917,13 @@ double AssignPath(const Context& context, const std::string& path,
     } else {
       key = nullptr;
     }
+  }
+  if (std::isnan(number) && IsModelStructureKey(path)) {
+    throw ConfigError(context.At(where), error_path,
+                      "a key only the config file sets", "'" + path + "'",
+                      "the model's structure (preset, name, tip_link, the "
+                      "links and their parent and mirror) in the model "
+                      "section; --set and sweeps change numbers and options");
   }
   if (std::isnan(number)) {
     const std::vector<std::string> candidates =
@@ -980,11 +1045,16 @@ std::vector<Override> ParseOverrides(const std::vector<std::string>& texts) {
 const ConfigLocation& OriginOf(const CaseBuild& build,
                                const std::vector<std::string>& paths,
                                const ConfigLocation& fallback) {
+  // A --set override is what the user changed last: a rule between keys
+  // that it breaks points at it, not at the file's line of the other key.
+  const ConfigLocation* first = nullptr;
   for (const std::string& path : paths) {
     const auto it = build.origins.find(path);
-    if (it != build.origins.end()) return it->second;
+    if (it == build.origins.end()) continue;
+    if (it->second.source.rfind("--set ", 0) == 0) return it->second;
+    if (first == nullptr) first = &it->second;
   }
-  return fallback;
+  return first != nullptr ? *first : fallback;
 }
 
 void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
@@ -1047,8 +1117,30 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
                           "' (this walkopt was built without it)",
                       "sqp");
   }
-  for (const Link& link : o.model.links()) {
+  const std::vector<Link>& links = o.model.links();
+  for (int i = 0; i < static_cast<int>(links.size()); ++i) {
+    const Link& link = links[i];
     const std::string base = "model.links." + link.name + ".";
+    const int mirror = link.mirror;
+    if (mirror >= 0 && mirror < static_cast<int>(links.size()) &&
+        links[mirror].mirror != i) {
+      const int back = links[mirror].mirror;
+      throw ConfigError(
+          OriginOf(build, {base + "mirror"}, OriginOf(build, {"model"}, file)),
+          base + "mirror", "invalid model" + in_case,
+          "'" + link.name + "' mirrors '" + links[mirror].name +
+              "', whose mirror is " +
+              (back < 0 ? std::string("none") : "'" + links[back].name + "'"),
+          "links that name each other as mirror");
+    }
+    if (link.mirror_reversed && mirror < 0) {
+      throw ConfigError(
+          OriginOf(build, {base + "mirror_reversed", base + "mirror"},
+                   OriginOf(build, {"model"}, file)),
+          base + "mirror_reversed", "invalid model" + in_case,
+          "mirror_reversed: true on a link without a mirror",
+          "mirror_reversed: true only with a mirror link");
+    }
     if (link.mass_position > link.length) {
       throw ConfigError(
           OriginOf(build, {base + "mass_position", base + "length"},
@@ -1172,7 +1264,39 @@ class StudyLoader {
   }
 
  private:
+  // YAML 1.2 streams are Unicode text without C0 controls other than
+  // tab, line feed and carriage return; yaml-cpp misreads a NUL byte.
+  void CheckCharacters() const {
+    int line = 1, column = 1;
+    for (size_t i = 0; i < text_.size();) {
+      const unsigned char c = static_cast<unsigned char>(text_[i]);
+      const size_t length = Utf8Length(text_, i);
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "0x%02X", c);
+      std::string found;
+      if (length == 0) {
+        found = std::string("byte ") + hex + ", which is not UTF-8";
+      } else if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') ||
+                 c == 0x7F) {
+        found = c == 0 ? std::string("a NUL byte")
+                       : std::string("control character ") + hex;
+      }
+      if (!found.empty()) {
+        throw ConfigError({context_.source, line, column}, "",
+                          "not a text file", found, "UTF-8 text (YAML 1.2)");
+      }
+      if (c == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+      i += length;
+    }
+  }
+
   YAML::Node Parse() {
+    CheckCharacters();
     std::vector<YAML::Node> documents;
     try {
       CheckDocumentCount();

@@ -1,5 +1,6 @@
 #include "walkopt/nlp_solver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <string>
@@ -42,6 +43,10 @@ bool RunBackend(Nlp* nlp, const NlpSolverOptions& options,
   switch (options.backend) {
     case SolverBackend::kSqp: {
       SqpSolver::Options sqp = MapCommonOptions<SqpSolver::Options>(options);
+      // Its own default (1e-6) unless the requested tolerance is looser,
+      // as the IPOPT adapter sets acceptable_constr_viol_tol.
+      sqp.acceptable_constraint_tolerance = std::max(
+          sqp.acceptable_constraint_tolerance, sqp.constraint_tolerance);
       sqp.qp_tolerance_forcing = options.qp_tolerance_forcing;
       sqp.qp_shortcut_stall_repairs = options.qp_shortcut_stall_repairs;
       sqp.qp_shortcut_block_solves = options.qp_shortcut_block_solves;

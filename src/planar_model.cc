@@ -194,8 +194,14 @@ bool PlanarModel::IsValid(std::string* error) const {
     if (link.mirror >= 0 && links_[link.mirror].mirror != i) {
       return Fail(error, where + "mirror must be mutual");
     }
+    if (link.mirror_reversed && link.mirror < 0) {
+      return Fail(error, where + "mirror_reversed needs a mirror link");
+    }
   }
-  if (total_mass() <= 0.0) return Fail(error, "total mass must be > 0");
+  const double mass = total_mass();
+  if (!(mass > 0.0) || !std::isfinite(mass)) {
+    return Fail(error, "total mass must be finite and > 0");
+  }
   return true;
 }
 

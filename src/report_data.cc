@@ -5,11 +5,11 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
 
+#include "walkopt/results.h"
 #include "walkopt/study.h"
 
 namespace walkopt {
@@ -66,13 +66,15 @@ std::vector<std::string> SplitLine(const std::string& line) {
   return fields;
 }
 
-bool ReadFile(const std::string& path, std::string* text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream out;
-  out << in.rdbuf();
-  *text = out.str();
-  return !in.bad();
+// False with *reason ("cannot read 'path': why") when the file cannot be read.
+bool ReadFile(const std::string& path, std::string* text, std::string* reason) {
+  try {
+    *text = ReadWholeFile(path);
+    return true;
+  } catch (const IoError& e) {
+    *reason = e.what();
+    return false;
+  }
 }
 
 // --- JSON through yaml-cpp (JSON is YAML).
@@ -174,8 +176,8 @@ bool ReadModel(const YAML::Node& model, CaseReportData* data,
 
 bool ReadSolution(const std::string& path, CaseReportData* data,
                   std::string* error) {
-  std::string text;
-  if (!ReadFile(path, &text)) return Fail(error, "cannot read " + path);
+  std::string text, reason;
+  if (!ReadFile(path, &text, &reason)) return Fail(error, reason);
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -220,9 +222,9 @@ bool ReadSolution(const std::string& path, CaseReportData* data,
 bool ReadTable(const std::string& dir, const std::string& name,
                const std::vector<std::string>& required, CsvTable* table,
                std::string* error) {
-  std::string text;
+  std::string text, reason;
   const std::string path = (fs::path(dir) / name).string();
-  if (!ReadFile(path, &text)) return Fail(error, "cannot read " + path);
+  if (!ReadFile(path, &text, &reason)) return Fail(error, reason);
   if (!ParseCsv(text, name, table, error)) return false;
   for (const std::string& column : required) {
     if (table->Find(column) < 0) {
@@ -325,6 +327,27 @@ bool ParseCsv(const std::string& text, const std::string& name, CsvTable* table,
   return true;
 }
 
+namespace {
+
+// The report draws at most this many trajectory samples: its figures are
+// 580 px wide, and output.trajectory_samples may reach 1e6.
+constexpr size_t kMaxDrawnSamples = 2001;
+
+// Every k-th row from the first, and the last, so that at most `limit` stay.
+void ThinRows(size_t limit, CsvTable* table) {
+  std::vector<std::vector<double>>& rows = table->rows;
+  if (rows.size() <= limit || limit < 2) return;
+  const size_t stride = (rows.size() - 2) / (limit - 1) + 1;
+  std::vector<std::vector<double>> kept;
+  for (size_t r = 0; r + 1 < rows.size(); r += stride) {
+    kept.push_back(std::move(rows[r]));
+  }
+  kept.push_back(std::move(rows.back()));
+  rows = std::move(kept);
+}
+
+}  // namespace
+
 bool ReadCaseReportData(const std::string& case_dir, const std::string& id,
                         CaseReportData* data) {
   *data = CaseReportData();
@@ -354,6 +377,7 @@ bool ReadCaseReportData(const std::string& case_dir, const std::string& id,
     data->problem = error;
     return false;
   }
+  ThinRows(kMaxDrawnSamples, &data->trajectory);
   data->available = true;
   return true;
 }
@@ -366,10 +390,9 @@ bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
   if (!fs::is_directory(run_dir, code)) {
     return Fail(error, "'" + run_dir + "' is not a folder");
   }
-  std::string text;
-  if (!ReadFile(path, &text)) {
-    return Fail(error, "'" + run_dir +
-                           "' is not a results folder: cannot read study.json");
+  std::string text, reason;
+  if (!ReadFile(path, &text, &reason)) {
+    return Fail(error, "'" + run_dir + "' is not a results folder: " + reason);
   }
   YAML::Node root;
   try {

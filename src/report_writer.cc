@@ -1,12 +1,10 @@
 // report.html: the study table, the comparison with the seed's Table 1 and
 // every case's figures, assembled from the results folder's files.
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 
@@ -17,6 +15,7 @@
 #include "stick_figure.h"
 #include "svg_plot.h"
 #include "walkopt/report.h"
+#include "walkopt/results.h"
 #include "walkopt/version.h"
 
 namespace walkopt {
@@ -66,31 +65,16 @@ std::string HtmlRichText(const std::string& text) {
   return out;
 }
 
-// A temporary in the same folder, then a rename: a reader never sees half a
-// report. The name matches what RunFolder::Prepare() cleans up.
-bool WriteFileAtomically(const std::string& path, const std::string& text,
-                         std::string* error) {
-  const fs::path target(path);
-  const fs::path temporary =
-      target.parent_path() /
-      ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      return Fail(error, "cannot write '" + temporary.string() + "'");
-    }
+// Through WriteFileAtomically: a reader never sees half a report, and the
+// temporary's name is one RunFolder::Prepare() cleans up.
+bool WriteReportFile(const std::string& path, const std::string& text,
+                     std::string* error) {
+  try {
+    WriteFileAtomically(path, text);
+    return true;
+  } catch (const IoError& e) {
+    return Fail(error, e.what());
   }
-  std::error_code code;
-  fs::rename(temporary, target, code);
-  if (code) {
-    fs::remove(temporary, code);
-    return Fail(error, "cannot write '" + path + "': " + code.message());
-  }
-  return true;
 }
 
 // --- The seed's Table 1 (contact-prediction-walking, section 4).
@@ -716,7 +700,7 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
       }
       for (const ReportFigure& f : figures) {
         const std::string path = (dir / (f.name + ".svg")).string();
-        if (!WriteFileAtomically(
+        if (!WriteReportFile(
                 path, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + f.svg,
                 error)) {
           return false;
@@ -735,7 +719,7 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
   if (!nav.empty()) body = "<nav>Cases: " + nav + "</nav>\n" + body;
   result.num_cases = static_cast<int>(study.cases.size());
   result.report_path = (fs::path(run_dir) / "report.html").string();
-  return WriteFileAtomically(
+  return WriteReportFile(
       result.report_path,
       Page(study, body, result.warnings, result.num_cases_inline), error);
 }

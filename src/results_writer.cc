@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -65,7 +64,7 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   const std::string temporary = TemporaryPath(path);
   const int fd =
       ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw IoError(SystemError("cannot create", temporary, errno));
+  if (fd < 0) throw IoError(SystemError("cannot write", path, errno));
   size_t written = 0;
   while (written < contents.size()) {
     const ssize_t n =
@@ -75,7 +74,7 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
       const int code = errno;
       ::close(fd);
       ::unlink(temporary.c_str());
-      throw IoError(SystemError("cannot write", temporary, code));
+      throw IoError(SystemError("cannot write", path, code));
     }
     written += static_cast<size_t>(n);
   }
@@ -83,17 +82,17 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     const int code = errno;
     ::close(fd);
     ::unlink(temporary.c_str());
-    throw IoError(SystemError("cannot sync", temporary, code));
+    throw IoError(SystemError("cannot sync", path, code));
   }
   if (::close(fd) != 0) {
     const int code = errno;
     ::unlink(temporary.c_str());
-    throw IoError(SystemError("cannot close", temporary, code));
+    throw IoError(SystemError("cannot close", path, code));
   }
   if (::rename(temporary.c_str(), path.c_str()) != 0) {
     const int code = errno;
     ::unlink(temporary.c_str());
-    throw IoError(SystemError("cannot rename to", path, code));
+    throw IoError(SystemError("cannot write", path, code));
   }
   SyncDirectory(path);
 }
@@ -107,13 +106,39 @@ void MakeDirectories(const std::string& path) {
   }
 }
 
+// POSIX reads: an ifstream opens a folder and throws from inside its
+// buffer (EISDIR) instead of failing.
 std::string ReadWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(SystemError("cannot read", path, errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw IoError("cannot read '" + path + "'");
-  return text.str();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw IoError(SystemError("cannot read", path, errno));
+  struct stat status;
+  if (::fstat(fd, &status) != 0) {
+    const int code = errno;
+    ::close(fd);
+    throw IoError(SystemError("cannot read", path, code));
+  }
+  if (!S_ISREG(status.st_mode)) {
+    ::close(fd);
+    if (S_ISDIR(status.st_mode)) {
+      throw IoError(SystemError("cannot read", path, EISDIR));
+    }
+    throw IoError("cannot read '" + path + "': not a regular file");
+  }
+  std::string text;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof(buffer));
+    if (n == 0) break;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int code = errno;
+      ::close(fd);
+      throw IoError(SystemError("cannot read", path, code));
+    }
+    text.append(buffer, static_cast<size_t>(n));
+  }
+  ::close(fd);
+  return text;
 }
 
 // ---------------------------------------------------------------------------
@@ -660,8 +685,21 @@ bool RunFolder::ReadCase(const std::string& case_id, StoredCase* stored,
     if (error != nullptr) *error = "no " + path;
     return false;
   }
+  // WriteCase writes solution.json last: without the others the case did
+  // not finish here (they were removed or replaced since).
+  for (const char* name :
+       {"config.yaml", "trajectory.csv", "nodes.csv", "solver.log"}) {
+    const fs::path file = fs::path(CaseDir(case_id)) / name;
+    if (!fs::is_regular_file(file, code)) {
+      if (error != nullptr) *error = file.string() + " is missing";
+      return false;
+    }
+  }
+  // A file that exists but cannot be read is an I/O failure (IoError), not
+  // an unfinished case.
+  const std::string text = ReadWholeFile(path);
   try {
-    const YAML::Node root = YAML::LoadFile(path);
+    const YAML::Node root = YAML::Load(text);
     stored->row = ReadRow(root["summary"]);
     stored->fingerprint = ReadJsonString(root["fingerprint"]);
     stored->warm_start = WarmStart();
@@ -726,8 +764,9 @@ Manifest ReadManifest(const std::string& folder) {
     throw ConfigError({manifest.path, 0, 0}, "", "not a run folder",
                       "no study.json", "a folder written by walkopt run");
   }
+  const std::string text = ReadWholeFile(manifest.path);
   try {
-    const YAML::Node root = YAML::LoadFile(manifest.path);
+    const YAML::Node root = YAML::Load(text);
     manifest.study = ReadJsonString(root["study"]);
     manifest.source = ReadJsonString(root["source"]);
     manifest.fingerprint = ReadJsonString(root["fingerprint"]);
@@ -856,6 +895,12 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
   WriteManifestFile(merged, output_dir);
   out.WriteSummaries(manifests[0].study, rows);
   return rows;
+}
+
+std::string RunFolder::StoredStudyName() const {
+  std::error_code code;
+  if (!fs::exists(fs::path(root_) / "study.json", code)) return "";
+  return ReadManifest(root_).study;
 }
 
 }  // namespace walkopt

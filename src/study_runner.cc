@@ -3,6 +3,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -115,6 +116,16 @@ class Runner {
   }
 
   int Resume() {
+    const std::string stored = folder_.StoredStudyName();
+    if (!stored.empty() && stored != study_.name) {
+      throw ConfigError(
+          {(std::filesystem::path(folder_.root()) / "study.json").string(), 0,
+           0},
+          "", "results of another config",
+          "the folder holds study '" + stored + "', not '" + study_.name + "'",
+          "a folder of this study; run without --resume to start over, or "
+          "choose another --out");
+    }
     int resumed = 0;
     for (Slot& slot : slots_) {
       const StudyCase& c = study_.cases[slot.case_index];

@@ -235,8 +235,8 @@ void Refine(const WalkingStepProblem& source, WalkingStepProblem* problem,
 
 // Grid sequencing (continuation.coarse_num_nodes): the continuation on the
 // coarse grid, then one last stage on each finer grid from the one before.
-// A warm start of the task's size, or a coarse grid equal to the task's,
-// leaves the plain continuation.
+// A warm start of the task's size, or a coarse grid equal to the task's or
+// with at least its nodes, leaves the plain continuation.
 void ContinueFromCoarseGrid(const WalkingStepOptions& options,
                             const WarmStart* warm_start,
                             WalkingStepResult* result) {
@@ -247,6 +247,7 @@ void ContinueFromCoarseGrid(const WalkingStepOptions& options,
   const WalkingStepOptions coarse = OnGrid(options, 0);
   WalkingStepProblem problem(task_grid, a, b);
   if (Fits(warm_start, problem) ||
+      coarse.task.num_nodes > task_grid.task.num_nodes ||
       (coarse.task.num_nodes == task_grid.task.num_nodes &&
        coarse.task.num_control_points == task_grid.task.num_control_points)) {
     Continue(task_grid, warm_start, result);

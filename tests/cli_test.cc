@@ -632,6 +632,48 @@ TEST(CliRunTest, KillThenResumeEqualsOneRun) {
   EXPECT_EQ(ReadFile(dir + "/summary.csv"), summary);
 }
 
+// SIGTERM during a solve: walkopt says what is left and dies of the
+// signal (exit 143 in the shell); resuming that folder as another study is
+// refused.
+TEST(CliRunTest, InterruptSaysSoAndLeavesCompleteFiles) {
+  const std::string dir = Scratch("interrupted");
+  const std::string base = Scratch("interrupted_output");
+  const pid_t pid = Spawn({"run", SourceDir() + "/configs/table1.yaml", "--out",
+                           dir, "--threads", "1"},
+                          {}, base + ".out", base + ".err");
+  ASSERT_GT(pid, 0);
+  // study.json is written just before the first solve, which takes far
+  // longer than this loop's step.
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  while (!fs::exists(dir + "/study.json") &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  kill(pid, SIGTERM);
+  EXPECT_EQ(Wait(pid), 128 + SIGTERM);
+  EXPECT_NE(ReadFile(base + ".err").find("walkopt: interrupted"),
+            std::string::npos)
+      << ReadFile(base + ".err");
+  EXPECT_FALSE(fs::exists(dir + "/summary.csv"));
+  std::error_code none;  // cases/ may not exist yet
+  for (const auto& entry : fs::directory_iterator(dir + "/cases", none)) {
+    const std::string solution = entry.path().string() + "/solution.json";
+    if (fs::exists(solution)) {
+      EXPECT_NO_THROW(YAML::LoadFile(solution));
+    }
+  }
+  const std::string manifest = ReadFile(dir + "/study.json");
+  const Outcome other =
+      Walkopt({"run", SourceDir() + "/configs/table1.yaml", "--out", dir,
+               "--resume", "--set", "name=other"});
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("the folder holds study 'table1', not 'other'"),
+            std::string::npos)
+      << other.err;
+  EXPECT_EQ(ReadFile(dir + "/study.json"), manifest);
+}
+
 TEST(CliRunTest, NonConvergedCasesExitWithOneAndAreStillWritten) {
   const std::string dir = Scratch("iteration_limit");
   const Outcome outcome = Walkopt({"run", SmallStudy(), "--out", dir, "--set",

@@ -225,6 +225,32 @@ const BadConfig kBadConfigs[] = {
      "mass: 1, mass_position: 0.5}\n",
      "test.yaml:5:25: model.links.b.parent: unknown link: found 'aa'; "
      "allowed: root or a link name: a (did you mean 'a'?)"},
+    {"parent listed after its link",
+     "model:\n  tip_link: b\n  links:\n    - {name: a, parent: b, length: "
+     "1, mass: 1, mass_position: 0.5}\n    - {name: b, parent: root, length: "
+     "1, mass: 1, mass_position: 0.5}\n",
+     "test.yaml:4:25: model.links.a.parent: a parent must come before its "
+     "link: found 'b', listed after it; allowed: root"},
+    {"link its own parent",
+     "model:\n  tip_link: a\n  links:\n    - {name: a, parent: a, length: "
+     "1, mass: 1, mass_position: 0.5}\n",
+     "test.yaml:4:25: model.links.a.parent: a parent must come before its "
+     "link: found 'a', the link itself; allowed: root"},
+    {"mirror that does not name its link back",
+     "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
+     "mirror: left_thigh}\n",
+     "test.yaml:4:35: model.links.right_shank.mirror: invalid model: found "
+     "'right_shank' mirrors 'left_thigh', whose mirror is 'right_thigh'; "
+     "allowed: links that name each other as mirror"},
+    {"reversed without a mirror",
+     "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
+     "mirror: none}\n    - {name: left_shank, mirror: none}\n",
+     "test.yaml:4:35: model.links.right_shank.mirror_reversed: invalid "
+     "model: found mirror_reversed: true on a link without a mirror; "
+     "allowed: mirror_reversed: true only with a mirror link"},
+    {"Latin-1 byte", "description: caf\xe9\n",
+     "test.yaml:1:17: not a text file: found byte 0xE9, which is not UTF-8; "
+     "allowed: UTF-8 text (YAML 1.2)"},
     {"override of an unknown link",
      "model:\n  preset: seed_biped\n  links:\n    - {name: right_shin, mass: "
      "3}\n",
@@ -353,6 +379,30 @@ TEST(ConfigLoaderTest, EveryBadConfigGivesItsExactMessage) {
   }
 }
 
+TEST(ConfigLoaderTest, BytesYamlDoesNotAllowAreRefusedWhereTheyAre) {
+  EXPECT_EQ(LoadError(std::string("task:\n  period: 0.5\0\n", 21)),
+            "test.yaml:2:14: not a text file: found a NUL byte; allowed: "
+            "UTF-8 text (YAML 1.2)");
+  EXPECT_EQ(LoadError("name: a\x01\n"),
+            "test.yaml:1:8: not a text file: found control character 0x01; "
+            "allowed: UTF-8 text (YAML 1.2)");
+  // An overlong form and a surrogate are not UTF-8 either; a BOM and
+  // multi-byte characters are.
+  EXPECT_NE(LoadError("description: \xc0\xaf\n").find("byte 0xC0"),
+            std::string::npos);
+  EXPECT_NE(LoadError("description: \xed\xa0\x80\n").find("byte 0xED"),
+            std::string::npos);
+  EXPECT_EQ(LoadError("\xef\xbb\xbf"
+                      "description: \"\xc3\xa9\xe2\x82\xac"
+                      "\xf0\x9f\x9a\xb6\"\n"),
+            "(no error)");
+  // Messages come out on one line, whatever the value holds.
+  const std::string message = LoadError("name: \"a\\nb\"\n");
+  EXPECT_NE(message.find("name: value not allowed"), std::string::npos)
+      << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
 TEST(ConfigLoaderTest, ErrorFieldsMatchTheMessage) {
   try {
     LoadStudyFromString("task:\n  period: -0.4\n", "x.yaml", {});
@@ -385,6 +435,16 @@ TEST(ConfigLoaderTest, BadOverridesGiveTheirExactMessage) {
             "--set task.mu_static=0.5: task.mu_static: unknown key: found "
             "'task.mu_static'; allowed: a key of docs/config.md (did you mean "
             "'contact.mu_static'?)");
+  EXPECT_EQ(LoadError("{}", {"model.preset=five_link_biped"}),
+            "--set model.preset=five_link_biped: model.preset: a key only the "
+            "config file sets: found 'model.preset'; allowed: the model's "
+            "structure (preset, name, tip_link, the links and their parent "
+            "and mirror) in the model section; --set and sweeps change "
+            "numbers and options");
+  // A rule between keys that an override breaks points at the override.
+  EXPECT_EQ(LoadError("task:\n  min_speed: 0.5\n", {"task.period=10"})
+                .rfind("--set task.period=10: ", 0),
+            0u);
   EXPECT_EQ(LoadError("{}", {"task.period="}),
             "--set task.period=: task.period: wrong type: found nothing "
             "(null); allowed: a number > 0 (s)");

@@ -197,6 +197,20 @@ TEST(SolveNlpTest, DefaultBackendSolvesHs071) {
   EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
 }
 
+// A constraint tolerance looser than the SQP's acceptable one (1e-6)
+// raises that one: HS071 converges instead of ending as invalid input.
+TEST(SolveNlpTest, LooseConstraintToleranceIsValidForTheSqp) {
+  const hs::TestProblem& problem = hs::ProblemNamed("hs071");
+  NlpSolverOptions options;
+  options.constraint_tolerance = 1e-4;
+  std::unique_ptr<AutoDiffNlp> nlp = problem.make();
+  SolverSummary summary;
+  ASSERT_TRUE(SolveNlp(nlp.get(), options, WarmStart(), &summary))
+      << summary.FullReport();
+  EXPECT_LE(summary.max_constraint_violation, 1e-4);
+  EXPECT_NEAR(summary.objective, problem.f_star, 1e-3);
+}
+
 #ifdef WALKOPT_WITH_IPOPT
 // The bound relaxation reaches IPOPT: HS071's product row x1 x2 x3 x4 >= 25
 // is active, and IPOPT ends on the relaxed bound.

@@ -191,9 +191,17 @@ TEST(PlanarModelTest, InvalidModelsAreReportedNotUsed) {
   expect_invalid(with(1, [nan](Link* l) { l->joint_max = nan; }), "joint_min");
   expect_invalid(with(0, [](Link* l) { l->mirror = 1; }), "mutual");
   expect_invalid(with(0, [](Link* l) { l->mirror = 7; }), "mirror");
+  // Reversed without a mirror: the guess would index link -1.
+  std::vector<Link> unmirrored = good;
+  for (Link& link : unmirrored) link.mirror = -1;
+  expect_invalid(PlanarModel("unmirrored", unmirrored, 3), "mirror_reversed");
   std::vector<Link> massless = good;
   for (Link& link : massless) link.mass = 0.0;
   expect_invalid(PlanarModel("massless", massless, 3), "total mass");
+  // Each mass finite, their sum not.
+  std::vector<Link> heavy = good;
+  for (Link& link : heavy) link.mass = 1e308;
+  expect_invalid(PlanarModel("heavy", heavy, 3), "total mass must be finite");
 }
 
 }  // namespace

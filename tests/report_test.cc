@@ -557,7 +557,16 @@ TEST(ReportDataTest, NotAResultsFolder) {
   fs::remove_all(empty);
   fs::create_directories(empty);
   EXPECT_FALSE(ReadStudyReportData(empty, &study, &error));
-  EXPECT_NE(error.find("cannot read study.json"), std::string::npos) << error;
+  EXPECT_NE(error.find("is not a results folder: cannot read '" + empty +
+                       "/study.json': No such file or directory"),
+            std::string::npos)
+      << error;
+  // A folder where study.json should be: the reason, not an abort.
+  fs::create_directories(empty + "/study.json");
+  EXPECT_FALSE(ReadStudyReportData(empty, &study, &error));
+  EXPECT_NE(error.find("study.json': Is a directory"), std::string::npos)
+      << error;
+  fs::remove(empty + "/study.json");
   WriteText(empty + "/study.json", "{\"study\": \"s\", \"cases\": [\"../x\"]}");
   EXPECT_FALSE(ReadStudyReportData(empty, &study, &error));
   EXPECT_NE(error.find("bad or duplicate case id '../x'"), std::string::npos)
@@ -741,6 +750,46 @@ TEST(ReportTest, MissingAndBrokenCasesAreListedNotFatal) {
   ASSERT_EQ(outcome.warnings.size(), 1u);
   EXPECT_EQ(outcome.warnings[0],
             "case B: trajectory.csv:3: 2 fields, the header has 38");
+}
+
+// output.trajectory_samples may reach 1e6: the figures draw at most 2001
+// of the samples, every k-th and the last.
+TEST(ReportDataTest, LongTrajectoriesAreThinnedForDrawing) {
+  const std::string dir = FixtureCopy("thinned");
+  const std::string path = dir + "/cases/A/trajectory.csv";
+  std::istringstream in(ReadText(path));
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 41u);
+  // 100 copies of every row but the last: 4001 rows, first and last kept.
+  std::string csv = header + "\n";
+  for (size_t r = 0; r + 1 < rows.size(); ++r) {
+    for (int k = 0; k < 100; ++k) csv += rows[r] + "\n";
+  }
+  csv += rows.back() + "\n";
+  WriteText(path, csv);
+  StudyReportData study;
+  std::string error;
+  ASSERT_TRUE(ReadStudyReportData(dir, &study, &error)) << error;
+  const CsvTable& t = study.cases[0].trajectory;
+  EXPECT_LE(t.rows.size(), 2001u);
+  EXPECT_GE(t.rows.size(), 1334u);  // stride 3
+  const int time = t.Find("t");
+  ASSERT_GE(time, 0);
+  EXPECT_EQ(t.rows.front()[time], 0.0);
+  EXPECT_DOUBLE_EQ(t.rows.back()[time], study.cases[0].period);
+  EXPECT_EQ(study.cases[1].trajectory.rows.size(), 41u);  // B, untouched
+  ReportOutcome outcome;
+  ASSERT_TRUE(WriteStudyReport(dir, ReportOptions(), &outcome, &error))
+      << error;
+  // A figure that cannot be written names itself and the reason.
+  const std::string figure = dir + "/cases/A/figures/grf.svg";
+  fs::remove(figure);
+  fs::create_directories(figure);
+  EXPECT_FALSE(WriteStudyReport(dir, ReportOptions(), &outcome, &error));
+  EXPECT_EQ(error, "cannot write '" + figure + "': Is a directory");
 }
 
 // Case folders that study.json does not list (a run of another version of

@@ -103,6 +103,28 @@ TEST(AtomicWriteTest, FailureThrowsAndKeepsTheOldState) {
   EXPECT_EQ(Listing(dir), (std::vector<std::string>{"plain", "target"}));
 }
 
+TEST(AtomicWriteTest, ErrorsNameTheTargetAndTheReason) {
+  const std::string dir = FreshDir("atomic_reasons");
+  fs::create_directories(dir + "/target");
+  try {
+    WriteFileAtomically(dir + "/target", "data");
+    FAIL() << "no error";
+  } catch (const IoError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "cannot write '" + dir + "/target': Is a directory");
+  }
+  // A folder where a file is read: the reason, not std::ios_base::failure.
+  try {
+    ReadWholeFile(dir + "/target");
+    FAIL() << "no error";
+  } catch (const IoError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "cannot read '" + dir + "/target': Is a directory");
+  }
+  EXPECT_THROW(ReadWholeFile(dir + "/missing"), IoError);
+  EXPECT_THROW(ReadWholeFile("/dev/null"), IoError);  // not a regular file
+}
+
 TEST(AtomicWriteTest, PrepareRemovesTemporariesOfAKilledRun) {
   const std::string dir = FreshDir("stale");
   fs::create_directories(dir + "/cases/A");
@@ -261,6 +283,26 @@ TEST(RunFolderTest, SolutionJsonRoundTripsExactly) {
   std::string error;
   StoredCase stored;
   EXPECT_FALSE(folder.ReadCase("case-004", &stored, &error));
+  // A case that lost one of its files did not finish; one whose
+  // solution.json cannot be read is an I/O failure.
+  fs::remove(dir + "/cases/case-001/nodes.csv");
+  EXPECT_FALSE(folder.ReadCase("case-001", &stored, &error));
+  EXPECT_EQ(error, dir + "/cases/case-001/nodes.csv is missing");
+  fs::remove(dir + "/cases/case-000/solution.json");
+  fs::create_directories(dir + "/cases/case-000/solution.json");
+  EXPECT_THROW(folder.ReadCase("case-000", &stored, &error), IoError);
+}
+
+TEST(RunFolderTest, StoredStudyNameIsStudyJsonsName) {
+  const Study study = FiveCaseStudy();
+  const std::string dir = FreshDir("stored_name");
+  RunFolder folder(dir);
+  EXPECT_EQ(folder.StoredStudyName(), "");
+  folder.WriteManifest(study, {1, 1}, {0, 1});
+  EXPECT_EQ(folder.StoredStudyName(), study.name);
+  fs::remove(dir + "/study.json");
+  fs::create_directories(dir + "/study.json");
+  EXPECT_THROW(folder.StoredStudyName(), IoError);
 }
 
 TEST(RunFolderTest, SolutionJsonHoldsEveryResultField) {
@@ -419,6 +461,15 @@ TEST(MergeTest, RefusesIncompleteOrForeignFolders) {
     EXPECT_EQ(error.problem(), "runs of different studies");
   }
   EXPECT_THROW(MergeRuns({base + "/nothing"}, base + "/out"), ConfigError);
+  // Files that exist but cannot be read: I/O failures, not missing shards.
+  WriteRun(study, base + "/c", {1, 1});
+  fs::remove(base + "/c/cases/case-001/solution.json");
+  fs::create_directories(base + "/c/cases/case-001/solution.json");
+  EXPECT_THROW(MergeRuns({base + "/c"}, base + "/out"), IoError);
+  fs::remove(base + "/c/study.json");
+  fs::create_directories(base + "/c/study.json");
+  EXPECT_THROW(MergeRuns({base + "/c"}, base + "/out"), IoError);
+  EXPECT_FALSE(fs::exists(base + "/out"));
 }
 
 TEST(MergeTest, RefusesACaseSolvedFromAnotherConfig) {

@@ -241,7 +241,8 @@ TEST(WalkingStepTest, TightTolerancesAddOnlyTheLastIterations) {
 // Grid sequencing: the seed's step on one NLP (no continuation) on 30 nodes,
 // first solved on Table 1's 19, ends at a certified optimum of the 30-node
 // problem; its stages record both grids. A warm start of the fine grid's
-// size skips the coarse grid, and so does a coarse grid equal to the task's.
+// size skips the coarse grid, and so does a coarse grid equal to the task's
+// or finer.
 TEST(WalkingStepTest, GridSequencingSolvesTheFineGridFromTheCoarseOne) {
   WalkingStepOptions options = TableOneCaseB();
   options.task.num_nodes = 30;
@@ -290,6 +291,16 @@ TEST(WalkingStepTest, GridSequencingSolvesTheFineGridFromTheCoarseOne) {
   WalkingStepResult same;
   SolveWalkingStep(options, nullptr, &same);
   for (const ContinuationStage& stage : same.stages) {
+    EXPECT_EQ(stage.num_nodes, 30);
+  }
+  // A "coarse" grid finer than the task's (a sweep over num_nodes that
+  // reaches below it) leaves the task's grid alone too.
+  options.continuation.coarse_num_nodes = 50;
+  options.continuation.coarse_num_control_points = 25;
+  WalkingStepResult finer;
+  SolveWalkingStep(options, nullptr, &finer);
+  ASSERT_FALSE(finer.stages.empty());
+  for (const ContinuationStage& stage : finer.stages) {
     EXPECT_EQ(stage.num_nodes, 30);
   }
 }

@@ -50,7 +50,8 @@ struct Link {
   // Left/right symmetry of a gait: at t = T this link plays the role that
   // link `mirror` played at t = 0. With `mirror_reversed` the mirror is
   // traversed the other way, so phi_i(0) = phi_mirror(T) +- pi (+ for the
-  // link of the pair nearer P0; docs/formulation.md, Symmetry).
+  // link of the pair nearer P0; docs/formulation.md, Symmetry); it needs
+  // a mirror (IsValid).
   int mirror = -1;  // -1: the link maps to itself
   bool mirror_reversed = false;
 };

@@ -129,9 +129,14 @@ class RunFolder {
   void WriteCase(const Study& study, int case_index,
                  const WalkingStepResult& result,
                  const std::string& solver_log) const;
-  // False (with the reason) when the case has no readable solution.json.
+  // False (with the reason) when the case has no solution.json, lacks one
+  // of the other files WriteCase writes, or holds another case's; IoError
+  // when solution.json exists but cannot be read.
   bool ReadCase(const std::string& case_id, StoredCase* stored,
                 std::string* error) const;
+  // The study an earlier run or merge wrote here (study.json), "" when
+  // there is none. Throws IoError when study.json cannot be read.
+  std::string StoredStudyName() const;
   // Removes the summaries and report.html of an earlier run, so that a run
   // stopped before its end leaves none that look complete. Throws IoError.
   void RemoveSummaries() const;

@@ -20,9 +20,9 @@
 // biped's n joint angles q[3..3+n) (joint-major: joint j's K control points
 // are contiguous), then lambda_x and lambda_y at nodes 1..N-1 in units of the
 // body weight M g (lambda is 0 at node 0 by (3) and is not a variable
-// there), then the half step sl in m. The
-// three root coordinates (x0, y0, rot0) are held at 0: the stance foot is
-// fixed and flat.
+// there), then the half step sl in m, then the elastic slack s >= 0 of the
+// complementarity rows (slack_index()). The three root coordinates (x0, y0,
+// rot0) are held at 0: the stance foot is fixed and flat.
 //
 // The constructor requires options.IsValid() and CanGuess(options) (a
 // biped model whose legs reach the guessed step, see InitialGuess); it

@@ -23,7 +23,10 @@ const char* ExitCodeHelp() {
          "  1  some case did not converge (its results and reason are still "
          "written)\n"
          "  2  bad usage or bad config\n"
-         "  3  an I/O failure (a file could not be read or written)\n";
+         "  3  an I/O failure (a results file could not be read or "
+         "written)\n"
+         "  130, 143  interrupted (SIGINT, SIGTERM); the cases written are "
+         "complete\n";
 }
 
 void PrintError(const std::string& message) {

@@ -1,6 +1,9 @@
 // walkopt: optimal walking steps with contact prediction, from YAML studies.
 // See docs/cli.md, or `walkopt --help` and `walkopt <command> --help`.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <iostream>
 #include <string>
 
@@ -33,6 +36,20 @@ std::string UsageError(CLI::App& app, const CLI::ParseError& error, int argc,
 }
 
 using walkopt::cli::ExitCodeHelp;
+
+// Says what an interrupt leaves, then dies of the signal as without the
+// handler (exit 128 + signal in the shell). Every result file is written
+// through a rename, so what is on disk is complete; temporaries go at the
+// next run. Only write(2), signal() and raise() here: async-signal-safe.
+extern "C" void OnInterrupt(int signal_number) {
+  static const char kMessage[] =
+      "walkopt: interrupted; the cases already written are complete "
+      "(`walkopt run --resume` solves the rest)\n";
+  const ssize_t ignored = ::write(2, kMessage, sizeof(kMessage) - 1);
+  (void)ignored;
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
 
 void AddOverrides(CLI::App* command, std::vector<std::string>* overrides) {
   command
@@ -78,6 +95,8 @@ const CLI::Validator kFolder(
 
 int main(int argc, char** argv) {
   namespace cli = walkopt::cli;
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
   CLI::App app{
       "walkopt " WALKOPT_VERSION_STRING
       ": optimal motion planning of one walking step with the contact time "
