@@ -834,7 +834,6 @@ void ReadSection(const Context& context, const Entry& section,
   }
 }
 
-// Assignable paths for sweeps and --set.
 // Keys of the model section that define its structure: the config file
 // sets them, --set and sweeps do not (docs/config.md).
 bool IsModelStructureKey(const std::string& path) {
@@ -853,6 +852,7 @@ bool IsModelStructureKey(const std::string& path) {
   return false;
 }
 
+// Assignable paths for sweeps and --set.
 std::vector<std::string> AssignablePaths(const WalkingStepOptions& options,
                                          bool numeric_only) {
   std::vector<std::string> paths;

@@ -107,9 +107,10 @@ void MakeDirectories(const std::string& path) {
 }
 
 // POSIX reads: an ifstream opens a folder and throws from inside its
-// buffer (EISDIR) instead of failing.
+// buffer (EISDIR) instead of failing. O_NONBLOCK: a FIFO in a file's place
+// is refused below instead of waiting for a writer.
 std::string ReadWholeFile(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw IoError(SystemError("cannot read", path, errno));
   struct stat status;
   if (::fstat(fd, &status) != 0) {
@@ -691,7 +692,8 @@ bool RunFolder::ReadCase(const std::string& case_id, StoredCase* stored,
        {"config.yaml", "trajectory.csv", "nodes.csv", "solver.log"}) {
     const fs::path file = fs::path(CaseDir(case_id)) / name;
     if (!fs::is_regular_file(file, code)) {
-      if (error != nullptr) *error = file.string() + " is missing";
+      if (error != nullptr)
+        *error = file.string() + " is missing or not a file";
       return false;
     }
   }

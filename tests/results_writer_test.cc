@@ -1,6 +1,7 @@
 // The results layer: atomic files, exact number round trips, solution.json
 // written and read back, and merge equal to a single write.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -123,6 +124,9 @@ TEST(AtomicWriteTest, ErrorsNameTheTargetAndTheReason) {
   }
   EXPECT_THROW(ReadWholeFile(dir + "/missing"), IoError);
   EXPECT_THROW(ReadWholeFile("/dev/null"), IoError);  // not a regular file
+  // A FIFO is refused, not waited on for a writer.
+  ASSERT_EQ(::mkfifo((dir + "/fifo").c_str(), 0644), 0);
+  EXPECT_THROW(ReadWholeFile(dir + "/fifo"), IoError);
 }
 
 TEST(AtomicWriteTest, PrepareRemovesTemporariesOfAKilledRun) {
@@ -287,7 +291,7 @@ TEST(RunFolderTest, SolutionJsonRoundTripsExactly) {
   // solution.json cannot be read is an I/O failure.
   fs::remove(dir + "/cases/case-001/nodes.csv");
   EXPECT_FALSE(folder.ReadCase("case-001", &stored, &error));
-  EXPECT_EQ(error, dir + "/cases/case-001/nodes.csv is missing");
+  EXPECT_EQ(error, dir + "/cases/case-001/nodes.csv is missing or not a file");
   fs::remove(dir + "/cases/case-000/solution.json");
   fs::create_directories(dir + "/cases/case-000/solution.json");
   EXPECT_THROW(folder.ReadCase("case-000", &stored, &error), IoError);
