@@ -177,6 +177,7 @@ void AutoDiffNlp::CheckStateOptions(const StateBlockOptions& options,
                                     int num_outputs, int num_curved) const {
   const std::string what =
       "AutoDiffNlp::AddStateBlock(\"" + options.family + "\")";
+  CheckNotFinalized(what.c_str());
   auto fail = [&what](const std::string& message) {
     throw std::invalid_argument(what + ": " + message);
   };

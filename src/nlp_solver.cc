@@ -34,6 +34,8 @@ void ReportInvalidInput(SolverBackend backend, const std::string& message,
                         SolverSummary* summary) {
   *summary = SolverSummary();
   summary->backend = SolverBackendToString(backend);
+  // As IpoptSolver reports it: IPOPT counts no factorizations.
+  if (backend == SolverBackend::kIpopt) summary->num_factorizations = -1;
   summary->termination_type = TerminationType::kInvalidInput;
   summary->message = message;
 }

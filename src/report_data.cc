@@ -66,13 +66,21 @@ std::vector<std::string> SplitLine(const std::string& line) {
   return fields;
 }
 
-// False with *reason ("cannot read 'path': why") when the file cannot be read.
-bool ReadFile(const std::string& path, std::string* text, std::string* reason) {
+// False with *reason ("cannot read 'name': why") when the file cannot be
+// read. The reason names the file as `name`: a case's reasons go into the
+// page, which must not depend on how the folder was named on the command
+// line.
+bool ReadFile(const std::string& path, const std::string& name,
+              std::string* text, std::string* reason) {
   try {
     *text = ReadWholeFile(path);
     return true;
   } catch (const IoError& e) {
     *reason = e.what();
+    const std::string quoted = "'" + path + "'";
+    const size_t at = reason->find(quoted);
+    if (at != std::string::npos)
+      reason->replace(at, quoted.size(), "'" + name + "'");
     return false;
   }
 }
@@ -177,7 +185,9 @@ bool ReadModel(const YAML::Node& model, CaseReportData* data,
 bool ReadSolution(const std::string& path, CaseReportData* data,
                   std::string* error) {
   std::string text, reason;
-  if (!ReadFile(path, &text, &reason)) return Fail(error, reason);
+  if (!ReadFile(path, "solution.json", &text, &reason)) {
+    return Fail(error, reason);
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -224,7 +234,7 @@ bool ReadTable(const std::string& dir, const std::string& name,
                std::string* error) {
   std::string text, reason;
   const std::string path = (fs::path(dir) / name).string();
-  if (!ReadFile(path, &text, &reason)) return Fail(error, reason);
+  if (!ReadFile(path, name, &text, &reason)) return Fail(error, reason);
   if (!ParseCsv(text, name, table, error)) return false;
   for (const std::string& column : required) {
     if (table->Find(column) < 0) {
@@ -391,7 +401,7 @@ bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
     return Fail(error, "'" + run_dir + "' is not a folder");
   }
   std::string text, reason;
-  if (!ReadFile(path, &text, &reason)) {
+  if (!ReadFile(path, path, &text, &reason)) {
     return Fail(error, "'" + run_dir + "' is not a results folder: " + reason);
   }
   YAML::Node root;

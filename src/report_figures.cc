@@ -194,12 +194,17 @@ std::string GroundReactionFigure(const CaseReportData& data,
                   f.Column("lambda_y"), 2.2});
   plot.AddSeries({swing + " tangential \u03bb_{x}", kLeftColour, t,
                   f.Column("lambda_x"), 2.0, "7 4"});
-  // lambda is a decision variable at the nodes: show where it is defined.
-  const std::vector<double> tn = data.nodes.Column("t");
+  // lambda is a decision variable at nodes 1 .. N-1 (lambda(0) = 0 is
+  // fixed): show where it is defined.
+  auto but_node_zero = [](std::vector<double> v) {
+    if (!v.empty()) v.erase(v.begin());
+    return v;
+  };
+  const std::vector<double> tn = but_node_zero(data.nodes.Column("t"));
   for (const char* column : {"lambda_y", "lambda_x"}) {
     const bool first = std::string(column) == "lambda_y";
     PlotSeries nodes{first ? "\u03bb at the nodes" : "", kLeftColour, tn,
-                     data.nodes.Column(column), 1.5};
+                     but_node_zero(data.nodes.Column(column)), 1.5};
     nodes.line = false;
     nodes.markers = true;
     plot.AddSeries(nodes);

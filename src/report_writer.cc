@@ -120,7 +120,8 @@ td.unconverged{color:#999;font-style:italic}th .fail{font-size:11px}
 .seed{color:#666}.note{background:#fff8e1;border:1px solid #f0d080;padding:6px 10px;font-size:13px}
 .key{font-size:13px}.swatch{display:inline-block;width:22px;height:4px;vertical-align:middle;margin:0 4px 0 10px}
 .figures{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:14px 18px}
-.figures figure{margin:0}.figures figure.wide{grid-column:1/-1}
+.figures figure{margin:0}.figures figure.wide{grid-column:1/-1;overflow-x:auto}
+.figures figure.wide svg{min-width:760px}
 @media (max-width:900px){.figures{grid-template-columns:minmax(0,1fr)}main{padding:10px 8px 30px}}
 .figures svg{width:100%;height:auto;display:block;border:1px solid #eee}
 figcaption{font-size:12px;color:#555;margin-top:3px}
@@ -267,11 +268,18 @@ std::string SummaryTable(const StudyReportData& study, bool table1,
   return out + "</table>\n";
 }
 
+// " T = 0.4 s", or nothing for a case whose period is not known (no
+// results, and no config.yaml: a case of another shard).
+std::string PeriodText(const CaseReportData& c) {
+  if (!std::isfinite(c.period)) return "";
+  return " T = " + Format("%.3g", c.period) + " s";
+}
+
 // The column head of a case: its period (from its config when it has no
 // results) and, when it did not converge, a note saying so.
 std::string Table1Head(const CaseReportData& c) {
-  std::string out = "<th colspan=\"2\">(" + XmlEscape(c.id) +
-                    ") T = " + Format("%.3g", c.period) + " s";
+  std::string out =
+      "<th colspan=\"2\">(" + XmlEscape(c.id) + ")" + PeriodText(c);
   if (!c.available) out += "<br><span class=\"fail\">no results</span>";
   if (c.available && !c.converged) {
     out += "<br><span class=\"fail\">not converged</span>";
@@ -461,8 +469,9 @@ std::string SolveText(const CaseReportData& c) {
 
 // The heading names what sets the case apart: T and every swept key.
 std::string CaseHeading(const CaseReportData& c) {
-  std::string out = "<h2>Case " + XmlEscape(c.id) +
-                    ": T = " + Format("%.3g", c.period) + " s";
+  std::string out = "<h2>Case " + XmlEscape(c.id);
+  const std::string period = PeriodText(c);
+  if (!period.empty()) out += ":" + period;
   for (const auto& swept : c.swept) {
     if (swept.first == "task.period") continue;
     if (swept.first == "task.sl_guess") {

@@ -825,6 +825,16 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
     throw ConfigError({"merge", 0, 0}, "", "nothing to merge", "no folder",
                       "one or more run folders");
   }
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    for (size_t j = 0; j < k; ++j) {
+      std::error_code error;
+      if (fs::equivalent(inputs[j], inputs[k], error)) {
+        throw ConfigError({inputs[k], 0, 0}, "", "a folder given twice",
+                          "the same folder as '" + inputs[j] + "'",
+                          "each shard's folder once");
+      }
+    }
+  }
   std::vector<Manifest> manifests;
   for (const std::string& input : inputs)
     manifests.push_back(ReadManifest(input));
@@ -877,7 +887,7 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
     throw ConfigError({inputs[0], 0, 0}, "", "incomplete merge",
                       std::to_string(missing.size()) + " of " +
                           std::to_string(manifests[0].cases.size()) +
-                          " cases in none of the folders (" + list + ")",
+                          " cases missing from every folder (" + list + ")",
                       "the folders of every shard of the study (finish "
                       "missing shards with `walkopt run --resume`)");
   }

@@ -81,6 +81,11 @@ bool IsSuccess(TerminationType type) {
 
 std::string SolverSummary::BriefReport() const {
   const std::string name = backend.empty() ? "solver" : backend;
+  if (termination_type == TerminationType::kInvalidInput) {
+    // Refused before any evaluation: there is no objective or violation.
+    return Format("walkopt %s: invalid_input: %s", name.c_str(),
+                  message.c_str());
+  }
   const std::string factorizations =
       num_factorizations < 0
           ? std::string("factorizations n/a")

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
+#include "nlp_structure.h"
 #include "scoped_timer.h"
 
 namespace walkopt {
@@ -16,37 +16,6 @@ bool AllFinite(const double* v, int size) {
   return true;
 }
 
-bool CheckBounds(const std::vector<double>& lower,
-                 const std::vector<double>& upper, const char* what,
-                 std::string* error) {
-  for (size_t i = 0; i < lower.size(); ++i) {
-    if (std::isnan(lower[i]) || std::isnan(upper[i]) || lower[i] > upper[i] ||
-        lower[i] == std::numeric_limits<double>::infinity() ||
-        upper[i] == -std::numeric_limits<double>::infinity()) {
-      *error = std::string("inconsistent ") + what + " bounds at index " +
-               std::to_string(i) + ": [" + std::to_string(lower[i]) + ", " +
-               std::to_string(upper[i]) + "]";
-      return false;
-    }
-  }
-  return true;
-}
-
-bool CheckPattern(const std::vector<int>& rows, const std::vector<int>& cols,
-                  int num_rows, int num_cols, bool lower, const char* what,
-                  std::string* error) {
-  for (size_t k = 0; k < rows.size(); ++k) {
-    if (rows[k] < 0 || rows[k] >= num_rows || cols[k] < 0 ||
-        cols[k] >= num_cols || (lower && rows[k] < cols[k])) {
-      *error = std::string(what) + " structure entry " + std::to_string(k) +
-               " (" + std::to_string(rows[k]) + ", " + std::to_string(cols[k]) +
-               ") is out of range" + (lower ? " or above the diagonal" : "");
-      return false;
-    }
-  }
-  return true;
-}
-
 }  // namespace
 
 bool SqpProblem::Initialize(Nlp* nlp, std::string* error) {
@@ -54,38 +23,19 @@ bool SqpProblem::Initialize(Nlp* nlp, std::string* error) {
     *error = "the NLP is null";
     return false;
   }
+  NlpStructure structure;
+  if (!ReadNlpStructure(*nlp, &structure, error)) return false;
   nlp_ = nlp;
-  n_ = nlp->num_variables();
-  m_ = nlp->num_constraints();
-  const int nnz_j = nlp->num_jacobian_nonzeros();
-  const int nnz_h = nlp->has_hessian() ? nlp->num_hessian_nonzeros() : 0;
-  if (n_ <= 0 || m_ < 0 || nnz_j < 0 || nnz_h < 0) {
-    *error = "the NLP has " + std::to_string(n_) + " variables, " +
-             std::to_string(m_) + " constraints, " + std::to_string(nnz_j) +
-             " Jacobian and " + std::to_string(nnz_h) +
-             " Hessian nonzeros: need n > 0 and no negative counts";
-    return false;
-  }
-  x_lower_.resize(n_);
-  x_upper_.resize(n_);
-  c_lower_unscaled_.resize(m_);
-  c_upper_unscaled_.resize(m_);
-  nlp->GetBounds(x_lower_.data(), x_upper_.data(), c_lower_unscaled_.data(),
-                 c_upper_unscaled_.data());
-  if (!CheckBounds(x_lower_, x_upper_, "variable", error) ||
-      !CheckBounds(c_lower_unscaled_, c_upper_unscaled_, "constraint", error)) {
-    return false;
-  }
-  jac_rows_.resize(nnz_j);
-  jac_cols_.resize(nnz_j);
-  if (nnz_j > 0) nlp->GetJacobianStructure(jac_rows_.data(), jac_cols_.data());
-  hess_rows_.resize(nnz_h);
-  hess_cols_.resize(nnz_h);
-  if (nnz_h > 0) nlp->GetHessianStructure(hess_rows_.data(), hess_cols_.data());
-  if (!CheckPattern(jac_rows_, jac_cols_, m_, n_, false, "Jacobian", error) ||
-      !CheckPattern(hess_rows_, hess_cols_, n_, n_, true, "Hessian", error)) {
-    return false;
-  }
+  n_ = structure.n;
+  m_ = structure.m;
+  x_lower_ = std::move(structure.x_lower);
+  x_upper_ = std::move(structure.x_upper);
+  c_lower_unscaled_ = std::move(structure.c_lower);
+  c_upper_unscaled_ = std::move(structure.c_upper);
+  jac_rows_ = std::move(structure.jacobian_rows);
+  jac_cols_ = std::move(structure.jacobian_cols);
+  hess_rows_ = std::move(structure.hessian_rows);
+  hess_cols_ = std::move(structure.hessian_cols);
   row_scale_.assign(m_, 1.0);
   objective_scale_ = 1.0;
   c_lower_ = c_lower_unscaled_;

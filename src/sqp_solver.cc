@@ -97,6 +97,7 @@ class Minimizer {
   void DescribeStep(const QpSolution& qp, double alpha, int trials, bool soc);
   bool HandleLineSearchFailure();
   void AdaptProximal(double alpha);
+  bool RaisePenaltyToMaximum();
   bool StopWithoutProgress();
   void FillSummary();
   bool Setup(Nlp* nlp, const WarmStart& start);
@@ -688,7 +689,22 @@ bool Minimizer::Iterate() {
   tiny_steps_ =
       moved_by <= 1e-14 * (1.0 + NormInf(point_.x)) ? tiny_steps_ + 1 : 0;
   AcceptStep(qp, &trial);
-  return tiny_steps_ < kMaxTinySteps || !StopWithoutProgress();
+  return tiny_steps_ < kMaxTinySteps || RaisePenaltyToMaximum() ||
+         !StopWithoutProgress();
+}
+
+// Steps that vanish at an infeasible point may have found a stationary
+// point of the violation, which only the maximal penalty tells apart: the
+// penalty goes there before the solve gives up (StopWithoutProgress).
+// False when it is there already or the point is feasible.
+bool Minimizer::RaisePenaltyToMaximum() {
+  if (penalty_ >= options_.max_penalty ||
+      last_errors_.max_violation <= options_.constraint_tolerance) {
+    return false;
+  }
+  penalty_ = options_.max_penalty;
+  tiny_steps_ = 0;
+  return true;
 }
 
 void Minimizer::DescribeStep(const QpSolution& qp, double alpha, int trials,
@@ -746,11 +762,20 @@ bool Minimizer::HandleLineSearchFailure() {
 // After kMaxTinySteps steps that did not change x. Always returns true
 // (the solve has finished).
 bool Minimizer::StopWithoutProgress() {
-  Record(ComputeKktErrors(problem_, point_, y_, z_));
+  const KktErrors errors = ComputeKktErrors(problem_, point_, y_, z_);
+  Record(errors);
   if (acceptable_count_ > 0) {
     Finish(TerminationType::kAcceptable,
            "acceptable: no further progress at a point that satisfies the "
            "acceptable tolerances");
+  } else if (infeasible_stall_ > 0 &&
+             errors.max_violation > options_.constraint_tolerance) {
+    // The stall rule's evidence, at the maximal penalty (RaisePenaltyToMaximum
+    // went there), before its count is full.
+    Finish(TerminationType::kLocallyInfeasible,
+           "locally infeasible: at the maximal penalty the linearized "
+           "constraints admit no reduction of the violation (max violation " +
+               FormatNumber(errors.max_violation) + "), and no step changes x");
   } else {
     Finish(TerminationType::kNumericalFailure,
            "no progress: " + std::to_string(kMaxTinySteps) +
@@ -905,6 +930,7 @@ SqpSolver::SqpSolver(Options options) : options_(std::move(options)) {}
 
 bool SqpSolver::Solve(Nlp* nlp, const WarmStart& start,
                       SolverSummary* summary) const {
+  if (summary == nullptr) return false;
   *summary = SolverSummary();
   Minimizer(options_, summary).Run(nlp, start);
   return IsSuccess(summary->termination_type);

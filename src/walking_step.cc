@@ -269,6 +269,7 @@ void ContinueFromCoarseGrid(const WalkingStepOptions& options,
 
 bool SolveWalkingStep(const WalkingStepOptions& options,
                       const WarmStart* warm_start, WalkingStepResult* result) {
+  if (result == nullptr) return false;
   const auto begin = std::chrono::steady_clock::now();
   *result = WalkingStepResult();
   std::string error;

@@ -50,6 +50,15 @@ int AddRequest(const BlockRequest& request, int num_links, AutoDiffNlp* nlp) {
 constexpr int kBipedSymmetryInputs = 2 * 4 * 4;
 constexpr int kPaddedSymmetryInputs = 2 * 4 * PlanarModel::kMaxLinks;
 
+// What the index functions throw for an index the problem does not have.
+void CheckIndex(const char* what, int index, int size) {
+  if (index < 0 || index >= size) {
+    throw std::out_of_range(std::string("WalkingStepProblem: ") + what + " " +
+                            std::to_string(index) + " is out of range [0, " +
+                            std::to_string(size) + ")");
+  }
+}
+
 }  // namespace
 
 WalkingStepProblem::WalkingStepProblem(const WalkingStepOptions& options,
@@ -89,15 +98,24 @@ double WalkingStepProblem::node_time(int h) const {
 }
 
 int WalkingStepProblem::control_point_index(int joint, int k) const {
+  CheckIndex("joint", joint, num_joints_);
+  CheckIndex("control point", k, num_control_points_);
   return joint * num_control_points_ + k;
 }
 
 int WalkingStepProblem::lambda_x_index(int node) const {
+  CheckIndex("node", node, num_nodes());
   return node == 0 ? -1 : lambda_offset_ + 2 * (node - 1);
 }
 
 int WalkingStepProblem::lambda_y_index(int node) const {
+  CheckIndex("node", node, num_nodes());
   return node == 0 ? -1 : lambda_offset_ + 2 * (node - 1) + 1;
+}
+
+const std::string& WalkingStepProblem::row_family(int i) const {
+  CheckIndex("constraint row", i, static_cast<int>(row_families_.size()));
+  return row_families_[i];
 }
 
 void WalkingStepProblem::AddVariables() {

@@ -279,6 +279,11 @@ TEST(AutoDiffStateBlockTest, BadStateMapThrowsWithTheFamily) {
   block.lower = {0.0};  // the rows are 2: the third output is the objective
   EXPECT_THROW((nlp.AddStateBlock<kInputs, kState, 3>(block, StateFunctor())),
                std::invalid_argument);
+  // After Finalize() any addition is a logic error, a bad one as well.
+  nlp.Finalize();
+  block.state_map = std::vector<double>(14, 1.0);
+  EXPECT_THROW((nlp.AddStateBlock<kInputs, kState, 3>(block, StateFunctor())),
+               std::logic_error);
 }
 
 // ---- Curved states and objective residuals --------------------------------

@@ -187,6 +187,121 @@ TEST(SolveNlpTest, InvalidInputIsReported) {
   EXPECT_FALSE(SolveNlp(nlp.get(), NlpSolverOptions(), WarmStart(), nullptr));
 }
 
+// min x0^2 + x1^2 s.t. x0 + x1 = 1 (optimum x = (0.5, 0.5)), written
+// directly against Nlp so that its sizes, bounds and patterns can be wrong.
+class MalformedNlp : public Nlp {
+ public:
+  enum class Fault {
+    kNone,
+    kJacobianRowOutOfRange,
+    kJacobianColumnOutOfRange,
+    kHessianAboveDiagonal,
+    kHessianOutOfRange,
+    kCrossedVariableBounds,
+    kNanVariableBound,
+    kCrossedConstraintBounds,
+  };
+  explicit MalformedNlp(Fault fault) : fault_(fault) {}
+
+  int num_variables() const override { return 2; }
+  int num_constraints() const override { return 1; }
+  void GetBounds(double* xl, double* xu, double* cl,
+                 double* cu) const override {
+    const double inf = std::numeric_limits<double>::infinity();
+    xl[0] = xl[1] = -inf;
+    xu[0] = xu[1] = inf;
+    cl[0] = cu[0] = 1.0;
+    if (fault_ == Fault::kCrossedVariableBounds) xl[0] = 1.0, xu[0] = 0.0;
+    if (fault_ == Fault::kNanVariableBound) xl[1] = std::nan("");
+    if (fault_ == Fault::kCrossedConstraintBounds) cl[0] = 2.0;
+  }
+  void GetStartingPoint(double* x) const override { x[0] = x[1] = 0.0; }
+  bool EvalObjective(const double* x, double* f) override {
+    *f = x[0] * x[0] + x[1] * x[1];
+    return true;
+  }
+  bool EvalGradient(const double* x, double* g) override {
+    g[0] = 2.0 * x[0];
+    g[1] = 2.0 * x[1];
+    return true;
+  }
+  bool EvalConstraints(const double* x, double* c) override {
+    c[0] = x[0] + x[1];
+    return true;
+  }
+  int num_jacobian_nonzeros() const override { return 2; }
+  void GetJacobianStructure(int* rows, int* cols) const override {
+    rows[0] = rows[1] = 0;
+    cols[0] = 0;
+    cols[1] = 1;
+    if (fault_ == Fault::kJacobianRowOutOfRange) rows[1] = 1;
+    if (fault_ == Fault::kJacobianColumnOutOfRange) cols[1] = 2;
+  }
+  bool EvalJacobian(const double* /*x*/, double* values) override {
+    values[0] = values[1] = 1.0;
+    return true;
+  }
+  bool has_hessian() const override { return true; }
+  int num_hessian_nonzeros() const override { return 2; }
+  void GetHessianStructure(int* rows, int* cols) const override {
+    rows[0] = cols[0] = 0;
+    rows[1] = cols[1] = 1;
+    if (fault_ == Fault::kHessianAboveDiagonal) rows[1] = 0;
+    if (fault_ == Fault::kHessianOutOfRange) rows[1] = cols[1] = 5;
+  }
+  bool EvalHessian(const double* /*x*/, double objective_factor,
+                   const double* /*multipliers*/, double* values) override {
+    values[0] = values[1] = 2.0 * objective_factor;
+    return true;
+  }
+
+ private:
+  Fault fault_;
+};
+
+std::vector<SolverBackend> AvailableBackends() {
+  std::vector<SolverBackend> backends = {SolverBackend::kSqp};
+  if (IsBackendAvailable(SolverBackend::kIpopt)) {
+    backends.push_back(SolverBackend::kIpopt);
+  }
+  return backends;
+}
+
+// Every backend reads the same checks: IPOPT, handed these patterns,
+// reads out of bounds (a crash) or solves the wrong problem.
+TEST(SolveNlpTest, MalformedNlpsAreInvalidInputOnEveryBackend) {
+  using Fault = MalformedNlp::Fault;
+  const std::pair<Fault, const char*> faults[] = {
+      {Fault::kJacobianRowOutOfRange, "Jacobian structure entry 1 (1, 1)"},
+      {Fault::kJacobianColumnOutOfRange, "Jacobian structure entry 1 (0, 2)"},
+      {Fault::kHessianAboveDiagonal, "Hessian structure entry 1 (0, 1)"},
+      {Fault::kHessianOutOfRange, "Hessian structure entry 1 (5, 5)"},
+      {Fault::kCrossedVariableBounds,
+       "inconsistent variable bounds at index 0"},
+      {Fault::kNanVariableBound, "inconsistent variable bounds at index 1"},
+      {Fault::kCrossedConstraintBounds,
+       "inconsistent constraint bounds at index 0"},
+  };
+  for (SolverBackend backend : AvailableBackends()) {
+    NlpSolverOptions options;
+    options.backend = backend;
+    SCOPED_TRACE(SolverBackendToString(backend));
+    MalformedNlp healthy(Fault::kNone);
+    SolverSummary summary;
+    ASSERT_TRUE(SolveNlp(&healthy, options, WarmStart(), &summary))
+        << summary.FullReport();
+    EXPECT_NEAR(summary.x[0], 0.5, 1e-8);
+    for (const auto& [fault, expected] : faults) {
+      SCOPED_TRACE(expected);
+      MalformedNlp nlp(fault);
+      EXPECT_FALSE(SolveNlp(&nlp, options, WarmStart(), &summary));
+      EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput);
+      EXPECT_NE(summary.message.find(expected), std::string::npos)
+          << summary.message;
+    }
+  }
+}
+
 TEST(SolveNlpTest, DefaultBackendSolvesHs071) {
   const hs::TestProblem& problem = hs::ProblemNamed("hs071");
   std::unique_ptr<AutoDiffNlp> nlp = problem.make();
@@ -236,10 +351,7 @@ TEST(SolveNlpTest, BoundRelaxationReachesIpopt) {
 // least-squares form reaches the published optimum (28 - 10 sqrt 2) and
 // evaluates its Gauss-Newton matrix; on HS071 it is invalid input.
 TEST(SolveNlpTest, GaussNewtonReachesEveryBackend) {
-  std::vector<SolverBackend> backends = {SolverBackend::kSqp};
-  if (IsBackendAvailable(SolverBackend::kIpopt)) {
-    backends.push_back(SolverBackend::kIpopt);
-  }
+  const std::vector<SolverBackend> backends = AvailableBackends();
   const hs::TestProblem* problem = nullptr;
   for (const hs::TestProblem& p : hs::LeastSquaresProblems()) {
     if (p.name == "hs042_ls") problem = &p;
@@ -276,11 +388,7 @@ struct Throwing {
 };
 
 TEST(SolveNlpTest, ExceptionsFromTheNlpNeverEscape) {
-  std::vector<SolverBackend> backends = {SolverBackend::kSqp};
-  if (IsBackendAvailable(SolverBackend::kIpopt)) {
-    backends.push_back(SolverBackend::kIpopt);
-  }
-  for (SolverBackend backend : backends) {
+  for (SolverBackend backend : AvailableBackends()) {
     AutoDiffNlp nlp;
     nlp.AddVariables(1, -10.0, 10.0, 3.0);
     nlp.AddObjectiveTerm<1>(Throwing(), {0});
@@ -329,6 +437,14 @@ TEST(SolverSummaryTest, BriefReportIsOneLineWithTheEssentials) {
   EXPECT_NE(brief.find("1.7014017140e+01"), std::string::npos) << brief;
   EXPECT_NE(brief.find("8 iterations"), std::string::npos);
   EXPECT_NE(brief.find("11 factorizations"), std::string::npos) << brief;
+
+  SolverSummary refused;
+  refused.backend = "sqp";
+  refused.termination_type = TerminationType::kInvalidInput;
+  refused.message = "inconsistent variable bounds at index 0: [1, 0]";
+  EXPECT_EQ(refused.BriefReport(),
+            "walkopt sqp: invalid_input: inconsistent variable bounds at index "
+            "0: [1, 0]");
 }
 
 TEST(SolverSummaryTest, FullReportHasCountsTimesAndExitLine) {

@@ -750,6 +750,18 @@ TEST(ReportTest, MissingAndBrokenCasesAreListedNotFatal) {
   ASSERT_EQ(outcome.warnings.size(), 1u);
   EXPECT_EQ(outcome.warnings[0],
             "case B: trajectory.csv:3: 2 fields, the header has 38");
+
+  // A file that cannot be read is named within its case, not by the path
+  // the folder was given as: the page stays the same from anywhere.
+  fs::remove(dir + "/cases/B/trajectory.csv");
+  ASSERT_TRUE(WriteStudyReport(dir, ReportOptions(), &outcome, &error))
+      << error;
+  ASSERT_EQ(outcome.warnings.size(), 1u);
+  EXPECT_EQ(
+      outcome.warnings[0].rfind("case B: cannot read 'trajectory.csv'", 0), 0u)
+      << outcome.warnings[0];
+  html = ReadText(dir + "/report.html");
+  EXPECT_EQ(html.find(dir), std::string::npos);
 }
 
 // output.trajectory_samples may reach 1e6: the figures draw at most 2001
@@ -928,7 +940,9 @@ TEST(ReportTest, CasesWithoutResultsKeepTheirPeriod) {
   fs::remove_all(dir + "/cases/B");
   ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
   html = ReadText(dir + "/report.html");
-  EXPECT_NE(html.find("(B) T = \u2013 s<br>"), std::string::npos);
+  EXPECT_NE(html.find("(B)<br><span class=\"fail\">no results</span>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("T = \u2013"), std::string::npos);
 }
 
 // The case heading names the swept keys and values, the info line the case
@@ -992,6 +1006,14 @@ TEST(ReportTest, TypographyIsConsistent) {
                             "left tangential \u03bbx"}) {
     EXPECT_TRUE(HasText(grf, label)) << label;
   }
+  // Dots where lambda is a decision variable, nodes 1 .. N-1, for both
+  // components, and one in the legend.
+  size_t dots = 0;
+  for (size_t at = grf.find("<circle"); at != std::string::npos;
+       at = grf.find("<circle", at + 1)) {
+    ++dots;
+  }
+  EXPECT_EQ(dots, 2 * (19 - 1) + 1u);
 }
 
 std::vector<std::string> MarkerTexts(const std::string& svg) {

@@ -454,8 +454,17 @@ TEST(MergeTest, RefusesIncompleteOrForeignFolders) {
     FAIL() << "no error";
   } catch (const ConfigError& error) {
     EXPECT_EQ(error.problem(), "incomplete merge");
+    EXPECT_EQ(error.found(),
+              "1 of 3 cases missing from every folder "
+              "(case-001)");
   }
   EXPECT_FALSE(fs::exists(base + "/out"));
+  try {
+    MergeRuns({base + "/a", base + "/./a"}, base + "/out");
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.problem(), "a folder given twice");
+  }
   const Study other = LoadStudyFromString("name: other\n", "o.yaml", {});
   WriteRun(other, base + "/b", {1, 1});
   try {

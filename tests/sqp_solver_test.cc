@@ -160,6 +160,38 @@ TEST(SqpSolver, ContradictoryRowsAreLocallyInfeasibleBelowTheMaximalPenalty) {
   EXPECT_NEAR(summary.max_constraint_violation, 1.0, 1e-3);  // 1 - x, x near 0
 }
 
+// x in [0, 1] with x >= b > 1: at x = 1 the bound leaves no step, and
+// whatever the margin b - 1, the verdict is local infeasibility (not a
+// failure because the steps vanished first), at the violation b - 1.
+TEST(SqpSolver, ABoundAgainstARowIsLocallyInfeasibleAtAnyMargin) {
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double b : {1.001, 1.1, 1.5, 2.0, 5.0, 100.0}) {
+    SCOPED_TRACE(b);
+    AutoDiffNlp nlp;
+    const int x = nlp.AddVariables(1, 0.0, 1.0, 0.5);
+    nlp.AddObjectiveTerm<1>(
+        [](const auto* u, auto* f) {
+          f[0] = u[0] * u[0];
+          return true;
+        },
+        {x});
+    nlp.AddConstraintBlock<1, 1>("above_the_bound",
+                                 [](const auto* u, auto* c) {
+                                   c[0] = u[0];
+                                   return true;
+                                 },
+                                 {x}, {b}, {inf});
+    nlp.Finalize();
+    SolverSummary summary;
+    SqpSolver().Solve(&nlp, WarmStart{}, &summary);
+    EXPECT_EQ(summary.termination_type, TerminationType::kLocallyInfeasible)
+        << Describe(summary);
+    ASSERT_EQ(summary.x.size(), 1u);
+    EXPECT_NEAR(summary.x[0], 1.0, 1e-8);
+    EXPECT_NEAR(summary.max_constraint_violation, b - 1.0, 1e-6 * b);
+  }
+}
+
 TEST(SqpSolver, UnboundedProblemIsReportedDiverging) {
   const SolverSummary summary =
       SolveNamed("unbounded", OptionsWith(HessianApproximation::kExact));
@@ -361,6 +393,8 @@ TEST(SqpSolver, WrongWarmStartSizeIsInvalidInput) {
   const SolverSummary summary =
       SolveNamed("hs071", OptionsWith(HessianApproximation::kExact), start);
   EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput);
+  std::unique_ptr<AutoDiffNlp> nlp = hs::ProblemNamed("hs071").make();
+  EXPECT_FALSE(SqpSolver().Solve(nlp.get(), WarmStart(), nullptr));
 }
 
 // An NLP seen through a change of units: f times f_scale, constraint i

@@ -202,6 +202,22 @@ TEST_P(WalkingStepProblemTest, WrongSizeDecisionVectorsThrow) {
   }
 }
 
+TEST_P(WalkingStepProblemTest, IndicesOutsideTheProblemThrow) {
+  WalkingStepProblem& p = *problem_;
+  const int joints = p.num_joints(), nodes = p.num_nodes();
+  const int points = p.options().task.num_control_points;
+  EXPECT_EQ(p.control_point_index(joints - 1, points - 1), joints * points - 1);
+  EXPECT_EQ(p.lambda_x_index(0), -1);
+  EXPECT_EQ(p.lambda_y_index(nodes - 1), joints * points + 2 * nodes - 3);
+  EXPECT_THROW(p.control_point_index(joints, 0), std::out_of_range);
+  EXPECT_THROW(p.control_point_index(0, points), std::out_of_range);
+  EXPECT_THROW(p.control_point_index(-1, 0), std::out_of_range);
+  EXPECT_THROW(p.lambda_x_index(nodes), std::out_of_range);
+  EXPECT_THROW(p.lambda_y_index(-1), std::out_of_range);
+  EXPECT_THROW(p.row_family(p.nlp().num_constraints()), std::out_of_range);
+  EXPECT_FALSE(p.row_family(0).empty());
+}
+
 TEST_P(WalkingStepProblemTest, ResampleCarriesTheMotionAcrossGrids) {
   std::mt19937 rng(11);
   const Eigen::VectorXd point = RandomPoint(problem_.get(), &rng);

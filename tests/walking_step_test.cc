@@ -338,6 +338,7 @@ TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
     EXPECT_NE(result.message.find(input.named), std::string::npos)
         << result.message;
   }
+  EXPECT_FALSE(SolveWalkingStep(WalkingStepOptions(), nullptr, nullptr));
 }
 
 }  // namespace

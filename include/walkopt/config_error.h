@@ -49,8 +49,9 @@ class ConfigError : public std::runtime_error {
   // "sweep.grid.task.period[2]"); empty for a problem of the whole file.
   const std::string& key_path() const { return key_path_; }
   // "unknown key", "duplicate key", "wrong type", "missing required key",
-  // "not a finite number", "value out of range", "YAML syntax error",
-  // "cannot read file", "empty file", ...
+  // "not a finite number", "value out of range", "cannot read file",
+  // "empty file", ...; a YAML syntax error names the parser's complaint:
+  // "YAML syntax error: end of sequence flow not found".
   const std::string& problem() const { return problem_; }
   const std::string& found() const { return found_; }
   const std::string& allowed() const { return allowed_; }

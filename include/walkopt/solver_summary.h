@@ -96,7 +96,8 @@ struct SolverSummary {
   std::vector<IterationSummary> iterations;
 
   // One line: status, objective, violation, iterations, factorizations
-  // ("factorizations n/a" when not reported), time.
+  // ("factorizations n/a" when not reported), time; for kInvalidInput,
+  // where nothing was evaluated, the status and the message.
   std::string BriefReport() const;
   // Several lines: every field above but the vectors, IPOPT-like; counts
   // that were not reported (negative) print as "n/a".

@@ -158,7 +158,7 @@ class SqpSolver {
   explicit SqpSolver(Options options);
 
   // Returns IsSuccess(summary->termination_type); never throws for a failed
-  // optimization.
+  // optimization. A null summary returns false and solves nothing.
   bool Solve(Nlp* nlp, const WarmStart& start, SolverSummary* summary) const;
 
  private:

@@ -94,7 +94,8 @@ struct WalkingStepResult {
 
 // Solves one step. `warm_start` (may be null) must come from a problem of
 // the same size (nodes, control points, model); otherwise it is ignored and
-// the automatic initial guess is used. Returns result->converged().
+// the automatic initial guess is used. Returns result->converged(); a null
+// result returns false and solves nothing.
 bool SolveWalkingStep(const WalkingStepOptions& options,
                       const WarmStart* warm_start, WalkingStepResult* result);
 

@@ -38,8 +38,10 @@ struct GradientCheckOptions {
 struct GradientFamilyError {
   std::string family;  // a constraint family, or "objective"
   double max_relative_error = 0.0;
-  int worst_point = 0;      // 0: the initial guess, k: random point k
-  std::string worst_entry;  // "row 12, x[3] (control_point[3])"
+  int worst_point = 0;  // 0: the initial guess, k: random point k
+  // "row 107, control_point[4]" (Jacobian), "entry (control_point[30],
+  // control_point[3])" (Hessian): the row or entry and the variables' names.
+  std::string worst_entry;
 };
 
 struct GradientCheckReport {

@@ -54,7 +54,8 @@ class WalkingStepProblem {
   int num_nodes() const { return options_.task.num_nodes; }
   double node_time(int h) const;
 
-  // Indices into the decision vector.
+  // Indices into the decision vector (std::out_of_range for a joint,
+  // control point or node that the problem does not have).
   int control_point_index(int joint, int k) const;
   // -1 at node 0, where lambda is fixed at 0.
   int lambda_x_index(int node) const;
@@ -103,8 +104,8 @@ class WalkingStepProblem {
   double CostOfTransport(const std::vector<double>& x) const;
 
   // The family of constraint row i ("normal_force", "symmetry_posture", ...;
-  // docs/formulation.md).
-  const std::string& row_family(int i) const { return row_families_[i]; }
+  // docs/formulation.md); std::out_of_range for a row it does not have.
+  const std::string& row_family(int i) const;
 
   // The worst violation of each constraint family (and "bounds") at x.
   std::vector<ConstraintFamilyViolation> Violations(

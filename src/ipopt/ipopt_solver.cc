@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "gauss_newton_nlp.h"
+#include "nlp_structure.h"
 
 namespace walkopt {
 namespace {
@@ -474,8 +475,10 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
     return Reject("invalid IPOPT options: " + error, summary);
   }
   if (nlp == nullptr) return Reject("IpoptSolver: nlp is null", summary);
-  if (nlp->num_variables() <= 0) {
-    return Reject("IpoptSolver: the NLP has no variables", summary);
+  // IPOPT reads the patterns unchecked: an index out of range is a crash.
+  NlpStructure structure;
+  if (!ReadNlpStructure(*nlp, &structure, &error)) {
+    return Reject(error, summary);
   }
   if (!CheckStart(*nlp, start, &error)) return Reject(error, summary);
 
