@@ -18,6 +18,18 @@ bool AllFinite(const double* v, int size) {
 
 }  // namespace
 
+template <class Evaluation>
+bool SqpProblem::Guarded(Evaluation evaluation) {
+  try {
+    return evaluation();
+  } catch (const std::exception& e) {
+    if (exception_message_.empty()) exception_message_ = e.what();
+  } catch (...) {
+    if (exception_message_.empty()) exception_message_ = "unknown exception";
+  }
+  return false;
+}
+
 bool SqpProblem::Initialize(Nlp* nlp, std::string* error) {
   if (nlp == nullptr) {
     *error = "the NLP is null";
@@ -73,6 +85,10 @@ bool SqpProblem::ComputeScaling(const double* x, bool enabled,
 
 bool SqpProblem::EvalValues(const double* x, double* f, double* c) {
   ScopedTimer timer(&seconds_);
+  return Guarded([&] { return Values(x, f, c); });
+}
+
+bool SqpProblem::Values(const double* x, double* f, double* c) {
   ++num_f_;
   if (!nlp_->EvalObjective(x, f) || !std::isfinite(*f)) return false;
   *f *= objective_scale_;
@@ -85,6 +101,10 @@ bool SqpProblem::EvalValues(const double* x, double* f, double* c) {
 
 bool SqpProblem::EvalDerivatives(const double* x, double* g, double* jacobian) {
   ScopedTimer timer(&seconds_);
+  return Guarded([&] { return Derivatives(x, g, jacobian); });
+}
+
+bool SqpProblem::Derivatives(const double* x, double* g, double* jacobian) {
   ++num_g_;
   if (!nlp_->EvalGradient(x, g) || !AllFinite(g, n_)) return false;
   for (int j = 0; j < n_; ++j) g[j] *= objective_scale_;
@@ -102,8 +122,10 @@ bool SqpProblem::EvalHessian(const double* x, const double* y, double* values) {
   ScopedTimer timer(&seconds_);
   ++num_h_;
   for (int i = 0; i < m_; ++i) scaled_y_[i] = y[i] * row_scale_[i];
-  return nlp_->EvalHessian(x, objective_scale_, scaled_y_.data(), values) &&
-         AllFinite(values, static_cast<int>(hess_rows_.size()));
+  return Guarded([&] {
+    return nlp_->EvalHessian(x, objective_scale_, scaled_y_.data(), values) &&
+           AllFinite(values, static_cast<int>(hess_rows_.size()));
+  });
 }
 
 bool SqpProblem::EvalPoint(SqpPoint* p) {

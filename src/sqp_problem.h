@@ -59,11 +59,22 @@ class SqpProblem {
   void JacobianTransposeTimes(const double* values, const double* x,
                               double* y) const;
 
+  // What the first evaluation that threw said (empty when none did). The
+  // evaluation counts as failed; the solver stops at its next iteration,
+  // keeping the point it reached, as IpoptSolver does.
+  const std::string& exception_message() const { return exception_message_; }
+
   // Evaluation counters and time, copied into the summary at the end.
   void AddCountsTo(SolverSummary* summary) const;
   double evaluation_seconds() const { return seconds_; }
 
  private:
+  bool Values(const double* x, double* f, double* c);
+  bool Derivatives(const double* x, double* g, double* jacobian);
+  // evaluation(), an exception turned into false (exception_message).
+  template <class Evaluation>
+  bool Guarded(Evaluation evaluation);
+
   Nlp* nlp_ = nullptr;
   int n_ = 0, m_ = 0;
   std::vector<double> x_lower_, x_upper_, c_lower_, c_upper_;
@@ -74,6 +85,7 @@ class SqpProblem {
   std::vector<double> scaled_y_;
   int num_f_ = 0, num_g_ = 0, num_c_ = 0, num_j_ = 0, num_h_ = 0;
   double seconds_ = 0.0;
+  std::string exception_message_;
 };
 
 }  // namespace walkopt

@@ -99,6 +99,7 @@ class Minimizer {
   void AdaptProximal(double alpha);
   bool RaisePenaltyToMaximum();
   bool StopWithoutProgress();
+  bool StopOnException();
   void FillSummary();
   bool Setup(Nlp* nlp, const WarmStart& start);
   bool CheckTermination(const KktErrors& errors);
@@ -784,15 +785,28 @@ bool Minimizer::StopWithoutProgress() {
   return true;
 }
 
+// An evaluation that threw ends the solve at the point reached, whatever
+// the solve was doing (a line search that backtracked from it, or a stop
+// the failed evaluation caused). True when it did.
+bool Minimizer::StopOnException() {
+  if (problem_.exception_message().empty()) return false;
+  Finish(TerminationType::kEvaluationError,
+         "an evaluation threw: " + problem_.exception_message());
+  return true;
+}
+
 void Minimizer::Run(Nlp* nlp, const WarmStart& start) {
   summary_->backend = "sqp";
   if (Setup(nlp, start)) {
     while (true) {
       last_errors_ = ComputeKktErrors(problem_, point_, y_, z_);
       Record(last_errors_);
-      if (CheckTermination(last_errors_) || !Iterate()) break;
+      if (StopOnException() || CheckTermination(last_errors_) || !Iterate()) {
+        break;
+      }
     }
   }
+  StopOnException();
   FillSummary();
 }
 

@@ -402,6 +402,13 @@ TEST(SolveNlpTest, ExceptionsFromTheNlpNeverEscape) {
         << SolverBackendToString(backend) << ": " << summary.message;
     EXPECT_NE(summary.message.find("model exploded"), std::string::npos)
         << summary.message;
+    // The solve ends where it was, with what it reached: the step from 3
+    // towards 0 throws, its shortened step does not.
+    ASSERT_EQ(summary.x.size(), 1u) << SolverBackendToString(backend);
+    EXPECT_GE(summary.x[0], 1.0);
+    EXPECT_LT(summary.x[0], 3.0);
+    EXPECT_DOUBLE_EQ(summary.objective, summary.x[0] * summary.x[0]);
+    EXPECT_GE(summary.num_iterations, 1);
   }
 }
 

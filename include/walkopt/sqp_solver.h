@@ -158,7 +158,9 @@ class SqpSolver {
   explicit SqpSolver(Options options);
 
   // Returns IsSuccess(summary->termination_type); never throws for a failed
-  // optimization. A null summary returns false and solves nothing.
+  // optimization. An exception from the NLP's evaluations ends the solve as
+  // kEvaluationError with its message, at the point reached. A null summary
+  // returns false and solves nothing.
   bool Solve(Nlp* nlp, const WarmStart& start, SolverSummary* summary) const;
 
  private:
