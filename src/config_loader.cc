@@ -1133,13 +1133,30 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
               (back < 0 ? std::string("none") : "'" + links[back].name + "'"),
           "links that name each other as mirror");
     }
-    if (link.mirror_reversed && mirror < 0) {
+    if (link.mirror_reversed && (mirror < 0 || mirror == i)) {
       throw ConfigError(
           OriginOf(build, {base + "mirror_reversed", base + "mirror"},
                    OriginOf(build, {"model"}, file)),
           base + "mirror_reversed", "invalid model" + in_case,
-          "mirror_reversed: true on a link without a mirror",
-          "mirror_reversed: true only with a mirror link");
+          std::string("mirror_reversed: true on a link ") +
+              (mirror < 0 ? "without a mirror" : "that is its own mirror"),
+          "mirror_reversed: true only with another link as mirror");
+    }
+    if (mirror >= 0 && mirror < static_cast<int>(links.size()) &&
+        link.length != links[mirror].length) {
+      // Unequal legs make the symmetry rows contradict the foot placement:
+      // every solve would end locally infeasible. Named: the link whose
+      // length the config sets.
+      const Link* named = &link;
+      const Link* other = &links[mirror];
+      if (build.origins.count(base + "length") == 0) std::swap(named, other);
+      const std::string key = "model.links." + named->name + ".length";
+      throw ConfigError(
+          OriginOf(build, {key}, OriginOf(build, {"model"}, file)), key,
+          "invalid model" + in_case,
+          FormatDouble(named->length) + ", its mirror '" + other->name + "' " +
+              FormatDouble(other->length),
+          "the length of its mirror link (a symmetric gait needs equal legs)");
     }
     if (link.mass_position > link.length) {
       throw ConfigError(

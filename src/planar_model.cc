@@ -194,8 +194,14 @@ bool PlanarModel::IsValid(std::string* error) const {
     if (link.mirror >= 0 && links_[link.mirror].mirror != i) {
       return Fail(error, where + "mirror must be mutual");
     }
-    if (link.mirror_reversed && link.mirror < 0) {
-      return Fail(error, where + "mirror_reversed needs a mirror link");
+    if (link.mirror_reversed && (link.mirror < 0 || link.mirror == i)) {
+      return Fail(error, where +
+                             "mirror_reversed needs a mirror link other "
+                             "than itself");
+    }
+    if (link.mirror >= 0 && link.length != links_[link.mirror].length) {
+      // The step's symmetry rows then contradict its foot placement.
+      return Fail(error, where + "length differs from its mirror's");
     }
   }
   const double mass = total_mass();

@@ -47,12 +47,13 @@ const char* SideDash(int rank) {
   return kDashes[rank % 4];
 }
 
-// The rank of link i among the links of its side (by name prefix).
+// The rank of link i among the links drawn in its colour (a side's, or
+// the grey of the others: a trunk and an arm get different dashes).
 int SideRank(const std::vector<ReportLink>& links, size_t i) {
-  const std::string side = links[i].name.substr(0, links[i].name.find('_'));
+  const std::string colour = LinkColour(links[i].name);
   int rank = 0;
   for (size_t j = 0; j < i; ++j) {
-    if (links[j].name.substr(0, links[j].name.find('_')) == side) ++rank;
+    if (LinkColour(links[j].name) == colour) ++rank;
   }
   return rank;
 }

@@ -247,7 +247,19 @@ const BadConfig kBadConfigs[] = {
      "mirror: none}\n    - {name: left_shank, mirror: none}\n",
      "test.yaml:4:35: model.links.right_shank.mirror_reversed: invalid "
      "model: found mirror_reversed: true on a link without a mirror; "
-     "allowed: mirror_reversed: true only with a mirror link"},
+     "allowed: mirror_reversed: true only with another link as mirror"},
+    {"reversed onto itself",
+     "model:\n  preset: five_link_biped\n  links:\n    - {name: trunk, "
+     "mirror: trunk, mirror_reversed: true}\n",
+     "test.yaml:4:53: model.links.trunk.mirror_reversed: invalid model: "
+     "found mirror_reversed: true on a link that is its own mirror; allowed: "
+     "mirror_reversed: true only with another link as mirror"},
+    {"legs of unequal length",
+     "model:\n  preset: seed_biped\n  links:\n    - {name: left_shank, "
+     "length: 0.5}\n",
+     "test.yaml:4:34: model.links.left_shank.length: invalid model: found "
+     "0.5, its mirror 'right_shank' 0.4; allowed: the length of its mirror "
+     "link (a symmetric gait needs equal legs)"},
     {"Latin-1 byte", "description: caf\xe9\n",
      "test.yaml:1:17: not a text file: found byte 0xE9, which is not UTF-8; "
      "allowed: UTF-8 text (YAML 1.2)"},

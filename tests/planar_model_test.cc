@@ -195,6 +195,14 @@ TEST(PlanarModelTest, InvalidModelsAreReportedNotUsed) {
   std::vector<Link> unmirrored = good;
   for (Link& link : unmirrored) link.mirror = -1;
   expect_invalid(PlanarModel("unmirrored", unmirrored, 3), "mirror_reversed");
+  // A link reversed onto itself would turn half a revolution every step.
+  std::vector<Link> self = PlanarModel::FiveLinkBiped().links();
+  self[2].mirror = 2;  // the trunk as its own mirror, reversed
+  self[2].mirror_reversed = true;
+  expect_invalid(PlanarModel("self", self, 4), "other than itself");
+  // Legs of unequal length: the symmetry rows contradict the foot placement.
+  expect_invalid(with(3, [](Link* l) { l->length = 0.5; }),
+                 "length differs from its mirror's");
   std::vector<Link> massless = good;
   for (Link& link : massless) link.mass = 0.0;
   expect_invalid(PlanarModel("massless", massless, 3), "total mass");

@@ -852,6 +852,35 @@ TEST(ReportTest, CaseWithoutContactAndWrongLinksIsDrawnWithNotes) {
             std::string::npos);
 }
 
+// Links without a side (a trunk, an arm) share the grey: their curves
+// keep apart by their dashes, as a side's links do.
+TEST(ReportTest, GreyLinksGetDashesOfTheirOwn) {
+  const std::string dir = FixtureCopy("grey_links");
+  for (const char* file : {"solution.json", "trajectory.csv", "nodes.csv"}) {
+    const std::string path = dir + "/cases/A/" + file;
+    ReplaceAllInFile(path, "left_thigh", "trunk");
+    ReplaceAllInFile(path, "left_shank", "arm");
+  }
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  const std::string svg = Figure(dir, "A", "joint_angles");
+  std::set<std::string> grey_dashes;
+  int grey = 0;
+  for (size_t at = svg.find("<polyline"); at != std::string::npos;
+       at = svg.find("<polyline", at + 1)) {
+    const std::string line = svg.substr(at, svg.find('>', at) - at);
+    if (line.find("stroke=\"#555555\"") == std::string::npos) continue;
+    ++grey;
+    const size_t dash = line.find("stroke-dasharray=\"");
+    grey_dashes.insert(
+        dash == std::string::npos
+            ? std::string("solid")
+            : line.substr(dash, line.find('"', dash + 18) - dash));
+  }
+  EXPECT_EQ(grey, 2);
+  EXPECT_EQ(grey_dashes.size(), 2u);
+}
+
 // Contact at T: no double support, so none in the legends; the t_c label
 // sits above the plot box, off the curves.
 TEST(ReportTest, ContactAtTheEndHasNoDoubleSupportAndLabelsStayOffTheData) {
