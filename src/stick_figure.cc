@@ -231,7 +231,7 @@ std::string AnimationFigure(const CaseReportData& data, const std::string& id,
   }
   plot.AddAnimation(cursor);
   // Labels beside the bar's ends, t_c's below it: they never collide.
-  const double gap = 0.02 * std::max(0.2, hi - lo);
+  const double gap = 0.04 * std::max(0.2, hi - lo);
   plot.AddText({lo - gap, bar_y - 0.01, "t = 0", "end"});
   plot.AddText({hi + gap, bar_y - 0.01,
                 "T = " + FormatPrintf("%.3g", data.period) + " s", "start"});
