@@ -1191,9 +1191,9 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
   // without one could only end as invalid_input.
   std::string key;
   if (!WalkingStepProblem::CanGuess(o, &error, &key)) {
-    const bool model = key == "model";
+    const bool model = key.rfind("model", 0) == 0;
     const std::vector<std::string> keys =
-        model ? std::vector<std::string>{"model"}
+        model ? std::vector<std::string>{key, "model"}
               : std::vector<std::string>{key, "task.period"};
     throw ConfigError(
         OriginOf(build, keys, OriginOf(build, {"model", "task"}, file)), key,

@@ -95,6 +95,18 @@ struct GuessPostures {
 std::string GuessError(const PlanarModel& model, const std::vector<int>& path,
                        double sl, std::string* key) {
   if (path.size() != 4) {
+    int reversed = 0;
+    for (const Link& link : model.links()) reversed += link.mirror_reversed;
+    if (reversed == 4) {
+      // Four leg links, and the tip is not at the end of both legs.
+      if (key != nullptr) *key = "model.tip_link";
+      return "the automatic initial guess needs the tip link at the end of "
+             "the two legs (model '" +
+             model.name() + "' has its 4 links with mirror_reversed: true, " +
+             std::to_string(path.size()) +
+             " of them between P0 and tip link '" +
+             model.links()[model.tip_link()].name + "')";
+    }
     if (key != nullptr) *key = "model";
     return "the automatic initial guess needs a biped: two 2-link legs from "
            "P0 to the tip, mirrored and reversed (model '" +

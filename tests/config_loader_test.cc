@@ -199,6 +199,13 @@ const BadConfig kBadConfigs[] = {
      "mirrored and reversed (model 'custom' has 0 links with "
      "mirror_reversed: true between P0 and its tip link; the four leg links "
      "need it, docs/model.md); allowed: a biped model (docs/model.md)"},
+    {"a tip link short of the swing leg's end",
+     "model:\n  preset: seed_biped\n  tip_link: left_thigh\n",
+     "test.yaml:3:13: model.tip_link: no automatic initial guess: found the "
+     "automatic initial guess needs the tip link at the end of the two legs "
+     "(model 'seed_biped' has its 4 links with mirror_reversed: true, 3 of "
+     "them between P0 and tip link 'left_thigh'); allowed: a biped model "
+     "(docs/model.md)"},
     {"unknown preset", "model:\n  preset: seed_bipd\n",
      "test.yaml:2:11: model.preset: value not allowed: found 'seed_bipd'; "
      "allowed: seed_biped | five_link_biped (did you mean 'seed_biped'?)"},
