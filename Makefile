@@ -23,11 +23,12 @@ CTEST ?= ctest
 FUZZ_SECONDS ?= 60
 
 # Debian (bookworm) packages: build tools, the required libraries, the
-# optional IPOPT peer, Chromium for the report test, clang for the fuzzer.
+# optional IPOPT peer, Chromium for the report test, clang for the fuzzer,
+# clang-format for `make format`.
 DEB_PACKAGES := cmake g++ make pkg-config \
   libeigen3-dev libceres-dev libsuitesparse-dev libyaml-cpp-dev \
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev \
-  coinor-libipopt-dev chromium clang libclang-rt-14-dev
+  coinor-libipopt-dev chromium clang libclang-rt-14-dev clang-format
 
 CONFIGURE_FLAGS := -DCMAKE_BUILD_TYPE=Release -DWALKOPT_ASSERTIONS=ON
 
@@ -58,7 +59,8 @@ $(BUILD_DIR)/CMakeCache.txt:
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	$(CMAKE) --build $(BUILD_DIR) -j $(JOBS)
 
-# The exit code is walkopt's: 0 when every case converged (docs/cli.md).
+# walkopt exits 0 when every case converged, 1 otherwise (docs/cli.md);
+# make turns a failed recipe into its own exit code, 2.
 demo: build
 	$(BUILD_DIR)/bin/walkopt run configs/table1.yaml
 

@@ -25,10 +25,12 @@ constexpr Case kCases[] = {
 }  // namespace
 
 int main() {
-  std::printf("%-4s %-5s %-7s %-8s %-8s %-14s %-18s %-16s %s\n", "case", "T(s)",
-              "sl_LB", "sl", "v(m/s)", "t_c(%T)", "f0", "COT", "status");
-  std::printf("%-4s %-5s %-7s %-8s %-8s %-14s %-18s %-16s\n", "", "", "",
-              "ours", "ours", "ours / seed", "ours / seed", "ours / seed");
+  std::printf("%-4s %-5s %-7s %-15s %-8s %-14s %-18s %-16s %s\n", "case",
+              "T(s)", "sl_LB", "sl", "v(m/s)", "t_c(%T)", "f0", "COT",
+              "status");
+  std::printf("%-4s %-5s %-7s %-15s %-8s %-14s %-18s %-16s\n", "", "", "",
+              "ours / seed", "ours", "ours / seed", "ours / seed",
+              "ours / seed");
   bool all_converged = true;
   for (const Case& c : kCases) {
     walkopt::WalkingStepOptions options;
@@ -43,10 +45,10 @@ int main() {
       std::snprintf(contact, sizeof(contact), "%5.1f", r.contact_time_percent);
     }
     std::printf(
-        "%-4s %-5.2f %-7.3f %-8.4f %-8.4f %s / %-6.1f %.3e / %.2e "
+        "%-4s %-5.2f %-7.3f %.4f / %.3f %-8.4f %s / %-6.1f %.3e / %.2e "
         "%.3f / %.3f  %s\n",
-        c.id, c.period, r.sl_lower, r.sl, r.speed, contact, c.seed_tc_percent,
-        r.f0, c.seed_f0, r.cot, c.seed_cot,
+        c.id, c.period, r.sl_lower, r.sl, c.seed_sl, r.speed, contact,
+        c.seed_tc_percent, r.f0, c.seed_f0, r.cot, c.seed_cot,
         walkopt::TerminationTypeToString(r.termination_type));
   }
   return all_converged ? 0 : 1;

@@ -868,6 +868,13 @@ TEST(CliBenchTest, GridScalingComparesTheOwnGridsTimePerIteration) {
                 growth);
   const std::string md = ReadFile(dir + "/bench.md");
   EXPECT_NE(md.find(expected), std::string::npos) << expected << "\n" << md;
+  // The command line as it was run, and no comparison of one backend.
+  EXPECT_NE(md.find("/tests/data/cli_grid_study.yaml --repeats 1 --backends "
+                    "sqp`.\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("once on one thread"), std::string::npos) << md;
+  EXPECT_EQ(md.find("Both backends"), std::string::npos) << md;
   EXPECT_NE(md.find("to N = 14 ("), std::string::npos) << md;
   EXPECT_NE(md.find("for 2 x the nodes: "), std::string::npos) << md;
   EXPECT_NE(outcome.out.find(expected), std::string::npos) << outcome.out;

@@ -2,6 +2,7 @@
 # Merges the shard folders of examples/slurm/sweep.sbatch into one results
 # folder, identical to that of a single run of the study:
 #
+#   mkdir -p results/slurm
 #   jobid=$(sbatch --parsable examples/slurm/sweep.sbatch)
 #   sbatch --dependency=afterok:$jobid examples/slurm/merge.sbatch
 #SBATCH --job-name=walkopt-merge

@@ -188,15 +188,24 @@ std::string Preamble(const BenchArguments& arguments, const Study& study,
   std::ostringstream out;
   out << "# walkopt bench: " << study.name << "\n\n"
       << "walkopt " << WALKOPT_VERSION_STRING << ", `walkopt bench "
-      << arguments.config << " --repeats " << arguments.repeats << "`";
+      << arguments.config << " --repeats " << arguments.repeats;
+  if (!arguments.backends.empty()) {
+    out << " --backends ";
+    for (size_t k = 0; k < arguments.backends.size(); ++k) {
+      out << (k ? "," : "") << arguments.backends[k];
+    }
+  }
+  if (arguments.throughput) out << " --throughput";
   for (const std::string& o : arguments.overrides) out << " --set " << o;
-  out << ".\n\nEvery case is solved from its automatic initial guess (warm "
+  out << "`.\n\nEvery case is solved from its automatic initial guess (warm "
          "starts off), the whole continuation (with grid sequencing, the "
          "coarse grid's solves are in every count and time), with each "
          "backend on the "
          "same NLP (same starting point, scaling, exact Hessian and "
          "options, the backend aside), "
-      << arguments.repeats << " times on one thread (" << threads_note << "; "
+      << (arguments.repeats == 1 ? std::string("once")
+                                 : std::to_string(arguments.repeats) + " times")
+      << " on one thread (" << threads_note << "; "
       << std::thread::hardware_concurrency()
       << " hardware threads). Times are solver wall times summed over the "
          "continuation stages: the median repeat, with min-max. ms/iter = "

@@ -212,10 +212,12 @@ std::string BenchMarkdownTable(const std::vector<BenchRow>& rows) {
 }
 
 std::string SameOptimumSummary(const std::vector<BenchRow>& rows) {
-  const bool has_ipopt =
-      std::any_of(rows.begin(), rows.end(),
-                  [](const BenchRow& row) { return row.backend == "ipopt"; });
-  if (!has_ipopt) return "";
+  auto has = [&rows](const char* backend) {
+    return std::any_of(rows.begin(), rows.end(), [backend](const BenchRow& r) {
+      return r.backend == backend;
+    });
+  };
+  if (!has("ipopt") || !has("sqp")) return "";  // nothing to compare
   int both = 0, same = 0, fast = 0;
   bool tight = true;
   for (const BenchRow& sqp : rows) {
@@ -230,7 +232,8 @@ std::string SameOptimumSummary(const std::vector<BenchRow>& rows) {
     fast += sqp.time_ratio_ipopt_over_sqp >= kTargetSpeedup;
   }
   std::ostringstream out;
-  out << "Both backends converged on " << both << " cases; on " << same
+  out << "Both backends converged on " << both
+      << (both == 1 ? " case" : " cases") << "; on " << same
       << " of them they reach the same optimum (rel. obj. diff <= 1e-6), "
       << "and on " << fast
       << " of those walkopt's SQP is at least 3 times faster.";

@@ -37,9 +37,13 @@ int CheckGradientsCommand(const GradientArguments& arguments) {
       all_pass = false;
       continue;
     }
-    std::cout << "case " << c.id << " (" << report.num_points
-              << " points: the initial guess and " << report.num_points - 1
-              << " random)\n";
+    if (report.num_points == 1) {
+      std::cout << "case " << c.id << " (1 point: the initial guess)\n";
+    } else {
+      std::cout << "case " << c.id << " (" << report.num_points
+                << " points: the initial guess and " << report.num_points - 1
+                << " random)\n";
+    }
     std::printf("  %-24s %14s  %-5s %s\n", "family", "max rel error", "",
                 "worst at");
     for (const GradientFamilyError& family : report.families) {

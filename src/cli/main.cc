@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <cstring>
 #include <iostream>
 #include <string>
 
@@ -41,11 +42,13 @@ using walkopt::cli::ExitCodeHelp;
 // handler (exit 128 + signal in the shell). Every result file is written
 // through a rename, so what is on disk is complete; temporaries go at the
 // next run. Only write(2), signal() and raise() here: async-signal-safe.
+// What the interrupted command leaves; set once, before any work starts.
+const char* volatile g_interrupt_message =
+    "walkopt: interrupted; every file written is complete\n";
+
 extern "C" void OnInterrupt(int signal_number) {
-  static const char kMessage[] =
-      "walkopt: interrupted; the cases already written are complete "
-      "(`walkopt run --resume` solves the rest)\n";
-  const ssize_t ignored = ::write(2, kMessage, sizeof(kMessage) - 1);
+  const char* message = g_interrupt_message;
+  const ssize_t ignored = ::write(2, message, std::strlen(message));
   (void)ignored;
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
@@ -274,13 +277,23 @@ int main(int argc, char** argv) {
     return cli::kExitUsage;
   }
 
-  if (run_command->parsed()) return cli::RunCommand(run);
+  if (run_command->parsed()) {
+    g_interrupt_message =
+        "walkopt: interrupted; the cases already written are complete "
+        "(`walkopt run --resume` solves the rest)\n";
+    return cli::RunCommand(run);
+  }
   if (validate_command->parsed()) {
     return cli::ValidateCommand(validate_config, validate_overrides,
                                 print_config);
   }
   if (report_command->parsed()) return cli::ReportCommand(report_folder);
-  if (bench_command->parsed()) return cli::BenchCommand(bench);
+  if (bench_command->parsed()) {
+    g_interrupt_message =
+        "walkopt: interrupted; bench writes its tables when every solve is "
+        "done, so it wrote none\n";
+    return cli::BenchCommand(bench);
+  }
   if (merge_command->parsed()) {
     return cli::MergeCommand(merge_inputs, merge_output, merge_quiet);
   }
