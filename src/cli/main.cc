@@ -38,14 +38,15 @@ std::string UsageError(CLI::App& app, const CLI::ParseError& error, int argc,
 
 using walkopt::cli::ExitCodeHelp;
 
-// Says what an interrupt leaves, then dies of the signal as without the
-// handler (exit 128 + signal in the shell). Every result file is written
-// through a rename, so what is on disk is complete; temporaries go at the
-// next run. Only write(2), signal() and raise() here: async-signal-safe.
 // What the interrupted command leaves; set once, before any work starts.
 const char* volatile g_interrupt_message =
     "walkopt: interrupted; every file written is complete\n";
 
+// Says what an interrupt leaves, then dies of the signal as without the
+// handler (exit 128 + signal in the shell). Every result file is written
+// through a rename, so what is on disk is complete; temporaries go at the
+// next run. Only strlen(), write(2), signal() and raise() here:
+// async-signal-safe.
 extern "C" void OnInterrupt(int signal_number) {
   const char* message = g_interrupt_message;
   const ssize_t ignored = ::write(2, message, std::strlen(message));
