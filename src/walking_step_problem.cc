@@ -252,12 +252,11 @@ void WalkingStepProblem::AddNodeBlocks() {
 namespace {
 
 // True when P4(0) = (-sl, 0) follows from P4(T) = (sl, 0) and the mirrored
-// posture: every link has its mirror's length and is traversed reversed.
+// posture: every link is traversed reversed by its mirror (whose length
+// PlanarModel::IsValid makes equal to its own), as on the seed's biped.
 bool StartPlacementIsImplied(const PlanarModel& model) {
   for (const Link& link : model.links()) {
-    if (link.mirror < 0) return false;
-    if (!link.mirror_reversed) return false;
-    if (model.links()[link.mirror].length != link.length) return false;
+    if (link.mirror < 0 || !link.mirror_reversed) return false;
   }
   return true;
 }
