@@ -44,11 +44,13 @@ int main() {
     if (!std::isnan(r.contact_time_percent)) {
       std::snprintf(contact, sizeof(contact), "%5.1f", r.contact_time_percent);
     }
+    char sl[24];
+    std::snprintf(sl, sizeof(sl), "%.4f / %.3f", r.sl, c.seed_sl);
     std::printf(
-        "%-4s %-5.2f %-7.3f %.4f / %.3f %-8.4f %s / %-6.1f %.3e / %.2e "
+        "%-4s %-5.2f %-7.3f %-15s %-8.4f %s / %-6.1f %.3e / %.2e "
         "%.3f / %.3f  %s\n",
-        c.id, c.period, r.sl_lower, r.sl, c.seed_sl, r.speed, contact,
-        c.seed_tc_percent, r.f0, c.seed_f0, r.cot, c.seed_cot,
+        c.id, c.period, r.sl_lower, sl, r.speed, contact, c.seed_tc_percent,
+        r.f0, c.seed_f0, r.cot, c.seed_cot,
         walkopt::TerminationTypeToString(r.termination_type));
   }
   return all_converged ? 0 : 1;

@@ -211,10 +211,19 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
     point_.x[j] = std::min(std::max(point_.x[j], problem_.x_lower()[j]),
                            problem_.x_upper()[j]);
   }
-  if (gauss_newton_ != nullptr &&
-      !gauss_newton_->CheckResiduals(point_.x.data(), &error)) {
-    Finish(TerminationType::kInvalidInput, error);
-    return false;
+  if (gauss_newton_ != nullptr) {
+    bool consistent = false;
+    try {
+      consistent = gauss_newton_->CheckResiduals(point_.x.data(), &error);
+    } catch (const std::exception& e) {
+      Finish(TerminationType::kEvaluationError,
+             std::string("an evaluation threw: ") + e.what());
+      return false;
+    }
+    if (!consistent) {
+      Finish(TerminationType::kInvalidInput, error);
+      return false;
+    }
   }
   if (!problem_.ComputeScaling(point_.x.data(), options_.scaling,
                                options_.scaling_max_gradient) ||

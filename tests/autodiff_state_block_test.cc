@@ -279,11 +279,20 @@ TEST(AutoDiffStateBlockTest, BadStateMapThrowsWithTheFamily) {
   block.lower = {0.0};  // the rows are 2: the third output is the objective
   EXPECT_THROW((nlp.AddStateBlock<kInputs, kState, 3>(block, StateFunctor())),
                std::invalid_argument);
-  // After Finalize() any addition is a logic error, a bad one as well.
+  // After Finalize() any addition is the logic error of adding late, a bad
+  // one as well (not the invalid_argument, itself a logic_error, of its map).
   nlp.Finalize();
   block.state_map = std::vector<double>(14, 1.0);
-  EXPECT_THROW((nlp.AddStateBlock<kInputs, kState, 3>(block, StateFunctor())),
-               std::logic_error);
+  try {
+    nlp.AddStateBlock<kInputs, kState, 3>(block, StateFunctor());
+    FAIL() << "an addition after Finalize() was accepted";
+  } catch (const std::invalid_argument& e) {
+    FAIL() << "the map was checked first: " << e.what();
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("the NLP is finalized"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // ---- Curved states and objective residuals --------------------------------

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -158,6 +159,27 @@ TEST(SqpSolver, ContradictoryRowsAreLocallyInfeasibleBelowTheMaximalPenalty) {
       << Describe(summary);
   EXPECT_LE(summary.num_iterations, 20);
   EXPECT_NEAR(summary.max_constraint_violation, 1.0, 1e-3);  // 1 - x, x near 0
+}
+
+// Gauss-Newton checks the declared residuals at the start: an exception
+// there is an evaluation error, reported, not thrown.
+TEST(SqpSolver, AResidualThatThrowsIsAnEvaluationError) {
+  AutoDiffNlp nlp;
+  nlp.AddVariables(1, -10.0, 10.0, 3.0);
+  nlp.AddResidualTerm<1, 1>(
+      [](const auto* x, auto* r) {
+        if (x[0] > 0.0) throw std::runtime_error("model exploded");
+        r[0] = x[0];
+        return true;
+      },
+      {0});
+  SolverSummary summary;
+  EXPECT_NO_THROW(SqpSolver(OptionsWith(HessianApproximation::kGaussNewton))
+                      .Solve(&nlp, WarmStart(), &summary));
+  EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
+      << summary.message;
+  EXPECT_NE(summary.message.find("model exploded"), std::string::npos)
+      << summary.message;
 }
 
 // x in [0, 1] with x >= b > 1: at x = 1 the bound leaves no step, and

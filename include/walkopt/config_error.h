@@ -50,8 +50,10 @@ class ConfigError : public std::runtime_error {
   const std::string& key_path() const { return key_path_; }
   // "unknown key", "duplicate key", "wrong type", "missing required key",
   // "not a finite number", "value out of range", "cannot read file",
-  // "empty file", ...; a YAML syntax error names the parser's complaint:
-  // "YAML syntax error: end of sequence flow not found".
+  // "empty file", "YAML syntax error" (the complaint in found(): a quote
+  // never closed, a bad --set value), or for the parser's own errors
+  // "YAML syntax error: " and its complaint ("...: end of sequence flow
+  // not found").
   const std::string& problem() const { return problem_; }
   const std::string& found() const { return found_; }
   const std::string& allowed() const { return allowed_; }

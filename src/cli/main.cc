@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <csignal>
 #include <cstring>
 #include <iostream>
@@ -38,17 +39,19 @@ std::string UsageError(CLI::App& app, const CLI::ParseError& error, int argc,
 
 using walkopt::cli::ExitCodeHelp;
 
-// What the interrupted command leaves; set once, before any work starts.
-const char* volatile g_interrupt_message =
-    "walkopt: interrupted; every file written is complete\n";
+// What the interrupted command leaves: chosen with the command, before
+// any work starts. Lock-free, so the handler may read it.
+std::atomic<const char*> g_interrupt_message{
+    "walkopt: interrupted; every file written is complete\n"};
+static_assert(std::atomic<const char*>::is_always_lock_free);
 
 // Says what an interrupt leaves, then dies of the signal as without the
 // handler (exit 128 + signal in the shell). Every result file is written
 // through a rename, so what is on disk is complete; temporaries go at the
-// next run. Only strlen(), write(2), signal() and raise() here:
-// async-signal-safe.
+// next run. Only a lock-free load, strlen(), write(2), signal() and
+// raise() here: async-signal-safe.
 extern "C" void OnInterrupt(int signal_number) {
-  const char* message = g_interrupt_message;
+  const char* message = g_interrupt_message.load(std::memory_order_relaxed);
   const ssize_t ignored = ::write(2, message, std::strlen(message));
   (void)ignored;
   std::signal(signal_number, SIG_DFL);
@@ -291,8 +294,8 @@ int main(int argc, char** argv) {
   if (report_command->parsed()) return cli::ReportCommand(report_folder);
   if (bench_command->parsed()) {
     g_interrupt_message =
-        "walkopt: interrupted; bench writes its tables when every solve is "
-        "done, so it wrote none\n";
+        "walkopt: interrupted; bench writes its tables only after every "
+        "solve, so this run's are not written\n";
     return cli::BenchCommand(bench);
   }
   if (merge_command->parsed()) {

@@ -475,11 +475,6 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
     return Reject("invalid IPOPT options: " + error, summary);
   }
   if (nlp == nullptr) return Reject("IpoptSolver: nlp is null", summary);
-  // IPOPT reads the patterns unchecked: an index out of range is a crash.
-  NlpStructure structure;
-  if (!ReadNlpStructure(*nlp, &structure, &error)) {
-    return Reject(error, summary);
-  }
   if (!CheckStart(*nlp, start, &error)) return Reject(error, summary);
 
   try {
@@ -494,11 +489,23 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
         x0.resize(nlp->num_variables());
         nlp->GetStartingPoint(x0.data());
       }
-      if (!gauss_newton->Initialize(&error) ||
-          !gauss_newton->CheckResiduals(x0.data(), &error)) {
-        return Reject(error, summary);
+      if (!gauss_newton->Initialize(&error)) return Reject(error, summary);
+      bool consistent = false;
+      try {
+        consistent = gauss_newton->CheckResiduals(x0.data(), &error);
+      } catch (const std::exception& e) {
+        summary->termination_type = TerminationType::kEvaluationError;
+        summary->message = std::string("an evaluation threw: ") + e.what();
+        return false;
       }
+      if (!consistent) return Reject(error, summary);
       nlp = gauss_newton.get();
+    }
+    // IPOPT reads the patterns unchecked: an index out of range is a
+    // crash. The NLP it sees is checked, as the SQP checks it.
+    NlpStructure structure;
+    if (!ReadNlpStructure(*nlp, &structure, &error)) {
+      return Reject(error, summary);
     }
     const bool exact = options_.hessian != HessianApproximation::kQuasiNewton &&
                        nlp->has_hessian();
