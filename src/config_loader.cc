@@ -1557,7 +1557,19 @@ class StudyLoader {
           build.warm_start_source = static_cast<int>(first_of_item) - 1;
         }
         if (!build.id.empty() && !axes.empty()) {
-          build.id += "-" + CaseIndexText(p, points);
+          const std::string suffix = "-" + CaseIndexText(p, points);
+          if (!IsValidCaseId(build.id + suffix)) {
+            // The suffixed id names the case's folder and its config.yaml,
+            // which must load again.
+            throw ConfigError(
+                build.id_location, build.id_path, "value not allowed",
+                "'" + build.id + "', " + std::to_string(build.id.size()) +
+                    " characters, with the sweep's suffix ('" + suffix +
+                    "') over 64",
+                "an id of at most " + std::to_string(64 - suffix.size()) +
+                    " characters in a study with a sweep");
+          }
+          build.id += suffix;
         }
         builds.push_back(build);
       }

@@ -371,6 +371,13 @@ const BadConfig kBadConfigs[] = {
      "test.yaml:1:14: cases[0].id: duplicate case id: found 'case-001' again "
      "(the id given to cases[1], which has none); allowed: a unique id per "
      "case; unnamed cases are numbered case-000, case-001, ... in order"},
+    {"case id too long for the sweep's suffix",
+     "sweep:\n  grid:\n    task.period: [0.4, 0.5]\ncases:\n  - id: "
+     "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\n",
+     "test.yaml:5:9: cases[0].id: value not allowed: found "
+     "'aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa', 62 "
+     "characters, with the sweep's suffix ('-000') over 64; allowed: an id "
+     "of at most 60 characters in a study with a sweep"},
     {"case id with a slash", "cases:\n  - id: a/b\n",
      "test.yaml:2:9: cases[0].id: value not allowed: found 'a/b'; allowed: 1 "
      "to 64 of letters, digits, '_', '-', '.'"},
