@@ -37,6 +37,7 @@
 #include <limits>
 #include <memory>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -1270,6 +1271,22 @@ inline std::string OptimumMismatch(const TestProblem& problem,
         "f = " + internal::Num(f) + ", f* = " + internal::Num(problem.f_star);
   }
   return why;
+}
+
+// min 1/2 r^2, r = x, x in [-10, 10] from 3, as a least-squares objective
+// whose residual throws "model exploded" for x > 0: a user's model failing
+// where Gauss-Newton first checks it.
+inline std::unique_ptr<AutoDiffNlp> ThrowingResidual() {
+  auto nlp = std::make_unique<AutoDiffNlp>();
+  nlp->AddVariables(1, -10.0, 10.0, 3.0);
+  nlp->AddResidualTerm<1, 1>(
+      [](const auto* x, auto* r) {
+        if (x[0] > 0.0) throw std::runtime_error("model exploded");
+        r[0] = x[0];
+        return true;
+      },
+      {0});
+  return nlp;
 }
 
 // The problem named `name`; aborts the test program (a typo in a test) when

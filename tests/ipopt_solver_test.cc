@@ -332,19 +332,11 @@ TEST(IpoptSolverTest, InvalidInputIsReportedNotThrown) {
 // Gauss-Newton checks the declared residuals at the start: an exception
 // there is an evaluation error, reported, not thrown.
 TEST(IpoptSolverTest, AResidualThatThrowsIsAnEvaluationError) {
-  AutoDiffNlp nlp;
-  nlp.AddVariables(1, -10.0, 10.0, 3.0);
-  nlp.AddResidualTerm<1, 1>(
-      [](const auto* x, auto* r) {
-        if (x[0] > 0.0) throw std::runtime_error("model exploded");
-        r[0] = x[0];
-        return true;
-      },
-      {0});
+  const std::unique_ptr<AutoDiffNlp> nlp = hs::ThrowingResidual();
   SolverSummary summary;
   IpoptSolver::Options options;
   options.hessian = HessianApproximation::kGaussNewton;
-  EXPECT_NO_THROW(IpoptSolver(options).Solve(&nlp, WarmStart(), &summary));
+  EXPECT_NO_THROW(IpoptSolver(options).Solve(nlp.get(), WarmStart(), &summary));
   EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
       << summary.message;
   EXPECT_NE(summary.message.find("model exploded"), std::string::npos)
