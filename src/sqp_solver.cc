@@ -101,6 +101,7 @@ class Minimizer {
   bool StopWithoutProgress();
   bool StopOnException();
   void FillSummary();
+  void ReportUnevaluatedStart();
   bool Setup(Nlp* nlp, const WarmStart& start);
   bool CheckTermination(const KktErrors& errors);
   bool ComputeHessian();
@@ -150,7 +151,8 @@ class Minimizer {
   bool bfgs_reset_ = false;
   KktErrors last_errors_;
   bool have_multipliers_ = false;
-  IterationSummary current_;  // step information of the last iteration
+  bool start_evaluated_ = false;  // point_ holds values, not zero fill
+  IterationSummary current_;      // step information of the last iteration
   bool finished_ = false;
   // Unscaled objective at the previous termination test.
   double previous_objective_ = std::numeric_limits<double>::infinity();
@@ -233,6 +235,7 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
            "at the starting point");
     return false;
   }
+  start_evaluated_ = true;
   theta0_ = L1Violation(point_.c, problem_.c_lower(), problem_.c_upper());
   filter_.Reset(theta0_);
   filter_active_ = options_.filter_line_search;
@@ -819,13 +822,30 @@ void Minimizer::Run(Nlp* nlp, const WarmStart& start) {
   FillSummary();
 }
 
+// The starting point could not be evaluated: it is returned as given, with
+// no objective (NaN) and an infinite violation, as the IPOPT adapter does,
+// not with the values of the evaluation's zero fill.
+void Minimizer::ReportUnevaluatedStart() {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  summary_->objective = nan;
+  summary_->max_constraint_violation = std::numeric_limits<double>::infinity();
+  summary_->stationarity = summary_->unscaled_stationarity = nan;
+  summary_->complementarity = summary_->unscaled_complementarity = nan;
+  summary_->x = point_.x;
+  summary_->constraint_multipliers.assign(problem_.m(), 0.0);
+  summary_->bound_multipliers.assign(problem_.n(), 0.0);
+}
+
 void Minimizer::FillSummary() {
   // The returned point, unscaled.
   const double sf = problem_.objective_scale();
   const int n = static_cast<int>(point_.x.size());
   summary_->num_iterations = iteration_;
-  if (n > 0 && point_.c.size() == static_cast<size_t>(problem_.m()) &&
-      point_.g.size() == static_cast<size_t>(n)) {
+  if (n > 0 && !start_evaluated_ &&
+      summary_->termination_type == TerminationType::kEvaluationError) {
+    ReportUnevaluatedStart();
+  } else if (n > 0 && point_.c.size() == static_cast<size_t>(problem_.m()) &&
+             point_.g.size() == static_cast<size_t>(n)) {
     const KktErrors e = ComputeKktErrors(problem_, point_, y_, z_);
     summary_->objective = point_.f / sf;
     summary_->max_constraint_violation = e.max_violation;

@@ -412,6 +412,48 @@ TEST(SolveNlpTest, ExceptionsFromTheNlpNeverEscape) {
   }
 }
 
+// A start that cannot be evaluated, by a throw or by a non-finite value,
+// is returned as given and unevaluated: no objective, no violation from the
+// evaluation's zero fill.
+struct NotFiniteBelowOne {
+  template <class T>
+  bool operator()(const T* x, T* f) const {
+    f[0] = x[0] < Constant<T>(1.0) ? x[0] / Constant<T>(0.0) : x[0] * x[0];
+    return true;
+  }
+};
+
+template <class Functor>
+void ExpectUnevaluatedStart(const Functor& functor) {
+  for (SolverBackend backend : AvailableBackends()) {
+    SCOPED_TRACE(SolverBackendToString(backend));
+    AutoDiffNlp nlp;
+    nlp.AddVariables(1, -10.0, 10.0, 0.5);
+    nlp.AddObjectiveTerm<1>(functor, {0});
+    NlpSolverOptions options;
+    options.backend = backend;
+    SolverSummary summary;
+    EXPECT_FALSE(SolveNlp(&nlp, options, WarmStart(), &summary));
+    EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
+        << summary.message;
+    EXPECT_EQ(summary.x, std::vector<double>{0.5});
+    EXPECT_TRUE(std::isnan(summary.objective)) << summary.objective;
+    EXPECT_EQ(summary.max_constraint_violation,
+              std::numeric_limits<double>::infinity());
+    EXPECT_NE(summary.BriefReport().find("objective nan, max violation inf"),
+              std::string::npos)
+        << summary.BriefReport();
+  }
+}
+
+TEST(SolveNlpTest, AStartThatThrowsIsReportedUnevaluated) {
+  ExpectUnevaluatedStart(Throwing());
+}
+
+TEST(SolveNlpTest, AStartThatIsNotFiniteIsReportedUnevaluated) {
+  ExpectUnevaluatedStart(NotFiniteBelowOne());
+}
+
 // ---- Reports
 // ------------------------------------------------------------------
 

@@ -62,7 +62,10 @@ struct SolverSummary {
   TerminationType termination_type = TerminationType::kInvalidInput;
   std::string message;
 
-  // At the returned point.
+  // At the returned point. When the starting point itself could not be
+  // evaluated (kEvaluationError before the first iteration), x is the
+  // starting point, the multipliers are zero, the objective and the
+  // stationarity and complementarity are NaN and the violation is +inf.
   double objective = 0.0;
   double max_constraint_violation = 0.0;  // unscaled, bounds included
   double stationarity = 0.0;              // scaled dual infeasibility

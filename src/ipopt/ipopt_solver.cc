@@ -43,6 +43,16 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// A starting point that could not be evaluated has no objective or
+// violation (as in the SQP backend; SolverSummary documents it).
+void ReportUnevaluated(SolverSummary* summary) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  summary->objective = nan;
+  summary->max_constraint_violation = std::numeric_limits<double>::infinity();
+  summary->stationarity = summary->unscaled_stationarity = nan;
+  summary->complementarity = summary->unscaled_complementarity = nan;
+}
+
 // IPOPT treats bounds beyond +-1e19 as absent; infinities are mapped there
 // explicitly rather than relying on comparisons with inf inside IPOPT.
 constexpr double kIpoptInfinity = 1e20;
@@ -221,6 +231,9 @@ class TnlpAdapter : public Ipopt::TNLP {
     }
     summary_->objective = obj_value;
     summary_->max_constraint_violation = MaxViolation(x, g);
+    // No iteration 0: IPOPT never evaluated its start, and obj_value and g
+    // are not values.
+    if (summary_->iterations.empty()) ReportUnevaluated(summary_);
   }
 
  private:
@@ -570,7 +583,7 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
     }
     if (!adapter->finalized() && summary->x.empty()) {
       // IPOPT stopped before it had an iterate (e.g. the starting point
-      // could not be evaluated): report the starting point.
+      // could not be evaluated): report the starting point, unevaluated.
       summary->x.resize(nlp->num_variables());
       if (start.x.empty()) {
         nlp->GetStartingPoint(summary->x.data());
@@ -579,8 +592,7 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
       }
       summary->constraint_multipliers.assign(nlp->num_constraints(), 0.0);
       summary->bound_multipliers.assign(nlp->num_variables(), 0.0);
-      summary->max_constraint_violation =
-          std::numeric_limits<double>::infinity();
+      ReportUnevaluated(summary);
     }
     ReadTimes(*app, SecondsSince(solve_start), adapter->evaluation_seconds(),
               summary);
