@@ -15,6 +15,9 @@ std::string FormatDouble(double value);
 // `value` through a printf format with one double conversion ("%.2e").
 std::string FormatPrintf(const char* format, double value);
 
+// "1 case", "3 cases": a count and its noun, plural by an appended "s".
+std::string Counted(long count, const std::string& noun);
+
 // Strict parse of a whole string as a decimal floating-point number (no
 // leading/trailing space, no hex). NaN and Inf spellings parse to NaN/Inf;
 // callers decide whether they are allowed. False if `text` is not a number.

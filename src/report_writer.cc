@@ -561,8 +561,8 @@ std::string OutcomeLine(const StudyReportData& study) {
   const int n = static_cast<int>(study.cases.size());
   std::string out = std::string("<p class=\"outcome") +
                     (converged < n ? " warn" : "") + "\"><b>" +
-                    std::to_string(converged) + " of " + std::to_string(n) +
-                    " cases converged.</b>";
+                    std::to_string(converged) + " of " + Counted(n, "case") +
+                    " converged.</b>";
   if (!failed.empty()) out += " Not converged: " + Joined(failed) + ".";
   if (!missing.empty()) out += " Without results: " + Joined(missing) + ".";
   return out + "</p>\n";
@@ -578,7 +578,7 @@ std::string Page(const StudyReportData& study, const std::string& body,
       XmlEscape(study.name) + "</title>\n" + kStyle + kErrorTrap +
       "</head>\n<body>\n<main>\n";
   out += "<h1>Study " + XmlEscape(study.name) + "</h1>\n<p class=\"meta\">" +
-         std::to_string(study.cases.size()) + " cases, " +
+         Counted(static_cast<long>(study.cases.size()), "case") + ", " +
          std::to_string(drawn) + " drawn below; config " +
          XmlEscape(study.source) +
          ". Written by walkopt " WALKOPT_VERSION_STRING
@@ -665,11 +665,12 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
   }
   if (not_inline > 0) {
     result.warnings.push_back(
-        std::to_string(not_inline) + " cases beyond the first " +
+        Counted(not_inline, "case") + " beyond the first " +
         std::to_string(options.max_inline_cases) +
-        " are not drawn in this page" +
+        (not_inline == 1 ? " is" : " are") + " not drawn in this page" +
         (options.write_figure_files
-             ? ": their figures are in cases/<id>/figures/"
+             ? std::string(not_inline == 1 ? ": its" : ": their") +
+                   " figures are in cases/<id>/figures/"
              : ""));
   }
 

@@ -241,8 +241,8 @@ std::string SummaryMarkdown(const std::string& study_name,
   std::ostringstream out;
   const int successes = CountSuccesses(rows);
   out << "# " << study_name << "\n\n"
-      << rows.size() << " cases: " << successes << " converged, "
-      << rows.size() - successes << " not converged.\n\n";
+      << Counted(static_cast<long>(rows.size()), "case") << ": " << successes
+      << " converged, " << rows.size() - successes << " not converged.\n\n";
   out << "| case |";
   for (const std::string& key : extra) out << " " << key << " |";
   out << " T (s) | sl_IG (m) | sl_lower (m) | sl (m) | v (m/s) | t_c (s) "
@@ -778,12 +778,12 @@ Manifest ReadManifest(const std::string& folder) {
       manifest.case_fingerprints.push_back(ReadJsonString(fingerprint));
     }
     if (manifest.case_fingerprints.size() != manifest.cases.size()) {
-      throw ConfigError({manifest.path, 0, 0}, "case_fingerprints",
-                        "not a run folder",
-                        std::to_string(manifest.case_fingerprints.size()) +
-                            " fingerprints for " +
-                            std::to_string(manifest.cases.size()) + " cases",
-                        "a study.json written by walkopt run");
+      throw ConfigError(
+          {manifest.path, 0, 0}, "case_fingerprints", "not a run folder",
+          std::to_string(manifest.case_fingerprints.size()) +
+              " fingerprints for " +
+              Counted(static_cast<long>(manifest.cases.size()), "case"),
+          "a study.json written by walkopt run");
     }
     for (const auto& id : root["shard_cases"]) {
       manifest.shard_cases.push_back(ReadJsonString(id));
@@ -884,12 +884,13 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
       list += (i ? ", " : "") + missing[i];
     }
     if (missing.size() > 10) list += ", ...";
-    throw ConfigError({inputs[0], 0, 0}, "", "incomplete merge",
-                      std::to_string(missing.size()) + " of " +
-                          std::to_string(manifests[0].cases.size()) +
-                          " cases missing from every folder (" + list + ")",
-                      "the folders of every shard of the study (finish "
-                      "missing shards with `walkopt run --resume`)");
+    throw ConfigError(
+        {inputs[0], 0, 0}, "", "incomplete merge",
+        std::to_string(missing.size()) + " of " +
+            Counted(static_cast<long>(manifests[0].cases.size()), "case") +
+            " missing from every folder (" + list + ")",
+        "the folders of every shard of the study (finish "
+        "missing shards with `walkopt run --resume`)");
   }
   RunFolder out(output_dir);
   out.Prepare();

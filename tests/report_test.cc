@@ -1126,7 +1126,7 @@ TEST(ReportTest, ConvergenceOfARealFailedSolve) {
   EXPECT_NE(html.find("; 15 iterations in 3 continuation stages and 2 "
                       "restarts; "),
             std::string::npos);
-  EXPECT_NE(html.find("<b>0 of 1 cases converged.</b>"), std::string::npos);
+  EXPECT_NE(html.find("<b>0 of 1 case converged.</b>"), std::string::npos);
   const std::vector<double> box = ClipBox(svg);
   const std::vector<std::pair<double, double>> objective = Polyline(svg, 0);
   ASSERT_EQ(objective.size(), 15u + 5u);
@@ -1193,7 +1193,7 @@ TEST(ReportTest, LargeStudiesDrawOnlyTheFirstCasesInline) {
   EXPECT_EQ(outcome.figure_files.size(), 14u);
   ASSERT_EQ(outcome.warnings.size(), 1u);
   EXPECT_EQ(outcome.warnings[0],
-            "1 cases beyond the first 1 are not drawn in this page: their "
+            "1 case beyond the first 1 is not drawn in this page: its "
             "figures are in cases/<id>/figures/");
   const std::string html = ReadText(dir + "/report.html");
   EXPECT_EQ(Count(html, "<svg xmlns"), 7);

@@ -76,9 +76,10 @@ bool WriteReport(const std::string& folder, bool quiet) {
 }
 
 void PrintFinalLine(const RunReport& report, const std::string& folder) {
-  std::cerr << "walkopt: " << report.rows.size()
-            << " cases: " << report.rows.size() - report.num_failed
-            << " converged, " << report.num_failed << " not converged";
+  std::cerr << "walkopt: "
+            << Counted(static_cast<long>(report.rows.size()), "case") << ": "
+            << report.rows.size() - report.num_failed << " converged, "
+            << report.num_failed << " not converged";
   if (report.num_resumed > 0) {
     std::cerr << " (" << report.num_resumed << " from a previous run)";
   }
@@ -162,9 +163,10 @@ int MergeCommand(const std::vector<std::string>& inputs,
     int failed = 0;
     for (const SummaryRow& row : rows) failed += !row.success;
     if (!quiet) {
-      std::cerr << "walkopt: merged " << inputs.size()
-                << " folders: " << rows.size() << " cases, " << failed
-                << " not converged; results in " << output_dir << "\n";
+      std::cerr << "walkopt: merged " << inputs.size() << " folders: "
+                << Counted(static_cast<long>(rows.size()), "case") << ", "
+                << failed << " not converged; results in " << output_dir
+                << "\n";
     }
     if (!WriteReport(output_dir, quiet)) return kExitIo;
     return failed == 0 ? kExitSuccess : kExitNotConverged;

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <iostream>
 
+#include "number_format.h"
+
 namespace walkopt {
 namespace cli {
 
@@ -33,7 +35,7 @@ void ProgressDisplay::OnStart(int total, int resumed) {
   resumed_ = resumed;
   start_ = std::chrono::steady_clock::now();
   if (!terminal_) {
-    std::cerr << "walkopt: " << total << " cases to run";
+    std::cerr << "walkopt: " << Counted(total, "case") << " to run";
     if (resumed > 0) std::cerr << " (" << resumed << " already done)";
     std::cerr << "\n";
   } else {
