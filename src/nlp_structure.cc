@@ -38,6 +38,22 @@ bool CheckPattern(const std::vector<int>& rows, const std::vector<int>& cols,
   return true;
 }
 
+// The index of the first entry of v that is not finite, or -1.
+int FirstNonFinite(const std::vector<double>& v) {
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+bool CheckSize(size_t size, int expected, const char* what, const char* of,
+               std::string* error) {
+  if (size == 0 || size == static_cast<size_t>(expected)) return true;
+  *error = std::string("warm start has ") + std::to_string(size) + " " + what +
+           ", the NLP " + std::to_string(expected) + " " + of;
+  return false;
+}
+
 }  // namespace
 
 bool ReadNlpStructure(const Nlp& nlp, NlpStructure* s, std::string* error) {
@@ -76,6 +92,34 @@ bool ReadNlpStructure(const Nlp& nlp, NlpStructure* s, std::string* error) {
                       "Jacobian", error) &&
          CheckPattern(s->hessian_rows, s->hessian_cols, n, n, true, "Hessian",
                       error);
+}
+
+bool CheckStart(const Nlp& nlp, const WarmStart& start, std::string* error) {
+  const int n = nlp.num_variables(), m = nlp.num_constraints();
+  if (!CheckSize(start.x.size(), n, "x entries", "variables", error) ||
+      !CheckSize(start.constraint_multipliers.size(), m,
+                 "constraint multipliers", "constraints", error) ||
+      !CheckSize(start.bound_multipliers.size(), n, "bound multipliers",
+                 "variables", error)) {
+    return false;
+  }
+  std::vector<double> x = start.x;
+  if (x.empty()) {
+    x.resize(n);
+    nlp.GetStartingPoint(x.data());
+  }
+  const int bad_x = FirstNonFinite(x);
+  if (bad_x >= 0) {
+    *error =
+        "starting point component " + std::to_string(bad_x) + " is not finite";
+    return false;
+  }
+  if (FirstNonFinite(start.constraint_multipliers) >= 0 ||
+      FirstNonFinite(start.bound_multipliers) >= 0) {
+    *error = "warm-start multipliers are not all finite";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace walkopt

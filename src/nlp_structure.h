@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "walkopt/nlp.h"
+#include "walkopt/nlp_solver.h"
 
 namespace walkopt {
 
@@ -24,6 +25,12 @@ struct NlpStructure {
 // its matrix (a Hessian triplet also above the diagonal).
 bool ReadNlpStructure(const Nlp& nlp, NlpStructure* structure,
                       std::string* error);
+
+// Checks a solve's start against the NLP: false with *error when a warm
+// start's vector does not match the NLP's size, or an entry of the starting
+// point (start.x, or the NLP's own when start.x is empty) or of the
+// multipliers is not finite.
+bool CheckStart(const Nlp& nlp, const WarmStart& start, std::string* error);
 
 }  // namespace walkopt
 

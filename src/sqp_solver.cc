@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "gauss_newton_nlp.h"
+#include "nlp_structure.h"
 #include "sqp_convergence.h"
 #include "sqp_filter.h"
 #include "sqp_hessian.h"
@@ -147,6 +148,9 @@ class Minimizer {
   int iteration_ = 0;
   int acceptable_count_ = 0;
   int infeasible_stall_ = 0;
+  // The last QP relaxed its linearized constraints (IsElastic): evidence
+  // that the violation may have a stationary point here.
+  bool last_qp_elastic_ = false;
   int tiny_steps_ = 0;  // consecutive iterations that did not move x
   bool bfgs_reset_ = false;
   KktErrors last_errors_;
@@ -183,33 +187,17 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
     Finish(TerminationType::kInvalidInput, error);
     return false;
   }
-  const int n = problem_.n(), m = problem_.m();
-  point_.x.assign(n, 0.0);
-  if (start.x.empty()) {
-    problem_.GetStartingPoint(point_.x.data());
-  } else if (static_cast<int>(start.x.size()) == n) {
-    point_.x = start.x;
-  } else {
-    Finish(TerminationType::kInvalidInput,
-           "warm start has " + std::to_string(start.x.size()) +
-               " variables, the NLP " + std::to_string(n));
+  if (!CheckStart(*nlp, start, &error)) {
+    Finish(TerminationType::kInvalidInput, error);
     return false;
   }
-  if ((!start.constraint_multipliers.empty() &&
-       static_cast<int>(start.constraint_multipliers.size()) != m) ||
-      (!start.bound_multipliers.empty() &&
-       static_cast<int>(start.bound_multipliers.size()) != n)) {
-    Finish(TerminationType::kInvalidInput,
-           "warm-start multipliers do not match the NLP's sizes");
-    return false;
+  const int n = problem_.n(), m = problem_.m();
+  point_.x = start.x;
+  if (point_.x.empty()) {
+    point_.x.resize(n);
+    problem_.GetStartingPoint(point_.x.data());
   }
   for (int j = 0; j < n; ++j) {
-    if (!std::isfinite(point_.x[j])) {
-      Finish(
-          TerminationType::kInvalidInput,
-          "starting point component " + std::to_string(j) + " is not finite");
-      return false;
-    }
     point_.x[j] = std::min(std::max(point_.x[j], problem_.x_lower()[j]),
                            problem_.x_upper()[j]);
   }
@@ -348,10 +336,13 @@ bool Minimizer::CheckTermination(const KktErrors& e) {
            "diverging: the iterates or the objective are unbounded");
     return true;
   }
-  if (!feasible && stationary) {
+  if (!feasible && stationary && last_qp_elastic_) {
     // A stationary point of f + rho * violation that violates the
     // constraints: raise rho; at its maximum, a stationary point of the
-    // violation itself.
+    // violation itself. Only where the last QP could not meet its
+    // linearization: a stationary Lagrangian alone is no evidence (with no
+    // objective y = 0 makes every point stationary), and while the steps
+    // meet their linearizations the violation is still falling.
     if (penalty_ >= options_.max_penalty) {
       if (e.max_violation > options_.acceptable_constraint_tolerance) {
         Finish(TerminationType::kLocallyInfeasible,
@@ -476,6 +467,7 @@ bool Minimizer::SolveQp(const KktErrors& errors, QpSolution* qp) {
     }
   }
   qp->factorizations = factorizations;
+  last_qp_elastic_ = IsElastic(*qp, violation);
   const bool no_progress =
       violation - qp->linearized_violation <= 1e-6 * violation;
   const bool infeasible_here =

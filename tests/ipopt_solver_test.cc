@@ -88,9 +88,31 @@ bool IsQuasiNewtonOptimum(const hs::TestProblem& p) {
 }
 bool IsDegenerate(const hs::TestProblem& p) { return p.degenerate; }
 
+// The largest bound or constraint violation at x.
+double MaxViolationAt(Nlp* nlp, const std::vector<double>& x) {
+  const int n = nlp->num_variables(), m = nlp->num_constraints();
+  std::vector<double> xl(n), xu(n), cl(m), cu(m), c(m);
+  nlp->GetBounds(xl.data(), xu.data(), cl.data(), cu.data());
+  EXPECT_TRUE(nlp->EvalConstraints(x.data(), c.data()));
+  double violation = 0.0;
+  for (int j = 0; j < n; ++j) {
+    violation = std::max({violation, xl[j] - x[j], x[j] - xu[j]});
+  }
+  for (int i = 0; i < m; ++i) {
+    violation = std::max({violation, cl[i] - c[i], c[i] - cu[i]});
+  }
+  return violation;
+}
+
 void ExpectConsistentSummary(Nlp* nlp, const SolverSummary& summary) {
   EXPECT_EQ(summary.backend, "ipopt");
-  EXPECT_EQ(static_cast<int>(summary.x.size()), nlp->num_variables());
+  ASSERT_EQ(static_cast<int>(summary.x.size()), nlp->num_variables());
+  // The objective and violation are those of the returned point, not of
+  // IPOPT's last iterate inside its relaxed bounds.
+  double f = 0.0;
+  EXPECT_TRUE(nlp->EvalObjective(summary.x.data(), &f));
+  EXPECT_EQ(summary.objective, f);
+  EXPECT_EQ(summary.max_constraint_violation, MaxViolationAt(nlp, summary.x));
   EXPECT_EQ(static_cast<int>(summary.constraint_multipliers.size()),
             nlp->num_constraints());
   EXPECT_EQ(static_cast<int>(summary.bound_multipliers.size()),

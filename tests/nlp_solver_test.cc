@@ -454,6 +454,106 @@ TEST(SolveNlpTest, AStartThatIsNotFiniteIsReportedUnevaluated) {
   ExpectUnevaluatedStart(NotFiniteBelowOne());
 }
 
+// c = x^power.
+struct Power {
+  int power;
+  template <class T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = x[0];
+    for (int k = 1; k < power; ++k) c[0] *= x[0];
+    return true;
+  }
+};
+
+// A stationary Lagrangian at an infeasible point is no local
+// infeasibility while the steps still meet their linearizations: with no
+// objective every point is stationary (y = 0), and Newton's steps on x^2 =
+// 1 from far away halve the violation for a dozen iterations.
+TEST(SolveNlpTest, AFeasibilityProblemStartedFarAwayConverges) {
+  struct Case {
+    int power;
+    double start, value, root;
+  };
+  for (const Case& q : {Case{2, 1000.0, 1.0, 1.0}, Case{2, 100.0, 1.0, 1.0},
+                        Case{3, 0.5, 1e-6, 0.01}}) {
+    for (SolverBackend backend : AvailableBackends()) {
+      SCOPED_TRACE(std::string(SolverBackendToString(backend)) + ", x^" +
+                   std::to_string(q.power) + " from " +
+                   std::to_string(q.start));
+      AutoDiffNlp nlp;
+      nlp.AddVariables(1, -hs::kInf, hs::kInf, q.start);
+      nlp.AddConstraintBlock<1, 1>("power", Power{q.power}, {0}, {q.value},
+                                   {q.value});
+      NlpSolverOptions options;
+      options.backend = backend;
+      SolverSummary summary;
+      EXPECT_TRUE(SolveNlp(&nlp, options, WarmStart(), &summary))
+          << summary.BriefReport();
+      ASSERT_EQ(summary.x.size(), 1u);
+      EXPECT_LE(summary.max_constraint_violation, options.constraint_tolerance);
+      EXPECT_NEAR(summary.x[0], q.root, 1e-3 * q.root);  // x^3's root is flat
+    }
+  }
+}
+
+TEST(SolveNlpTest, ANonFiniteStartIsInvalidInputOnEveryBackend) {
+  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<WarmStart> starts = {
+      WarmStart{{kNan, 0.0}, {}, {}},
+      WarmStart{{0.0, hs::kInf}, {}, {}},
+      WarmStart{{}, {kNan}, {}},
+      WarmStart{{}, {}, {0.0, -hs::kInf}},
+  };
+  for (SolverBackend backend : AvailableBackends()) {
+    for (size_t k = 0; k < starts.size(); ++k) {
+      SCOPED_TRACE(std::string(SolverBackendToString(backend)) + ", start " +
+                   std::to_string(k));
+      std::unique_ptr<AutoDiffNlp> nlp = hs::ProblemNamed("hs021").make();
+      ASSERT_EQ(nlp->num_variables(), 2);
+      ASSERT_EQ(nlp->num_constraints(), 1);
+      NlpSolverOptions options;
+      options.backend = backend;
+      SolverSummary summary;
+      EXPECT_FALSE(SolveNlp(nlp.get(), options, starts[k], &summary));
+      EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput)
+          << summary.message;
+      EXPECT_NE(summary.message.find("not"), std::string::npos)
+          << summary.message;
+    }
+  }
+}
+
+// f = x1 - 2 sqrt(x1) + x2^2, its gradient infinite at x1 = 0.
+struct SqrtValley {
+  template <class T>
+  bool operator()(const T* x, T* f) const {
+    using std::sqrt;
+    f[0] = x[0] - Constant<T>(2.0) * sqrt(x[0]) + x[1] * x[1];
+    return true;
+  }
+};
+
+// Whatever the outcome, the summary's objective is f at the point it
+// returns. IPOPT's step from (4, 1) reaches x1 = 0, where the gradient of
+// -2 sqrt(x1) is infinite, and it stops there with an evaluation error.
+TEST(SolveNlpTest, TheSummaryObjectiveIsThatOfTheReturnedPoint) {
+  for (SolverBackend backend : AvailableBackends()) {
+    SCOPED_TRACE(SolverBackendToString(backend));
+    AutoDiffNlp nlp;
+    nlp.AddVariables({-hs::kInf, -hs::kInf}, {hs::kInf, hs::kInf}, {4.0, 1.0},
+                     "x");
+    nlp.AddObjectiveTerm<2>(SqrtValley(), {0, 1});
+    NlpSolverOptions options;
+    options.backend = backend;
+    SolverSummary summary;
+    SolveNlp(&nlp, options, WarmStart(), &summary);
+    ASSERT_EQ(summary.x.size(), 2u) << summary.BriefReport();
+    double f = 0.0;
+    ASSERT_TRUE(nlp.EvalObjective(summary.x.data(), &f));
+    EXPECT_DOUBLE_EQ(summary.objective, f) << summary.BriefReport();
+  }
+}
+
 // ---- Reports
 // ------------------------------------------------------------------
 

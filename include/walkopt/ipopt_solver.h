@@ -51,8 +51,10 @@
 // - IPOPT relaxes bounds internally by `bound_relax_factor` (1e-8 relative)
 //   and projects the final point back onto the variable bounds only: an
 //   inequality constraint with bound 25 may end violated by 2.5e-7, above
-//   constraint_tolerance. max_constraint_violation is measured by walkopt on
-//   the returned, unscaled point, so it shows this.
+//   constraint_tolerance. The summary's objective and
+//   max_constraint_violation are evaluated by walkopt at the returned,
+//   unscaled point (one more evaluation of each, counted), so they show
+//   this; IPOPT's own values are those of its last iterate.
 // - Exceptions thrown by the NLP's callbacks are caught and reported as
 //   kEvaluationError; Solve itself never throws.
 #ifndef WALKOPT_IPOPT_SOLVER_H_

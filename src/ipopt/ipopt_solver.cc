@@ -219,8 +219,9 @@ class TnlpAdapter : public Ipopt::TNLP {
 
   void finalize_solution(Ipopt::SolverReturn /*status*/, Index /*n*/,
                          const Number* x, const Number* z_L, const Number* z_U,
-                         Index /*m*/, const Number* g, const Number* lambda,
-                         Number obj_value, const Ipopt::IpoptData* /*ip_data*/,
+                         Index /*m*/, const Number* /*g*/, const Number* lambda,
+                         Number /*obj_value*/,
+                         const Ipopt::IpoptData* /*ip_data*/,
                          Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) override {
     finalized_ = true;
     summary_->x.assign(x, x + n_);
@@ -229,11 +230,13 @@ class TnlpAdapter : public Ipopt::TNLP {
     for (int j = 0; j < n_; ++j) {
       summary_->bound_multipliers[j] = z_L[j] - z_U[j];
     }
-    summary_->objective = obj_value;
-    summary_->max_constraint_violation = MaxViolation(x, g);
-    // No iteration 0: IPOPT never evaluated its start, and obj_value and g
-    // are not values.
-    if (summary_->iterations.empty()) ReportUnevaluated(summary_);
+    // IPOPT's obj_value and g are those of its own last iterate, inside
+    // its relaxed bounds, while x is moved back onto the bounds: the
+    // summary's values are evaluated at x. Without an iteration 0 IPOPT
+    // never evaluated its start.
+    if (summary_->iterations.empty() || !EvaluateAt(x)) {
+      ReportUnevaluated(summary_);
+    }
   }
 
  private:
@@ -253,6 +256,27 @@ class TnlpAdapter : public Ipopt::TNLP {
     }
     evaluation_seconds_ += SecondsSince(begin);
     return ok;
+  }
+
+  // The objective and the violation at x into the summary; false when
+  // either is not finite there.
+  bool EvaluateAt(const Number* x) {
+    double f = 0.0;
+    std::vector<double> c(m_);
+    if (!Evaluate(&summary_->num_objective_evaluations,
+                  [&] { return nlp_->EvalObjective(x, &f); }) ||
+        !Evaluate(&summary_->num_constraint_evaluations,
+                  [&] { return nlp_->EvalConstraints(x, c.data()); })) {
+      return false;
+    }
+    if (!std::isfinite(f)) return false;
+    for (double value : c) {
+      if (!std::isfinite(value)) return false;
+    }
+    const double violation = MaxViolation(x, c.data());
+    summary_->objective = f;
+    summary_->max_constraint_violation = violation;
+    return true;
   }
 
   double MaxViolation(const Number* x, const Number* g) const {
@@ -351,29 +375,6 @@ void MapStatus(Ipopt::ApplicationReturnStatus status,
 bool Reject(const std::string& message, SolverSummary* summary) {
   summary->termination_type = TerminationType::kInvalidInput;
   summary->message = message;
-  return false;
-}
-
-bool CheckStart(const Nlp& nlp, const WarmStart& start, std::string* error) {
-  const size_t n = static_cast<size_t>(nlp.num_variables());
-  const size_t m = static_cast<size_t>(nlp.num_constraints());
-  if (!start.x.empty() && start.x.size() != n) {
-    *error = "warm start x has " + std::to_string(start.x.size()) +
-             " entries, the NLP " + std::to_string(n) + " variables";
-  } else if (!start.constraint_multipliers.empty() &&
-             start.constraint_multipliers.size() != m) {
-    *error = "warm start has " +
-             std::to_string(start.constraint_multipliers.size()) +
-             " constraint multipliers, the NLP " + std::to_string(m) +
-             " constraints";
-  } else if (!start.bound_multipliers.empty() &&
-             start.bound_multipliers.size() != n) {
-    *error = "warm start has " +
-             std::to_string(start.bound_multipliers.size()) +
-             " bound multipliers, the NLP " + std::to_string(n) + " variables";
-  } else {
-    return true;
-  }
   return false;
 }
 
@@ -488,9 +489,9 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
     return Reject("invalid IPOPT options: " + error, summary);
   }
   if (nlp == nullptr) return Reject("IpoptSolver: nlp is null", summary);
-  if (!CheckStart(*nlp, start, &error)) return Reject(error, summary);
 
   try {
+    if (!CheckStart(*nlp, start, &error)) return Reject(error, summary);
     // Gauss-Newton: IPOPT gets the same matrix as the SQP, as its "exact"
     // Hessian (positive semidefinite in the objective part; IPOPT's own
     // inertia correction handles the constraint curvature).
