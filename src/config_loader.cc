@@ -295,6 +295,48 @@ void CheckQuote(const Context& context, const YAML::Node& node,
   }
 }
 
+bool IsValidLinkName(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name == "root" || name == "none") {
+    return false;
+  }
+  for (char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-')
+      return false;
+  }
+  return true;
+}
+
+// A model's list of links, at the top level or in a case entry.
+bool IsLinkList(const std::string& path) {
+  if (path == "model.links") return true;
+  const std::string tail = "].model.links";
+  if (path.rfind("cases[", 0) != 0 || path.size() <= 6 + tail.size() ||
+      path.compare(path.size() - tail.size(), tail.size(), tail) != 0) {
+    return false;
+  }
+  const std::string index = path.substr(6, path.size() - 6 - tail.size());
+  return index.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// One entry of a list of links, as messages name it: by the link's name
+// (model.links.right_thigh), which is how the file tells links apart and
+// how sweeps and --set write their keys; by its position only when it
+// has no usable name.
+std::string LinkEntryPath(const std::string& list_path, const YAML::Node& item,
+                          size_t index) {
+  const std::string position = list_path + "[" + std::to_string(index) + "]";
+  if (!item.IsMap()) return position;
+  std::string name;
+  for (const auto& entry : item) {
+    if (!entry.first.IsScalar() || entry.first.Scalar() != "name") continue;
+    if (!name.empty()) return position;  // named twice: no one name
+    if (!entry.second.IsScalar()) return position;
+    name = entry.second.Scalar();
+    if (!IsValidLinkName(name)) return position;
+  }
+  return name.empty() ? position : list_path + "." + name;
+}
+
 // Duplicate keys, non-scalar keys, unclosed quotes, excessive nesting and
 // alias expansion, over the whole tree; `visited` counts the nodes walked so
 // far.
@@ -335,9 +377,11 @@ void CheckTree(const Context& context, const YAML::Node& node,
       CheckTree(context, item.second, child, depth + 1, visited);
     }
   } else if (node.IsSequence()) {
+    const bool links = IsLinkList(path);
     for (size_t i = 0; i < node.size(); ++i) {
-      CheckTree(context, node[i], path + "[" + std::to_string(i) + "]",
-                depth + 1, visited);
+      const std::string child = links ? LinkEntryPath(path, node[i], i)
+                                      : path + "[" + std::to_string(i) + "]";
+      CheckTree(context, node[i], child, depth + 1, visited);
     }
   }
 }
@@ -630,10 +674,16 @@ void SetLinkNumber(const Context& context, const YAML::Node& value,
                  LinkFieldAllowed(field), limit);
 }
 
-// One entry of model.links. `define` = a full definition (no preset).
+// One entry of model.links, entry `position` of the list at `list_path`.
+// `define` = a full definition (no preset).
 void ReadLink(const Context& context, const YAML::Node& item,
-              const std::string& path, bool define, ModelBuild* model,
-              CaseBuild* build, std::vector<std::pair<int, Entry>>* refs) {
+              const std::string& list_path, size_t position, bool define,
+              ModelBuild* model, CaseBuild* build,
+              std::vector<std::pair<int, Entry>>* refs) {
+  // A problem with the name itself can only name the entry by position.
+  const std::string name_path =
+      list_path + "[" + std::to_string(position) + "].name";
+  const std::string path = LinkEntryPath(list_path, item, position);
   const std::vector<Entry> entries =
       Entries(context, item, item, path, LinkKeys());
   const Entry* name_entry = nullptr;
@@ -641,28 +691,23 @@ void ReadLink(const Context& context, const YAML::Node& item,
     if (entry.key == "name") name_entry = &entry;
   }
   if (name_entry == nullptr) {
-    throw ConfigError(context.At(item), path + ".name", "missing required key",
+    throw ConfigError(context.At(item), name_path, "missing required key",
                       "a link without a name",
                       "name: " + std::string(kAllowedLinkName));
   }
   const std::string name =
-      ReadString(context, name_entry->value, WhereOf(*name_entry),
-                 path + ".name", kAllowedLinkName);
-  bool name_ok = !name.empty() && name.size() <= 64;
-  for (char c : name) {
-    name_ok = name_ok && (std::isalnum(static_cast<unsigned char>(c)) ||
-                          c == '_' || c == '-');
-  }
-  if (!name_ok || name == "root" || name == "none") {
+      ReadString(context, name_entry->value, WhereOf(*name_entry), name_path,
+                 kAllowedLinkName);
+  if (!IsValidLinkName(name)) {
     throw ConfigError(
-        context.At(WhereOf(*name_entry)), path + ".name", "value not allowed",
+        context.At(WhereOf(*name_entry)), name_path, "value not allowed",
         Describe(name_entry->value),
         std::string(kAllowedLinkName) + ", other than 'root' and 'none'");
   }
   int index = FindLink(model->links, name);
   if (define) {
     if (index >= 0) {
-      throw ConfigError(context.At(WhereOf(*name_entry)), path + ".name",
+      throw ConfigError(context.At(WhereOf(*name_entry)), name_path,
                         "duplicate link name", "'" + name + "'",
                         "a name not used by another link");
     }
@@ -685,12 +730,12 @@ void ReadLink(const Context& context, const YAML::Node& item,
   } else if (index < 0) {
     const std::vector<std::string> names = LinkNames(model->links);
     const std::string match = ClosestMatch(name, names);
-    throw ConfigError(context.At(WhereOf(*name_entry)), path + ".name",
+    throw ConfigError(context.At(WhereOf(*name_entry)), name_path,
                       "unknown link", "'" + name + "'",
                       "a link of the model: " + Join(names),
                       match.empty() ? "" : "did you mean '" + match + "'?");
   } else if (!model->overridden.insert(name).second) {
-    throw ConfigError(context.At(WhereOf(*name_entry)), path + ".name",
+    throw ConfigError(context.At(WhereOf(*name_entry)), name_path,
                       "duplicate link name", "'" + name + "' again",
                       "each preset link once in model.links");
   }
@@ -720,10 +765,45 @@ PlanarModel Preset(const std::string& name) {
                                    : PlanarModel::SeedBiped();
 }
 
-void ReadModel(const Context& context, const Entry& section, bool top_level,
+// The links of a model section, at `path` (model.links, or
+// cases[i].model.links in a case entry).
+void ReadLinks(const Context& context, const Entry& links,
+               const std::string& path, bool define, ModelBuild* model,
                CaseBuild* build) {
+  if (!links.value.IsSequence() || links.value.size() == 0) {
+    throw ConfigError(context.At(WhereOf(links)), path, "wrong type",
+                      Describe(links.value), "a non-empty list of links");
+  }
+  std::vector<std::pair<int, Entry>> refs;
+  for (size_t i = 0; i < links.value.size(); ++i) {
+    ReadLink(context, links.value[i], path, i, define, model, build, &refs);
+  }
+  if (model->links.size() > static_cast<size_t>(PlanarModel::kMaxLinks)) {
+    throw ConfigError(context.At(WhereOf(links)), path, "too many links",
+                      std::to_string(model->links.size()),
+                      "at most " + std::to_string(PlanarModel::kMaxLinks));
+  }
+  const std::vector<std::string> names = LinkNames(model->links);
+  for (const auto& ref : refs) {
+    Link& link = model->links[ref.first];
+    const std::string key = path + "." + link.name + "." + ref.second.key;
+    if (ref.second.key == "parent") {
+      link.parent =
+          ReadLinkReference(context, ref.second, key, names, ref.first, "root");
+    } else {
+      link.mirror = ReadLinkReference(context, ref.second, key, names,
+                                      static_cast<int>(names.size()), "none");
+    }
+  }
+}
+
+// The model section of the study (`prefix` empty) or of a case entry
+// (`prefix` "cases[i].", which its messages' key paths start with).
+void ReadModel(const Context& context, const Entry& section,
+               const std::string& prefix, bool top_level, CaseBuild* build) {
+  const std::string path = prefix + "model";
   const std::vector<Entry> entries =
-      Entries(context, section.value, section.key_node, "model",
+      Entries(context, section.value, section.key_node, path,
               {"preset", "name", "tip_link", "gravity", "links"});
   ModelBuild model = ModelBuild::From(build->options.model);
   const Entry* links = nullptr;
@@ -732,7 +812,7 @@ void ReadModel(const Context& context, const Entry& section, bool top_level,
   for (const Entry& entry : entries) {
     if (entry.key == "preset") {
       const std::string preset =
-          ReadChoice(context, entry.value, WhereOf(entry), "model.preset",
+          ReadChoice(context, entry.value, WhereOf(entry), path + ".preset",
                      {"seed_biped", "five_link_biped"});
       model = ModelBuild::From(Preset(preset));
       has_preset = true;
@@ -749,7 +829,7 @@ void ReadModel(const Context& context, const Entry& section, bool top_level,
     model.name = "custom";
     model.tip_link = -1;
     if (tip == nullptr) {
-      throw ConfigError(context.At(section.key_node), "model.tip_link",
+      throw ConfigError(context.At(section.key_node), path + ".tip_link",
                         "missing required key", "nothing",
                         "the name of the link that carries the swing foot "
                         "(required when model.links defines the model)",
@@ -760,47 +840,19 @@ void ReadModel(const Context& context, const Entry& section, bool top_level,
   for (const Entry& entry : entries) {
     if (entry.key == "name") {
       model.name = ReadString(context, entry.value, WhereOf(entry),
-                              "model.name", "a string");
+                              path + ".name", "a string");
     } else if (entry.key == "gravity") {
       model.gravity =
-          ReadGravity(context, entry.value, WhereOf(entry), "model.gravity");
+          ReadGravity(context, entry.value, WhereOf(entry), path + ".gravity");
       build->origins["model.gravity"] = context.At(WhereOf(entry));
     }
   }
   if (links != nullptr) {
-    if (!links->value.IsSequence() || links->value.size() == 0) {
-      throw ConfigError(context.At(WhereOf(*links)), "model.links",
-                        "wrong type", Describe(links->value),
-                        "a non-empty list of links");
-    }
-    std::vector<std::pair<int, Entry>> refs;
-    for (size_t i = 0; i < links->value.size(); ++i) {
-      ReadLink(context, links->value[i],
-               "model.links[" + std::to_string(i) + "]", define, &model, build,
-               &refs);
-    }
-    if (model.links.size() > static_cast<size_t>(PlanarModel::kMaxLinks)) {
-      throw ConfigError(context.At(WhereOf(*links)), "model.links",
-                        "too many links", std::to_string(model.links.size()),
-                        "at most " + std::to_string(PlanarModel::kMaxLinks));
-    }
-    const std::vector<std::string> names = LinkNames(model.links);
-    for (const auto& ref : refs) {
-      Link& link = model.links[ref.first];
-      const std::string path =
-          "model.links." + link.name + "." + ref.second.key;
-      if (ref.second.key == "parent") {
-        link.parent = ReadLinkReference(context, ref.second, path, names,
-                                        ref.first, "root");
-      } else {
-        link.mirror = ReadLinkReference(context, ref.second, path, names,
-                                        static_cast<int>(names.size()), "none");
-      }
-    }
+    ReadLinks(context, *links, path + ".links", define, &model, build);
   }
   if (tip != nullptr) {
     model.tip_link = ReadLinkReference(
-        context, *tip, "model.tip_link", LinkNames(model.links),
+        context, *tip, path + ".tip_link", LinkNames(model.links),
         static_cast<int>(model.links.size()), "");
     build->origins["model.tip_link"] = context.At(WhereOf(*tip));
   }
@@ -1248,7 +1300,7 @@ class StudyLoader {
         study.warm_start =
             ReadBool(context_, entry.value, WhereOf(entry), "warm_start");
       } else if (entry.key == "model") {
-        ReadModel(context_, entry, true, &base);
+        ReadModel(context_, entry, "", true, &base);
       } else if (entry.key == "cases") {
         cases = &entry;
       } else if (entry.key == "sweep") {
@@ -1427,7 +1479,7 @@ class StudyLoader {
           build.id_location = context_.At(WhereOf(entry));
           build.id_path = prefix + "id";
         } else if (entry.key == "model") {
-          ReadModel(context_, entry, false, &build);
+          ReadModel(context_, entry, prefix, false, &build);
         } else {
           std::string unused;
           ReadSection(context_, entry, prefix, false, &build, &unused);

@@ -219,7 +219,7 @@ const BadConfig kBadConfigs[] = {
     {"link without mass",
      "model:\n  tip_link: a\n  links:\n    - {name: a, parent: root, length: "
      "1, mass_position: 0.5}\n",
-     "test.yaml:4:7: model.links[0].mass: missing required key: found "
+     "test.yaml:4:7: model.links.a.mass: missing required key: found "
      "nothing; allowed: a number >= 0 (kg)"},
     {"mass off the link",
      "model:\n  tip_link: a\n  links:\n    - {name: a, parent: root, length: "
@@ -279,8 +279,53 @@ const BadConfig kBadConfigs[] = {
     {"negative link mass",
      "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
      "mass: -3}\n",
-     "test.yaml:4:33: model.links[0].mass: value out of range: found -3; "
-     "allowed: a number >= 0 (kg)"},
+     "test.yaml:4:33: model.links.right_shank.mass: value out of range: "
+     "found -3; allowed: a number >= 0 (kg)"},
+    // A link's keys are named by the link's name, as the file names the
+    // link and as sweeps and --set write them; only an entry whose name
+    // is the problem is named by its position.
+    {"link without a name",
+     "model:\n  preset: seed_biped\n  links:\n    - {mass: 3}\n",
+     "test.yaml:4:7: model.links[0].name: missing required key: found a "
+     "link without a name; allowed: name: letters, digits, '_' and '-'"},
+    {"link named twice",
+     "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
+     "name: left_shank}\n",
+     "test.yaml:4:27: model.links[0].name: duplicate key: found 'name' "
+     "again (first at line 4, column 8); allowed: each key once per map"},
+    {"unknown key in a link",
+     "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
+     "mas: 3}\n",
+     "test.yaml:4:27: model.links.right_shank.mas: unknown key: found 'mas'; "
+     "allowed: name, parent, length, mass, mass_position, inertia, "
+     "joint_min, joint_max, mirror, mirror_reversed, "
+     "attach_to_parent_proximal (did you mean 'mass'?)"},
+    {"duplicate key in a link",
+     "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
+     "mass: 1, mass: 2}\n",
+     "test.yaml:4:36: model.links.right_shank.mass: duplicate key: found "
+     "'mass' again (first at line 4, column 27); allowed: each key once per "
+     "map"},
+    {"bad bool in a link",
+     "model:\n  preset: five_link_biped\n  links:\n    - {name: trunk, "
+     "mirror_reversed: yes}\n",
+     "test.yaml:4:38: model.links.trunk.mirror_reversed: wrong type: found "
+     "'yes'; allowed: true or false"},
+    {"link value out of range in a case",
+     "cases:\n  - id: A\n  - id: B\n    model:\n      links:\n        - "
+     "{name: right_thigh, inertia: -1}\n",
+     "test.yaml:6:40: cases[1].model.links.right_thigh.inertia: value out of "
+     "range: found -1; allowed: a number >= 0 (kg m^2)"},
+    {"unknown mirror in a case",
+     "cases:\n  - id: A\n    model:\n      links:\n        - {name: "
+     "right_shank, mirror: left_shin}\n",
+     "test.yaml:5:39: cases[0].model.links.right_shank.mirror: unknown link: "
+     "found 'left_shin'; allowed: none or a link name: right_shank, "
+     "right_thigh, left_thigh, left_shank (did you mean 'left_shank'?)"},
+    {"unknown preset in a case",
+     "cases:\n  - id: A\n    model: {preset: five_link}\n",
+     "test.yaml:3:21: cases[0].model.preset: value not allowed: found "
+     "'five_link'; allowed: seed_biped | five_link_biped"},
     {"swept link missing from one case's preset",
      "model:\n  preset: five_link_biped\nsweep:\n  grid:\n    "
      "model.links.trunk.mass: [1, 2]\ncases:\n  - id: A\n  - id: B\n    "
