@@ -1194,6 +1194,16 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
               (mirror < 0 ? "without a mirror" : "that is its own mirror"),
           "mirror_reversed: true only with another link as mirror");
     }
+    if (link.parent < 0 && link.attach_to_parent_proximal) {
+      // A root link's joint is P0 either way: the flag would do nothing.
+      throw ConfigError(
+          OriginOf(build, {base + "attach_to_parent_proximal", base + "parent"},
+                   OriginOf(build, {"model"}, file)),
+          base + "attach_to_parent_proximal", "invalid model" + in_case,
+          "attach_to_parent_proximal: true on a root link (parent: root)",
+          "attach_to_parent_proximal: true only on a link whose parent is a "
+          "link (a root link's joint is P0 either way)");
+    }
     if (mirror >= 0 && mirror < static_cast<int>(links.size()) &&
         link.length != links[mirror].length) {
       // Unequal legs make the symmetry rows contradict the foot placement:

@@ -171,6 +171,12 @@ bool PlanarModel::IsValid(std::string* error) const {
     if (link.parent < -1 || link.parent >= i) {
       return Fail(error, where + "parent must be -1 or an earlier link");
     }
+    if (link.parent < 0 && link.attach_to_parent_proximal) {
+      // Its joint is P0 either way: the flag would do nothing.
+      return Fail(error, where +
+                             "attach_to_parent_proximal needs a parent link "
+                             "(a root link's joint is P0)");
+    }
     if (!std::isfinite(link.length) || link.length < 0.0) {
       return Fail(error, where + "length must be finite and >= 0");
     }

@@ -261,6 +261,21 @@ const BadConfig kBadConfigs[] = {
      "test.yaml:4:53: model.links.trunk.mirror_reversed: invalid model: "
      "found mirror_reversed: true on a link that is its own mirror; allowed: "
      "mirror_reversed: true only with another link as mirror"},
+    {"root link attached to its parent's proximal joint",
+     "model:\n  tip_link: a\n  links:\n    - {name: a, parent: root, length: "
+     "1, mass: 1, mass_position: 0.5, attach_to_parent_proximal: true}\n",
+     "test.yaml:4:98: model.links.a.attach_to_parent_proximal: invalid "
+     "model: found attach_to_parent_proximal: true on a root link (parent: "
+     "root); allowed: attach_to_parent_proximal: true only on a link whose "
+     "parent is a link (a root link's joint is P0 either way)"},
+    {"preset root link attached in a case",
+     "cases:\n  - id: A\n  - id: B\n    model:\n      links:\n        - "
+     "{name: right_shank, attach_to_parent_proximal: true}\n",
+     "test.yaml:6:58: model.links.right_shank.attach_to_parent_proximal: "
+     "invalid model in case 'B': found attach_to_parent_proximal: true on a "
+     "root link (parent: root); allowed: attach_to_parent_proximal: true only "
+     "on a link whose parent is a link (a root link's joint is P0 either "
+     "way)"},
     {"legs of unequal length",
      "model:\n  preset: seed_biped\n  links:\n    - {name: left_shank, "
      "length: 0.5}\n",

@@ -189,6 +189,9 @@ TEST(PlanarModelTest, InvalidModelsAreReportedNotUsed) {
   expect_invalid(with(0, [nan](Link* l) { l->inertia = nan; }), "inertia");
   expect_invalid(with(1, [](Link* l) { l->joint_min = 3.0; }), "joint_min");
   expect_invalid(with(1, [nan](Link* l) { l->joint_max = nan; }), "joint_min");
+  // A root link's joint is P0 whatever the flag says.
+  expect_invalid(with(0, [](Link* l) { l->attach_to_parent_proximal = true; }),
+                 "attach_to_parent_proximal");
   expect_invalid(with(0, [](Link* l) { l->mirror = 1; }), "mutual");
   expect_invalid(with(0, [](Link* l) { l->mirror = 7; }), "mirror");
   // Reversed without a mirror: the guess would index link -1.

@@ -42,7 +42,8 @@ struct Link {
   double mass_position = 0.0;  // m, from the proximal joint along the link
   double inertia = 0.0;        // kg m^2, about the point mass (0: none)
   // The proximal joint sits at the parent's proximal joint rather than at
-  // its distal end (ignored for parent -1).
+  // its distal end. Only for a link with a parent link: a root link's
+  // joint is P0 either way, and IsValid refuses the flag there.
   bool attach_to_parent_proximal = false;
   // Limits of the relative joint angle q[3 + i], rad.
   double joint_min = -std::numeric_limits<double>::infinity();
@@ -77,7 +78,8 @@ class PlanarModel {
 
   // False, with a message naming the offending link and field, for a model
   // that algorithms cannot use (no links, > kMaxLinks, a parent that does not
-  // precede its child, negative length or mass, mass off the link, ...).
+  // precede its child, negative length or mass, mass off the link,
+  // attach_to_parent_proximal on a root link, ...).
   bool IsValid(std::string* error) const;
   // IsValid(nullptr), evaluated once at construction (a model is immutable):
   // the cheap check that the templated algorithms make on every call.
