@@ -430,20 +430,30 @@ const YAML::Node& WhereOf(const Entry& entry) {
 // ---------------------------------------------------------------------------
 // Typed scalars.
 
+// The infinities (YAML's .inf, -.inf) a number key takes besides its range.
+enum class Infinities {
+  kNone,
+  kBoth,      // joint limits: no limit on either side
+  kPositive,  // a limit that +inf lifts (solver.max_seconds)
+};
+
 double ReadNumber(const Context& context, const YAML::Node& value,
                   const YAML::Node& where, const std::string& path,
                   const OptionRange& range, const std::string& allowed,
-                  bool allow_infinite = false) {
+                  Infinities infinities = Infinities::kNone) {
   double number = 0.0;
   if (!IsPlainScalar(value) || !ParseDouble(value.Scalar(), &number)) {
     throw ConfigError(context.At(where), path, "wrong type", Describe(value),
                       allowed);
   }
-  if (std::isnan(number) || (std::isinf(number) && !allow_infinite)) {
+  if (std::isnan(number) ||
+      (std::isinf(number) && infinities == Infinities::kNone)) {
     throw ConfigError(context.At(where), path, "not a finite number",
                       Describe(value), allowed);
   }
-  if (!std::isinf(number) && !range.Contains(number)) {
+  const bool allowed_infinity =
+      std::isinf(number) && (infinities == Infinities::kBoth || number > 0);
+  if (!allowed_infinity && !range.Contains(number)) {
     throw ConfigError(context.At(where), path, "value out of range",
                       value.Scalar(), allowed);
   }
@@ -538,8 +548,9 @@ void SetOption(const Context& context, const OptionKey& key,
   const std::string allowed = key.AllowedText();
   switch (key.type) {
     case OptionType::kDouble:
-      key.number(build->options) =
-          ReadNumber(context, value, where, error_path, key.range, allowed);
+      key.number(build->options) = ReadNumber(
+          context, value, where, error_path, key.range, allowed,
+          key.infinity_is_no_limit ? Infinities::kPositive : Infinities::kNone);
       break;
     case OptionType::kInt:
       key.integer(build->options) =
@@ -669,9 +680,9 @@ void SetLinkNumber(const Context& context, const YAML::Node& value,
                    const YAML::Node& where, const std::string& error_path,
                    const std::string& field, Link* link) {
   const bool limit = field == "joint_min" || field == "joint_max";
-  LinkNumericField(*link, field) =
-      ReadNumber(context, value, where, error_path, LinkFieldRange(field),
-                 LinkFieldAllowed(field), limit);
+  LinkNumericField(*link, field) = ReadNumber(
+      context, value, where, error_path, LinkFieldRange(field),
+      LinkFieldAllowed(field), limit ? Infinities::kBoth : Infinities::kNone);
 }
 
 // One entry of model.links, entry `position` of the list at `list_path`.

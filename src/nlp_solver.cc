@@ -177,8 +177,9 @@ bool NlpSolverOptions::IsValid(std::string* error) const {
                     std::to_string(max_iterations),
                 error);
   }
-  if (!IsPositiveFinite(max_seconds)) {
-    return Fail("solver.max_seconds must be finite and > 0, got " +
+  // +inf is what "no time limit" is; NaN compares false.
+  if (!(max_seconds > 0.0)) {
+    return Fail("solver.max_seconds must be > 0 (+inf: no limit), got " +
                     std::to_string(max_seconds),
                 error);
   }

@@ -197,6 +197,7 @@ std::vector<OptionKey> MakeOptionKeys() {
   keys.push_back(Number("solver", "max_seconds", "s", Above(0),
                         "wall-time limit of each continuation stage",
                         [](O& o) -> double& { return o.solver.max_seconds; }));
+  keys.back().infinity_is_no_limit = true;
   keys.push_back(Number(
       "solver", "qp_tolerance_forcing", "", AtLeast(0),
       "SQP only: far from a solution, QPs to this times the KKT error (0: "
@@ -258,6 +259,7 @@ std::string OptionKey::AllowedText() const {
     case OptionType::kDouble: {
       std::string text = "a number " + range.ToString();
       if (!unit.empty()) text += " (" + unit + ")";
+      if (infinity_is_no_limit) text += " or .inf (no limit)";
       return text;
     }
     case OptionType::kInt:
@@ -279,6 +281,8 @@ std::string OptionKey::ValueText(const WalkingStepOptions& options) const {
   WalkingStepOptions& o = const_cast<WalkingStepOptions&>(options);
   switch (type) {
     case OptionType::kDouble:
+      // YAML's spelling: a plain inf would be a string to other readers.
+      if (std::isinf(number(o))) return number(o) > 0 ? ".inf" : "-.inf";
       return FormatDouble(number(o));
     case OptionType::kInt:
       return std::to_string(integer(o));

@@ -32,8 +32,10 @@ struct OptionKey {
   std::string section;  // "task"
   std::string name;     // "period"
   OptionType type = OptionType::kDouble;
-  std::string unit;                  // "s", "m", "" for dimensionless
-  OptionRange range;                 // numeric keys
+  std::string unit;   // "s", "m", "" for dimensionless
+  OptionRange range;  // numeric keys
+  // A number key that also takes +inf (YAML's .inf) as "no limit".
+  bool infinity_is_no_limit = false;
   std::vector<std::string> choices;  // enum keys
   std::string description;
 

@@ -900,7 +900,9 @@ bool SqpSolver::Options::IsValid(std::string* error) const {
     return fail("acceptable_objective_change must be >= 0");
   }
   if (max_iterations < 0) return fail("max_iterations must be >= 0");
-  if (!(max_seconds > 0.0)) return fail("max_seconds must be positive");
+  if (!(max_seconds > 0.0)) {
+    return fail("max_seconds must be positive (+inf: no limit)");
+  }
   if (acceptable_iterations < 1) {
     return fail("acceptable_iterations must be >= 1");
   }

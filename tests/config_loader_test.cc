@@ -117,6 +117,12 @@ const BadConfig kBadConfigs[] = {
     {"Inf", "task:\n  period: .inf\n",
      "test.yaml:2:11: task.period: not a finite number: found '.inf'; "
      "allowed: a number > 0 (s)"},
+    {"time limit of minus infinity", "solver:\n  max_seconds: -.inf\n",
+     "test.yaml:2:16: solver.max_seconds: value out of range: found -.inf; "
+     "allowed: a number > 0 (s) or .inf (no limit)"},
+    {"NaN time limit", "solver:\n  max_seconds: .nan\n",
+     "test.yaml:2:16: solver.max_seconds: not a finite number: found "
+     "'.nan'; allowed: a number > 0 (s) or .inf (no limit)"},
     {"overflow", "task:\n  period: 1e999\n",
      "test.yaml:2:11: task.period: not a finite number: found '1e999'; "
      "allowed: a number > 0 (s)"},
@@ -812,6 +818,27 @@ TEST(ConfigLoaderTest, ResolvedCaseConfigReloadsToTheSameCase) {
       attached += links[i].attach_to_parent_proximal ? 1 : 0;
     }
     EXPECT_EQ(attached, 1);
+  }
+}
+
+// "No time limit" is written as YAML's infinity, in the file and in --set,
+// and a resolved config writes it back so.
+TEST(ConfigLoaderTest, InfiniteMaxSecondsIsNoTimeLimit) {
+  const Study file =
+      LoadStudyFromString("solver:\n  max_seconds: .inf\n", "inf.yaml", {});
+  const Study set =
+      LoadStudyFromString("{}", "set.yaml", {"solver.max_seconds=.inf"});
+  for (const Study* study : {&file, &set}) {
+    const StudyCase& c = study->cases[0];
+    EXPECT_TRUE(std::isinf(c.options.solver.max_seconds));
+    EXPECT_GT(c.options.solver.max_seconds, 0.0);
+    std::string error;
+    EXPECT_TRUE(c.options.IsValid(&error)) << error;
+    const std::string yaml = CaseConfigYaml(*study, c);
+    EXPECT_NE(yaml.find("\n  max_seconds: .inf\n"), std::string::npos) << yaml;
+    const Study again = LoadStudyFromString(yaml, "resolved.yaml", {});
+    EXPECT_EQ(again.cases[0].options.solver.max_seconds,
+              c.options.solver.max_seconds);
   }
 }
 

@@ -325,6 +325,26 @@ TEST(IpoptSolverTest, IterationLimit) {
   EXPECT_EQ(summary.x.size(), 4u);
 }
 
+// +inf is no time limit (IPOPT is given its own "no limit", a finite
+// value); NaN, 0 and negatives are refused.
+TEST(IpoptSolverTest, InfiniteMaxSecondsIsNoTimeLimit) {
+  const hs::TestProblem& problem = hs::ProblemNamed("hs071");
+  std::unique_ptr<AutoDiffNlp> nlp = problem.make();
+  IpoptSolver::Options options;
+  options.max_seconds = kInf();
+  std::string error;
+  EXPECT_TRUE(options.IsValid(&error)) << error;
+  SolverSummary summary;
+  ASSERT_TRUE(IpoptSolver(options).Solve(nlp.get(), WarmStart(), &summary))
+      << summary.message;
+  EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
+  for (double bad : {0.0, -1.0, -kInf(), std::nan("")}) {
+    options.max_seconds = bad;
+    EXPECT_FALSE(options.IsValid(&error)) << bad;
+    EXPECT_NE(error.find("max_seconds"), std::string::npos) << error;
+  }
+}
+
 TEST(IpoptSolverTest, InvalidInputIsReportedNotThrown) {
   std::unique_ptr<AutoDiffNlp> nlp = hs::ProblemNamed("hs071").make();
   SolverSummary summary;

@@ -118,9 +118,13 @@ TEST(NlpSolverOptionsTest, EachBadFieldIsNamed) {
       {"max_iterations",
        [](NlpSolverOptions* o, double, double) { o->max_iterations = -1; }},
       {"max_seconds",
-       [](NlpSolverOptions* o, double, double i) { o->max_seconds = i; }},
-      {"max_seconds",
        [](NlpSolverOptions* o, double, double) { o->max_seconds = 0; }},
+      {"max_seconds",
+       [](NlpSolverOptions* o, double, double) { o->max_seconds = -1; }},
+      {"max_seconds",
+       [](NlpSolverOptions* o, double n, double) { o->max_seconds = n; }},
+      {"max_seconds",
+       [](NlpSolverOptions* o, double, double i) { o->max_seconds = -i; }},
       {"qp_tolerance_forcing", [](NlpSolverOptions* o, double,
                                   double) { o->qp_tolerance_forcing = -1; }},
       {"qp_tolerance_forcing", [](NlpSolverOptions* o, double n,
@@ -169,6 +173,25 @@ TEST(SolveNlpTest, QpToleranceForcingReachesTheSqpBackend) {
     EXPECT_NEAR(summary->objective, problem.f_star, 1e-6 * problem.f_star);
   }
   EXPECT_LT(inexact.num_factorizations, exact.num_factorizations);
+}
+
+// max_seconds = +inf is no time limit, on every backend.
+TEST(SolveNlpTest, InfiniteMaxSecondsIsNoTimeLimit) {
+  const hs::TestProblem& problem = hs::ProblemNamed("hs071");
+  for (SolverBackend backend : {SolverBackend::kSqp, SolverBackend::kIpopt}) {
+    if (!IsBackendAvailable(backend)) continue;
+    NlpSolverOptions options;
+    options.backend = backend;
+    options.max_seconds = std::numeric_limits<double>::infinity();
+    std::string error;
+    EXPECT_TRUE(options.IsValid(&error)) << error;
+    std::unique_ptr<AutoDiffNlp> nlp = problem.make();
+    SolverSummary summary;
+    EXPECT_TRUE(SolveNlp(nlp.get(), options, WarmStart(), &summary))
+        << SolverBackendToString(backend) << ": " << summary.message;
+    EXPECT_EQ(summary.termination_type, TerminationType::kConverged)
+        << SolverBackendToString(backend);
+  }
 }
 
 TEST(SolveNlpTest, InvalidInputIsReported) {

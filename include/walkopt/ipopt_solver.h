@@ -23,7 +23,8 @@
 //   IPOPT's own unscaled `dual_inf_tol` and `compl_inf_tol` stay at their
 //   defaults unless set below.
 // - max_seconds is wall time, checked after every iteration (IPOPT 3.11 only
-//   knows CPU time, which is also set to the same limit).
+//   knows CPU time, which is also set to the same limit). +inf is no limit:
+//   IPOPT's CPU-time limit is then 1e20 s, not inf.
 // - hessian kExact uses the NLP's Hessian; an NLP without one (or
 //   kQuasiNewton) runs IPOPT's limited-memory BFGS. kGaussNewton gives IPOPT
 //   the same Gauss-Newton matrix as SqpSolver (sigma J_r' J_r plus the

@@ -55,6 +55,7 @@ struct CommonSolverOptions {
   // "acceptable" termination: looser tolerances held for a few iterations.
   double acceptable_tolerance = 1e-6;
   int max_iterations = 3000;
+  // Wall-time limit, s: > 0, or +inf for no limit.
   double max_seconds = 3600.0;
   // The per-iteration log goes to `log` when it is set (a case's
   // solver.log), and also to stdout when `verbose`. Off by default.

@@ -60,6 +60,13 @@ double ToIpoptBound(double bound) {
   return std::max(-kIpoptInfinity, std::min(kIpoptInfinity, bound));
 }
 
+// max_cpu_time for max_seconds. IPOPT 3.11 takes inf (and even NaN)
+// unchecked, but for no limit it gets a finite value past any solve, 1e20
+// s (IPOPT 3.14's own default), rather than rely on how it handles inf.
+double IpoptTimeLimit(double max_seconds) {
+  return std::min(max_seconds, kIpoptInfinity);
+}
+
 // The Nlp behind IPOPT's TNLP interface. It counts and times every
 // evaluation, records the iteration history, enforces the wall-time limit
 // and turns exceptions from the Nlp into a stop request.
@@ -457,7 +464,10 @@ bool IpoptSolver::Options::IsValid(std::string* error) const {
     return fail("acceptable_tolerance must be finite and >= tolerance");
   }
   if (max_iterations < 0) return fail("max_iterations must be >= 0");
-  if (!positive(max_seconds)) return fail("max_seconds must be finite and > 0");
+  // +inf is what "no time limit" is; NaN compares false.
+  if (!(max_seconds > 0.0)) {
+    return fail("max_seconds must be > 0 (+inf: no limit)");
+  }
   if (print_level < 0 || print_level > 12) {
     return fail("print_level must be in [0, 12]");
   }
@@ -548,7 +558,7 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
         std::max(options_.acceptable_tolerance, options_.constraint_tolerance));
     set.Numeric("bound_relax_factor", options_.bound_relax_factor);
     set.Integer("max_iter", options_.max_iterations);
-    set.Numeric("max_cpu_time", options_.max_seconds);
+    set.Numeric("max_cpu_time", IpoptTimeLimit(options_.max_seconds));
     set.String("linear_solver", options_.linear_solver);
     set.String("hessian_approximation", exact ? "exact" : "limited-memory");
     set.Integer("limited_memory_max_history",
