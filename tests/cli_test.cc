@@ -941,6 +941,25 @@ TEST(CliBenchTest, BadArgumentsExitWithTwo) {
   EXPECT_FALSE(fs::exists(dir + "/bench.csv"));
 }
 
+// An empty item is refused as an unknown backend is, not dropped:
+// `sqp,,ipopt` is a typo as much as `sqp,ipotp` is.
+TEST(CliBenchTest, EmptyBackendIsRefused) {
+  const std::string dir = Scratch("bench_empty_backend");
+  for (const std::string list : {"sqp,,ipopt", "sqp,", ",sqp", ",", ""}) {
+    fs::remove_all(dir);
+    const Outcome outcome =
+        Walkopt({"bench", SmallStudy(), "--backends", list, "--repeats", "1",
+                 "--set", "solver.max_iterations=1", "-o", dir});
+    EXPECT_EQ(outcome.exit_code, 2) << list;
+    EXPECT_EQ(outcome.err, "walkopt: error: --backends: empty item in '" +
+                               list +
+                               "'; expected sqp or ipopt, separated by "
+                               "single commas\n")
+        << list;
+    EXPECT_FALSE(fs::exists(dir)) << list;
+  }
+}
+
 TEST(CliBenchTest, UnwritableFolderExitsWithThree) {
   const std::string file = Scratch("bench_not_a_folder");
   WriteFile(file, "a file, not a folder\n");

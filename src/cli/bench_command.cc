@@ -38,18 +38,50 @@ std::string UseOneOpenMpThread() {
   return "OpenMP limited to 1 thread";
 }
 
-// The backends to compare; false (with a message) for an unknown or
-// unavailable one.
-bool ResolveBackends(const std::vector<std::string>& names,
+// The items of "sqp,ipopt", empty ones included (CLI11's own splitting
+// drops them, so a stray comma would pass unnoticed).
+std::vector<std::string> SplitAtCommas(const std::string& list) {
+  std::vector<std::string> items;
+  size_t start = 0;
+  for (size_t comma; (comma = list.find(',', start)) != std::string::npos;
+       start = comma + 1) {
+    items.push_back(list.substr(start, comma - start));
+  }
+  items.push_back(list.substr(start));
+  return items;
+}
+
+// The backend names of the --backends values; false (with a message) when
+// one of them has an empty item.
+bool BackendNames(const std::vector<std::string>& lists,
+                  std::vector<std::string>* names) {
+  for (const std::string& list : lists) {
+    for (const std::string& name : SplitAtCommas(list)) {
+      if (name.empty()) {
+        PrintError("--backends: empty item in '" + list +
+                   "'; expected sqp or ipopt, separated by single commas");
+        return false;
+      }
+      names->push_back(name);
+    }
+  }
+  return true;
+}
+
+// The backends to compare; false (with a message) for an empty item or an
+// unknown or unavailable backend.
+bool ResolveBackends(const std::vector<std::string>& lists,
                      std::vector<SolverBackend>* backends) {
   backends->clear();
-  if (names.empty()) {
+  if (lists.empty()) {
     backends->push_back(SolverBackend::kSqp);
     if (IsBackendAvailable(SolverBackend::kIpopt)) {
       backends->push_back(SolverBackend::kIpopt);
     }
     return true;
   }
+  std::vector<std::string> names;
+  if (!BackendNames(lists, &names)) return false;
   for (const std::string& name : names) {
     SolverBackend backend;
     if (!StringToSolverBackend(name, &backend)) {

@@ -54,9 +54,11 @@ int CheckGradientsCommand(const GradientArguments& arguments);
 struct BenchArguments {
   std::string config;
   std::vector<std::string> overrides;
-  std::string output_dir;             // empty: <output.dir>-bench
-  int repeats = 5;                    // >= 1
-  std::vector<std::string> backends;  // empty: sqp, and ipopt when built
+  std::string output_dir;  // empty: <output.dir>-bench
+  int repeats = 5;         // >= 1
+  // The --backends values as given ("sqp,ipopt"); empty: sqp, and ipopt
+  // when built.
+  std::vector<std::string> backends;
   bool throughput = false;
   bool quiet = false;
 };
