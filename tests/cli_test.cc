@@ -960,6 +960,73 @@ TEST(CliBenchTest, EmptyBackendIsRefused) {
   }
 }
 
+// A folder under `parent` that mkdir makes (its components are short) but
+// whose files' paths are over PATH_MAX (4096 on Linux): nothing can be
+// written into it.
+std::string FolderTooDeepForItsFiles(const std::string& parent) {
+  std::string path = parent;
+  while (path.size() < 4070) {
+    path += "/" + std::string(std::min<size_t>(200, 4074 - path.size()), 'd');
+  }
+  return path;
+}
+
+// bench makes its folder at the start, so that one it cannot make fails
+// before the solves. Failing later, it leaves none of the folders it made
+// behind empty, and a folder that was there as it was.
+TEST(CliBenchTest, AFailureLeavesNoEmptyFolderOfItsOwn) {
+  const std::string parent = Scratch("bench_failed");
+  fs::create_directories(parent + "/existing");
+  for (const std::string& out :
+       {parent + "/new/" + std::string(300, 'n'),  // new/ made, then refused
+        FolderTooDeepForItsFiles(parent + "/new"),
+        FolderTooDeepForItsFiles(parent + "/existing")}) {
+    const Outcome outcome = Walkopt(
+        {"bench", SmallStudy(), "-o", out, "--backends", "sqp", "--repeats",
+         "1", "--set", "solver.max_iterations=1", "--quiet"});
+    EXPECT_EQ(outcome.exit_code, 3) << outcome.err;
+    EXPECT_EQ(outcome.err.rfind("walkopt: error: cannot ", 0), 0u)
+        << outcome.err;
+    EXPECT_FALSE(fs::exists(parent + "/new")) << out.substr(0, 80);
+  }
+  EXPECT_TRUE(fs::is_directory(parent + "/existing"));
+  EXPECT_TRUE(fs::is_empty(parent + "/existing"));
+}
+
+// SIGINT during bench: it says that its tables are not written, and
+// leaves no empty folder of its own making; a folder that was there stays.
+TEST(CliBenchTest, InterruptLeavesNoEmptyFolderOfItsOwn) {
+  const std::string parent = Scratch("bench_interrupted");
+  fs::create_directories(parent + "/existing");
+  const std::string base = Scratch("bench_interrupted_output");
+  for (const std::string& out :
+       {parent + "/new/deeper", parent + "/existing"}) {
+    const pid_t pid = Spawn({"bench", SmallStudy(), "-o", out, "--backends",
+                             "sqp", "--repeats", "1000"},
+                            {}, base + ".out", base + ".err");
+    ASSERT_GT(pid, 0);
+    // After the first solve's progress line the folder is made, and the
+    // 2999 solves left take far longer than this loop's step.
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::minutes(1);
+    while (ReadFile(base + ".err").find("walkopt bench: ") ==
+               std::string::npos &&
+           std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    kill(pid, SIGINT);
+    EXPECT_EQ(Wait(pid), 128 + SIGINT);
+    EXPECT_NE(ReadFile(base + ".err")
+                  .find("walkopt: interrupted; bench writes its tables only "
+                        "after every solve, so this run's are not written\n"),
+              std::string::npos)
+        << ReadFile(base + ".err");
+  }
+  EXPECT_FALSE(fs::exists(parent + "/new"));
+  EXPECT_TRUE(fs::is_directory(parent + "/existing"));
+  EXPECT_TRUE(fs::is_empty(parent + "/existing"));
+}
+
 TEST(CliBenchTest, UnwritableFolderExitsWithThree) {
   const std::string file = Scratch("bench_not_a_folder");
   WriteFile(file, "a file, not a folder\n");

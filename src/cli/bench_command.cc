@@ -10,6 +10,7 @@
 
 #include "cli/bench_table.h"
 #include "cli/cli.h"
+#include "cli/created_folder.h"
 #include "cli/heap_counter.h"
 #include "walkopt/config_error.h"
 #include "walkopt/nlp_solver.h"
@@ -259,7 +260,9 @@ int Bench(const BenchArguments& arguments) {
   const std::string folder = arguments.output_dir.empty()
                                  ? study.output_dir + "-bench"
                                  : arguments.output_dir;
-  MakeDirectories(folder);
+  // Made now, so that a folder that cannot be made fails before the
+  // solves; removed again while empty should bench not get to write.
+  CreatedFolder created(folder);
   const std::string threads_note = UseOneOpenMpThread();
 
   std::vector<BenchRow> rows;
@@ -282,6 +285,7 @@ int Bench(const BenchArguments& arguments) {
   WriteFileAtomically(
       folder + "/bench.md",
       BenchMarkdown(Preamble(arguments, study, threads_note), rows, measured));
+  created.Keep();
 
   bool all_converged =
       throughput.failed_one_thread == 0 && throughput.failed_two_threads == 0;
