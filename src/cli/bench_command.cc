@@ -4,13 +4,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <thread>
 
 #include "cli/bench_table.h"
 #include "cli/cli.h"
-#include "cli/created_folder.h"
 #include "cli/heap_counter.h"
 #include "walkopt/config_error.h"
 #include "walkopt/nlp_solver.h"
@@ -23,6 +23,41 @@
 namespace walkopt {
 namespace cli {
 namespace {
+
+namespace fs = std::filesystem;
+
+// The levels of `folder` that do not exist yet, deepest first.
+std::vector<fs::path> MissingLevels(const std::string& folder) {
+  std::vector<fs::path> levels;
+  std::error_code ignored;
+  for (fs::path level(folder);
+       !level.empty() && !fs::exists(fs::symlink_status(level, ignored));
+       level = level.parent_path()) {
+    levels.push_back(level);
+    if (level == level.parent_path()) break;
+  }
+  return levels;
+}
+
+// Removes those of `levels` that are still empty, deepest first.
+void RemoveEmpty(const std::vector<fs::path>& levels) {
+  std::error_code ignored;
+  for (const fs::path& level : levels) fs::remove(level, ignored);
+}
+
+// Makes `folder` and runs `write`; should either fail, the levels made here
+// are removed again while still empty.
+template <class Write>
+void WriteInto(const std::string& folder, Write write) {
+  const std::vector<fs::path> made = MissingLevels(folder);
+  try {
+    MakeDirectories(folder);
+    write();
+  } catch (...) {
+    RemoveEmpty(made);
+    throw;
+  }
+}
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
@@ -260,9 +295,11 @@ int Bench(const BenchArguments& arguments) {
   const std::string folder = arguments.output_dir.empty()
                                  ? study.output_dir + "-bench"
                                  : arguments.output_dir;
-  // Made now, so that a folder that cannot be made fails before the
-  // solves; removed again while empty should bench not get to write.
-  CreatedFolder created(folder);
+  // bench writes only at its end: a folder that cannot be made fails now,
+  // before the solves, and is not left behind should bench not get there.
+  const std::vector<fs::path> missing = MissingLevels(folder);
+  WriteInto(folder, [] {});
+  RemoveEmpty(missing);
   const std::string threads_note = UseOneOpenMpThread();
 
   std::vector<BenchRow> rows;
@@ -275,17 +312,19 @@ int Bench(const BenchArguments& arguments) {
   CompareBackends(&rows);
 
   ThroughputResult throughput;
-  if (arguments.throughput) {
-    throughput = MeasureThroughput(study, folder);
-    WriteFileAtomically(folder + "/throughput.csv", ThroughputCsv(throughput));
-  }
+  if (arguments.throughput) throughput = MeasureThroughput(study, folder);
   const ThroughputResult* measured =
       arguments.throughput ? &throughput : nullptr;
-  WriteFileAtomically(folder + "/bench.csv", BenchCsv(rows));
-  WriteFileAtomically(
-      folder + "/bench.md",
-      BenchMarkdown(Preamble(arguments, study, threads_note), rows, measured));
-  created.Keep();
+  WriteInto(folder, [&] {
+    if (measured != nullptr) {
+      WriteFileAtomically(folder + "/throughput.csv",
+                          ThroughputCsv(throughput));
+    }
+    WriteFileAtomically(folder + "/bench.csv", BenchCsv(rows));
+    WriteFileAtomically(folder + "/bench.md",
+                        BenchMarkdown(Preamble(arguments, study, threads_note),
+                                      rows, measured));
+  });
 
   bool all_converged =
       throughput.failed_one_thread == 0 && throughput.failed_two_threads == 0;

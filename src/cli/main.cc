@@ -10,7 +10,6 @@
 #include <string>
 
 #include "cli/cli.h"
-#include "cli/created_folder.h"
 #include "walkopt/version.h"
 
 namespace {
@@ -46,17 +45,15 @@ std::atomic<const char*> g_interrupt_message{
     "walkopt: interrupted; every file written is complete\n"};
 static_assert(std::atomic<const char*>::is_always_lock_free);
 
-// Says what an interrupt leaves, removes the folders bench made that are
-// still empty, then dies of the signal as without the handler (exit 128 +
-// signal in the shell). Every result file is written through a rename, so
-// what is on disk is complete; temporaries go at the next run. Only
-// lock-free loads, strlen(), write(2), rmdir(2), signal() and raise()
-// here: async-signal-safe.
+// Says what an interrupt leaves, then dies of the signal as without the
+// handler (exit 128 + signal in the shell). Every result file is written
+// through a rename, so what is on disk is complete; temporaries go at the
+// next run. Only a lock-free load, strlen(), write(2), signal() and
+// raise() here: async-signal-safe.
 extern "C" void OnInterrupt(int signal_number) {
   const char* message = g_interrupt_message.load(std::memory_order_relaxed);
   const ssize_t ignored = ::write(2, message, std::strlen(message));
   (void)ignored;
-  walkopt::cli::RemoveCreatedFoldersOnSignal();
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
 }
@@ -243,9 +240,8 @@ int main(int argc, char** argv) {
   bench_command
       ->add_option("--out,-o", bench.output_dir,
                    "Folder for bench.csv and bench.md (default: the "
-                   "config's output.dir followed by -bench); made at the "
-                   "start, removed again if bench stops before writing "
-                   "into it")
+                   "config's output.dir followed by -bench); checked at "
+                   "the start, made when bench writes its tables")
       ->check(kFolder)
       ->type_name("DIR");
   bench_command
