@@ -278,6 +278,25 @@ TEST(IpoptSolverTest, UnboundedProblemIsReportedDiverging) {
       << summary.FullReport();
 }
 
+// With every variable fixed IPOPT returns before its iteration 0; the
+// summary still holds f and the violation at the fixed point.
+TEST(IpoptSolverTest, AllVariablesFixedReportsTheFixedPoint) {
+  AutoDiffNlp nlp;
+  nlp.AddVariables({1.0, 2.0}, {1.0, 2.0}, {1.0, 2.0}, "x");
+  nlp.AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        f[0] = x[0] * x[0] + x[1] * x[1];
+        return true;
+      },
+      {0, 1});
+  SolverSummary summary;
+  EXPECT_TRUE(IpoptSolver().Solve(&nlp, WarmStart(), &summary))
+      << summary.FullReport();
+  EXPECT_EQ(summary.x, (std::vector<double>{1.0, 2.0}));
+  EXPECT_EQ(summary.objective, 5.0);
+  EXPECT_EQ(summary.max_constraint_violation, 0.0);
+}
+
 // ---- Adapter behaviour
 // -------------------------------------------------------
 

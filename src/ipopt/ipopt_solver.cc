@@ -238,12 +238,10 @@ class TnlpAdapter : public Ipopt::TNLP {
       summary_->bound_multipliers[j] = z_L[j] - z_U[j];
     }
     // IPOPT's obj_value and g are those of its own last iterate, inside
-    // its relaxed bounds, while x is moved back onto the bounds: the
-    // summary's values are evaluated at x. Without an iteration 0 IPOPT
-    // never evaluated its start.
-    if (summary_->iterations.empty() || !EvaluateAt(x)) {
-      ReportUnevaluated(summary_);
-    }
+    // its relaxed bounds, while x is moved back onto the bounds (or, when
+    // the start could not be evaluated, zeros): the summary's values are
+    // evaluated at x.
+    if (!EvaluateAt(x)) ReportUnevaluated(summary_);
   }
 
  private:
