@@ -297,6 +297,43 @@ TEST(IpoptSolverTest, AllVariablesFixedReportsTheFixedPoint) {
   EXPECT_EQ(summary.max_constraint_violation, 0.0);
 }
 
+// IPOPT's limited-memory run on a row given twice (m = n) reports
+// convergence at (3, -1), f = 4, with its own dual infeasibility 3 above
+// dual_inf_tol: the adapter reports what its numbers say, not the status.
+TEST(IpoptSolverTest, ConvergenceItsNumbersContradictIsRefused) {
+  AutoDiffNlp nlp;
+  nlp.AddVariables(2, -hs::kInf, hs::kInf, 0.0);
+  nlp.AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = std::remove_cv_t<std::remove_pointer_t<decltype(x)>>;
+        const T a = x[0] - Constant<T>(3.0), b = x[1] - Constant<T>(1.0);
+        f[0] = a * a + b * b;
+        return true;
+      },
+      {0, 1});
+  for (int copy = 0; copy < 2; ++copy) {
+    nlp.AddConstraintBlock<2, 1>("sum",
+                                 [](const auto* x, auto* c) {
+                                   c[0] = x[0] + x[1];
+                                   return true;
+                                 },
+                                 {0, 1}, {2.0}, {2.0});
+  }
+  IpoptSolver::Options options;
+  options.hessian = HessianApproximation::kQuasiNewton;
+  SolverSummary summary;
+  const bool success = IpoptSolver(options).Solve(&nlp, WarmStart(), &summary);
+  // Converged only where the point is the solution (2, 0), f = 2.
+  if (success) {
+    EXPECT_NEAR(summary.objective, 2.0, 1e-6) << summary.FullReport();
+    EXPECT_LE(summary.unscaled_stationarity, options.dual_inf_tol);
+  } else {
+    EXPECT_EQ(summary.termination_type, TerminationType::kNumericalFailure);
+    EXPECT_NE(summary.message.find("dual_inf_tol"), std::string::npos)
+        << summary.message;
+  }
+}
+
 // ---- Adapter behaviour
 // -------------------------------------------------------
 

@@ -12,6 +12,7 @@
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
 #include <coin/IpTimingStatistics.hpp>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -438,6 +439,26 @@ void ReadStatistics(Ipopt::IpoptApplication& app, SolverSummary* summary) {
   summary->unscaled_complementarity = compl_;
 }
 
+// IPOPT 3.11 can report convergence with its own unscaled dual
+// infeasibility above dual_inf_tol, which its test requires: seen with the
+// limited-memory Hessian on dependent rows, after MUMPS failed and the
+// multipliers could not be recomputed. Its statistics then contradict its
+// status, and the point is no solution.
+void RefuseContradictedConvergence(double dual_inf_tol,
+                                   SolverSummary* summary) {
+  if (summary->termination_type != TerminationType::kConverged ||
+      !(summary->unscaled_stationarity > dual_inf_tol)) {
+    return;
+  }
+  char text[160];
+  std::snprintf(text, sizeof(text),
+                "IPOPT reported convergence, but its dual infeasibility "
+                "%.3g is above dual_inf_tol (%.3g)",
+                summary->unscaled_stationarity, dual_inf_tol);
+  summary->termination_type = TerminationType::kNumericalFailure;
+  summary->message = text;
+}
+
 }  // namespace
 
 bool IpoptSolver::Options::IsValid(std::string* error) const {
@@ -587,6 +608,7 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
 
     MapStatus(status, *adapter, summary);
     ReadStatistics(*app, summary);
+    RefuseContradictedConvergence(options_.dual_inf_tol, summary);
     if (!exact && options_.hessian == HessianApproximation::kExact) {
       summary->message += " (the NLP has no Hessian: limited-memory BFGS used)";
     }
