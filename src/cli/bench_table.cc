@@ -239,9 +239,10 @@ std::string SameOptimumSummary(const std::vector<BenchRow>& rows) {
       << " of those walkopt's SQP is at least 3 times faster.";
   if (!tight) {
     out << " IPOPT stops within its tolerance of a barrier problem with "
-           "relaxed bounds, which can move its objective by a few 1e-3 at "
-           "the default solver.tolerance of 1e-8; to compare optima to 1e-6 "
-           "run with --set solver.tolerance="
+           "relaxed bounds, which leaves its objective a few 1e-5 from the "
+           "SQP's at the same optimum at the default solver.tolerance of "
+           "1e-8; to compare optima to 1e-6 run with --set "
+           "solver.tolerance="
         << Short(kSameOptimumSolverTolerance)
         << " --set solver.ipopt_bound_relax_factor=0 (docs/performance.md).";
   }
