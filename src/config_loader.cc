@@ -1213,7 +1213,11 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
           base + "attach_to_parent_proximal", "invalid model" + in_case,
           "attach_to_parent_proximal: true on a root link (parent: root)",
           "attach_to_parent_proximal: true only on a link whose parent is a "
-          "link (a root link's joint is P0 either way)");
+          "link (a root link's joint is P0 either way)",
+          build.origins.count(base + "attach_to_parent_proximal") == 0
+              ? "the preset sets it: add attach_to_parent_proximal: false "
+                "beside parent: root"
+              : "");
     }
     if (mirror >= 0 && mirror < static_cast<int>(links.size()) &&
         link.length != links[mirror].length) {

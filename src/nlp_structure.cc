@@ -1,8 +1,11 @@
 #include "nlp_structure.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
+
+#include "number_format.h"
 
 namespace walkopt {
 namespace {
@@ -49,8 +52,9 @@ int FirstNonFinite(const std::vector<double>& v) {
 bool CheckSize(size_t size, int expected, const char* what, const char* of,
                std::string* error) {
   if (size == 0 || size == static_cast<size_t>(expected)) return true;
-  *error = std::string("warm start has ") + std::to_string(size) + " " + what +
-           ", the NLP " + std::to_string(expected) + " " + of;
+  *error = std::string("warm start: ") + what + " has " +
+           Counted(static_cast<long>(size), "value") + ", the NLP " +
+           Counted(expected, of);
   return false;
 }
 
@@ -94,32 +98,53 @@ bool ReadNlpStructure(const Nlp& nlp, NlpStructure* s, std::string* error) {
                       error);
 }
 
-bool CheckStart(const Nlp& nlp, const WarmStart& start, std::string* error) {
-  const int n = nlp.num_variables(), m = nlp.num_constraints();
-  if (!CheckSize(start.x.size(), n, "x entries", "variables", error) ||
+bool ReadStart(const Nlp& nlp, const std::vector<double>& x_lower,
+               const std::vector<double>& x_upper, int m,
+               const WarmStart& start, std::vector<double>* x,
+               std::string* error) {
+  const int n = static_cast<int>(x_lower.size());
+  if (!CheckSize(start.x.size(), n, "x", "variable", error) ||
       !CheckSize(start.constraint_multipliers.size(), m,
-                 "constraint multipliers", "constraints", error) ||
-      !CheckSize(start.bound_multipliers.size(), n, "bound multipliers",
-                 "variables", error)) {
+                 "constraint_multipliers", "constraint", error) ||
+      !CheckSize(start.bound_multipliers.size(), n, "bound_multipliers",
+                 "variable", error)) {
     return false;
   }
-  std::vector<double> x = start.x;
-  if (x.empty()) {
-    x.resize(n);
-    nlp.GetStartingPoint(x.data());
+  *x = start.x;
+  if (x->empty()) {
+    x->resize(n);
+    nlp.GetStartingPoint(x->data());
   }
-  const int bad_x = FirstNonFinite(x);
+  const int bad_x = FirstNonFinite(*x);
   if (bad_x >= 0) {
     *error =
         "starting point component " + std::to_string(bad_x) + " is not finite";
     return false;
   }
-  if (FirstNonFinite(start.constraint_multipliers) >= 0 ||
-      FirstNonFinite(start.bound_multipliers) >= 0) {
-    *error = "warm-start multipliers are not all finite";
+  const int bad_y = FirstNonFinite(start.constraint_multipliers);
+  const int bad_z = FirstNonFinite(start.bound_multipliers);
+  if (bad_y >= 0 || bad_z >= 0) {
+    *error = "warm-start " + std::string(bad_y >= 0 ? "constraint" : "bound") +
+             " multiplier " + std::to_string(bad_y >= 0 ? bad_y : bad_z) +
+             " is not finite";
     return false;
   }
+  for (int j = 0; j < n; ++j) {
+    (*x)[j] = std::min(std::max((*x)[j], x_lower[j]), x_upper[j]);
+  }
   return true;
+}
+
+void ReportUnevaluated(const std::vector<double>& x, int m,
+                       SolverSummary* summary) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  summary->x = x;
+  summary->constraint_multipliers.assign(m, 0.0);
+  summary->bound_multipliers.assign(x.size(), 0.0);
+  summary->objective = nan;
+  summary->max_constraint_violation = std::numeric_limits<double>::infinity();
+  summary->stationarity = summary->unscaled_stationarity = nan;
+  summary->complementarity = summary->unscaled_complementarity = nan;
 }
 
 }  // namespace walkopt

@@ -9,6 +9,7 @@
 
 #include "walkopt/nlp.h"
 #include "walkopt/nlp_solver.h"
+#include "walkopt/solver_summary.h"
 
 namespace walkopt {
 
@@ -26,11 +27,21 @@ struct NlpStructure {
 bool ReadNlpStructure(const Nlp& nlp, NlpStructure* structure,
                       std::string* error);
 
-// Checks a solve's start against the NLP: false with *error when a warm
-// start's vector does not match the NLP's size, or an entry of the starting
-// point (start.x, or the NLP's own when start.x is empty) or of the
-// multipliers is not finite.
-bool CheckStart(const Nlp& nlp, const WarmStart& start, std::string* error);
+// The point a solve starts from: start.x, or the NLP's own when start.x is
+// empty, moved into nlp's variable bounds [x_lower, x_upper]. False with
+// *error when a warm start's vector does not match the NLP's sizes (n =
+// x_lower.size() variables, m constraints), or an entry of the point or of
+// the multipliers is not finite.
+bool ReadStart(const Nlp& nlp, const std::vector<double>& x_lower,
+               const std::vector<double>& x_upper, int m,
+               const WarmStart& start, std::vector<double>* x,
+               std::string* error);
+
+// The summary of a solve whose point x could not be evaluated (the start,
+// or IPOPT's returned point): x, zero multipliers for m constraints, the
+// objective, stationarity and complementarity NaN, the violation +inf.
+void ReportUnevaluated(const std::vector<double>& x, int m,
+                       SolverSummary* summary);
 
 }  // namespace walkopt
 

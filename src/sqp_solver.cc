@@ -102,7 +102,6 @@ class Minimizer {
   bool StopWithoutProgress();
   bool StopOnException();
   void FillSummary();
-  void ReportUnevaluatedStart();
   bool Setup(Nlp* nlp, const WarmStart& start);
   bool CheckTermination(const KktErrors& errors);
   bool ComputeHessian();
@@ -148,8 +147,9 @@ class Minimizer {
   int iteration_ = 0;
   int acceptable_count_ = 0;
   int infeasible_stall_ = 0;
-  // The last QP relaxed its linearized constraints (IsElastic): evidence
-  // that the violation may have a stationary point here.
+  // The last QP, at the previous iterate, relaxed its linearized
+  // constraints (IsElastic): evidence that the violation may have a
+  // stationary point near here.
   bool last_qp_elastic_ = false;
   int tiny_steps_ = 0;  // consecutive iterations that did not move x
   bool bfgs_reset_ = false;
@@ -187,19 +187,11 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
     Finish(TerminationType::kInvalidInput, error);
     return false;
   }
-  if (!CheckStart(*nlp, start, &error)) {
+  const int n = problem_.n(), m = problem_.m();
+  if (!ReadStart(*nlp, problem_.x_lower(), problem_.x_upper(), m, start,
+                 &point_.x, &error)) {
     Finish(TerminationType::kInvalidInput, error);
     return false;
-  }
-  const int n = problem_.n(), m = problem_.m();
-  point_.x = start.x;
-  if (point_.x.empty()) {
-    point_.x.resize(n);
-    problem_.GetStartingPoint(point_.x.data());
-  }
-  for (int j = 0; j < n; ++j) {
-    point_.x[j] = std::min(std::max(point_.x[j], problem_.x_lower()[j]),
-                           problem_.x_upper()[j]);
   }
   if (gauss_newton_ != nullptr) {
     bool consistent = false;
@@ -814,20 +806,6 @@ void Minimizer::Run(Nlp* nlp, const WarmStart& start) {
   FillSummary();
 }
 
-// The starting point could not be evaluated: it is returned as given, with
-// no objective (NaN) and an infinite violation, as the IPOPT adapter does,
-// not with the values of the evaluation's zero fill.
-void Minimizer::ReportUnevaluatedStart() {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  summary_->objective = nan;
-  summary_->max_constraint_violation = std::numeric_limits<double>::infinity();
-  summary_->stationarity = summary_->unscaled_stationarity = nan;
-  summary_->complementarity = summary_->unscaled_complementarity = nan;
-  summary_->x = point_.x;
-  summary_->constraint_multipliers.assign(problem_.m(), 0.0);
-  summary_->bound_multipliers.assign(problem_.n(), 0.0);
-}
-
 void Minimizer::FillSummary() {
   // The returned point, unscaled.
   const double sf = problem_.objective_scale();
@@ -835,7 +813,8 @@ void Minimizer::FillSummary() {
   summary_->num_iterations = iteration_;
   if (n > 0 && !start_evaluated_ &&
       summary_->termination_type == TerminationType::kEvaluationError) {
-    ReportUnevaluatedStart();
+    // Not the values of the evaluation's zero fill.
+    ReportUnevaluated(point_.x, problem_.m(), summary_);
   } else if (n > 0 && point_.c.size() == static_cast<size_t>(problem_.m()) &&
              point_.g.size() == static_cast<size_t>(n)) {
     const KktErrors e = ComputeKktErrors(problem_, point_, y_, z_);

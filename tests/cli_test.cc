@@ -1005,8 +1005,9 @@ TEST(CliBenchTest, InterruptLeavesNoEmptyFolderOfItsOwn) {
                              "sqp", "--repeats", "1000"},
                             {}, base + ".out", base + ".err");
     ASSERT_GT(pid, 0);
-    // After the first solve's progress line the folder is made, and the
-    // 2999 solves left take far longer than this loop's step.
+    // By the first solve's progress line bench has checked its folder (made
+    // and removed it again), and the 2999 solves left take far longer than
+    // this loop's step.
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::minutes(1);
     while (ReadFile(base + ".err").find("walkopt bench: ") ==

@@ -282,6 +282,15 @@ const BadConfig kBadConfigs[] = {
      "root link (parent: root); allowed: attach_to_parent_proximal: true only "
      "on a link whose parent is a link (a root link's joint is P0 either "
      "way)"},
+    {"preset link attached to its parent's proximal joint made a root",
+     "model:\n  preset: five_link_biped\n  links:\n    - {name: left_thigh, "
+     "parent: root}\n",
+     "test.yaml:4:34: model.links.left_thigh.attach_to_parent_proximal: "
+     "invalid model: found attach_to_parent_proximal: true on a root link "
+     "(parent: root); allowed: attach_to_parent_proximal: true only on a "
+     "link whose parent is a link (a root link's joint is P0 either way) "
+     "(the preset sets it: add attach_to_parent_proximal: false beside "
+     "parent: root)"},
     {"legs of unequal length",
      "model:\n  preset: seed_biped\n  links:\n    - {name: left_shank, "
      "length: 0.5}\n",

@@ -297,6 +297,27 @@ TEST(IpoptSolverTest, AllVariablesFixedReportsTheFixedPoint) {
   EXPECT_EQ(summary.max_constraint_violation, 0.0);
 }
 
+// IPOPT moves its last iterate back onto the bound x = 1, where f cannot
+// be evaluated: no success with an objective it never had there.
+TEST(IpoptSolverTest, AReturnedPointThatCannotBeEvaluatedIsNoSuccess) {
+  AutoDiffNlp nlp;
+  nlp.AddVariables(1, 1.0, 10.0, 5.0);
+  nlp.AddObjectiveTerm<1>(
+      [](const auto* x, auto* f) {
+        using T = std::remove_cv_t<std::remove_pointer_t<decltype(x)>>;
+        f[0] = x[0] == Constant<T>(1.0) ? x[0] / Constant<T>(0.0) : x[0] * x[0];
+        return true;
+      },
+      {0});
+  SolverSummary summary;
+  EXPECT_FALSE(IpoptSolver().Solve(&nlp, WarmStart(), &summary));
+  EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
+      << summary.FullReport();
+  EXPECT_EQ(summary.x, std::vector<double>{1.0});
+  EXPECT_TRUE(std::isnan(summary.objective));
+  EXPECT_TRUE(std::isnan(summary.stationarity));
+}
+
 // IPOPT's limited-memory run on a row given twice (m = n) reports
 // convergence at (3, -1), f = 4, with its own dual infeasibility 3 above
 // dual_inf_tol: the adapter reports what its numbers say, not the status.
@@ -439,6 +460,11 @@ TEST(IpoptSolverTest, AResidualThatThrowsIsAnEvaluationError) {
       << summary.message;
   EXPECT_NE(summary.message.find("model exploded"), std::string::npos)
       << summary.message;
+  // The start, unevaluated: not the zeros of a summary never filled.
+  EXPECT_EQ(summary.x, std::vector<double>{3.0});
+  EXPECT_TRUE(std::isnan(summary.objective));
+  EXPECT_EQ(summary.max_constraint_violation,
+            std::numeric_limits<double>::infinity());
 }
 
 TEST(IpoptSolverTest, InconsistentBoundsAreInvalidInput) {

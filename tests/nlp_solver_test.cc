@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -436,12 +437,26 @@ TEST(SolveNlpTest, ExceptionsFromTheNlpNeverEscape) {
 }
 
 // A start that cannot be evaluated, by a throw or by a non-finite value,
-// is returned as given and unevaluated: no objective, no violation from the
-// evaluation's zero fill.
-struct NotFiniteBelowOne {
+// is returned as given (within its bounds [-10, 10]) and unevaluated: no
+// objective, no violation from the evaluation's zero fill. IPOPT would
+// return its start pushed off the bounds (9.95 as 9.9).
+struct NotFiniteOutsideOneToNine {
   template <class T>
   bool operator()(const T* x, T* f) const {
-    f[0] = x[0] < Constant<T>(1.0) ? x[0] / Constant<T>(0.0) : x[0] * x[0];
+    const bool outside = x[0] < Constant<T>(1.0) || x[0] > Constant<T>(9.0);
+    f[0] = outside ? x[0] / Constant<T>(0.0) : x[0] * x[0];
+    return true;
+  }
+};
+
+// The same by a throw.
+struct ThrowingOutsideOneToNine {
+  template <class T>
+  bool operator()(const T* x, T* f) const {
+    if (x[0] < Constant<T>(1.0) || x[0] > Constant<T>(9.0)) {
+      throw std::runtime_error("model exploded");
+    }
+    f[0] = x[0] * x[0];
     return true;
   }
 };
@@ -449,32 +464,35 @@ struct NotFiniteBelowOne {
 template <class Functor>
 void ExpectUnevaluatedStart(const Functor& functor) {
   for (SolverBackend backend : AvailableBackends()) {
-    SCOPED_TRACE(SolverBackendToString(backend));
-    AutoDiffNlp nlp;
-    nlp.AddVariables(1, -10.0, 10.0, 0.5);
-    nlp.AddObjectiveTerm<1>(functor, {0});
-    NlpSolverOptions options;
-    options.backend = backend;
-    SolverSummary summary;
-    EXPECT_FALSE(SolveNlp(&nlp, options, WarmStart(), &summary));
-    EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
-        << summary.message;
-    EXPECT_EQ(summary.x, std::vector<double>{0.5});
-    EXPECT_TRUE(std::isnan(summary.objective)) << summary.objective;
-    EXPECT_EQ(summary.max_constraint_violation,
-              std::numeric_limits<double>::infinity());
-    EXPECT_NE(summary.BriefReport().find("objective nan, max violation inf"),
-              std::string::npos)
-        << summary.BriefReport();
+    for (const double start : {0.5, 9.95, 20.0}) {
+      SCOPED_TRACE(std::string(SolverBackendToString(backend)) + " from " +
+                   std::to_string(start));
+      AutoDiffNlp nlp;
+      nlp.AddVariables(1, -10.0, 10.0, start);
+      nlp.AddObjectiveTerm<1>(functor, {0});
+      NlpSolverOptions options;
+      options.backend = backend;
+      SolverSummary summary;
+      EXPECT_FALSE(SolveNlp(&nlp, options, WarmStart(), &summary));
+      EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
+          << summary.message;
+      EXPECT_EQ(summary.x, std::vector<double>{std::min(start, 10.0)});
+      EXPECT_TRUE(std::isnan(summary.objective)) << summary.objective;
+      EXPECT_EQ(summary.max_constraint_violation,
+                std::numeric_limits<double>::infinity());
+      EXPECT_NE(summary.BriefReport().find("objective nan, max violation inf"),
+                std::string::npos)
+          << summary.BriefReport();
+    }
   }
 }
 
 TEST(SolveNlpTest, AStartThatThrowsIsReportedUnevaluated) {
-  ExpectUnevaluatedStart(Throwing());
+  ExpectUnevaluatedStart(ThrowingOutsideOneToNine());
 }
 
 TEST(SolveNlpTest, AStartThatIsNotFiniteIsReportedUnevaluated) {
-  ExpectUnevaluatedStart(NotFiniteBelowOne());
+  ExpectUnevaluatedStart(NotFiniteOutsideOneToNine());
 }
 
 // c = x^power.
@@ -540,7 +558,7 @@ TEST(SolveNlpTest, ANonFiniteStartIsInvalidInputOnEveryBackend) {
       EXPECT_FALSE(SolveNlp(nlp.get(), options, starts[k], &summary));
       EXPECT_EQ(summary.termination_type, TerminationType::kInvalidInput)
           << summary.message;
-      EXPECT_NE(summary.message.find("not"), std::string::npos)
+      EXPECT_NE(summary.message.find(" is not finite"), std::string::npos)
           << summary.message;
     }
   }

@@ -172,6 +172,11 @@ TEST(SqpSolver, AResidualThatThrowsIsAnEvaluationError) {
       << summary.message;
   EXPECT_NE(summary.message.find("model exploded"), std::string::npos)
       << summary.message;
+  // The start, unevaluated: not the zeros of a summary never filled.
+  EXPECT_EQ(summary.x, std::vector<double>{3.0});
+  EXPECT_TRUE(std::isnan(summary.objective));
+  EXPECT_EQ(summary.max_constraint_violation,
+            std::numeric_limits<double>::infinity());
 }
 
 // x in [0, 1] with x >= b > 1: at x = 1 the bound leaves no step, and

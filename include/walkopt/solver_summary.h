@@ -64,8 +64,10 @@ struct SolverSummary {
 
   // At the returned point. When the starting point itself could not be
   // evaluated (kEvaluationError before the first iteration), x is the
-  // starting point, the multipliers are zero, the objective and the
-  // stationarity and complementarity are NaN and the violation is +inf.
+  // starting point within its bounds, the multipliers are zero, the
+  // objective and the stationarity and complementarity are NaN and the
+  // violation is +inf; so with IPOPT's returned point when walkopt cannot
+  // evaluate it (kEvaluationError, whatever IPOPT reported).
   double objective = 0.0;
   double max_constraint_violation = 0.0;  // unscaled, bounds included
   double stationarity = 0.0;              // scaled dual infeasibility

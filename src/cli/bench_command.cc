@@ -12,6 +12,7 @@
 #include "cli/bench_table.h"
 #include "cli/cli.h"
 #include "cli/heap_counter.h"
+#include "number_format.h"
 #include "walkopt/config_error.h"
 #include "walkopt/nlp_solver.h"
 #include "walkopt/results.h"
@@ -57,6 +58,13 @@ void WriteInto(const std::string& folder, Write write) {
     RemoveEmpty(made);
     throw;
   }
+}
+
+// Whether `folder` can be made, by making it; what was made goes again.
+void CheckFolderCanBeMade(const std::string& folder) {
+  const std::vector<fs::path> made = MissingLevels(folder);
+  WriteInto(folder, [] {});
+  RemoveEmpty(made);
 }
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
@@ -297,9 +305,7 @@ int Bench(const BenchArguments& arguments) {
                                  : arguments.output_dir;
   // bench writes only at its end: a folder that cannot be made fails now,
   // before the solves, and is not left behind should bench not get there.
-  const std::vector<fs::path> missing = MissingLevels(folder);
-  WriteInto(folder, [] {});
-  RemoveEmpty(missing);
+  CheckFolderCanBeMade(folder);
   const std::string threads_note = UseOneOpenMpThread();
 
   std::vector<BenchRow> rows;
@@ -336,8 +342,10 @@ int Bench(const BenchArguments& arguments) {
       if (!summary.empty()) std::cout << "\n" << summary;
     }
     if (measured != nullptr) std::cout << "\n" << ThroughputMarkdown(*measured);
-    std::cerr << "walkopt bench: " << rows.size() << " solves x "
-              << arguments.repeats << " repeats; results in " << folder << "\n";
+    std::cerr << "walkopt bench: "
+              << Counted(static_cast<long>(rows.size()), "solve") << " x "
+              << Counted(arguments.repeats, "repeat") << "; results in "
+              << folder << "\n";
   }
   return all_converged ? kExitSuccess : kExitNotConverged;
 }

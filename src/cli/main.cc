@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
       ->add_option("--out,-o", bench.output_dir,
                    "Folder for bench.csv and bench.md (default: the "
                    "config's output.dir followed by -bench); checked at "
-                   "the start, made when bench writes its tables")
+                   "the start, made when bench writes into it")
       ->check(kFolder)
       ->type_name("DIR");
   bench_command

@@ -44,16 +44,6 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// A starting point that could not be evaluated has no objective or
-// violation (as in the SQP backend; SolverSummary documents it).
-void ReportUnevaluated(SolverSummary* summary) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  summary->objective = nan;
-  summary->max_constraint_violation = std::numeric_limits<double>::infinity();
-  summary->stationarity = summary->unscaled_stationarity = nan;
-  summary->complementarity = summary->unscaled_complementarity = nan;
-}
-
 // IPOPT treats bounds beyond +-1e19 as absent; infinities are mapped there
 // explicitly rather than relying on comparisons with inf inside IPOPT.
 constexpr double kIpoptInfinity = 1e20;
@@ -95,6 +85,8 @@ class TnlpAdapter : public Ipopt::TNLP {
   bool time_limit_reached() const { return time_limit_reached_; }
   const std::string& exception_message() const { return exception_message_; }
   bool finalized() const { return finalized_; }
+  // finalize_solution could evaluate f and c at the returned point.
+  bool evaluated() const { return evaluated_; }
   double evaluation_seconds() const { return evaluation_seconds_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
@@ -239,10 +231,9 @@ class TnlpAdapter : public Ipopt::TNLP {
       summary_->bound_multipliers[j] = z_L[j] - z_U[j];
     }
     // IPOPT's obj_value and g are those of its own last iterate, inside
-    // its relaxed bounds, while x is moved back onto the bounds (or, when
-    // the start could not be evaluated, zeros): the summary's values are
-    // evaluated at x.
-    if (!EvaluateAt(x)) ReportUnevaluated(summary_);
+    // its relaxed bounds, while x is moved back onto the bounds: the
+    // summary's values are evaluated at x.
+    evaluated_ = EvaluateAt(x);
   }
 
  private:
@@ -306,6 +297,7 @@ class TnlpAdapter : public Ipopt::TNLP {
   std::vector<double> x_lower_, x_upper_, c_lower_, c_upper_;
   bool time_limit_reached_ = false;
   bool finalized_ = false;
+  bool evaluated_ = false;
   std::string exception_message_;
   double evaluation_seconds_ = 0.0;
 };
@@ -459,6 +451,25 @@ void RefuseContradictedConvergence(double dual_inf_tol,
   summary->message = text;
 }
 
+// Where IPOPT returned no point that walkopt could evaluate. Without an
+// iteration 0 IPOPT never evaluated its start, and the point it returns is
+// its start pushed off the bounds: the start is reported, within its bounds
+// (as the SQP reports it). A later point that cannot be evaluated is
+// reported as it is, with the evaluation error even where IPOPT claimed
+// success. After ReadStatistics, whose values are those of IPOPT's iterate.
+void ReportUnevaluatedPoint(const TnlpAdapter& adapter,
+                            const std::vector<double>& start, int m,
+                            SolverSummary* summary) {
+  if (adapter.finalized() && adapter.evaluated()) return;
+  const bool at_start = summary->iterations.empty() || summary->x.empty();
+  ReportUnevaluated(at_start ? start : summary->x, m, summary);
+  if (IsSuccess(summary->termination_type)) {
+    summary->termination_type = TerminationType::kEvaluationError;
+    summary->message =
+        "the point IPOPT returned as its solution could not be evaluated";
+  }
+}
+
 }  // namespace
 
 bool IpoptSolver::Options::IsValid(std::string* error) const {
@@ -519,37 +530,38 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
   }
   if (nlp == nullptr) return Reject("IpoptSolver: nlp is null", summary);
 
+  // Gauss-Newton: IPOPT gets the same matrix as the SQP, as its "exact"
+  // Hessian (positive semidefinite in the objective part; IPOPT's own
+  // inertia correction handles the constraint curvature).
+  std::unique_ptr<GaussNewtonNlp> gauss_newton;
+  // IPOPT reads the patterns unchecked: an index out of range is a crash.
+  // The NLP it sees is checked first, as the SQP checks it, and its start.
+  NlpStructure structure;
+  std::vector<double> x0;
   try {
-    if (!CheckStart(*nlp, start, &error)) return Reject(error, summary);
-    // Gauss-Newton: IPOPT gets the same matrix as the SQP, as its "exact"
-    // Hessian (positive semidefinite in the objective part; IPOPT's own
-    // inertia correction handles the constraint curvature).
-    std::unique_ptr<GaussNewtonNlp> gauss_newton;
     if (options_.hessian == HessianApproximation::kGaussNewton) {
       gauss_newton = std::make_unique<GaussNewtonNlp>(nlp);
-      std::vector<double> x0 = start.x;
-      if (x0.empty()) {
-        x0.resize(nlp->num_variables());
-        nlp->GetStartingPoint(x0.data());
-      }
       if (!gauss_newton->Initialize(&error)) return Reject(error, summary);
-      bool consistent = false;
-      try {
-        consistent = gauss_newton->CheckResiduals(x0.data(), &error);
-      } catch (const std::exception& e) {
-        summary->termination_type = TerminationType::kEvaluationError;
-        summary->message = std::string("an evaluation threw: ") + e.what();
-        return false;
-      }
-      if (!consistent) return Reject(error, summary);
       nlp = gauss_newton.get();
     }
-    // IPOPT reads the patterns unchecked: an index out of range is a
-    // crash. The NLP it sees is checked, as the SQP checks it.
-    NlpStructure structure;
-    if (!ReadNlpStructure(*nlp, &structure, &error)) {
+    if (!ReadNlpStructure(*nlp, &structure, &error) ||
+        !ReadStart(*nlp, structure.x_lower, structure.x_upper, structure.m,
+                   start, &x0, &error)) {
       return Reject(error, summary);
     }
+    if (gauss_newton != nullptr &&
+        !gauss_newton->CheckResiduals(x0.data(), &error)) {
+      return Reject(error, summary);
+    }
+  } catch (const std::exception& e) {
+    summary->termination_type = TerminationType::kEvaluationError;
+    summary->message = std::string("an evaluation threw: ") + e.what();
+    if (!x0.empty()) ReportUnevaluated(x0, structure.m, summary);
+    summary->total_seconds = SecondsSince(start_time);
+    return false;
+  }
+
+  try {
     const bool exact = options_.hessian != HessianApproximation::kQuasiNewton &&
                        nlp->has_hessian();
     // One IPOPT solve at a time in the process: held to the end of this
@@ -609,21 +621,9 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
     MapStatus(status, *adapter, summary);
     ReadStatistics(*app, summary);
     RefuseContradictedConvergence(options_.dual_inf_tol, summary);
+    ReportUnevaluatedPoint(*adapter, x0, structure.m, summary);
     if (!exact && options_.hessian == HessianApproximation::kExact) {
       summary->message += " (the NLP has no Hessian: limited-memory BFGS used)";
-    }
-    if (!adapter->finalized() && summary->x.empty()) {
-      // IPOPT stopped before it had an iterate (e.g. the starting point
-      // could not be evaluated): report the starting point, unevaluated.
-      summary->x.resize(nlp->num_variables());
-      if (start.x.empty()) {
-        nlp->GetStartingPoint(summary->x.data());
-      } else {
-        summary->x = start.x;
-      }
-      summary->constraint_multipliers.assign(nlp->num_constraints(), 0.0);
-      summary->bound_multipliers.assign(nlp->num_variables(), 0.0);
-      ReportUnevaluated(summary);
     }
     ReadTimes(*app, SecondsSince(solve_start), adapter->evaluation_seconds(),
               summary);
