@@ -448,25 +448,6 @@ TEST(IpoptSolverTest, InvalidInputIsReportedNotThrown) {
       << summary.message;
 }
 
-// Gauss-Newton checks the declared residuals at the start: an exception
-// there is an evaluation error, reported, not thrown.
-TEST(IpoptSolverTest, AResidualThatThrowsIsAnEvaluationError) {
-  const std::unique_ptr<AutoDiffNlp> nlp = hs::ThrowingResidual();
-  SolverSummary summary;
-  IpoptSolver::Options options;
-  options.hessian = HessianApproximation::kGaussNewton;
-  EXPECT_NO_THROW(IpoptSolver(options).Solve(nlp.get(), WarmStart(), &summary));
-  EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
-      << summary.message;
-  EXPECT_NE(summary.message.find("model exploded"), std::string::npos)
-      << summary.message;
-  // The start, unevaluated: not the zeros of a summary never filled.
-  EXPECT_EQ(summary.x, std::vector<double>{3.0});
-  EXPECT_TRUE(std::isnan(summary.objective));
-  EXPECT_EQ(summary.max_constraint_violation,
-            std::numeric_limits<double>::infinity());
-}
-
 TEST(IpoptSolverTest, InconsistentBoundsAreInvalidInput) {
   AutoDiffNlp nlp;
   nlp.AddVariables(2, -1.0, 1.0, 0.0);

@@ -401,6 +401,28 @@ TEST(SolveNlpTest, GaussNewtonReachesEveryBackend) {
   }
 }
 
+// Gauss-Newton checks the declared residuals at the start: an exception
+// there is an evaluation error of the backend, reported at the start,
+// unevaluated, not thrown (SolveNlp's own catch would return no x).
+TEST(SolveNlpTest, AResidualThatThrowsIsReportedAtTheUnevaluatedStart) {
+  for (SolverBackend backend : AvailableBackends()) {
+    SCOPED_TRACE(SolverBackendToString(backend));
+    const std::unique_ptr<AutoDiffNlp> nlp = hs::ThrowingResidual();
+    NlpSolverOptions options;
+    options.backend = backend;
+    options.hessian = HessianApproximation::kGaussNewton;
+    SolverSummary summary;
+    EXPECT_FALSE(SolveNlp(nlp.get(), options, WarmStart(), &summary));
+    EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
+        << summary.message;
+    EXPECT_EQ(summary.message, "an evaluation threw: model exploded");
+    EXPECT_EQ(summary.x, std::vector<double>{3.0});
+    EXPECT_TRUE(std::isnan(summary.objective));
+    EXPECT_EQ(summary.max_constraint_violation,
+              std::numeric_limits<double>::infinity());
+  }
+}
+
 // A functor that throws: SolveNlp reports it, whichever backend runs.
 struct Throwing {
   template <class T>

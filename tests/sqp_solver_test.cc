@@ -161,24 +161,6 @@ TEST(SqpSolver, ContradictoryRowsAreLocallyInfeasibleBelowTheMaximalPenalty) {
   EXPECT_NEAR(summary.max_constraint_violation, 1.0, 1e-3);  // 1 - x, x near 0
 }
 
-// Gauss-Newton checks the declared residuals at the start: an exception
-// there is an evaluation error, reported, not thrown.
-TEST(SqpSolver, AResidualThatThrowsIsAnEvaluationError) {
-  const std::unique_ptr<AutoDiffNlp> nlp = hs::ThrowingResidual();
-  SolverSummary summary;
-  EXPECT_NO_THROW(SqpSolver(OptionsWith(HessianApproximation::kGaussNewton))
-                      .Solve(nlp.get(), WarmStart(), &summary));
-  EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
-      << summary.message;
-  EXPECT_NE(summary.message.find("model exploded"), std::string::npos)
-      << summary.message;
-  // The start, unevaluated: not the zeros of a summary never filled.
-  EXPECT_EQ(summary.x, std::vector<double>{3.0});
-  EXPECT_TRUE(std::isnan(summary.objective));
-  EXPECT_EQ(summary.max_constraint_violation,
-            std::numeric_limits<double>::infinity());
-}
-
 // x in [0, 1] with x >= b > 1: at x = 1 the bound leaves no step, and
 // whatever the margin b - 1, the verdict is local infeasibility (not a
 // failure because the steps vanished first), at the violation b - 1.
