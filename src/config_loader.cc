@@ -448,7 +448,10 @@ double ReadNumber(const Context& context, const YAML::Node& value,
   }
   if (std::isnan(number) ||
       (std::isinf(number) && infinities == Infinities::kNone)) {
-    throw ConfigError(context.At(where), path, "not a finite number",
+    // Where an infinity is allowed, only NaN comes here.
+    throw ConfigError(context.At(where), path,
+                      infinities == Infinities::kNone ? "not a finite number"
+                                                      : "not a number",
                       Describe(value), allowed);
   }
   const bool allowed_infinity =

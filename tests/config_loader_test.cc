@@ -121,8 +121,8 @@ const BadConfig kBadConfigs[] = {
      "test.yaml:2:16: solver.max_seconds: value out of range: found -.inf; "
      "allowed: a number > 0 (s) or .inf (no limit)"},
     {"NaN time limit", "solver:\n  max_seconds: .nan\n",
-     "test.yaml:2:16: solver.max_seconds: not a finite number: found "
-     "'.nan'; allowed: a number > 0 (s) or .inf (no limit)"},
+     "test.yaml:2:16: solver.max_seconds: not a number: found '.nan'; "
+     "allowed: a number > 0 (s) or .inf (no limit)"},
     {"overflow", "task:\n  period: 1e999\n",
      "test.yaml:2:11: task.period: not a finite number: found '1e999'; "
      "allowed: a number > 0 (s)"},
