@@ -971,9 +971,9 @@ std::string FolderTooDeepForItsFiles(const std::string& parent) {
   return path;
 }
 
-// bench makes its folder at the start, so that one it cannot make fails
-// before the solves. Failing later, it leaves none of the folders it made
-// behind empty, and a folder that was there as it was.
+// bench checks at the start that it can write into its folder, so that one
+// it cannot make or write into fails before the solves. It leaves none of
+// the folders it made behind, and a folder that was there as it was.
 TEST(CliBenchTest, AFailureLeavesNoEmptyFolderOfItsOwn) {
   const std::string parent = Scratch("bench_failed");
   fs::create_directories(parent + "/existing");
@@ -981,11 +981,14 @@ TEST(CliBenchTest, AFailureLeavesNoEmptyFolderOfItsOwn) {
        {parent + "/new/" + std::string(300, 'n'),  // new/ made, then refused
         FolderTooDeepForItsFiles(parent + "/new"),
         FolderTooDeepForItsFiles(parent + "/existing")}) {
-    const Outcome outcome = Walkopt(
-        {"bench", SmallStudy(), "-o", out, "--backends", "sqp", "--repeats",
-         "1", "--set", "solver.max_iterations=1", "--quiet"});
+    const Outcome outcome =
+        Walkopt({"bench", SmallStudy(), "-o", out, "--backends", "sqp",
+                 "--repeats", "1", "--set", "solver.max_iterations=1"});
     EXPECT_EQ(outcome.exit_code, 3) << outcome.err;
     EXPECT_EQ(outcome.err.rfind("walkopt: error: cannot ", 0), 0u)
+        << outcome.err;
+    // Refused before the first solve's progress line.
+    EXPECT_EQ(outcome.err.find("walkopt bench: "), std::string::npos)
         << outcome.err;
     EXPECT_FALSE(fs::exists(parent + "/new")) << out.substr(0, 80);
   }

@@ -60,10 +60,14 @@ void WriteInto(const std::string& folder, Write write) {
   }
 }
 
-// Whether `folder` can be made, by making it; what was made goes again.
-void CheckFolderCanBeMade(const std::string& folder) {
+// Whether bench can write into `folder`, by making it and writing a file
+// there; the file, and the folders made for it, go again.
+void CheckFolderIsWritable(const std::string& folder) {
   const std::vector<fs::path> made = MissingLevels(folder);
-  WriteInto(folder, [] {});
+  const std::string probe = folder + "/bench.csv.probe";
+  WriteInto(folder, [&] { WriteFileAtomically(probe, ""); });
+  std::error_code ignored;
+  fs::remove(probe, ignored);
   RemoveEmpty(made);
 }
 
@@ -303,9 +307,9 @@ int Bench(const BenchArguments& arguments) {
   const std::string folder = arguments.output_dir.empty()
                                  ? study.output_dir + "-bench"
                                  : arguments.output_dir;
-  // bench writes only at its end: a folder that cannot be made fails now,
+  // bench writes only at its end: a folder it cannot write into fails now,
   // before the solves, and is not left behind should bench not get there.
-  CheckFolderCanBeMade(folder);
+  CheckFolderIsWritable(folder);
   const std::string threads_note = UseOneOpenMpThread();
 
   std::vector<BenchRow> rows;
