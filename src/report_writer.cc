@@ -417,11 +417,6 @@ std::string ViolationTable(const CaseReportData& c) {
   return out + "</tr></table>\n";
 }
 
-// "3 restarts", "1 restart".
-std::string Counted(int n, const std::string& noun) {
-  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
-
 // "a", "a and b", "a, b and c".
 std::string Joined(const std::vector<std::string>& parts) {
   std::string out;
@@ -622,8 +617,8 @@ std::string ForeignCaseWarning(const std::vector<std::string>& foreign) {
   if (foreign.size() > kNamed) {
     names += " and " + std::to_string(foreign.size() - kNamed) + " more";
   }
-  return "cases/ holds " + std::to_string(foreign.size()) +
-         (foreign.size() == 1 ? " folder" : " folders") +
+  return "cases/ holds " +
+         Counted(static_cast<long>(foreign.size()), "folder") +
          " that study.json does not list, left by another run (" + names +
          "): not in this report";
 }

@@ -232,8 +232,8 @@ std::string SameOptimumSummary(const std::vector<BenchRow>& rows) {
     fast += sqp.time_ratio_ipopt_over_sqp >= kTargetSpeedup;
   }
   std::ostringstream out;
-  out << "Both backends converged on " << both
-      << (both == 1 ? " case" : " cases") << "; on " << same
+  out << "Both backends converged on " << Counted(both, "case") << "; on "
+      << same
       << " of them they reach the same optimum (rel. obj. diff <= 1e-6), "
       << "and on " << fast
       << " of those walkopt's SQP is at least 3 times faster.";

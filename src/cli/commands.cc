@@ -130,8 +130,7 @@ int ValidateCommand(const std::string& config,
   try {
     const Study study = LoadStudy(config, overrides);
     std::cout << config << ": valid study '" << study.name << "', "
-              << study.cases.size()
-              << (study.cases.size() == 1 ? " case" : " cases")
+              << Counted(static_cast<long>(study.cases.size()), "case")
               << ", results in " << study.output_dir
               << (study.warm_start ? ", warm starts on" : "") << "\n";
     for (const StudyCase& c : study.cases) {
