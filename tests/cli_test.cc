@@ -939,6 +939,11 @@ TEST(CliBenchTest, BadArgumentsExitWithTwo) {
     EXPECT_FALSE(outcome.err.empty());
   }
   EXPECT_FALSE(fs::exists(dir + "/bench.csv"));
+  EXPECT_EQ(
+      Walkopt({"bench", SmallStudy(), "--backends", "sqp,snopt", "-o", dir})
+          .err,
+      "walkopt: error: --backends: found 'snopt'; allowed: sqp and "
+      "ipopt, separated by single commas\n");
 }
 
 // An empty item is refused as an unknown backend is, not dropped:
@@ -951,10 +956,9 @@ TEST(CliBenchTest, EmptyBackendIsRefused) {
         Walkopt({"bench", SmallStudy(), "--backends", list, "--repeats", "1",
                  "--set", "solver.max_iterations=1", "-o", dir});
     EXPECT_EQ(outcome.exit_code, 2) << list;
-    EXPECT_EQ(outcome.err, "walkopt: error: --backends: empty item in '" +
-                               list +
-                               "'; expected sqp or ipopt, separated by "
-                               "single commas\n")
+    EXPECT_EQ(outcome.err,
+              "walkopt: error: --backends: found an empty item in '" + list +
+                  "'; allowed: sqp and ipopt, separated by single commas\n")
         << list;
     EXPECT_FALSE(fs::exists(dir)) << list;
   }

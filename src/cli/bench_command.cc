@@ -106,8 +106,8 @@ bool BackendNames(const std::vector<std::string>& lists,
   for (const std::string& list : lists) {
     for (const std::string& name : SplitAtCommas(list)) {
       if (name.empty()) {
-        PrintError("--backends: empty item in '" + list +
-                   "'; expected sqp or ipopt, separated by single commas");
+        PrintError("--backends: found an empty item in '" + list +
+                   "'; allowed: sqp and ipopt, separated by single commas");
         return false;
       }
       names->push_back(name);
@@ -133,8 +133,8 @@ bool ResolveBackends(const std::vector<std::string>& lists,
   for (const std::string& name : names) {
     SolverBackend backend;
     if (!StringToSolverBackend(name, &backend)) {
-      PrintError("--backends: unknown backend '" + name +
-                 "'; expected sqp or ipopt");
+      PrintError("--backends: found '" + name +
+                 "'; allowed: sqp and ipopt, separated by single commas");
       return false;
     }
     if (!IsBackendAvailable(backend)) {
