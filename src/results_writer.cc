@@ -458,7 +458,8 @@ void WriteSolverSummaryJson(const SolverSummary& s, JsonWriter* json) {
 }  // namespace
 
 std::string SolutionJson(const Study& study, int case_index,
-                         const WalkingStepResult& result) {
+                         const WalkingStepResult& result,
+                         int warm_started_from) {
   const StudyCase& c = study.cases[case_index];
   JsonWriter json;
   json.BeginObject();
@@ -466,8 +467,8 @@ std::string SolutionJson(const Study& study, int case_index,
   json.Field("study", study.name);
   json.Field("fingerprint", CaseFingerprint(study, case_index));
   json.Key("warm_start_from");
-  if (c.warm_start_source >= 0) {
-    json.String(study.cases[c.warm_start_source].id);
+  if (warm_started_from >= 0) {
+    json.String(study.cases[warm_started_from].id);
   } else {
     json.Null();
   }
@@ -662,7 +663,8 @@ void RunFolder::WriteManifest(const Study& study, const Shard& shard,
 
 void RunFolder::WriteCase(const Study& study, int case_index,
                           const WalkingStepResult& result,
-                          const std::string& solver_log) const {
+                          const std::string& solver_log,
+                          int warm_started_from) const {
   const StudyCase& c = study.cases[case_index];
   const fs::path dir = CaseDir(c.id);
   MakeDirectories(dir.string());
@@ -675,7 +677,8 @@ void RunFolder::WriteCase(const Study& study, int case_index,
   WriteFileAtomically((dir / "solver.log").string(), solver_log);
   // Last: its presence marks the case as finished.
   WriteFileAtomically((dir / "solution.json").string(),
-                      SolutionJson(study, case_index, result));
+                      SolutionJson(study, case_index, result,
+                                   warm_started_from));
 }
 
 bool RunFolder::ReadCase(const std::string& case_id, StoredCase* stored,

@@ -157,13 +157,14 @@ class Runner {
     return true;
   }
 
-  const WarmStart* WarmStartFor(int slot) const {
+  // The slot whose solution starts this one, or -1 for the automatic guess.
+  int WarmStartSlot(int slot) const {
     for (int s = slots_[slot].source_slot; s >= 0; s = slots_[s].source_slot) {
       if (slots_[s].row.success) {
-        return slots_[s].warm_start.x.empty() ? nullptr : &slots_[s].warm_start;
+        return slots_[s].warm_start.x.empty() ? -1 : s;
       }
     }
-    return nullptr;
+    return -1;
   }
 
   // The next case to solve, or -1 when none is ready; *finished when there
@@ -188,13 +189,15 @@ class Runner {
       }
       if (error_ || finished) return;
       slots_[slot].running = true;
-      const WarmStart* start = WarmStartFor(slot);
-      WarmStart warm_start = start != nullptr ? *start : WarmStart();
+      const int source = WarmStartSlot(slot);
+      const WarmStart warm_start =
+          source >= 0 ? slots_[source].warm_start : WarmStart();
+      const int source_case = source >= 0 ? slots_[source].case_index : -1;
       const StudyCase& c = study_.cases[slots_[slot].case_index];
       if (observer_ != nullptr) observer_->OnCaseStarted(c.id);
       lock.unlock();
       try {
-        Solve(slot, start != nullptr ? &warm_start : nullptr);
+        Solve(slot, source >= 0 ? &warm_start : nullptr, source_case);
       } catch (...) {
         lock.lock();
         if (!error_) error_ = std::current_exception();
@@ -207,7 +210,8 @@ class Runner {
   }
 
   // Runs without the lock but for the bookkeeping at the end.
-  void Solve(int slot, const WarmStart* warm_start) {
+  // `source_case`: the case whose solution `warm_start` is, or -1.
+  void Solve(int slot, const WarmStart* warm_start, int source_case) {
     const int index = slots_[slot].case_index;
     const StudyCase& c = study_.cases[index];
     std::ostringstream log;
@@ -216,7 +220,7 @@ class Runner {
         !options_.quiet && (options_.verbose || c.options.solver.verbose);
     const bool live = print && threads_ == 1;
     SolveStudyCase(c, warm_start, live, &log, &result);
-    folder_.WriteCase(study_, index, result, log.str());
+    folder_.WriteCase(study_, index, result, log.str(), source_case);
     SummaryRow row = MakeSummaryRow(c, result);
     WarmStart own;
     own.x = result.x;

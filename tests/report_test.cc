@@ -27,6 +27,7 @@
 #include "svg_plot.h"
 #include "walkopt/study.h"
 #include "walkopt/study_runner.h"
+#include <yaml-cpp/yaml.h>
 
 namespace walkopt {
 namespace {
@@ -152,6 +153,36 @@ TEST(RunStudyTest, InvalidOptionsThrowBeforeWriting) {
     EXPECT_THROW(RunStudy(study, options, nullptr), std::invalid_argument);
   }
   EXPECT_FALSE(fs::exists(dir));
+}
+
+// A case whose neighbour failed starts from the nearest converged case up
+// its chain, and solution.json names that case, not the neighbour.
+TEST(RunStudyTest, AWarmStartPassesOverAFailedCaseAndNamesItsSource) {
+  const Study study = LoadStudyFromString(
+      "name: chain\nwarm_start: true\n"
+      "task: {num_nodes: 7, num_control_points: 5, min_speed: 0.5}\n"
+      "continuation: {stages: 1, restarts: 0}\n"
+      "sweep:\n  zip:\n    task.period: [0.45, 0.5, 0.55]\n"
+      "    solver.max_iterations: [300, 1, 300]\n",
+      "chain.yaml", {});
+  ASSERT_EQ(study.cases[2].warm_start_source, 1);
+  RunOptions options;
+  options.output_dir = ::testing::TempDir() + "/run_study_chain";
+  options.threads = 1;
+  fs::remove_all(options.output_dir);
+  const RunReport report = RunStudy(study, options, nullptr);
+  ASSERT_TRUE(report.rows[0].success);
+  ASSERT_FALSE(report.rows[1].success);
+  const auto source = [&](const std::string& id) {
+    const YAML::Node root = YAML::LoadFile(options.output_dir + "/cases/" +
+                                           id + "/solution.json");
+    return root["warm_start_from"].IsNull()
+               ? std::string("null")
+               : root["warm_start_from"].as<std::string>();
+  };
+  EXPECT_EQ(source("case-000"), "null");
+  EXPECT_EQ(source("case-001"), "case-000");
+  EXPECT_EQ(source("case-002"), "case-000");
 }
 
 // The text of every <text> element, markup removed, one a line: what a

@@ -259,7 +259,8 @@ TEST(RunFolderTest, SolutionJsonRoundTripsExactly) {
   for (int i = 0; i < 2; ++i) {
     const StudyCase& c = study.cases[i];
     const WalkingStepResult result = MakeResult(c, 7 + i, i == 0);
-    folder.WriteCase(study, i, result, "iter objective\n");
+    folder.WriteCase(study, i, result, "iter objective\n",
+                     c.warm_start_source);
     StoredCase stored;
     std::string error;
     ASSERT_TRUE(folder.ReadCase(c.id, &stored, &error)) << error;
@@ -314,7 +315,7 @@ TEST(RunFolderTest, SolutionJsonHoldsEveryResultField) {
   const std::string dir = FreshDir("fields");
   RunFolder folder(dir);
   const WalkingStepResult result = MakeResult(study.cases[1], 3, true);
-  folder.WriteCase(study, 1, result, "");
+  folder.WriteCase(study, 1, result, "", /*warm_started_from=*/0);
   const YAML::Node root = YAML::LoadFile(folder.SolutionPath("case-001"));
   for (const char* key : {"termination_type",
                           "message",
@@ -411,7 +412,8 @@ std::vector<SummaryRow> WriteRun(const Study& study, const std::string& dir,
   for (int i : indices) {
     const WalkingStepResult result =
         MakeResult(study.cases[i], 100 + i, i != 3);
-    folder.WriteCase(study, i, result, "log of " + study.cases[i].id + "\n");
+    folder.WriteCase(study, i, result, "log of " + study.cases[i].id + "\n",
+                     study.cases[i].warm_start_source);
     rows.push_back(MakeSummaryRow(study.cases[i], result));
   }
   folder.WriteSummaries(study.name, rows);

@@ -14,7 +14,8 @@
 // at worst hidden ".<name>.tmp.*" files that the next run removes.
 //
 //   walkopt::RunFolder folder("results/table1");
-//   folder.WriteCase(study, /*case_index=*/0, result, log_text);
+//   folder.WriteCase(study, /*case_index=*/0, result, log_text,
+//                    /*warm_started_from=*/-1);
 //   walkopt::StoredCase stored;
 //   std::string error;
 //   if (folder.ReadCase("A", &stored, &error)) { ... stored.row.sl ... }
@@ -100,10 +101,14 @@ std::string CaseFingerprint(const Study& study, int case_index);
 std::string StudyFingerprint(const Study& study);
 
 // solution.json: every field of WalkingStepResult but the sample arrays
-// (those are the CSV files), the summary row, the resolved config and the
-// fingerprint.
+// (those are the CSV files), the summary row, the resolved config, the
+// fingerprint and the case whose solution the solve started from
+// (`warm_started_from`, an index into study.cases, or -1 for the automatic
+// guess). That is the nearest converged case up the warm-start chain, not
+// always StudyCase::warm_start_source.
 std::string SolutionJson(const Study& study, int case_index,
-                         const WalkingStepResult& result);
+                         const WalkingStepResult& result,
+                         int warm_started_from);
 
 // What a finished case left behind.
 struct StoredCase {
@@ -125,10 +130,10 @@ class RunFolder {
   // study.json: study name, fingerprint, every case id, this shard's ids.
   void WriteManifest(const Study& study, const Shard& shard,
                      const std::vector<int>& case_indices) const;
-  // The case's files, solution.json last. Throws IoError.
+  // The case's files, solution.json last (SolutionJson). Throws IoError.
   void WriteCase(const Study& study, int case_index,
-                 const WalkingStepResult& result,
-                 const std::string& solver_log) const;
+                 const WalkingStepResult& result, const std::string& solver_log,
+                 int warm_started_from) const;
   // False (with the reason) when the case has no solution.json, lacks one
   // of the other files WriteCase writes, or holds another case's; IoError
   // when solution.json exists but cannot be read.
