@@ -1108,19 +1108,47 @@ std::vector<Override> ParseOverrides(const std::vector<std::string>& texts) {
 // ---------------------------------------------------------------------------
 // Cross checks on a finished case.
 
-const ConfigLocation& OriginOf(const CaseBuild& build,
-                               const std::vector<std::string>& paths,
-                               const ConfigLocation& fallback) {
-  // A --set override is what the user changed last: a rule between keys
-  // that it breaks points at it, not at the file's line of the other key.
-  const ConfigLocation* first = nullptr;
+// Of `paths`, the key a broken rule between them is reported at: a --set
+// override, being what the user changed last, else the first one set; the
+// first path when none is set.
+const std::string& KeyToBlame(const CaseBuild& build,
+                              const std::vector<std::string>& paths) {
+  const std::string* first = nullptr;
   for (const std::string& path : paths) {
     const auto it = build.origins.find(path);
     if (it == build.origins.end()) continue;
-    if (it->second.source.rfind("--set ", 0) == 0) return it->second;
-    if (first == nullptr) first = &it->second;
+    if (it->second.source.rfind("--set ", 0) == 0) return path;
+    if (first == nullptr) first = &path;
   }
-  return first != nullptr ? *first : fallback;
+  return first != nullptr ? *first : paths.front();
+}
+
+const ConfigLocation& OriginOf(const CaseBuild& build,
+                               const std::vector<std::string>& paths,
+                               const ConfigLocation& fallback) {
+  const auto it = build.origins.find(KeyToBlame(build, paths));
+  return it != build.origins.end() ? it->second : fallback;
+}
+
+// At most as many control points as nodes, on the grid of `nodes_key`.
+void ValidateControlPoints(const CaseBuild& build, const ConfigLocation& file,
+                           const std::string& in_case,
+                           const std::string& points_key, int points,
+                           const std::string& nodes_key, int nodes) {
+  if (points <= nodes) return;
+  // More control points than nodes leave motions between the nodes that no
+  // row and no cost term sees: the optimum is one of the nodes only.
+  const std::vector<std::string> keys = {points_key, nodes_key};
+  const bool at_points = KeyToBlame(build, keys) == points_key;
+  throw ConfigError(OriginOf(build, keys, file),
+                    at_points ? points_key : nodes_key,
+                    "value out of range" + in_case,
+                    at_points ? std::to_string(points) + " > " + nodes_key +
+                                    " = " + std::to_string(nodes)
+                              : std::to_string(nodes) + " < " + points_key +
+                                    " = " + std::to_string(points),
+                    at_points ? "an integer in [4, " + nodes_key + "]"
+                              : "an integer >= " + points_key);
 }
 
 void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
@@ -1157,6 +1185,15 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
         FormatDouble(o.solver.acceptable_tolerance) +
             " < solver.tolerance = " + FormatDouble(o.solver.tolerance),
         "a number >= solver.tolerance");
+  }
+  ValidateControlPoints(build, file, in_case, "task.num_control_points",
+                        o.task.num_control_points, "task.num_nodes",
+                        o.task.num_nodes);
+  if (o.continuation.coarse_num_nodes > 1) {
+    ValidateControlPoints(
+        build, file, in_case, "continuation.coarse_num_control_points",
+        o.continuation.coarse_num_control_points,
+        "continuation.coarse_num_nodes", o.continuation.coarse_num_nodes);
   }
   if (o.continuation.coarse_num_nodes == 1) {
     throw ConfigError(OriginOf(build, {"continuation.coarse_num_nodes"}, file),

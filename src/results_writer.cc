@@ -676,9 +676,9 @@ void RunFolder::WriteCase(const Study& study, int case_index,
                       TrajectoryCsv(model, result.nodes));
   WriteFileAtomically((dir / "solver.log").string(), solver_log);
   // Last: its presence marks the case as finished.
-  WriteFileAtomically((dir / "solution.json").string(),
-                      SolutionJson(study, case_index, result,
-                                   warm_started_from));
+  WriteFileAtomically(
+      (dir / "solution.json").string(),
+      SolutionJson(study, case_index, result, warm_started_from));
 }
 
 bool RunFolder::ReadCase(const std::string& case_id, StoredCase* stored,

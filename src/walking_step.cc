@@ -211,10 +211,33 @@ WalkingStepOptions OnGrid(const WalkingStepOptions& options, int k) {
   if (k == c.grid_levels - 1) return grid;
   grid.task.num_nodes = static_cast<int>(std::lround(
       Geometric(c.coarse_num_nodes, options.task.num_nodes, k, c.grid_levels)));
-  grid.task.num_control_points = static_cast<int>(std::lround(
-      Geometric(c.coarse_num_control_points, options.task.num_control_points, k,
-                c.grid_levels)));
+  // Both ends have no more control points than nodes; rounding must not
+  // give a level between them more.
+  grid.task.num_control_points =
+      std::min(grid.task.num_nodes,
+               static_cast<int>(std::lround(Geometric(
+                   c.coarse_num_control_points, options.task.num_control_points,
+                   k, c.grid_levels))));
   return grid;
+}
+
+// The levels strictly between the coarse grid and the task's, each with
+// more nodes than the one before: rounding makes neighbouring levels of a
+// fine sequence equal, and a grid is solved once.
+std::vector<WalkingStepOptions> GridsBetween(
+    const WalkingStepOptions& options) {
+  std::vector<WalkingStepOptions> grids;
+  int nodes = OnGrid(options, 0).task.num_nodes;
+  for (int k = 1; k < options.continuation.grid_levels - 1; ++k) {
+    WalkingStepOptions grid = OnGrid(options, k);
+    if (grid.task.num_nodes <= nodes ||
+        grid.task.num_nodes >= options.task.num_nodes) {
+      continue;
+    }
+    nodes = grid.task.num_nodes;
+    grids.push_back(std::move(grid));
+  }
+  return grids;
 }
 
 // Stage `stage` of grid sequencing: a last stage on `problem`'s grid from the
@@ -255,11 +278,13 @@ void ContinueFromCoarseGrid(const WalkingStepOptions& options,
   }
   Continue(coarse, warm_start, result);
   auto source = std::make_unique<WalkingStepProblem>(coarse, a, b);
-  const int stages = options.continuation.stages + levels - 1;
-  for (int k = 1; k < levels - 1; ++k) {
-    auto finer = std::make_unique<WalkingStepProblem>(OnGrid(options, k), a, b);
-    Refine(*source, finer.get(), options.continuation.stages + k, stages,
-           result);
+  const std::vector<WalkingStepOptions> between = GridsBetween(options);
+  const int stages =
+      options.continuation.stages + static_cast<int>(between.size()) + 1;
+  int stage = options.continuation.stages;
+  for (const WalkingStepOptions& grid : between) {
+    auto finer = std::make_unique<WalkingStepProblem>(grid, a, b);
+    Refine(*source, finer.get(), ++stage, stages, result);
     source = std::move(finer);
   }
   Refine(*source, &problem, stages, stages, result);

@@ -56,6 +56,11 @@ bool WalkingStepOptions::IsValid(std::string* error) const {
   check.NonNegative("task.min_speed", task.min_speed);
   check.AtLeast("task.num_nodes", task.num_nodes, 2);
   check.AtLeast("task.num_control_points", task.num_control_points, 4);
+  // More control points than nodes leave motions between the nodes that no
+  // row and no cost term sees.
+  check.Check("task.num_control_points", task.num_control_points,
+              task.num_control_points <= task.num_nodes,
+              "an integer <= task.num_nodes");
   check.NonNegative("task.clearance_height", task.clearance_height);
   check.NonNegative("contact.mu_static", contact.mu_static);
   check.NonNegative("contact.mu_dynamic", contact.mu_dynamic);
@@ -87,6 +92,12 @@ bool WalkingStepOptions::IsValid(std::string* error) const {
       "0 (off) or an integer >= 2");
   check.AtLeast("continuation.coarse_num_control_points",
                 continuation.coarse_num_control_points, 4);
+  check.Check("continuation.coarse_num_control_points",
+              continuation.coarse_num_control_points,
+              continuation.coarse_num_nodes == 0 ||
+                  continuation.coarse_num_control_points <=
+                      continuation.coarse_num_nodes,
+              "an integer <= continuation.coarse_num_nodes");
   check.AtLeast("continuation.grid_levels", continuation.grid_levels, 2);
   check.AtLeast("output.trajectory_samples", output.trajectory_samples, 2);
   if (!check.Report(error)) return false;

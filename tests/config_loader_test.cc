@@ -133,6 +133,19 @@ const BadConfig kBadConfigs[] = {
      "contact:\n  mu_static: 0.5\n  mu_dynamic: 0.7\n",
      "test.yaml:3:15: contact.mu_dynamic: value out of range: found 0.7 > "
      "contact.mu_static = 0.5; allowed: 0 <= mu_dynamic <= mu_static"},
+    {"more control points than nodes",
+     "task:\n  num_nodes: 12\n  num_control_points: 14\n",
+     "test.yaml:3:23: task.num_control_points: value out of range: found 14 "
+     "> task.num_nodes = 12; allowed: an integer in [4, task.num_nodes]"},
+    {"fewer nodes than the default control points", "task:\n  num_nodes: 6\n",
+     "test.yaml:2:14: task.num_nodes: value out of range: found 6 < "
+     "task.num_control_points = 9; allowed: an integer >= "
+     "task.num_control_points"},
+    {"a coarse grid with fewer nodes than control points",
+     "continuation:\n  coarse_num_nodes: 7\n",
+     "test.yaml:2:21: continuation.coarse_num_nodes: value out of range: "
+     "found 7 < continuation.coarse_num_control_points = 9; allowed: an "
+     "integer >= continuation.coarse_num_control_points"},
     {"largest complementarity penalty below the first",
      "contact:\n  complementarity_penalty: 1e4\n"
      "  max_complementarity_penalty: 1e3\n",

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +28,6 @@
 #include "svg_plot.h"
 #include "walkopt/study.h"
 #include "walkopt/study_runner.h"
-#include <yaml-cpp/yaml.h>
 
 namespace walkopt {
 namespace {
@@ -174,8 +174,8 @@ TEST(RunStudyTest, AWarmStartPassesOverAFailedCaseAndNamesItsSource) {
   ASSERT_TRUE(report.rows[0].success);
   ASSERT_FALSE(report.rows[1].success);
   const auto source = [&](const std::string& id) {
-    const YAML::Node root = YAML::LoadFile(options.output_dir + "/cases/" +
-                                           id + "/solution.json");
+    const YAML::Node root =
+        YAML::LoadFile(options.output_dir + "/cases/" + id + "/solution.json");
     return root["warm_start_from"].IsNull()
                ? std::string("null")
                : root["warm_start_from"].as<std::string>();

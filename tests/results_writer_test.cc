@@ -246,7 +246,8 @@ WalkingStepResult MakeResult(const StudyCase& c, unsigned seed, bool success) {
 
 Study FiveCaseStudy() {
   return LoadStudyFromString(
-      "name: five\nwarm_start: true\ntask: {num_nodes: 5}\nsweep:\n  zip:\n"
+      "name: five\nwarm_start: true\n"
+      "task: {num_nodes: 5, num_control_points: 5}\nsweep:\n  zip:\n"
       "    task.period: [0.4, 0.45, 0.5, 0.55, 0.6]\n",
       "five.yaml", {});
 }
@@ -259,8 +260,7 @@ TEST(RunFolderTest, SolutionJsonRoundTripsExactly) {
   for (int i = 0; i < 2; ++i) {
     const StudyCase& c = study.cases[i];
     const WalkingStepResult result = MakeResult(c, 7 + i, i == 0);
-    folder.WriteCase(study, i, result, "iter objective\n",
-                     c.warm_start_source);
+    folder.WriteCase(study, i, result, "iter objective\n", c.warm_start_source);
     StoredCase stored;
     std::string error;
     ASSERT_TRUE(folder.ReadCase(c.id, &stored, &error)) << error;
@@ -422,7 +422,8 @@ std::vector<SummaryRow> WriteRun(const Study& study, const std::string& dir,
 
 TEST(MergeTest, ShardsMergeToTheSingleRun) {
   const Study study = LoadStudyFromString(
-      "name: m\ntask: {num_nodes: 4}\nsweep:\n  grid:\n    task.period: [0.4, "
+      "name: m\ntask: {num_nodes: 4, num_control_points: 4}\nsweep:\n  grid:\n "
+      "   task.period: [0.4, "
       "0.5, 0.6]\n    contact.mu_static: [0.7, 0.9]\n",
       "m.yaml", {});
   const std::string base = FreshDir("merge");

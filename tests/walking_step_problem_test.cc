@@ -64,6 +64,8 @@ class WalkingStepProblemTest : public ::testing::TestWithParam<ProblemCase> {
   void SetUp() override {
     options_.model = GetParam().model();
     options_.task.num_nodes = GetParam().nodes;
+    options_.task.num_control_points =
+        std::min(options_.task.num_control_points, GetParam().nodes);
     problem_ = std::make_unique<WalkingStepProblem>(options_, GetParam().a,
                                                     GetParam().b);
   }

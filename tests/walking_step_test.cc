@@ -305,6 +305,33 @@ TEST(WalkingStepTest, GridSequencingSolvesTheFineGridFromTheCoarseOne) {
   }
 }
 
+// With more levels than the grids can differ by, neighbouring levels round
+// to the same grid: each grid is solved once, finer in nodes than the one
+// before, and none has more control points than nodes.
+TEST(WalkingStepTest, GridSequencingSolvesEachGridOnce) {
+  WalkingStepOptions options = TableOneCaseB();
+  options.task.num_nodes = 24;
+  options.task.num_control_points = 12;
+  options.continuation.stages = 1;
+  options.continuation.restarts = 0;
+  options.continuation.coarse_num_nodes = 19;
+  options.continuation.coarse_num_control_points = 9;
+  options.continuation.grid_levels = 20;
+  options.solver.max_iterations = 2;
+  WalkingStepResult result;
+  SolveWalkingStep(options, nullptr, &result);
+  std::vector<int> nodes;  // of each grid's first solve
+  for (const ContinuationStage& stage : result.stages) {
+    EXPECT_LE(stage.num_control_points, stage.num_nodes);
+    if (stage.restart == 0 && stage.complementarity_penalty ==
+                                  options.contact.complementarity_penalty) {
+      nodes.push_back(stage.num_nodes);
+    }
+  }
+  EXPECT_EQ(nodes, (std::vector<int>{19, 20, 21, 22, 23, 24}));
+  EXPECT_NE(result.message.find("/6"), std::string::npos) << result.message;
+}
+
 TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
   struct BadInput {
     const char* named;  // in the message
@@ -319,6 +346,12 @@ TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
        [](WalkingStepOptions* o) { o->continuation.coarse_num_nodes = 1; }},
       {"continuation.grid_levels",
        [](WalkingStepOptions* o) { o->continuation.grid_levels = 1; }},
+      // more control points than nodes, on the task's grid or the coarse one
+      {"task.num_control_points: found 20, allowed an integer <= "
+       "task.num_nodes",
+       [](WalkingStepOptions* o) { o->task.num_control_points = 20; }},
+      {"continuation.coarse_num_control_points",
+       [](WalkingStepOptions* o) { o->continuation.coarse_num_nodes = 7; }},
       // below the first pi
       {"max_complementarity_penalty",
        [](WalkingStepOptions* o) {

@@ -15,11 +15,14 @@ namespace walkopt {
 
 // The step to take (seed section 3).
 struct StepTask {
-  double period = 0.5;         // T, s (> 0)
-  double sl_guess = 0.4;       // half step of the initial guess, m (> 0)
-  double min_speed = 0.5;      // v_min, m/s (>= 0); sl >= v_min T
-  int num_nodes = 19;          // N time nodes on [0, T] (>= 2)
-  int num_control_points = 9;  // per moving joint (>= 4)
+  double period = 0.5;     // T, s (> 0)
+  double sl_guess = 0.4;   // half step of the initial guess, m (> 0)
+  double min_speed = 0.5;  // v_min, m/s (>= 0); sl >= v_min T
+  int num_nodes = 19;      // N time nodes on [0, T] (>= 2)
+  // Per moving joint, 4 ... num_nodes: with more, motions between the nodes
+  // are seen by no row and no cost term. Well below num_nodes (the seed:
+  // about half) the torques between the nodes follow those at the nodes.
+  int num_control_points = 9;
   // Swing-foot clearance eps(t) = clearance_height * 4 (t/T) (1 - t/T), m (>=
   // 0).
   double clearance_height = 0.0;
@@ -67,10 +70,11 @@ struct ContinuationOptions {
   // (a, b) with fresh multipliers, restarted and its penalty raised like a
   // last stage, and so on up to the task's grid. The grid_levels grids are
   // geometric in nodes and control points from the coarse grid to the
-  // task's. A warm start of the task's own size skips the coarser grids.
-  // 0 (off) or >= 2.
+  // task's; a level that rounds to no more nodes than the one before, or to
+  // the task's, is left out. A warm start of the task's own size skips the
+  // coarser grids. 0 (off) or >= 2.
   int coarse_num_nodes = 0;
-  int coarse_num_control_points = 9;  // >= 4
+  int coarse_num_control_points = 9;  // 4 ... coarse_num_nodes
   int grid_levels = 2;  // >= 2, the coarse and task grids included
 };
 
