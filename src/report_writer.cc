@@ -80,26 +80,30 @@ bool WriteReportFile(const std::string& path, const std::string& text,
 // --- The seed's Table 1 (contact-prediction-walking, section 4).
 
 struct SeedRow {
+  double period;  // T, s
   double sl, tc_percent, speed, f0, cot;
 };
 
 const std::map<std::string, SeedRow>& SeedTable1() {
   static const std::map<std::string, SeedRow>* rows =
       new std::map<std::string, SeedRow>{
-          {"A", {0.304, 77.8, 0.76, 1.45e-1, 0.338}},
-          {"B", {0.355, 72.2, 0.71, 8.99e-2, 0.246}},
-          {"C", {0.336, 72.2, 0.56, 7.53e-2, 0.198}},
+          {"A", {0.4, 0.304, 77.8, 0.76, 1.45e-1, 0.338}},
+          {"B", {0.5, 0.355, 72.2, 0.71, 8.99e-2, 0.246}},
+          {"C", {0.6, 0.336, 72.2, 0.56, 7.53e-2, 0.198}},
       };
   return *rows;
 }
 
-bool IsTable1Study(const StudyReportData& study) {
-  if (study.name == "table1") return true;
-  int matches = 0;
-  for (const CaseReportData& c : study.cases) {
-    matches += SeedTable1().count(c.id) > 0;
-  }
-  return matches > 0 && matches == static_cast<int>(study.cases.size());
+// The seed's row a case compares with: that of its id, when the case is
+// the seed's biped at the seed's period for it. A period or model a case
+// without results does not record contradicts nothing.
+const SeedRow* SeedRowFor(const CaseReportData& c) {
+  const auto it = SeedTable1().find(c.id);
+  if (it == SeedTable1().end()) return nullptr;
+  const bool model = c.model_name.empty() || c.model_name == "seed_biped";
+  const bool period =
+      !std::isfinite(c.period) || std::abs(c.period - it->second.period) < 1e-9;
+  return model && period ? &it->second : nullptr;
 }
 
 // --- Page parts.
@@ -210,7 +214,7 @@ std::vector<std::string> SweptKeys(const StudyReportData& study) {
   return keys;
 }
 
-std::string SummaryTable(const StudyReportData& study, bool table1,
+std::string SummaryTable(const StudyReportData& study,
                          const std::set<std::string>& inline_cases) {
   const std::vector<std::string> swept = SweptKeys(study);
   std::string out = "<table class=\"summary\">\n<tr><th class=\"id\">case</th>";
@@ -253,8 +257,8 @@ std::string SummaryTable(const StudyReportData& study, bool table1,
            "</td><td>" + Significant(c.f0) + "</td><td>" + Significant(c.cot) +
            "</td>" + StatusCell(c) + "<td>" + std::to_string(c.iterations) +
            "</td><td>" + Format("%.1e", c.max_violation) + "</td></tr>\n";
-    if (table1 && SeedTable1().count(c.id)) {
-      const SeedRow& s = SeedTable1().at(c.id);
+    if (const SeedRow* seed = SeedRowFor(c)) {
+      const SeedRow& s = *seed;
       out += "<tr class=\"seed\"><td class=\"id\">" + XmlEscape(c.id) +
              " (seed)</td>";
       for (size_t k = 0; k < swept.size(); ++k) out += "<td></td>";
@@ -293,7 +297,7 @@ std::string Table1Head(const CaseReportData& c) {
 std::string Table1Comparison(const StudyReportData& study) {
   std::vector<const CaseReportData*> cases;
   for (const CaseReportData& c : study.cases) {
-    if (SeedTable1().count(c.id)) cases.push_back(&c);
+    if (SeedRowFor(c) != nullptr) cases.push_back(&c);
   }
   if (cases.empty()) return "";
   std::string out =
@@ -326,7 +330,7 @@ std::string Table1Comparison(const StudyReportData& study) {
   for (const Metric& m : metrics) {
     out += std::string("<tr><td class=\"id\">") + m.name + "</td>";
     for (const CaseReportData* c : cases) {
-      const SeedRow& s = SeedTable1().at(c->id);
+      const SeedRow& s = *SeedRowFor(*c);
       const double ours = c->available ? c->*m.ours : std::nan("");
       const bool no_contact = c->available &&
                               m.ours == &CaseReportData::tc_percent &&
@@ -647,7 +651,6 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
   if (!ReadStudyReportData(run_dir, &study, error)) return false;
   const std::vector<std::string> foreign = ForeignCaseFolders(run_dir, study);
   if (!foreign.empty()) result.warnings.push_back(ForeignCaseWarning(foreign));
-  const bool table1 = IsTable1Study(study);
   std::set<std::string> inline_cases;
   int not_inline = 0;
   for (const CaseReportData& c : study.cases) {
@@ -669,9 +672,8 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
              : ""));
   }
 
-  std::string body =
-      "<h2>Summary</h2>\n" + SummaryTable(study, table1, inline_cases);
-  if (table1) body += Table1Comparison(study);
+  std::string body = "<h2>Summary</h2>\n" + SummaryTable(study, inline_cases);
+  body += Table1Comparison(study);
   body += ColourKey(study);
   std::string nav;
   for (const CaseReportData& c : study.cases) {

@@ -1028,6 +1028,28 @@ TEST(ReportTest, CaseHeadingsNameSweptValuesAndWarmStarts) {
   EXPECT_EQ(Count(html, "Warm-started from"), 1);
 }
 
+// A case is compared with the seed's Table 1 only as the seed's biped at
+// the seed's period for its id: a study's own A and B are not the seed's.
+TEST(ReportTest, OnlyTheSeedsCasesAreComparedWithTheSeed) {
+  const std::string dir = FixtureCopy("not_seed");
+  ReplaceAllInFile(dir + "/cases/B/solution.json", "\"period\": 0.5,",
+                   "\"period\": 0.55,");
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  std::string html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("A (seed)"), std::string::npos);
+  EXPECT_NE(html.find(">0.304</td>"), std::string::npos);
+  EXPECT_EQ(html.find("B (seed)"), std::string::npos);
+  EXPECT_EQ(html.find(">0.355</td>"), std::string::npos);
+
+  ReplaceAllInFile(dir + "/cases/A/solution.json", "\"name\": \"seed_biped\"",
+                   "\"name\": \"my_biped\"");
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  html = ReadText(dir + "/report.html");
+  EXPECT_EQ(html.find("(seed)"), std::string::npos);
+  EXPECT_EQ(html.find("Against the seed's Table 1"), std::string::npos);
+}
+
 // Symbols are set alike in the figures and the page (subscripts, no raw
 // "t_c"), a zero is never signed, and figures of merit have three
 // significant figures whatever their size.
