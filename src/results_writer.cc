@@ -730,9 +730,21 @@ bool RunFolder::ReadCase(const std::string& case_id, StoredCase* stored,
 }
 
 void RunFolder::RemoveSummaries() const {
+  std::vector<fs::path> paths;
   for (const char* name :
        {"summary.csv", "summary.md", "summary.json", "report.html"}) {
-    const fs::path path = fs::path(root_) / name;
+    paths.push_back(fs::path(root_) / name);
+  }
+  // A folder in a file's place fails before any summary is gone.
+  for (const fs::path& path : paths) {
+    std::error_code error;
+    if (fs::is_directory(fs::symlink_status(path, error))) {
+      throw IoError("cannot remove " + path.string() +
+                    ": a folder where walkopt writes a file; remove or rename "
+                    "it");
+    }
+  }
+  for (const fs::path& path : paths) {
     std::error_code error;
     fs::remove(path, error);
     if (error) {

@@ -154,6 +154,20 @@ TEST(AtomicWriteTest, RemoveSummariesLeavesNoneOfAnEarlierRun) {
   RunFolder(dir).RemoveSummaries();  // nothing left to remove
 }
 
+// A folder where a summary goes fails the removal before any summary of
+// the earlier run is gone.
+TEST(AtomicWriteTest, RemoveSummariesRemovesNothingWhenOneIsAFolder) {
+  const std::string dir = FreshDir("folder_in_the_way");
+  for (const char* name : {"summary.csv", "summary.md", "summary.json"}) {
+    std::ofstream(dir + "/" + name) << "earlier run";
+  }
+  fs::create_directories(dir + "/report.html/inside");
+  EXPECT_THROW(RunFolder(dir).RemoveSummaries(), IoError);
+  EXPECT_EQ(Listing(dir), (std::vector<std::string>{
+                              "report.html", "report.html/inside",
+                              "summary.csv", "summary.json", "summary.md"}));
+}
+
 TEST(JsonWriterTest, OutputIsValidJsonThatReadsBack) {
   JsonWriter json;
   json.BeginObject();
