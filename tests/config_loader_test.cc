@@ -973,6 +973,9 @@ TEST(OptionKeysTest, DidYouMeanFindsCloseWords) {
   EXPECT_EQ(EditDistance("period", "perod"), 1);
   EXPECT_EQ(ClosestMatch("perod", {"period", "sl_guess"}), "period");
   EXPECT_EQ(ClosestMatch("zzzzzz", {"period", "sl_guess"}), "");
+  // Two letters for two others is no likeness, however short the words.
+  EXPECT_EQ(ClosestMatch("xx", {"rs", "rt"}), "");
+  EXPECT_EQ(ClosestMatch("rx", {"rs", "tt"}), "rs");
 }
 
 }  // namespace
