@@ -346,6 +346,40 @@ std::string Table1Comparison(const StudyReportData& study) {
   return out + "</table>\n";
 }
 
+// One warning per reason a case has no results, not one per case: a shard
+// of a large study would list every case of the others.
+void AddUnavailableWarnings(const StudyReportData& study,
+                            std::vector<std::string>* warnings) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;
+  for (const CaseReportData& c : study.cases) {
+    if (c.available) continue;
+    auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) {
+      return g.first == c.problem;
+    });
+    if (group == groups.end()) {
+      groups.push_back({c.problem, {}});
+      group = groups.end() - 1;
+    }
+    group->second.push_back(c.id);
+  }
+  constexpr size_t kNamed = 3;
+  for (const auto& [problem, ids] : groups) {
+    if (ids.size() == 1) {
+      warnings->push_back("case " + ids[0] + ": " + problem);
+      continue;
+    }
+    std::string named;
+    for (size_t k = 0; k < std::min(ids.size(), kNamed); ++k) {
+      named += (k > 0 ? ", " : "") + ids[k];
+    }
+    if (ids.size() > kNamed) {
+      named += " and " + std::to_string(ids.size() - kNamed) + " more";
+    }
+    warnings->push_back(Counted(static_cast<long>(ids.size()), "case") + " (" +
+                        named + "): " + problem);
+  }
+}
+
 // "links 0-1", "link 2", "links 0, 2".
 std::string LinkList(const std::vector<int>& links) {
   const bool run =
@@ -675,12 +709,10 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
   std::string body = "<h2>Summary</h2>\n" + SummaryTable(study, inline_cases);
   body += Table1Comparison(study);
   body += ColourKey(study);
+  AddUnavailableWarnings(study, &result.warnings);
   std::string nav;
   for (const CaseReportData& c : study.cases) {
-    if (!c.available) {
-      result.warnings.push_back("case " + c.id + ": " + c.problem);
-      continue;
-    }
+    if (!c.available) continue;
     std::vector<std::string> notes;
     const double mismatch = TipMismatch(c);
     if (mismatch > kTipTolerance) {

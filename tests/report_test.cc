@@ -757,6 +757,27 @@ TEST(ReportTest, RegeneratingGivesIdenticalFiles) {
   EXPECT_EQ(second, first);
 }
 
+// Cases of the other shards, each in the page's table, are one warning.
+TEST(ReportTest, CasesWithoutResultsForOneReasonAreOneWarning) {
+  const std::string dir = FixtureCopy("other_shards");
+  ReplaceInFile(dir + "/study.json",
+                "\"A\",\n    \"B\"\n  ],\n  \"shard_cases\"",
+                "\"A\",\n    \"B\",\n    \"C\",\n    \"D\",\n    \"E\",\n"
+                "    \"F\"\n  ],\n  \"shard_cases\"");
+  ReportOutcome outcome;
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, ReportOptions(), &outcome, &error))
+      << error;
+  EXPECT_EQ(outcome.num_cases, 6);
+  ASSERT_EQ(outcome.warnings.size(), 1u);
+  EXPECT_EQ(outcome.warnings[0],
+            "4 cases (C, D, E and 1 more): in another shard of the study "
+            "(walkopt merge)");
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_EQ(Count(html, "<td class=\"id fail\">in another shard"), 4);
+  EXPECT_EQ(Count(html, "<li>4 cases (C, D, E and 1 more)"), 1);
+}
+
 TEST(ReportTest, MissingAndBrokenCasesAreListedNotFatal) {
   const std::string dir = FixtureCopy("broken");
   fs::remove(dir + "/cases/B/solution.json");
