@@ -151,6 +151,11 @@ class Minimizer {
   // constraints (IsElastic): evidence that the violation may have a
   // stationary point near here.
   bool last_qp_elastic_ = false;
+  // The penalty was raised at such a point (CheckTermination), and no QP
+  // has met its linearization since: the multipliers of the relaxed rows
+  // are on the box |y| = rho, a measure of rho rather than of the NLP's
+  // multipliers (AcceptStep).
+  bool elastic_multipliers_ = false;
   int tiny_steps_ = 0;  // consecutive iterations that did not move x
   bool bfgs_reset_ = false;
   KktErrors last_errors_;
@@ -351,6 +356,7 @@ bool Minimizer::CheckTermination(const KktErrors& e) {
       return true;
     }
     penalty_ = std::min(10.0 * penalty_, options_.max_penalty);
+    elastic_multipliers_ = true;
   }
   if (infeasible_stall_ >= kInfeasibleStallIterations) {
     Finish(TerminationType::kLocallyInfeasible,
@@ -623,12 +629,25 @@ bool Minimizer::EvalTrialDerivatives(SqpPoint* trial) {
 // are as wrong as its step: adopting them made the next Hessian need a
 // large inertia correction, whose short step restored them, and the
 // iterates alternated between the two for thousands of iterations.
+//
+// After the penalty was raised at an infeasible stationary point, the
+// first QP that meets its linearization ends the elastic phase, and the
+// multipliers restart at zero instead (as IPOPT's do after its
+// restoration phase): those of the elastic phase grew with rho, and any
+// QP solved with their curvature in H returns multipliers of the same
+// size, H and y keeping each other inflated (HS116: |y| ~ 1e6 against
+// 2e3 at the solution, docs/solver.md).
 void Minimizer::AcceptStep(const QpSolution& qp, SqpPoint* trial) {
   const int n = problem_.n();
   const bool keep_multipliers =
       have_multipliers_ && current_.step_length < kMinStepForMultipliers;
   std::vector<double> y_new = keep_multipliers ? y_ : qp.y;
   std::vector<double> z_new = keep_multipliers ? z_ : qp.z;
+  if (elastic_multipliers_ && !last_qp_elastic_) {
+    elastic_multipliers_ = false;
+    std::fill(y_new.begin(), y_new.end(), 0.0);
+    std::fill(z_new.begin(), z_new.end(), 0.0);
+  }
   if (hessian_.kind() != SqpHessian::Kind::kExact) {
     std::vector<double> s(n), r(n), jty_old(n), jty_new(n);
     problem_.JacobianTransposeTimes(point_.jacobian.data(), y_new.data(),

@@ -732,6 +732,52 @@ inline std::unique_ptr<AutoDiffNlp> Hs100() {
   return nlp;
 }
 
+// HS116: 13 variables between 1e-4 and 1e3, a linear objective, fifteen
+// inequalities, most of them bilinear (problem Hs116Problem() below).
+inline std::unique_ptr<AutoDiffNlp> Hs116() {
+  auto nlp = WithVariables(
+      {0.5, 0.8, 0.9, 0.1, 0.14, 0.5, 489.0, 80.0, 650.0, 450.0, 150.0, 150.0,
+       150.0},
+      {0.1, 0.1, 0.1, 1e-4, 0.1, 0.1, 0.1, 0.1, 500.0, 0.1, 1.0, 1e-4, 1e-4},
+      {1.0, 1.0, 1.0, 0.1, 0.9, 0.9, 1000.0, 1000.0, 1000.0, 500.0, 150.0,
+       150.0, 150.0});
+  nlp->AddObjectiveTerm<3>(
+      [](const auto* x, auto* f) {
+        f[0] = x[0] + x[1] + x[2];
+        return true;
+      },
+      {10, 11, 12});
+  nlp->AddConstraintBlock<13, 15>(
+      "c",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        const T a = C<T>(0.002), b = C<T>(1.262626), e = C<T>(1.231059),
+                p = C<T>(0.03475), q = C<T>(0.975), r = C<T>(0.00975);
+        c[0] = x[2] - x[1];
+        c[1] = x[1] - x[0];
+        c[2] = C<T>(1.0) - a * x[6] + a * x[7];
+        c[3] = x[10] + x[11] + x[12] - C<T>(50.0);
+        c[4] = x[12] - b * x[9] + e * x[2] * x[9];
+        c[5] = x[4] - p * x[1] - q * x[1] * x[4] + r * x[1] * x[1];
+        c[6] = x[5] - p * x[2] - q * x[2] * x[5] + r * x[2] * x[2];
+        c[7] = x[3] - p * x[0] - q * x[0] * x[3] + r * x[0] * x[0];
+        c[8] = x[11] - b * x[8] + e * x[1] * x[8];
+        c[9] = x[10] - b * x[7] + e * x[0] * x[7];
+        c[10] = x[4] * x[6] - x[0] * x[7] - x[3] * x[6] + x[3] * x[7];
+        c[11] = C<T>(1.0) -
+                a * (x[1] * x[8] + x[4] * x[7] - x[0] * x[7] - x[5] * x[8]) -
+                x[4] - x[5];
+        c[12] = x[1] * x[8] - x[2] * x[9] - x[5] * x[8] - C<T>(500.0) * x[1] +
+                C<T>(500.0) * x[5] + x[1] * x[9];
+        c[13] = x[1] - C<T>(0.9) - a * (x[1] * x[9] - x[2] * x[9]);
+        c[14] = C<T>(250.0) - x[10] - x[11] - x[12];
+        return true;
+      },
+      {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}, std::vector<double>(15, 0.0),
+      std::vector<double>(15, kInf));
+  nlp->Finalize();
+  return nlp;
+}
 // ---- Least-squares forms ----------------------------------------------------
 //
 // Hock-Schittkowski problems whose objective is a sum of squares, written
@@ -1287,6 +1333,23 @@ inline std::unique_ptr<AutoDiffNlp> ThrowingResidual() {
       },
       {0});
   return nlp;
+}
+
+// HS116, badly scaled, and not in AllProblems(): the published x* differs
+// from the point that both the SQP and IPOPT reach by up to 5e-5 relative
+// (x11 = 20.23309 against 20.23413), where f* = 97.5875096 (Schittkowski
+// 2009; the 1981 book prints 97.588409) holds to 1e-9: x* is matched to
+// 1e-4 only, f* to 1e-6 by the test.
+inline TestProblem Hs116Problem() {
+  TestProblem problem = internal::Optimum(
+      "hs116", internal::Hs116,
+      {0.8037703, 0.8999860, 0.9709724, 0.09999952, 0.1908154, 0.4605717,
+       574.0803, 74.08043, 500.0162, 0.1, 20.23413, 77.34755, 0.00673039},
+      97.5875096,
+      "badly scaled: variables from 1e-4 to 1e3, bilinear inequalities, "
+      "linear objective; seven-digit x*");
+  problem.tolerance = 1e-4;
+  return problem;
 }
 
 // The problem named `name`; aborts the test program (a typo in a test) when

@@ -510,6 +510,25 @@ TEST(SqpSolver, BadlyScaledProblemConvergesAndReportsUnscaledMultipliers) {
   EXPECT_LE(summary.unscaled_stationarity, 1e-8 * 1e4 * 100.0);
 }
 
+// HS116 from its standard start: the linear objective takes the first
+// steps to x11 + x12 + x13 = 50, where f + rho v is stationary with the
+// constraints violated and the QP elastic until rho = 1e6. The multipliers
+// of that elastic phase (|y| up to 1e6, 2.1e3 at x*) kept the Hessian
+// inflated; without their restart at zero (AcceptStep) the solve ends in a
+// numerical failure at f = 99.80.
+TEST(SqpSolver, Hs116ReachesItsOptimumAfterAnElasticPhase) {
+  const hs::TestProblem problem = hs::Hs116Problem();
+  auto nlp = problem.make();
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  if (std::getenv("SQP_TEST_VERBOSE") != nullptr) options.verbose = true;
+  SolverSummary summary;
+  SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
+  ASSERT_TRUE(IsSuccess(summary.termination_type)) << Describe(summary);
+  EXPECT_NEAR(summary.objective, problem.f_star, 1e-6 * problem.f_star);
+  EXPECT_LE(summary.max_constraint_violation, 1e-8);
+  EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
+}
+
 TEST(SqpSolver, FixedVariableStaysFixed) {
   // HS071 with x4 fixed at its optimal value: the same optimum.
   const hs::TestProblem& problem = hs::ProblemNamed("hs071");
