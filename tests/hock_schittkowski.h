@@ -732,6 +732,41 @@ inline std::unique_ptr<AutoDiffNlp> Hs100() {
   return nlp;
 }
 
+// HS106: 8 variables between 10 and 1e4, a linear objective, three linear
+// inequalities with gradients of 0.0025 to 0.01 and three bilinear ones
+// (problem Hs106Problem() below).
+inline std::unique_ptr<AutoDiffNlp> Hs106() {
+  auto nlp = WithVariables(
+      {5000.0, 5000.0, 5000.0, 200.0, 350.0, 150.0, 225.0, 425.0},
+      {100.0, 1000.0, 1000.0, 10.0, 10.0, 10.0, 10.0, 10.0},
+      {10000.0, 10000.0, 10000.0, 1000.0, 1000.0, 1000.0, 1000.0, 1000.0});
+  nlp->AddObjectiveTerm<3>(
+      [](const auto* x, auto* f) {
+        f[0] = x[0] + x[1] + x[2];
+        return true;
+      },
+      {0, 1, 2});
+  nlp->AddConstraintBlock<8, 6>(
+      "c",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        c[0] = C<T>(1.0) - C<T>(0.0025) * (x[3] + x[5]);
+        c[1] = C<T>(1.0) - C<T>(0.0025) * (x[4] + x[6] - x[3]);
+        c[2] = C<T>(1.0) - C<T>(0.01) * (x[7] - x[4]);
+        c[3] = x[0] * x[5] - C<T>(833.33252) * x[3] - C<T>(100.0) * x[0] +
+               C<T>(83333.333);
+        c[4] = x[1] * x[6] - C<T>(1250.0) * x[4] - x[1] * x[3] +
+               C<T>(1250.0) * x[3];
+        c[5] =
+            x[2] * x[7] - C<T>(1250000.0) - x[2] * x[4] + C<T>(2500.0) * x[4];
+        return true;
+      },
+      {0, 1, 2, 3, 4, 5, 6, 7}, std::vector<double>(6, 0.0),
+      std::vector<double>(6, kInf));
+  nlp->Finalize();
+  return nlp;
+}
+
 // HS116: 13 variables between 1e-4 and 1e3, a linear objective, fifteen
 // inequalities, most of them bilinear (problem Hs116Problem() below).
 inline std::unique_ptr<AutoDiffNlp> Hs116() {
@@ -1333,6 +1368,24 @@ inline std::unique_ptr<AutoDiffNlp> ThrowingResidual() {
       },
       {0});
   return nlp;
+}
+
+// HS106, badly scaled, and not in AllProblems(): with the default
+// initial penalty the SQP does not solve it (docs/solver.md, Known
+// limitations). f* = 7049.24802 (Schittkowski 2009; the 1981 book prints
+// 7049.330923); the x* printed with it differs from the point that both
+// the SQP and IPOPT reach (x3 = 5109.9707 against 5110.071) by up to 2e-5
+// relative: matched to 1e-4.
+inline TestProblem Hs106Problem() {
+  TestProblem problem = internal::Optimum(
+      "hs106", internal::Hs106,
+      {579.3167, 1359.943, 5110.071, 182.0174, 295.5985, 217.9799, 286.4162,
+       395.5979},
+      7049.24802,
+      "badly scaled: variables from 10 to 1e4, linear rows with gradients "
+      "of 0.0025, bilinear rows, linear objective");
+  problem.tolerance = 1e-4;
+  return problem;
 }
 
 // HS116, badly scaled, and not in AllProblems(): the published x* differs

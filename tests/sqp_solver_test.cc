@@ -529,6 +529,24 @@ TEST(SqpSolver, Hs116ReachesItsOptimumAfterAnElasticPhase) {
   EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
 }
 
+// HS106's limitation (docs/solver.md) is its penalty: from the default
+// rho = 10, far below its multipliers (5.2e3 at x*, least-squares estimates
+// of 1.2e4 at the start), the first QPs take x1..x3 to their lower bounds,
+// which the SQP cannot leave. From a penalty above them it converges.
+TEST(SqpSolver, Hs106ConvergesFromAPenaltyAboveItsMultipliers) {
+  const hs::TestProblem problem = hs::Hs106Problem();
+  auto nlp = problem.make();
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  options.initial_penalty = 1e4;
+  if (std::getenv("SQP_TEST_VERBOSE") != nullptr) options.verbose = true;
+  SolverSummary summary;
+  SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
+  ASSERT_TRUE(IsSuccess(summary.termination_type)) << Describe(summary);
+  EXPECT_NEAR(summary.objective, problem.f_star, 1e-6 * problem.f_star);
+  EXPECT_LE(summary.max_constraint_violation, 1e-8);
+  EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
+}
+
 TEST(SqpSolver, FixedVariableStaysFixed) {
   // HS071 with x4 fixed at its optimal value: the same optimum.
   const hs::TestProblem& problem = hs::ProblemNamed("hs071");
