@@ -22,6 +22,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include "number_format.h"
@@ -1108,19 +1109,26 @@ std::vector<Override> ParseOverrides(const std::vector<std::string>& texts) {
 // ---------------------------------------------------------------------------
 // Cross checks on a finished case.
 
-// Of `paths`, the key a broken rule between them is reported at: a --set
-// override, being what the user changed last, else the first one set; the
-// first path when none is set.
+// Of `paths`, the key a broken rule between them is reported at: the one
+// set last, a --set override before one that the case entry or the sweep
+// sets (what sets this case apart), and that before one of the file's
+// sections, the later in the file; the first path when none is set.
 const std::string& KeyToBlame(const CaseBuild& build,
                               const std::vector<std::string>& paths) {
-  const std::string* first = nullptr;
+  const auto rank = [&](const std::string& path) {
+    const ConfigLocation& where = build.origins.at(path);
+    const bool by_case =
+        std::any_of(build.swept.begin(), build.swept.end(),
+                    [&](const SweptValue& v) { return v.key == path; });
+    return std::make_tuple(where.source.rfind("--set ", 0) == 0, by_case,
+                           where.line, where.column);
+  };
+  const std::string* blamed = nullptr;
   for (const std::string& path : paths) {
-    const auto it = build.origins.find(path);
-    if (it == build.origins.end()) continue;
-    if (it->second.source.rfind("--set ", 0) == 0) return path;
-    if (first == nullptr) first = &path;
+    if (build.origins.count(path) == 0) continue;
+    if (blamed == nullptr || rank(path) > rank(*blamed)) blamed = &path;
   }
-  return first != nullptr ? *first : paths.front();
+  return blamed != nullptr ? *blamed : paths.front();
 }
 
 const ConfigLocation& OriginOf(const CaseBuild& build,
@@ -1130,25 +1138,26 @@ const ConfigLocation& OriginOf(const CaseBuild& build,
   return it != build.origins.end() ? it->second : fallback;
 }
 
-// At most as many control points as nodes, on the grid of `nodes_key`.
-void ValidateControlPoints(const CaseBuild& build, const ConfigLocation& file,
-                           const std::string& in_case,
-                           const std::string& points_key, int points,
-                           const std::string& nodes_key, int nodes) {
-  if (points <= nodes) return;
-  // More control points than nodes leave motions between the nodes that no
-  // row and no cost term sees: the optimum is one of the nodes only.
-  const std::vector<std::string> keys = {points_key, nodes_key};
-  const bool at_points = KeyToBlame(build, keys) == points_key;
-  throw ConfigError(OriginOf(build, keys, file),
-                    at_points ? points_key : nodes_key,
-                    "value out of range" + in_case,
-                    at_points ? std::to_string(points) + " > " + nodes_key +
-                                    " = " + std::to_string(nodes)
-                              : std::to_string(nodes) + " < " + points_key +
-                                    " = " + std::to_string(points),
-                    at_points ? "an integer in [4, " + nodes_key + "]"
-                              : "an integer >= " + points_key);
+// One side of a rule low <= high between two keys: its key, its value as
+// text, and what it allows given the other.
+struct RuleSide {
+  std::string key, value, allowed;
+};
+
+// A broken rule low <= high, reported at the key KeyToBlame picks with
+// what that key allows.
+[[noreturn]] void ThrowOrderError(const CaseBuild& build,
+                                  const ConfigLocation& file,
+                                  const std::string& in_case,
+                                  const RuleSide& low, const RuleSide& high) {
+  const bool at_low = KeyToBlame(build, {low.key, high.key}) == low.key;
+  const RuleSide& blamed = at_low ? low : high;
+  const RuleSide& other = at_low ? high : low;
+  throw ConfigError(
+      OriginOf(build, {blamed.key}, file), blamed.key,
+      "value out of range" + in_case,
+      blamed.value + (at_low ? " > " : " < ") + other.key + " = " + other.value,
+      blamed.allowed);
 }
 
 void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
@@ -1157,49 +1166,59 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
   const std::string in_case =
       many_cases ? " in case '" + build.id + "'" : std::string();
   if (o.contact.mu_dynamic > o.contact.mu_static) {
-    throw ConfigError(
-        OriginOf(build, {"contact.mu_dynamic", "contact.mu_static"}, file),
-        "contact.mu_dynamic", "value out of range" + in_case,
-        FormatDouble(o.contact.mu_dynamic) +
-            " > contact.mu_static = " + FormatDouble(o.contact.mu_static),
-        "0 <= mu_dynamic <= mu_static");
+    ThrowOrderError(build, file, in_case,
+                    {"contact.mu_dynamic", FormatDouble(o.contact.mu_dynamic),
+                     "0 <= mu_dynamic <= mu_static"},
+                    {"contact.mu_static", FormatDouble(o.contact.mu_static),
+                     "a number >= contact.mu_dynamic"});
   }
   if (o.contact.max_complementarity_penalty <
       o.contact.complementarity_penalty) {
-    throw ConfigError(OriginOf(build,
-                               {"contact.max_complementarity_penalty",
-                                "contact.complementarity_penalty"},
-                               file),
-                      "contact.max_complementarity_penalty",
-                      "value out of range" + in_case,
-                      FormatDouble(o.contact.max_complementarity_penalty) +
-                          " < contact.complementarity_penalty = " +
-                          FormatDouble(o.contact.complementarity_penalty),
-                      "a number >= contact.complementarity_penalty");
+    ThrowOrderError(build, file, in_case,
+                    {"contact.complementarity_penalty",
+                     FormatDouble(o.contact.complementarity_penalty),
+                     "a number > 0 and <= contact.max_complementarity_penalty"},
+                    {"contact.max_complementarity_penalty",
+                     FormatDouble(o.contact.max_complementarity_penalty),
+                     "a number >= contact.complementarity_penalty"});
   }
   if (o.solver.acceptable_tolerance < o.solver.tolerance) {
-    throw ConfigError(
-        OriginOf(build, {"solver.acceptable_tolerance", "solver.tolerance"},
-                 file),
-        "solver.acceptable_tolerance", "value out of range" + in_case,
-        FormatDouble(o.solver.acceptable_tolerance) +
-            " < solver.tolerance = " + FormatDouble(o.solver.tolerance),
-        "a number >= solver.tolerance");
+    ThrowOrderError(build, file, in_case,
+                    {"solver.tolerance", FormatDouble(o.solver.tolerance),
+                     "a number > 0 and <= solver.acceptable_tolerance"},
+                    {"solver.acceptable_tolerance",
+                     FormatDouble(o.solver.acceptable_tolerance),
+                     "a number >= solver.tolerance"});
   }
-  ValidateControlPoints(build, file, in_case, "task.num_control_points",
-                        o.task.num_control_points, "task.num_nodes",
-                        o.task.num_nodes);
-  if (o.continuation.coarse_num_nodes > 1) {
-    ValidateControlPoints(
-        build, file, in_case, "continuation.coarse_num_control_points",
-        o.continuation.coarse_num_control_points,
-        "continuation.coarse_num_nodes", o.continuation.coarse_num_nodes);
+  // More control points than nodes leave motions between the nodes that no
+  // row and no cost term sees: the optimum is one of the nodes only.
+  if (o.task.num_control_points > o.task.num_nodes) {
+    ThrowOrderError(
+        build, file, in_case,
+        {"task.num_control_points", std::to_string(o.task.num_control_points),
+         "an integer in [4, task.num_nodes]"},
+        {"task.num_nodes", std::to_string(o.task.num_nodes),
+         "an integer >= task.num_control_points"});
   }
-  if (o.continuation.coarse_num_nodes == 1) {
+  if (o.continuation.coarse_num_nodes > 0 &&
+      o.continuation.coarse_num_nodes < 4) {
     throw ConfigError(OriginOf(build, {"continuation.coarse_num_nodes"}, file),
                       "continuation.coarse_num_nodes",
-                      "value out of range" + in_case, "1",
-                      "0 (off) or an integer in [2, 100000]");
+                      "value out of range" + in_case,
+                      std::to_string(o.continuation.coarse_num_nodes),
+                      "0 (off) or an integer in [4, 100000]");
+  }
+  if (o.continuation.coarse_num_nodes > 0 &&
+      o.continuation.coarse_num_control_points >
+          o.continuation.coarse_num_nodes) {
+    ThrowOrderError(
+        build, file, in_case,
+        {"continuation.coarse_num_control_points",
+         std::to_string(o.continuation.coarse_num_control_points),
+         "an integer in [4, continuation.coarse_num_nodes]"},
+        {"continuation.coarse_num_nodes",
+         std::to_string(o.continuation.coarse_num_nodes),
+         "0 (off) or an integer >= continuation.coarse_num_control_points"});
   }
   // Gauss-Newton needs a least-squares objective declared through its
   // residuals (Nlp::has_residuals()); the walking step's torque cost is

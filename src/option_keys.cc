@@ -93,7 +93,8 @@ std::vector<OptionKey> MakeOptionKeys() {
   keys.push_back(Number("task", "min_speed", "m/s", AtLeast(0),
                         "minimum mean speed v_min; sl >= v_min T",
                         [](O& o) -> double& { return o.task.min_speed; }));
-  keys.push_back(Integer("task", "num_nodes", Between(2, 100000),
+  // At least as many as the control points, which are at least 4.
+  keys.push_back(Integer("task", "num_nodes", Between(4, 100000),
                          "time nodes N on [0, T]",
                          [](O& o) -> int& { return o.task.num_nodes; }));
   keys.push_back(

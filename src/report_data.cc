@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -261,20 +262,42 @@ std::vector<std::string> RequiredColumns(const CaseReportData& data) {
   return columns;
 }
 
-// A case without results keeps the period its own config.yaml gives it,
-// so that the report can still say which step it was (NaN without one).
-double ConfiguredPeriod(const std::string& run_dir, const std::string& id) {
+// The case's own config.yaml, resolved: false when it is missing or does
+// not load.
+bool ConfiguredOptions(const std::string& run_dir, const std::string& id,
+                       WalkingStepOptions* options) {
   const std::string path =
       (fs::path(run_dir) / "cases" / id / "config.yaml").string();
   std::error_code code;
-  if (!fs::is_regular_file(path, code)) return kNaN;
+  if (!fs::is_regular_file(path, code)) return false;
   try {
     for (const StudyCase& c : LoadStudy(path, {}).cases) {
-      if (c.id == id) return c.options.task.period;
+      if (c.id != id) continue;
+      *options = c.options;
+      return true;
     }
   } catch (const std::exception&) {
   }
-  return kNaN;
+  return false;
+}
+
+bool SameLink(const Link& a, const Link& b) {
+  return a.name == b.name && a.parent == b.parent && a.length == b.length &&
+         a.mass == b.mass && a.mass_position == b.mass_position &&
+         a.inertia == b.inertia &&
+         a.attach_to_parent_proximal == b.attach_to_parent_proximal &&
+         a.joint_min == b.joint_min && a.joint_max == b.joint_max &&
+         a.mirror == b.mirror && a.mirror_reversed == b.mirror_reversed;
+}
+
+// Every parameter but the name: a preset's values are computed, and one
+// written out in a config is another model in its last bit.
+bool IsSeedBiped(const PlanarModel& model) {
+  const PlanarModel seed = PlanarModel::SeedBiped();
+  return model.gravity() == seed.gravity() &&
+         model.tip_link() == seed.tip_link() &&
+         std::equal(model.links().begin(), model.links().end(),
+                    seed.links().begin(), seed.links().end(), SameLink);
 }
 
 }  // namespace
@@ -437,8 +460,13 @@ bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
     }
     study->cases.push_back(std::move(data));
   }
+  // A case without results keeps the period its config.yaml gives it, so
+  // that the report can still say which step it was (NaN without one).
   for (CaseReportData& c : study->cases) {
-    if (!c.available) c.period = ConfiguredPeriod(run_dir, c.id);
+    WalkingStepOptions options;
+    const bool configured = ConfiguredOptions(run_dir, c.id, &options);
+    c.seed_biped = configured && IsSeedBiped(options.model);
+    if (!c.available) c.period = configured ? options.task.period : kNaN;
   }
   return true;
 }

@@ -82,7 +82,11 @@ struct CaseReportData {
   std::string status;  // termination type
   std::string message;
   std::string warm_start_from;  // the id of the case it started from, or ""
-  int num_samples = 0;          // num_trajectory_samples: 0 without a solution
+  // Its config.yaml's model is the seed's biped (PlanarModel::SeedBiped(),
+  // every parameter the same, whatever its name): only then is it compared
+  // with the seed's Table 1. False without a readable config.yaml.
+  bool seed_biped = false;
+  int num_samples = 0;  // num_trajectory_samples: 0 without a solution
   bool converged = false;
   double period = 0.0, sl_guess = 0.0, sl_lower = 0.0, sl = 0.0, speed = 0.0;
   double tc = 0.0, tc_percent = 0.0, f0 = 0.0, cot = 0.0;

@@ -95,15 +95,11 @@ const std::map<std::string, SeedRow>& SeedTable1() {
 }
 
 // The seed's row a case compares with: that of its id, when the case is
-// the seed's biped at the seed's period for it. A period or model a case
-// without results does not record contradicts nothing.
+// the seed's biped at the seed's period for it (its config.yaml says so).
 const SeedRow* SeedRowFor(const CaseReportData& c) {
   const auto it = SeedTable1().find(c.id);
-  if (it == SeedTable1().end()) return nullptr;
-  const bool model = c.model_name.empty() || c.model_name == "seed_biped";
-  const bool period =
-      !std::isfinite(c.period) || std::abs(c.period - it->second.period) < 1e-9;
-  return model && period ? &it->second : nullptr;
+  if (it == SeedTable1().end() || !c.seed_biped) return nullptr;
+  return std::abs(c.period - it->second.period) < 1e-9 ? &it->second : nullptr;
 }
 
 // --- Page parts.

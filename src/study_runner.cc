@@ -81,8 +81,10 @@ class Runner {
     int resumed = 0;
     if (options_.resume) resumed = Resume();
     // Only once resume accepted the folder: a refused run changes nothing.
-    folder_.WriteManifest(study_, options_.shard, indices);
+    // The summaries go first: their removal refuses a folder in a file's
+    // place before anything is changed.
     folder_.RemoveSummaries();
+    folder_.WriteManifest(study_, options_.shard, indices);
     if (observer_ != nullptr) {
       observer_->OnStart(static_cast<int>(slots_.size()), resumed);
       for (const Slot& slot : slots_) {
@@ -220,7 +222,8 @@ class Runner {
         !options_.quiet && (options_.verbose || c.options.solver.verbose);
     const bool live = print && threads_ == 1;
     SolveStudyCase(c, warm_start, live, &log, &result);
-    folder_.WriteCase(study_, index, result, log.str(), source_case);
+    folder_.WriteCase(study_, index, result, log.str(),
+                      result.warm_started ? source_case : -1);
     SummaryRow row = MakeSummaryRow(c, result);
     WarmStart own;
     own.x = result.x;

@@ -188,7 +188,10 @@ void Continue(const WalkingStepOptions& options, const WarmStart* warm_start,
     problem = std::make_unique<WalkingStepProblem>(options, a, b);
     if (stage == 0) {
       result->sl_lower = problem->sl_lower();
-      if (Fits(warm_start, *problem)) start = *warm_start;
+      if (Fits(warm_start, *problem)) {
+        start = *warm_start;
+        result->warm_started = true;
+      }
     }
     ++stage;
     SolveStage(problem.get(), options, stage == stages, start,

@@ -54,7 +54,7 @@ bool WalkingStepOptions::IsValid(std::string* error) const {
   check.Positive("task.period", task.period);
   check.Positive("task.sl_guess", task.sl_guess);
   check.NonNegative("task.min_speed", task.min_speed);
-  check.AtLeast("task.num_nodes", task.num_nodes, 2);
+  check.AtLeast("task.num_nodes", task.num_nodes, 4);
   check.AtLeast("task.num_control_points", task.num_control_points, 4);
   // More control points than nodes leave motions between the nodes that no
   // row and no cost term sees.
@@ -88,8 +88,8 @@ bool WalkingStepOptions::IsValid(std::string* error) const {
   check.AtLeast("continuation.restarts", continuation.restarts, 0);
   check.Check(
       "continuation.coarse_num_nodes", continuation.coarse_num_nodes,
-      continuation.coarse_num_nodes == 0 || continuation.coarse_num_nodes >= 2,
-      "0 (off) or an integer >= 2");
+      continuation.coarse_num_nodes == 0 || continuation.coarse_num_nodes >= 4,
+      "0 (off) or an integer >= 4");
   check.AtLeast("continuation.coarse_num_control_points",
                 continuation.coarse_num_control_points, 4);
   check.Check("continuation.coarse_num_control_points",

@@ -468,6 +468,24 @@ TEST(CliRunTest, WritesTheDocumentedFolder) {
   EXPECT_TRUE(fs::exists(dir + "/study.json"));
 }
 
+// A folder where a summary goes refuses the run before the folder changes:
+// study.json and the earlier summaries stay as they were.
+TEST(CliRunTest, AFolderInASummarysPlaceChangesNothing) {
+  const std::string dir = Scratch("summary_in_the_way");
+  fs::copy(Reference(), dir, fs::copy_options::recursive);
+  fs::remove(dir + "/report.html");
+  fs::create_directories(dir + "/report.html/inside");
+  const std::string manifest = ReadFile(dir + "/study.json");
+  const Outcome outcome =
+      Walkopt({"run", SmallStudy(), "--set", "name=other", "-o", dir, "-q"});
+  EXPECT_EQ(outcome.exit_code, 3) << outcome.err;
+  EXPECT_NE(outcome.err.find("a folder where walkopt writes a file"),
+            std::string::npos)
+      << outcome.err;
+  EXPECT_EQ(ReadFile(dir + "/study.json"), manifest);
+  EXPECT_TRUE(fs::exists(dir + "/summary.csv"));
+}
+
 TEST(CliRunTest, ThreadCountDoesNotChangeTheResults) {
   const std::string dir = Scratch("threads3");
   const Outcome outcome =

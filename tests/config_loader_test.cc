@@ -86,7 +86,7 @@ const BadConfig kBadConfigs[] = {
      "joint_limits"},
     {"one node", "task:\n  num_nodes: 1\n",
      "test.yaml:2:14: task.num_nodes: value out of range: found 1; allowed: "
-     "an integer in [2, 100000]"},
+     "an integer in [4, 100000]"},
     {"three control points", "task:\n  num_control_points: 3\n",
      "test.yaml:2:23: task.num_control_points: value out of range: found 3; "
      "allowed: an integer in [4, 10000]"},
@@ -101,16 +101,16 @@ const BadConfig kBadConfigs[] = {
      "range: found -1; allowed: an integer in [0, 100]"},
     {"one coarse node", "continuation:\n  coarse_num_nodes: 1\n",
      "test.yaml:2:21: continuation.coarse_num_nodes: value out of range: "
-     "found 1; allowed: 0 (off) or an integer in [2, 100000]"},
+     "found 1; allowed: 0 (off) or an integer in [4, 100000]"},
     {"one grid level", "continuation:\n  grid_levels: 1\n",
      "test.yaml:2:16: continuation.grid_levels: value out of range: found 1; "
      "allowed: an integer in [2, 20]"},
     {"fractional integer", "task:\n  num_nodes: 19.5\n",
      "test.yaml:2:14: task.num_nodes: wrong type: found 19.5; allowed: an "
-     "integer in [2, 100000]"},
+     "integer in [4, 100000]"},
     {"huge integer", "task:\n  num_nodes: 99999999999\n",
      "test.yaml:2:14: task.num_nodes: value out of range: found 99999999999; "
-     "allowed: an integer in [2, 100000]"},
+     "allowed: an integer in [4, 100000]"},
     {"NaN", "contact:\n  mu_static: .nan\n",
      "test.yaml:2:14: contact.mu_static: not a finite number: found '.nan'; "
      "allowed: a number >= 0"},
@@ -144,8 +144,11 @@ const BadConfig kBadConfigs[] = {
     {"a coarse grid with fewer nodes than control points",
      "continuation:\n  coarse_num_nodes: 7\n",
      "test.yaml:2:21: continuation.coarse_num_nodes: value out of range: "
-     "found 7 < continuation.coarse_num_control_points = 9; allowed: an "
-     "integer >= continuation.coarse_num_control_points"},
+     "found 7 < continuation.coarse_num_control_points = 9; allowed: 0 "
+     "(off) or an integer >= continuation.coarse_num_control_points"},
+    {"two coarse nodes", "continuation:\n  coarse_num_nodes: 2\n",
+     "test.yaml:2:21: continuation.coarse_num_nodes: value out of range: "
+     "found 2; allowed: 0 (off) or an integer in [4, 100000]"},
     {"largest complementarity penalty below the first",
      "contact:\n  complementarity_penalty: 1e4\n"
      "  max_complementarity_penalty: 1e3\n",
@@ -397,7 +400,7 @@ const BadConfig kBadConfigs[] = {
      "allowed: a number > 0 (m/s^2; f0 and COT divide by it)"},
     {"integer too large in exponent form", "task:\n  num_nodes: 1e6\n",
      "test.yaml:2:14: task.num_nodes: value out of range: found 1e6; "
-     "allowed: an integer in [2, 100000]"},
+     "allowed: an integer in [4, 100000]"},
     {"aliases that expand without bound",
      "a0: &a0 [x, x, x, x, x, x, x, x, x]\n"
      "a1: &a1 [*a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0]\n"
@@ -449,9 +452,21 @@ const BadConfig kBadConfigs[] = {
      "in the sweep or in the cases list"},
     {"swept friction violating mu_dynamic",
      "sweep:\n  grid:\n    contact.mu_static: [0.8, 0.4]\n",
-     "test.yaml:3:30: contact.mu_dynamic: value out of range in case "
-     "'case-001': found 0.6 > contact.mu_static = 0.4; allowed: 0 <= "
-     "mu_dynamic <= mu_static"},
+     "test.yaml:3:30: contact.mu_static: value out of range in case "
+     "'case-001': found 0.4 < contact.mu_dynamic = 0.6; allowed: a number >= "
+     "contact.mu_dynamic"},
+    {"a case's own nodes below the file's control points",
+     "task: {num_control_points: 9}\ncases:\n  - id: a\n  - id: b\n"
+     "    task: {num_nodes: 7}\n",
+     "test.yaml:5:23: task.num_nodes: value out of range in case 'b': found "
+     "7 < task.num_control_points = 9; allowed: an integer >= "
+     "task.num_control_points"},
+    {"a swept node count below the file's control points",
+     "task:\n  num_control_points: 8\nsweep:\n  grid:\n"
+     "    task.num_nodes: [12, 7]\n",
+     "test.yaml:5:26: task.num_nodes: value out of range in case "
+     "'case-001': found 7 < task.num_control_points = 8; allowed: an integer "
+     ">= task.num_control_points"},
     {"duplicate case id", "cases:\n  - id: A\n  - id: A\n",
      "test.yaml:3:9: cases[1].id: duplicate case id: found 'A' again; "
      "allowed: a unique id per case"},
@@ -538,7 +553,7 @@ TEST(ConfigLoaderTest, BadOverridesGiveTheirExactMessage) {
       "0.5}}\n";
   EXPECT_EQ(LoadError("{}", {"task.num_nodes=-3"}),
             "--set task.num_nodes=-3: task.num_nodes: value out of range: "
-            "found -3; allowed: an integer in [2, 100000]");
+            "found -3; allowed: an integer in [4, 100000]");
   EXPECT_EQ(LoadError("{}", {"foo"}),
             "--set foo: malformed override: found \"foo\"; allowed: "
             "key.path=value");

@@ -185,6 +185,27 @@ TEST(RunStudyTest, AWarmStartPassesOverAFailedCaseAndNamesItsSource) {
   EXPECT_EQ(source("case-002"), "case-000");
 }
 
+// A converged neighbour whose solution does not fit (another grid) starts
+// nothing: the case starts from the automatic guess, and says so.
+TEST(RunStudyTest, AWarmStartThatDoesNotFitIsNoSource) {
+  const Study study = LoadStudyFromString(
+      "name: grids\nwarm_start: true\n"
+      "task: {num_control_points: 5, min_speed: 0.5}\n"
+      "continuation: {stages: 1, restarts: 0}\n"
+      "sweep:\n  grid:\n    task.num_nodes: [7, 8]\n",
+      "grids.yaml", {});
+  ASSERT_EQ(study.cases[1].warm_start_source, 0);
+  RunOptions options;
+  options.output_dir = ::testing::TempDir() + "/run_study_grids";
+  options.threads = 1;
+  fs::remove_all(options.output_dir);
+  const RunReport report = RunStudy(study, options, nullptr);
+  ASSERT_TRUE(report.rows[0].success);
+  const YAML::Node root =
+      YAML::LoadFile(options.output_dir + "/cases/case-001/solution.json");
+  EXPECT_TRUE(root["warm_start_from"].IsNull());
+}
+
 // The text of every <text> element, markup removed, one a line: what a
 // reader sees, whatever the subscripts.
 std::string Texts(const std::string& svg) {
@@ -1017,12 +1038,14 @@ TEST(ReportTest, CasesWithoutResultsKeepTheirPeriod) {
             std::string::npos);
 
   // No case folder at all (another shard): nothing says which step it was,
-  // and nothing outside the folder is read.
+  // and nothing outside the folder is read; not knowing its model and
+  // period, the report does not set it beside the seed's B.
   fs::remove_all(dir + "/cases/B");
   ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
   html = ReadText(dir + "/report.html");
-  EXPECT_NE(html.find("(B)<br><span class=\"fail\">no results</span>"),
+  EXPECT_NE(html.find("<td class=\"id\">B</td><td>\u2013</td>"),
             std::string::npos);
+  EXPECT_EQ(html.find("(B)"), std::string::npos);
   EXPECT_EQ(html.find("T = \u2013"), std::string::npos);
 }
 
@@ -1050,11 +1073,15 @@ TEST(ReportTest, CaseHeadingsNameSweptValuesAndWarmStarts) {
 }
 
 // A case is compared with the seed's Table 1 only as the seed's biped at
-// the seed's period for its id: a study's own A and B are not the seed's.
+// the seed's period for its id, as its config.yaml says: a study's own A,
+// B and C are not the seed's, and neither is a case of another shard.
 TEST(ReportTest, OnlyTheSeedsCasesAreComparedWithTheSeed) {
   const std::string dir = FixtureCopy("not_seed");
   ReplaceAllInFile(dir + "/cases/B/solution.json", "\"period\": 0.5,",
                    "\"period\": 0.55,");
+  ReplaceInFile(dir + "/study.json",
+                "\"A\",\n    \"B\"\n  ],\n  \"shard_cases\"",
+                "\"A\",\n    \"B\",\n    \"C\"\n  ],\n  \"shard_cases\"");
   std::string error;
   ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
   std::string html = ReadText(dir + "/report.html");
@@ -1062,9 +1089,11 @@ TEST(ReportTest, OnlyTheSeedsCasesAreComparedWithTheSeed) {
   EXPECT_NE(html.find(">0.304</td>"), std::string::npos);
   EXPECT_EQ(html.find("B (seed)"), std::string::npos);
   EXPECT_EQ(html.find(">0.355</td>"), std::string::npos);
+  EXPECT_EQ(html.find(">0.336</td>"), std::string::npos);  // C's, elsewhere
 
-  ReplaceAllInFile(dir + "/cases/A/solution.json", "\"name\": \"seed_biped\"",
-                   "\"name\": \"my_biped\"");
+  // Another gravity makes another model, whatever its name.
+  std::ofstream(dir + "/cases/A/config.yaml", std::ios::app)
+      << "model:\n  gravity: 3\n";
   ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
   html = ReadText(dir + "/report.html");
   EXPECT_EQ(html.find("(seed)"), std::string::npos);

@@ -67,7 +67,7 @@ struct WalkingStepResult {
       std::numeric_limits<double>::quiet_NaN();
   double total_mass = 0.0;          // kg
   double sl = kNotEvaluated;        // optimal half step, m
-  double sl_lower = kNotEvaluated;  // v_min T, m
+  double sl_lower = kNotEvaluated;  // max(v_min T, 1 mm), m
   double speed = kNotEvaluated;     // sl / T, m/s
   // First node with lambda_y > contact.contact_threshold; NaN without one.
   double contact_time = kNotEvaluated;          // s
@@ -87,6 +87,11 @@ struct WalkingStepResult {
   std::vector<TrajectorySample> nodes;       // at the N optimization nodes
   std::vector<TrajectorySample> trajectory;  // on the fine uniform grid
   std::vector<double> x;  // the final decision vector, for warm starts
+  // Whether the first solve started from the warm start given: false when
+  // there was none or it did not fit (its size is neither the task grid's
+  // nor, with grid sequencing, the coarse grid's), and the automatic
+  // initial guess was used.
+  bool warm_started = false;
   double solve_seconds = 0.0;
 
   bool converged() const { return IsSuccess(termination_type); }

@@ -18,7 +18,7 @@ struct StepTask {
   double period = 0.5;     // T, s (> 0)
   double sl_guess = 0.4;   // half step of the initial guess, m (> 0)
   double min_speed = 0.5;  // v_min, m/s (>= 0); sl >= v_min T
-  int num_nodes = 19;      // N time nodes on [0, T] (>= 2)
+  int num_nodes = 19;      // N time nodes on [0, T] (>= 4)
   // Per moving joint, 4 ... num_nodes: with more, motions between the nodes
   // are seen by no row and no cost term. Well below num_nodes (the seed:
   // about half) the torques between the nodes follow those at the nodes.
@@ -72,7 +72,7 @@ struct ContinuationOptions {
   // geometric in nodes and control points from the coarse grid to the
   // task's; a level that rounds to no more nodes than the one before, or to
   // the task's, is left out. A warm start of the task's own size skips the
-  // coarser grids. 0 (off) or >= 2.
+  // coarser grids. 0 (off) or >= 4.
   int coarse_num_nodes = 0;
   int coarse_num_control_points = 9;  // 4 ... coarse_num_nodes
   int grid_levels = 2;  // >= 2, the coarse and task grids included
