@@ -351,8 +351,8 @@ std::string ClosestMatch(const std::string& word,
   int best_distance = std::max<int>(2, static_cast<int>(word.size()) / 3) + 1;
   for (const std::string& candidate : candidates) {
     const int distance = EditDistance(word, candidate);
-    // A word that shares no character in place is no likeness ("xx" and
-    // "rs"), however short the two are.
+    // A candidate only as near as rewriting every character of the longer
+    // word is no likeness ("xx" and "rs"), however short the two are.
     const bool alike =
         distance < static_cast<int>(std::max(word.size(), candidate.size()));
     if (alike && distance < best_distance) {

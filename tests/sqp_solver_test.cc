@@ -532,13 +532,20 @@ TEST(SqpSolver, Hs116ReachesItsOptimumAfterAnElasticPhase) {
 // HS106's limitation (docs/solver.md) is its penalty: from the default
 // rho = 10, far below its multipliers (5.2e3 at x*, least-squares estimates
 // of 1.2e4 at the start), the first QPs take x1..x3 to their lower bounds,
-// which the SQP cannot leave. From a penalty above them it converges.
+// which the SQP cannot leave; it must not call that point a solution
+// (SQP_TEST_VERBOSE=1 prints this solve's log, then the next one's). From
+// a penalty above them it converges.
 TEST(SqpSolver, Hs106ConvergesFromAPenaltyAboveItsMultipliers) {
   const hs::TestProblem problem = hs::Hs106Problem();
-  auto nlp = problem.make();
   SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
-  options.initial_penalty = 1e4;
   if (std::getenv("SQP_TEST_VERBOSE") != nullptr) options.verbose = true;
+  SolverSummary from_default;
+  SqpSolver(options).Solve(problem.make().get(), WarmStart(), &from_default);
+  if (IsSuccess(from_default.termination_type)) {
+    EXPECT_NEAR(from_default.objective, problem.f_star, 1e-6 * problem.f_star);
+  }
+  auto nlp = problem.make();
+  options.initial_penalty = 1e4;
   SolverSummary summary;
   SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
   ASSERT_TRUE(IsSuccess(summary.termination_type)) << Describe(summary);
