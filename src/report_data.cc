@@ -177,6 +177,17 @@ bool ReadModel(const YAML::Node& model, CaseReportData* data,
   }
   if (data->links.empty())
     return Fail(error, "solution.json: model has no links");
+  // Mirrors may name later links: resolved once every link is known.
+  size_t i = 0;
+  for (const YAML::Node& item : model["links"]) {
+    const std::string mirror = Text(item["mirror"]);
+    for (size_t j = 0; j < data->links.size(); ++j) {
+      if (j != i && data->links[j].name == mirror) {
+        data->links[i].mirror = static_cast<int>(j);
+      }
+    }
+    ++i;
+  }
   if (data->tip_link < 0) {
     return Fail(error, "solution.json: tip_link '" + tip + "' is not a link");
   }

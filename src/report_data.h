@@ -50,6 +50,7 @@ struct ReportLink {
   // Not yet written by results_writer.cc (see docs/report.md); read when
   // present so that a trunk model's swing thigh starts at the hip.
   bool attach_to_parent_proximal = false;
+  int mirror = -1;  // index of the link it maps to at T, -1: itself
 };
 
 struct ReportIteration {

@@ -47,15 +47,19 @@ const char* SideDash(int rank) {
   return kDashes[rank % 4];
 }
 
-// The rank of link i among the links drawn in its colour (a side's, or
-// the grey of the others: a trunk and an arm get different dashes).
-int SideRank(const std::vector<ReportLink>& links, size_t i) {
-  const std::string colour = LinkColour(links[i].name);
-  int rank = 0;
-  for (size_t j = 0; j < i; ++j) {
-    if (LinkColour(links[j].name) == colour) ++rank;
+// The rank of link i among the links of its side (or the others: a trunk
+// and an arm get different dashes).
+int SideRank(const std::vector<std::string>& sides, size_t i) {
+  return static_cast<int>(
+      std::count(sides.begin(), sides.begin() + i, sides[i]));
+}
+
+// Whether link `a` is on the path from P0 to link `b`.
+bool IsAncestor(const std::vector<ReportLink>& links, int a, int b) {
+  for (int k = links[b].parent; k >= 0; k = links[k].parent) {
+    if (k == a) return true;
   }
-  return rank;
+  return false;
 }
 
 // "right_shank (P_{0})": the column's link and the point its joint sits at.
@@ -110,29 +114,49 @@ std::string SolveLabel(const std::vector<ReportStage>& stages,
 void AddJointSeries(const CaseReportData& data, const std::string& prefix,
                     double factor, SvgPlot* plot) {
   const std::vector<double> t = data.trajectory.Column("t");
+  const std::vector<std::string> sides = LinkSides(data.links);
   for (size_t i = 0; i < data.links.size(); ++i) {
     const std::string& name = data.links[i].name;
     PlotSeries s{JointLabel(data.links, i),
-                 LinkColour(name),
+                 SideColour(sides[i]),
                  t,
                  Scaled(data.trajectory.Column(prefix + name), factor),
                  2.0,
-                 SideDash(SideRank(data.links, i))};
+                 SideDash(SideRank(sides, i))};
     plot->AddSeries(s);
   }
 }
 
 }  // namespace
 
+std::vector<std::string> LinkSides(const std::vector<ReportLink>& links) {
+  std::vector<std::string> sides(links.size());
+  for (size_t i = 0; i < links.size(); ++i) {
+    const std::string& name = links[i].name;
+    const int mirror = links[i].mirror;
+    if (name.rfind("right", 0) == 0) {
+      sides[i] = "right";
+    } else if (name.rfind("left", 0) == 0) {
+      sides[i] = "left";
+    } else if (mirror >= 0 && IsAncestor(links, static_cast<int>(i), mirror)) {
+      sides[i] = "stance";
+    } else if (mirror >= 0 && IsAncestor(links, mirror, static_cast<int>(i))) {
+      sides[i] = "swing";
+    }
+  }
+  return sides;
+}
+
 std::vector<LinkGroup> LinkGroups(const CaseReportData& data) {
   std::vector<LinkGroup> groups;
+  const std::vector<std::string> sides = LinkSides(data.links);
   for (size_t i = 0; i < data.links.size(); ++i) {
-    const std::string side = LinkSide(data.links[i].name);
+    const std::string& side = sides[i];
     auto group =
         std::find_if(groups.begin(), groups.end(),
                      [&](const LinkGroup& g) { return g.side == side; });
     if (group == groups.end()) {
-      groups.push_back({side, "", "", LinkColour(data.links[i].name), {}});
+      groups.push_back({side, "", "", SideColour(side), {}});
       group = groups.end() - 1;
     }
     group->links.push_back(static_cast<int>(i));
@@ -143,7 +167,8 @@ std::vector<LinkGroup> LinkGroups(const CaseReportData& data) {
                      g.links.end();
     if (root != tip) g.role = root ? "stance" : "swing";
     if (!g.side.empty()) {
-      g.label = g.side + " leg" + (g.role.empty() ? "" : " (" + g.role + ")");
+      const bool named = !g.role.empty() && g.role != g.side;
+      g.label = g.side + " leg" + (named ? " (" + g.role + ")" : "");
       continue;
     }
     for (int i : g.links) {

@@ -27,8 +27,15 @@ struct ReportFigure {
 // one side, read from their names (right_*, left_*), or the other links (a
 // trunk). The side holding the root link is the stance leg, the side
 // holding the tip link the swing leg.
+// The side of each link: "right" and "left" from the presets' names
+// ("right_*", "left_*"); else, for a link with a mirror, "stance" for the
+// one of the pair nearer P0 (an ancestor of its mirror) and "swing" for the
+// other; "" for the rest (a trunk).
+std::vector<std::string> LinkSides(const std::vector<ReportLink>& links);
+
 struct LinkGroup {
-  std::string side;   // "right", "left", or "" for the other links
+  // "right", "left", "stance", "swing" (LinkSides), or "" for the others
+  std::string side;
   std::string role;   // "stance", "swing" or ""
   std::string label;  // "right leg (stance)", "left leg (swing)", "trunk"
   const char* colour = nullptr;

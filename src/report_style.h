@@ -19,18 +19,16 @@ inline constexpr const char* kSingleSupportColour = "#f2f2f2";
 inline constexpr const char* kDoubleSupportColour = "#fbe3cf";
 inline constexpr const char* kContactColour = "#8a2be2";
 
-// The side of a link, from its name: "right_*" and "left_*" (the presets'
-// names); anything else (a trunk) has none ("") and is neutral.
-inline std::string LinkSide(const std::string& name) {
-  if (name.rfind("right", 0) == 0) return "right";
-  if (name.rfind("left", 0) == 0) return "left";
-  return "";
-}
-
-inline const char* LinkColour(const std::string& name, bool light = false) {
-  const std::string side = LinkSide(name);
-  if (side == "right") return light ? kRightLightColour : kRightColour;
-  if (side == "left") return light ? kLeftLightColour : kLeftColour;
+// The colour of a side (LinkSides in report_figures.h): the stance leg's,
+// "right" or "stance", in blue; the swing leg's, "left" or "swing", in
+// orange; none ("") neutral.
+inline const char* SideColour(const std::string& side, bool light = false) {
+  if (side == "right" || side == "stance") {
+    return light ? kRightLightColour : kRightColour;
+  }
+  if (side == "left" || side == "swing") {
+    return light ? kLeftLightColour : kLeftColour;
+  }
   return kNeutralColour;
 }
 

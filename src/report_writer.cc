@@ -394,9 +394,10 @@ std::string LinkList(const std::vector<int>& links) {
 // One entry of the colour key: "right (stance) leg, links 0-1, stance-foot
 // reactions tau_F".
 std::string KeyEntry(const LinkGroup& g) {
-  std::string text = g.side.empty()   ? XmlEscape(g.label)
-                     : g.role.empty() ? g.side + " leg"
-                                      : g.side + " (" + g.role + ") leg";
+  const bool named = !g.role.empty() && g.role != g.side;
+  std::string text = g.side.empty() ? XmlEscape(g.label)
+                     : named        ? g.side + " (" + g.role + ") leg"
+                                    : g.side + " leg";
   text += ", " + LinkList(g.links);
   if (g.role == "stance") text += ", stance-foot reactions \u03c4<sub>F</sub>";
   if (g.role == "swing") text += ", swing-foot reactions \u03bb";

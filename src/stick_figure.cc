@@ -132,6 +132,7 @@ std::string SnapshotFigure(const CaseReportData& data, const std::string& id,
   AddPaths(data, &plot);
   const int tc_column = t.Find("t");
   const std::vector<std::string> legend = LegendLabels(data);
+  const std::vector<std::string> sides = LinkSides(data.links);
   for (int k = 0; k < count; ++k) {
     // Evenly spaced in time: the nearest sample of the uniform fine grid.
     const size_t row = static_cast<size_t>(
@@ -142,11 +143,10 @@ std::string SnapshotFigure(const CaseReportData& data, const std::string& id,
     const double opacity = 0.25 + 0.75 * k / (count - 1);
     const bool last = k == count - 1;
     for (size_t i = 0; i < data.links.size(); ++i) {
-      const std::string& name = data.links[i].name;
       const int start = ProximalPoint(data.links, static_cast<int>(i));
       // The final, opaque snapshot carries the legend of each part.
       PlotSeries link{last ? legend[i] : "",
-                      LinkColour(name),
+                      SideColour(sides[i]),
                       {pose.x[start], pose.x[i + 1]},
                       {pose.y[start], pose.y[i + 1]},
                       3.0};
@@ -192,8 +192,9 @@ std::string AnimationFigure(const CaseReportData& data, const std::string& id,
   AddPaths(data, &plot);
   std::vector<PlotAnimation> links(data.links.size());
   const std::vector<std::string> legend = LegendLabels(data);
+  const std::vector<std::string> sides = LinkSides(data.links);
   for (size_t i = 0; i < data.links.size(); ++i) {
-    links[i].colour = LinkColour(data.links[i].name);
+    links[i].colour = SideColour(sides[i]);
     links[i].seconds = seconds;
     links[i].label = legend[i];
   }

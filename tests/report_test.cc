@@ -24,6 +24,7 @@
 #include "png_reader.h"
 #include "report_data.h"
 #include "report_figures.h"
+#include "report_style.h"
 #include "stick_figure.h"
 #include "svg_plot.h"
 #include "walkopt/study.h"
@@ -925,10 +926,13 @@ TEST(ReportTest, CaseWithoutContactAndWrongLinksIsDrawnWithNotes) {
             std::string::npos);
 }
 
-// Links without a side (a trunk, an arm) share the grey: their curves
-// keep apart by their dashes, as a side's links do.
+// Links without a side (a trunk, an arm: no side in the name, no mirror)
+// share the grey: their curves keep apart by their dashes, as a side's
+// links do.
 TEST(ReportTest, GreyLinksGetDashesOfTheirOwn) {
   const std::string dir = FixtureCopy("grey_links");
+  ReplaceAllInFile(dir + "/cases/A/solution.json", "\"mirror\": \"right_",
+                   "\"mirror\": \"none_");
   for (const char* file : {"solution.json", "trajectory.csv", "nodes.csv"}) {
     const std::string path = dir + "/cases/A/" + file;
     ReplaceAllInFile(path, "left_thigh", "trunk");
@@ -1098,6 +1102,36 @@ TEST(ReportTest, OnlyTheSeedsCasesAreComparedWithTheSeed) {
   html = ReadText(dir + "/report.html");
   EXPECT_EQ(html.find("(seed)"), std::string::npos);
   EXPECT_EQ(html.find("Against the seed's Table 1"), std::string::npos);
+}
+
+// A model whose link names give no side takes its legs' colours from its
+// structure: of each mirror pair, the link nearer P0 is the stance leg's.
+TEST(ReportTest, LegsWithoutSideNamesTakeTheirColoursFromTheMirrors) {
+  const std::string dir = FixtureCopy("unnamed_legs");
+  for (const char* file : {"solution.json", "trajectory.csv", "nodes.csv"}) {
+    const std::string path = dir + "/cases/A/" + file;
+    for (const auto& [from, to] :
+         std::vector<std::pair<const char*, const char*>>{
+             {"right_shank", "sa"},
+             {"right_thigh", "ta"},
+             {"left_thigh", "tb"},
+             {"left_shank", "sb"}}) {
+      ReplaceAllInFile(path, from, to);
+    }
+  }
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("stance leg, links 0-1, stance-foot reactions"),
+            std::string::npos);
+  EXPECT_NE(html.find("swing leg, links 2-3, swing-foot reactions"),
+            std::string::npos);
+  const std::string svg = Figure(dir, "A", "joint_angles");
+  EXPECT_EQ(svg.find("stroke=\"#555555\""), std::string::npos);
+  EXPECT_NE(svg.find(std::string("stroke=\"") + kRightColour),
+            std::string::npos);
+  EXPECT_NE(svg.find(std::string("stroke=\"") + kLeftColour),
+            std::string::npos);
 }
 
 // Symbols are set alike in the figures and the page (subscripts, no raw
