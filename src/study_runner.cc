@@ -14,20 +14,18 @@
 namespace walkopt {
 
 bool RunOptions::IsValid(std::string* error) const {
+  std::string problem;
   if (output_dir.empty()) {
-    *error = "RunOptions: no output folder given";
-    return false;
+    problem = "no output folder given";
+  } else if (threads < 0) {
+    problem = "threads = " + std::to_string(threads) +
+              ": need 0 (every core) or more";
+  } else {
+    shard.IsValid(&problem);
   }
-  if (threads < 0) {
-    *error = "RunOptions: threads = " + std::to_string(threads) +
-             ": need 0 (every core) or more";
-    return false;
-  }
-  if (!shard.IsValid(error)) {
-    *error = "RunOptions: " + *error;
-    return false;
-  }
-  return true;
+  if (problem.empty()) return true;
+  if (error != nullptr) *error = "RunOptions: " + problem;
+  return false;
 }
 
 int DefaultThreadCount() {

@@ -137,6 +137,21 @@ bool Fits(const WarmStart* start, WalkingStepProblem& problem) {
          static_cast<int>(start->x.size()) == problem.nlp().num_variables();
 }
 
+// The warm start for `problem`, whose size it fits: its multipliers only
+// where they fit too. A problem of the same size may have other rows
+// (task.joint_limits), and multipliers of another count are refused.
+WarmStart Fitted(const WarmStart& start, WalkingStepProblem& problem) {
+  const Nlp& nlp = problem.nlp();
+  const auto fits = [](const std::vector<double>& v, int size) {
+    return v.empty() || v.size() == static_cast<size_t>(size);
+  };
+  if (fits(start.constraint_multipliers, nlp.num_constraints()) &&
+      fits(start.bound_multipliers, nlp.num_variables())) {
+    return start;
+  }
+  return WarmStart{start.x, {}, {}};
+}
+
 WarmStart StartFrom(const SolverSummary& summary) {
   return WarmStart{summary.x, summary.constraint_multipliers,
                    summary.bound_multipliers};
@@ -189,7 +204,7 @@ void Continue(const WalkingStepOptions& options, const WarmStart* warm_start,
     if (stage == 0) {
       result->sl_lower = problem->sl_lower();
       if (Fits(warm_start, *problem)) {
-        start = *warm_start;
+        start = Fitted(*warm_start, *problem);
         result->warm_started = true;
       }
     }

@@ -210,6 +210,7 @@ bool CheckHessian(WalkingStepProblem* problem, const std::vector<double>& x,
 bool CheckWalkingStepGradients(const WalkingStepOptions& options,
                                const GradientCheckOptions& check,
                                GradientCheckReport* report) {
+  if (report == nullptr) return false;
   *report = GradientCheckReport();
   if (check.num_random_points < 0 || !(check.relative_step > 0.0)) {
     report->message = "num_random_points must be >= 0 and relative_step > 0";

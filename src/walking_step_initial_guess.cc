@@ -160,13 +160,15 @@ bool WalkingStepProblem::CanGuess(const WalkingStepOptions& options,
                                   std::string* error, std::string* key) {
   const double sl = std::max(options.task.sl_guess, SlLower(options.task));
   std::string error_key;
-  *error = GuessError(options.model, LegPath(options.model), sl, &error_key);
+  const std::string reason =
+      GuessError(options.model, LegPath(options.model), sl, &error_key);
   // The step is the larger of the two; the other key is not to blame.
   if (error_key == "task.sl_guess" && options.task.sl_guess < sl) {
     error_key = "task.min_speed";
   }
+  if (error != nullptr) *error = reason;
   if (key != nullptr) *key = error_key;
-  return error->empty();
+  return reason.empty();
 }
 
 std::vector<double> WalkingStepProblem::InitialGuess() const {

@@ -224,6 +224,9 @@ class MalformedNlp : public Nlp {
     kCrossedVariableBounds,
     kNanVariableBound,
     kCrossedConstraintBounds,
+    kNanGradient,  // derivatives that report success with a NaN
+    kNanJacobian,
+    kNanHessian,
   };
   explicit MalformedNlp(Fault fault) : fault_(fault) {}
 
@@ -246,7 +249,7 @@ class MalformedNlp : public Nlp {
   }
   bool EvalGradient(const double* x, double* g) override {
     g[0] = 2.0 * x[0];
-    g[1] = 2.0 * x[1];
+    g[1] = fault_ == Fault::kNanGradient ? std::nan("") : 2.0 * x[1];
     return true;
   }
   bool EvalConstraints(const double* x, double* c) override {
@@ -262,7 +265,8 @@ class MalformedNlp : public Nlp {
     if (fault_ == Fault::kJacobianColumnOutOfRange) cols[1] = 2;
   }
   bool EvalJacobian(const double* /*x*/, double* values) override {
-    values[0] = values[1] = 1.0;
+    values[0] = 1.0;
+    values[1] = fault_ == Fault::kNanJacobian ? std::nan("") : 1.0;
     return true;
   }
   bool has_hessian() const override { return true; }
@@ -275,7 +279,9 @@ class MalformedNlp : public Nlp {
   }
   bool EvalHessian(const double* /*x*/, double objective_factor,
                    const double* /*multipliers*/, double* values) override {
-    values[0] = values[1] = 2.0 * objective_factor;
+    values[0] = 2.0 * objective_factor;
+    values[1] =
+        fault_ == Fault::kNanHessian ? std::nan("") : 2.0 * objective_factor;
     return true;
   }
 
@@ -289,6 +295,26 @@ std::vector<SolverBackend> AvailableBackends() {
     backends.push_back(SolverBackend::kIpopt);
   }
   return backends;
+}
+
+// A derivative that reports success with a NaN at the start is an
+// evaluation error on every backend, not a numerical failure of the step.
+TEST(SolveNlpTest, ANonFiniteDerivativeIsAnEvaluationErrorOnEveryBackend) {
+  using Fault = MalformedNlp::Fault;
+  for (SolverBackend backend : AvailableBackends()) {
+    for (Fault fault :
+         {Fault::kNanGradient, Fault::kNanJacobian, Fault::kNanHessian}) {
+      SCOPED_TRACE(std::string(SolverBackendToString(backend)) + ", fault " +
+                   std::to_string(static_cast<int>(fault)));
+      MalformedNlp nlp(fault);
+      NlpSolverOptions options;
+      options.backend = backend;
+      SolverSummary summary;
+      EXPECT_FALSE(SolveNlp(&nlp, options, WarmStart(), &summary));
+      EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
+          << summary.message;
+    }
+  }
 }
 
 // Every backend reads the same checks: IPOPT, handed these patterns,

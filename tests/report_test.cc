@@ -150,6 +150,7 @@ TEST(RunStudyTest, InvalidOptionsThrowBeforeWriting) {
   for (const RunOptions& options : {no_folder, threads, shard}) {
     std::string error;
     EXPECT_FALSE(options.IsValid(&error));
+    EXPECT_FALSE(options.IsValid(nullptr));
     EXPECT_EQ(error.rfind("RunOptions: ", 0), 0u) << error;
     EXPECT_THROW(RunStudy(study, options, nullptr), std::invalid_argument);
   }

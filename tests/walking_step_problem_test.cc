@@ -297,6 +297,18 @@ TEST(WalkingStepGradientsTest, EveryFamilyAgreesWithExtrapolatedDifferences) {
   bad.relative_step = 0.0;
   EXPECT_FALSE(CheckWalkingStepGradients(options, bad, &report));
   EXPECT_FALSE(report.message.empty());
+  EXPECT_FALSE(CheckWalkingStepGradients(options, {}, nullptr));
+}
+
+// Every checker's out-parameters are optional, as IsValid's are.
+TEST(WalkingStepProblemCheckTest, CanGuessTakesNullOutParameters) {
+  WalkingStepOptions options;
+  EXPECT_TRUE(WalkingStepProblem::CanGuess(options, nullptr));
+  options.task.sl_guess = 5.0;  // beyond the legs' reach
+  EXPECT_FALSE(WalkingStepProblem::CanGuess(options, nullptr));
+  std::string key;
+  EXPECT_FALSE(WalkingStepProblem::CanGuess(options, nullptr, &key));
+  EXPECT_EQ(key, "task.sl_guess");
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -305,6 +305,34 @@ TEST(WalkingStepTest, GridSequencingSolvesTheFineGridFromTheCoarseOne) {
   }
 }
 
+// A warm start of the problem's size whose multipliers belong to other rows
+// (joint limits off) starts from its x alone; one of another size is not
+// used at all.
+TEST(WalkingStepTest, AWarmStartUsesWhatFitsOfIt) {
+  WalkingStepOptions options = TableOneCaseB();
+  options.continuation.stages = 1;
+  WalkingStepResult limited;
+  ASSERT_TRUE(SolveWalkingStep(options, nullptr, &limited)) << limited.message;
+  EXPECT_FALSE(limited.warm_started);
+  const SolverSummary& last = limited.stages.back().summary;
+  const WarmStart start{limited.x, last.constraint_multipliers,
+                        last.bound_multipliers};
+
+  options.task.joint_limits = false;
+  WalkingStepResult free;
+  SolveWalkingStep(options, &start, &free);
+  EXPECT_NE(free.termination_type, TerminationType::kInvalidInput)
+      << free.message;
+  EXPECT_TRUE(free.warm_started);
+
+  options.task.num_nodes = 21;
+  WalkingStepResult other_grid;
+  SolveWalkingStep(options, &start, &other_grid);
+  EXPECT_NE(other_grid.termination_type, TerminationType::kInvalidInput)
+      << other_grid.message;
+  EXPECT_FALSE(other_grid.warm_started);
+}
+
 // With more levels than the grids can differ by, neighbouring levels round
 // to the same grid: each grid is solved once, finer in nodes than the one
 // before, and none has more control points than nodes.

@@ -99,8 +99,11 @@ struct WalkingStepResult {
 
 // Solves one step. `warm_start` (may be null) must come from a problem of
 // the same size (nodes, control points, model); otherwise it is ignored and
-// the automatic initial guess is used. Returns result->converged(); a null
-// result returns false and solves nothing.
+// the automatic initial guess is used (result->warm_started). Its
+// multipliers are used only where their counts fit too: a problem of the
+// same size may have other rows (task.joint_limits), and then x alone
+// starts the solve. Returns result->converged(); a null result returns
+// false and solves nothing.
 bool SolveWalkingStep(const WalkingStepOptions& options,
                       const WarmStart* warm_start, WalkingStepResult* result);
 

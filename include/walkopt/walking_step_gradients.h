@@ -51,7 +51,7 @@ struct GradientCheckReport {
 };
 
 // False, with report->message set, when the problem cannot be built
-// (invalid options) or evaluated.
+// (invalid options) or evaluated; false without a report.
 bool CheckWalkingStepGradients(const WalkingStepOptions& options,
                                const GradientCheckOptions& check,
                                GradientCheckReport* report);

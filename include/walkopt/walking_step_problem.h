@@ -70,7 +70,7 @@ class WalkingStepProblem {
   // a biped (four links with mirror_reversed: true from P0 to the tip) whose
   // legs reach the half step max(task.sl_guess, SlLower). Else false, with
   // the reason in *error (what the constructor would throw) and in *key,
-  // when given, the config key it is about: "model", "model.tip_link",
+  // each when given, the config key it is about: "model", "model.tip_link",
   // "task.sl_guess" or "task.min_speed" (whichever sets the step).
   static bool CanGuess(const WalkingStepOptions& options, std::string* error,
                        std::string* key = nullptr);

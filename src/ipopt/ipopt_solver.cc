@@ -592,6 +592,9 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
     set.Numeric("max_cpu_time", IpoptTimeLimit(options_.max_seconds));
     set.String("linear_solver", options_.linear_solver);
     set.String("hessian_approximation", exact ? "exact" : "limited-memory");
+    // A derivative that reports success with a NaN is the NLP's error
+    // (Invalid_Number_Detected), as f and c are, not a failed step.
+    set.String("check_derivatives_for_naninf", "yes");
     set.Integer("limited_memory_max_history",
                 options_.limited_memory_max_history);
     const bool warm = !start.constraint_multipliers.empty() ||
