@@ -352,6 +352,7 @@ TrajectorySample WalkingStepProblem::Sample(const std::vector<double>& x,
   if (std::isnan(t)) {
     throw std::invalid_argument("WalkingStepProblem::Sample: t is NaN");
   }
+  t = std::clamp(t, 0.0, options_.task.period);
   const PlanarModel& model = options_.model;
   const int nc = model.num_coordinates();
   TrajectorySample s;

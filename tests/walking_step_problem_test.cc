@@ -195,6 +195,11 @@ TEST_P(WalkingStepProblemTest, WrongSizeDecisionVectorsThrow) {
   EXPECT_THROW(p.Resample(p, x), std::invalid_argument);
   const std::vector<double> guess = p.InitialGuess();
   EXPECT_THROW(p.Sample(guess, std::nan("")), std::invalid_argument);
+  // A time outside [0, T] is clamped, and the sample says to what.
+  const double period = options_.task.period;
+  EXPECT_EQ(p.Sample(guess, -1.0).t, 0.0);
+  EXPECT_EQ(p.Sample(guess, 7.0).t, period);
+  EXPECT_EQ(p.Sample(guess, 7.0).q, p.Sample(guess, period).q);
   try {
     p.TorqueCost(x);
   } catch (const std::invalid_argument& e) {

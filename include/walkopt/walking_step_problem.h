@@ -93,7 +93,8 @@ class WalkingStepProblem {
 
   // The biped at time t in [0, T] for decision vector x: q, qd, qdd from the
   // splines, lambda interpolated linearly between nodes, tau from inverse
-  // dynamics with that lambda. A t outside [0, T] is clamped to it. This and
+  // dynamics with that lambda. A t outside [0, T] is clamped to it (and so
+  // is the sample's t). This and
   // the functions below throw std::invalid_argument when x does not have
   // nlp().num_variables() entries (or t is NaN).
   TrajectorySample Sample(const std::vector<double>& x, double t) const;
