@@ -23,16 +23,15 @@ struct ReportFigure {
   std::string svg;
 };
 
-// A part of the model as every figure colours and names it: the links of
-// one side, read from their names (right_*, left_*), or the other links (a
-// trunk). The side holding the root link is the stance leg, the side
-// holding the tip link the swing leg.
 // The side of each link: "right" and "left" from the presets' names
 // ("right_*", "left_*"); else, for a link with a mirror, "stance" for the
 // one of the pair nearer P0 (an ancestor of its mirror) and "swing" for the
 // other; "" for the rest (a trunk).
 std::vector<std::string> LinkSides(const std::vector<ReportLink>& links);
 
+// A part of the model as every figure colours and names it: the links of
+// one side (LinkSides), or the other links (a trunk). The side holding the
+// root link is the stance leg, the side holding the tip link the swing leg.
 struct LinkGroup {
   // "right", "left", "stance", "swing" (LinkSides), or "" for the others
   std::string side;

@@ -11,9 +11,7 @@
 namespace walkopt {
 
 inline constexpr const char* kRightColour = "#1f5fbf";
-inline constexpr const char* kRightLightColour = "#7aa6e8";
 inline constexpr const char* kLeftColour = "#e0560b";
-inline constexpr const char* kLeftLightColour = "#f3a36f";
 inline constexpr const char* kNeutralColour = "#555555";
 inline constexpr const char* kSingleSupportColour = "#f2f2f2";
 inline constexpr const char* kDoubleSupportColour = "#fbe3cf";
@@ -22,13 +20,9 @@ inline constexpr const char* kContactColour = "#8a2be2";
 // The colour of a side (LinkSides in report_figures.h): the stance leg's,
 // "right" or "stance", in blue; the swing leg's, "left" or "swing", in
 // orange; none ("") neutral.
-inline const char* SideColour(const std::string& side, bool light = false) {
-  if (side == "right" || side == "stance") {
-    return light ? kRightLightColour : kRightColour;
-  }
-  if (side == "left" || side == "swing") {
-    return light ? kLeftLightColour : kLeftColour;
-  }
+inline const char* SideColour(const std::string& side) {
+  if (side == "right" || side == "stance") return kRightColour;
+  if (side == "left" || side == "swing") return kLeftColour;
   return kNeutralColour;
 }
 
