@@ -516,17 +516,28 @@ TEST(SqpSolver, BadlyScaledProblemConvergesAndReportsUnscaledMultipliers) {
 // of that elastic phase (|y| up to 1e6, 2.1e3 at x*) kept the Hessian
 // inflated; without their restart at zero (AcceptStep) the solve ends in a
 // numerical failure at f = 99.80.
-TEST(SqpSolver, Hs116ReachesItsOptimumAfterAnElasticPhase) {
-  const hs::TestProblem problem = hs::Hs116Problem();
-  auto nlp = problem.make();
-  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+// A solve of `problem` from its standard start, its log printed with
+// SQP_TEST_VERBOSE=1.
+SolverSummary SolveLogged(const hs::TestProblem& problem,
+                          SqpSolver::Options options) {
   if (std::getenv("SQP_TEST_VERBOSE") != nullptr) options.verbose = true;
   SolverSummary summary;
-  SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
+  SqpSolver(options).Solve(problem.make().get(), WarmStart(), &summary);
+  return summary;
+}
+
+void ExpectPublishedOptimum(const hs::TestProblem& problem,
+                            const SolverSummary& summary) {
   ASSERT_TRUE(IsSuccess(summary.termination_type)) << Describe(summary);
   EXPECT_NEAR(summary.objective, problem.f_star, 1e-6 * problem.f_star);
   EXPECT_LE(summary.max_constraint_violation, 1e-8);
   EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
+}
+
+TEST(SqpSolver, Hs116ReachesItsOptimumAfterAnElasticPhase) {
+  const hs::TestProblem problem = hs::Hs116Problem();
+  ExpectPublishedOptimum(
+      problem, SolveLogged(problem, OptionsWith(HessianApproximation::kExact)));
 }
 
 // HS106's limitation (docs/solver.md) is its penalty: from the default
@@ -538,20 +549,12 @@ TEST(SqpSolver, Hs116ReachesItsOptimumAfterAnElasticPhase) {
 TEST(SqpSolver, Hs106ConvergesFromAPenaltyAboveItsMultipliers) {
   const hs::TestProblem problem = hs::Hs106Problem();
   SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
-  if (std::getenv("SQP_TEST_VERBOSE") != nullptr) options.verbose = true;
-  SolverSummary from_default;
-  SqpSolver(options).Solve(problem.make().get(), WarmStart(), &from_default);
+  const SolverSummary from_default = SolveLogged(problem, options);
   if (IsSuccess(from_default.termination_type)) {
     EXPECT_NEAR(from_default.objective, problem.f_star, 1e-6 * problem.f_star);
   }
-  auto nlp = problem.make();
   options.initial_penalty = 1e4;
-  SolverSummary summary;
-  SqpSolver(options).Solve(nlp.get(), WarmStart(), &summary);
-  ASSERT_TRUE(IsSuccess(summary.termination_type)) << Describe(summary);
-  EXPECT_NEAR(summary.objective, problem.f_star, 1e-6 * problem.f_star);
-  EXPECT_LE(summary.max_constraint_violation, 1e-8);
-  EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
+  ExpectPublishedOptimum(problem, SolveLogged(problem, options));
 }
 
 TEST(SqpSolver, FixedVariableStaysFixed) {
