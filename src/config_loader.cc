@@ -296,17 +296,6 @@ void CheckQuote(const Context& context, const YAML::Node& node,
   }
 }
 
-bool IsValidLinkName(const std::string& name) {
-  if (name.empty() || name.size() > 64 || name == "root" || name == "none") {
-    return false;
-  }
-  for (char c : name) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-')
-      return false;
-  }
-  return true;
-}
-
 // A model's list of links, at the top level or in a case entry.
 bool IsLinkList(const std::string& path) {
   if (path == "model.links") return true;
@@ -333,7 +322,7 @@ std::string LinkEntryPath(const std::string& list_path, const YAML::Node& item,
     if (!name.empty()) return position;  // named twice: no one name
     if (!entry.second.IsScalar()) return position;
     name = entry.second.Scalar();
-    if (!IsValidLinkName(name)) return position;
+    if (!PlanarModel::IsValidLinkName(name)) return position;
   }
   return name.empty() ? position : list_path + "." + name;
 }
@@ -713,11 +702,11 @@ void ReadLink(const Context& context, const YAML::Node& item,
   const std::string name =
       ReadString(context, name_entry->value, WhereOf(*name_entry), name_path,
                  kAllowedLinkName);
-  if (!IsValidLinkName(name)) {
-    throw ConfigError(
-        context.At(WhereOf(*name_entry)), name_path, "value not allowed",
-        Describe(name_entry->value),
-        std::string(kAllowedLinkName) + ", other than 'root' and 'none'");
+  if (!PlanarModel::IsValidLinkName(name)) {
+    throw ConfigError(context.At(WhereOf(*name_entry)), name_path,
+                      "value not allowed", Describe(name_entry->value),
+                      "1 to 64 " + std::string(kAllowedLinkName) +
+                          ", other than 'root' and 'none'");
   }
   int index = FindLink(model->links, name);
   if (define) {

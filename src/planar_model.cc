@@ -1,5 +1,6 @@
 #include "walkopt/planar_model.h"
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -149,6 +150,17 @@ double PlanarModel::total_mass() const {
   return mass;
 }
 
+bool PlanarModel::IsValidLinkName(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name == "root" || name == "none") {
+    return false;
+  }
+  for (char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-')
+      return false;
+  }
+  return true;
+}
+
 bool PlanarModel::IsValid(std::string* error) const {
   if (links_.empty()) return Fail(error, "model has no links");
   if (num_links() > kMaxLinks) {
@@ -168,6 +180,17 @@ bool PlanarModel::IsValid(std::string* error) const {
     const Link& link = links_[i];
     const std::string where =
         "link " + std::to_string(i) + " ('" + link.name + "'): ";
+    if (!IsValidLinkName(link.name)) {
+      return Fail(error, where +
+                             "name must be 1 to 64 letters, digits, '_' and "
+                             "'-', other than 'root' and 'none'");
+    }
+    for (int j = 0; j < i; ++j) {
+      if (links_[j].name == link.name) {
+        return Fail(error,
+                    where + "name already used by link " + std::to_string(j));
+      }
+    }
     if (link.parent < -1 || link.parent >= i) {
       return Fail(error, where + "parent must be -1 or an earlier link");
     }

@@ -206,6 +206,15 @@ TEST(PlanarModelTest, InvalidModelsAreReportedNotUsed) {
   // Legs of unequal length: the symmetry rows contradict the foot placement.
   expect_invalid(with(3, [](Link* l) { l->length = 0.5; }),
                  "length differs from its mirror's");
+  // Names key the results' columns and the configs' link paths.
+  expect_invalid(with(1, [](Link* l) { l->name = ""; }), "name must be");
+  expect_invalid(with(1, [](Link* l) { l->name = "root"; }), "name must be");
+  expect_invalid(with(1, [](Link* l) { l->name = "right.thigh"; }),
+                 "name must be");
+  expect_invalid(with(1, [](Link* l) { l->name = std::string(65, 'a'); }),
+                 "name must be");
+  expect_invalid(with(2, [&good](Link* l) { l->name = good[0].name; }),
+                 "link 2 ('right_shank'): name already used by link 0");
   std::vector<Link> massless = good;
   for (Link& link : massless) link.mass = 0.0;
   expect_invalid(PlanarModel("massless", massless, 3), "total mass");

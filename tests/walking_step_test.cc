@@ -380,6 +380,19 @@ TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
        [](WalkingStepOptions* o) { o->task.num_control_points = 20; }},
       {"continuation.coarse_num_control_points",
        [](WalkingStepOptions* o) { o->continuation.coarse_num_nodes = 7; }},
+      // the ranges a config's keys have
+      {"continuation.stages: found 101, allowed an integer in [1, 100]",
+       [](WalkingStepOptions* o) { o->continuation.stages = 101; }},
+      {"solver.max_iterations: found 0, allowed an integer in [1, 100000000]",
+       [](WalkingStepOptions* o) { o->solver.max_iterations = 0; }},
+      {"contact.mu_static: found nan",
+       [](WalkingStepOptions* o) { o->contact.mu_static = std::nan(""); }},
+      {"name already used",
+       [](WalkingStepOptions* o) {
+         std::vector<Link> links = o->model.links();
+         links[3].name = links[0].name;
+         o->model = PlanarModel("twins", links, o->model.tip_link());
+       }},
       // below the first pi
       {"max_complementarity_penalty",
        [](WalkingStepOptions* o) {

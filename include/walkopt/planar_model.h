@@ -35,6 +35,8 @@
 namespace walkopt {
 
 struct Link {
+  // Unique within a model, PlanarModel::IsValidLinkName: it names the
+  // link's columns in results and its keys in configs.
   std::string name;
   int parent = -1;             // index of the parent link; -1: the root P0
   double length = 0.0;         // m, proximal joint to distal joint
@@ -79,8 +81,12 @@ class PlanarModel {
   // False, with a message naming the offending link and field, for a model
   // that algorithms cannot use (no links, > kMaxLinks, a parent that does not
   // precede its child, negative length or mass, mass off the link,
-  // attach_to_parent_proximal on a root link, ...).
+  // attach_to_parent_proximal on a root link, a name used twice or not
+  // IsValidLinkName, ...).
   bool IsValid(std::string* error) const;
+  // 1 to 64 letters, digits, '_' and '-', other than "root" and "none"
+  // (which configs use for "no link").
+  static bool IsValidLinkName(const std::string& name);
   // IsValid(nullptr), evaluated once at construction (a model is immutable):
   // the cheap check that the templated algorithms make on every call.
   bool is_valid() const { return valid_; }

@@ -13,9 +13,10 @@
 // name, and the Hessian of the Lagrangian f + y'c at multipliers y drawn
 // from [-1, 1] as the family "lagrangian_hessian". The reference is
 // Richardson's extrapolation of central differences at steps h and h / 2,
-// accurate to O(h^4); the error of a row is the largest difference between
-// the exact derivative and the reference, relative to the row's largest
-// reference entry (at least 1). Expect below 1e-8 with the default step,
+// as in CheckNlpDerivatives (nlp_derivative_check.h), which checks any NLP;
+// the error of a row is the largest difference between the exact
+// derivative and the reference, relative to the row's largest reference
+// entry (at least 1). Expect below 1e-8 with the default step,
 // also for the sharp default contact terms: the problem is built with the
 // configured final smoothing (contact.contact_sharpness and
 // sliding_sharpness), the stiffest the solver sees.
@@ -25,29 +26,16 @@
 #include <string>
 #include <vector>
 
+#include "walkopt/nlp_derivative_check.h"
 #include "walkopt/walking_step_options.h"
 
 namespace walkopt {
 
 struct GradientCheckOptions {
-  int num_random_points = 3;    // besides the initial guess (>= 0)
-  unsigned int seed = 1;        // of the random points
-  double relative_step = 1e-6;  // h_j = relative_step * max(1, |x_j|)
-};
-
-struct GradientFamilyError {
-  std::string family;  // a constraint family, or "objective"
-  double max_relative_error = 0.0;
-  int worst_point = 0;  // 0: the initial guess, k: random point k
-  // "row 107, control_point[4]" (Jacobian), "entry (control_point[30],
-  // control_point[3])" (Hessian): the row or entry and the variables' names.
-  std::string worst_entry;
-};
-
-struct GradientCheckReport {
-  int num_points = 0;
-  std::string message;  // why the check could not run
-  std::vector<GradientFamilyError> families;
+  int num_random_points = 3;  // besides the initial guess (>= 0)
+  unsigned int seed = 1;      // of the random points
+  // h_j = relative_step * max(1, |x_j|); in (0, 0.1].
+  double relative_step = 1e-6;
 };
 
 // False, with report->message set, when the problem cannot be built

@@ -90,6 +90,10 @@ struct WalkingStepOptions {
   NlpSolverOptions solver;
   OutputOptions output;
 
+  // False, with "key: found X, allowed Y", unless every option lies in the
+  // range docs/config.md gives for its key and the rules between keys hold
+  // (control points <= nodes, mu_dynamic <= mu_static, ...): options built
+  // in code meet exactly the rules a config file must.
   bool IsValid(std::string* error) const;
 };
 
