@@ -962,6 +962,20 @@ TEST(CliBenchTest, BadArgumentsExitWithTwo) {
           .err,
       "walkopt: error: --backends: found 'snopt'; allowed: sqp and "
       "ipopt, separated by single commas\n");
+  // Twice, in one list or over two options.
+  for (const std::vector<std::string>& lists :
+       std::vector<std::vector<std::string>>{{"sqp,sqp"}, {"sqp", "sqp"}}) {
+    std::vector<std::string> args = {"bench", SmallStudy(), "-o", dir};
+    for (const std::string& list : lists) {
+      args.push_back("--backends");
+      args.push_back(list);
+    }
+    const Outcome outcome = Walkopt(args);
+    EXPECT_EQ(outcome.exit_code, 2) << lists.size();
+    EXPECT_EQ(outcome.err,
+              "walkopt: error: --backends: found 'sqp' twice; allowed: each "
+              "of sqp and ipopt at most once\n");
+  }
 }
 
 // An empty item is refused as an unknown backend is, not dropped:

@@ -116,8 +116,8 @@ bool BackendNames(const std::vector<std::string>& lists,
   return true;
 }
 
-// The backends to compare; false (with a message) for an empty item or an
-// unknown or unavailable backend.
+// The backends to compare; false (with a message) for an empty item, an
+// unknown or unavailable backend, or one named twice.
 bool ResolveBackends(const std::vector<std::string>& lists,
                      std::vector<SolverBackend>* backends) {
   backends->clear();
@@ -141,10 +141,14 @@ bool ResolveBackends(const std::vector<std::string>& lists,
       PrintError("--backends: walkopt was built without " + name);
       return false;
     }
-    if (std::find(backends->begin(), backends->end(), backend) ==
+    if (std::find(backends->begin(), backends->end(), backend) !=
         backends->end()) {
-      backends->push_back(backend);
+      // A typo as likely as not (sqp,sqp for sqp,ipopt): no silent fix.
+      PrintError("--backends: found '" + name +
+                 "' twice; allowed: each of sqp and ipopt at most once");
+      return false;
     }
+    backends->push_back(backend);
   }
   return true;
 }

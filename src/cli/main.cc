@@ -252,9 +252,9 @@ int main(int argc, char** argv) {
       ->type_name("N");
   bench_command
       ->add_option("--backends", bench.backends,
-                   "Comma-separated backends, each sqp or ipopt; an empty "
-                   "item (sqp,,ipopt) is an error (default: sqp, and ipopt "
-                   "when walkopt was built with it)")
+                   "Comma-separated backends, each sqp or ipopt and at most "
+                   "once; an empty item (sqp,,ipopt) is an error (default: "
+                   "sqp, and ipopt when walkopt was built with it)")
       ->type_name("LIST");
   bench_command->add_flag(
       "--throughput", bench.throughput,
