@@ -15,27 +15,29 @@ task:
 
 cases:
   - id: base
-  # Leg masses nearer the hip (thigh mass 0.10 m, shank mass 0.20 m below
-  # the proximal joint of the swing leg instead of 0.163 and 0.128 m).
+  # Leg masses nearer the hip: thigh mass 0.10 m below the hip, shank mass
+  # 0.05 m below the knee (instead of 0.163 and 0.128 m). A stance link's
+  # mass_position counts from its lower end, a swing link's from its upper.
   - id: mass_up
     model:
       links:
-        - {name: right_shank, mass_position: 0.20}
+        - {name: right_shank, mass_position: 0.35}
         - {name: right_thigh, mass_position: 0.30}
         - {name: left_thigh, mass_position: 0.10}
-        - {name: left_shank, mass_position: 0.20}
+        - {name: left_shank, mass_position: 0.05}
   # Heavier shanks (6.0 kg instead of 3.2 kg).
   - id: heavy_shank
     model:
       links:
         - {name: right_shank, mass: 6.0}
         - {name: left_shank, mass: 6.0}
-  # Longer legs (0.5 m links instead of 0.4 m, masses where they were).
+  # Longer legs (0.5 m links instead of 0.4 m), the masses as far below the
+  # hip (0.163 m) and the knee (0.128 m) as before, on both legs.
   - id: long_legs
     model:
       links:
-        - {name: right_shank, length: 0.5}
-        - {name: right_thigh, length: 0.5}
+        - {name: right_shank, length: 0.5, mass_position: 0.372}
+        - {name: right_thigh, length: 0.5, mass_position: 0.337}
         - {name: left_thigh, length: 0.5}
         - {name: left_shank, length: 0.5}
   - id: low_friction

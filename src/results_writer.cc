@@ -326,7 +326,7 @@ std::vector<std::string> TrajectoryColumns(const PlanarModel& model) {
   }
   for (const char* name :
        {"lambda_x", "lambda_y", "foot_x", "foot_y", "foot_xd", "foot_yd",
-        "clearance", "com_x", "com_y"}) {
+        "clearance", "com_x", "com_y", "kinetic_energy"}) {
     columns.push_back(name);
   }
   return columns;
@@ -353,7 +353,8 @@ std::string TrajectoryCsv(const PlanarModel& model,
     append_vector(s.qdd);
     append_vector(s.tau);
     for (double value : {s.lambda_x, s.lambda_y, s.foot_x, s.foot_y, s.foot_xd,
-                         s.foot_yd, s.clearance, s.com_x, s.com_y}) {
+                         s.foot_yd, s.clearance, s.com_x, s.com_y,
+                         s.kinetic_energy}) {
       out += "," + FormatDouble(value);
     }
     out += "\n";

@@ -26,6 +26,7 @@ enum class BlockKind {
   kInteriorNode,  // InteriorNodeConstraints and the node's torque cost
   kLastNode,      // LastNodeConstraints and the node's torque cost
   kTipPlacement,  // TipPlacement
+  kTipVelocity,   // TipVelocity
 };
 
 struct BlockRequest {

@@ -23,6 +23,10 @@ int AddNodeBlock(const BlockRequest& r, AutoDiffNlp* nlp) {
     return nlp->AddStateBlock<kNodeInputs, kState, TipPlacement::kNumOutputs>(
         block, TipPlacement{r.node, r.sign});
   }
+  if (r.kind == BlockKind::kTipVelocity) {
+    return nlp->AddStateBlock<kNodeInputs, kState, TipVelocity::kNumOutputs>(
+        block, TipVelocity{r.node});
+  }
   block.adds_objective = true;
   block.objective_residuals = kLinks;
   block.curved_states = NodeCurvedStates(r.node);
@@ -43,6 +47,7 @@ int AddNodeBlock(const BlockRequest& r, AutoDiffNlp* nlp) {
           block, F{r.node});
     }
     case BlockKind::kTipPlacement:
+    case BlockKind::kTipVelocity:
       break;  // added above
   }
   return -1;

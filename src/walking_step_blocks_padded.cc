@@ -14,6 +14,8 @@ int NumOutputs(BlockKind kind) {
       return LastNodeConstraints::kNumOutputs;
     case BlockKind::kTipPlacement:
       return TipPlacement::kNumOutputs;
+    case BlockKind::kTipVelocity:
+      return TipVelocity::kNumOutputs;
   }
   return 0;
 }

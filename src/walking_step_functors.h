@@ -296,6 +296,28 @@ struct TipPlacement {
   }
 };
 
+// The swing foot's velocity at the node, over L / T: 0 at T for a landing
+// at rest (task.soft_landing).
+struct TipVelocity {
+  static constexpr int kNumOutputs = 2;
+  NodeContext node;
+  template <typename T>
+  bool operator()(const T* z, T* out) const {
+    static thread_local NodeState<T> s;  // large for nested Jets
+    static thread_local T jacobian[2 * kMaxCoordinates];
+    GatherState(node, z, &s);
+    TipJacobian(*node.model, s.q, jacobian);
+    const int nc = node.model->num_coordinates();
+    const double unit = node.period / node.length;
+    for (int r = 0; r < 2; ++r) {
+      T velocity = Constant<T>(0.0);
+      for (int c = 0; c < nc; ++c) velocity += jacobian[r * nc + c] * s.qd[c];
+      out[r] = Scale(unit, velocity);
+    }
+    return true;
+  }
+};
+
 // The node's share of f0 = int sum_i tau_i^2 dt / (M^2 g^1.5 sl^2.5): the
 // quadrature weight and M^2 g^1.5 are folded into node.cost_weight.
 struct NodeTorqueCost {

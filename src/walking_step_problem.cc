@@ -7,6 +7,7 @@
 
 #include "walking_step_blocks.h"
 #include "walking_step_functors.h"
+#include "walkopt/forward_dynamics.h"
 #include "walkopt/inverse_dynamics.h"
 #include "walkopt/kinematics.h"
 
@@ -276,6 +277,13 @@ void WalkingStepProblem::AddBoundaryBlocks() {
   end.family = "foot_placement";
   AddRequest(end, num_joints_, nlp_.get());
   AppendRows({"foot_placement", "foot_placement"});
+  if (options_.task.soft_landing) {
+    BlockRequest landing = Request(BlockKind::kTipVelocity, last_node,
+                                   NodeInputs(last), {0.0, 0.0}, {0.0, 0.0});
+    landing.family = "landing_velocity";
+    AddRequest(landing, num_joints_, nlp_.get());
+    AppendRows({"landing_velocity", "landing_velocity"});
+  }
   if (!StartPlacementIsImplied(options_.model)) {
     BlockRequest start = Request(BlockKind::kTipPlacement, first_node,
                                  NodeInputs(0), {0.0, 0.0}, {0.0, 0.0});
@@ -383,6 +391,7 @@ TrajectorySample WalkingStepProblem::Sample(const std::vector<double>& x,
   s.clearance = Clearance(options_.task, t);
   s.com_x = k.G.x;
   s.com_y = k.G.y;
+  s.kinetic_energy = KineticEnergy(model, s.q.data(), s.qd.data());
   return s;
 }
 

@@ -53,11 +53,12 @@ const BadConfig kBadConfigs[] = {
     {"unknown key with did-you-mean", "task:\n  perod: 0.4\n",
      "test.yaml:2:3: task.perod: unknown key: found 'perod'; allowed: period, "
      "sl_guess, min_speed, num_nodes, num_control_points, clearance_height, "
-     "joint_limits (did you mean 'period'?)"},
+     "joint_limits, soft_landing (did you mean 'period'?)"},
     {"key in the wrong section", "task:\n  mu_static: 0.4\n",
      "test.yaml:2:3: task.mu_static: unknown key: found 'mu_static'; allowed: "
      "period, sl_guess, min_speed, num_nodes, num_control_points, "
-     "clearance_height, joint_limits (did you mean 'contact.mu_static'?)"},
+     "clearance_height, joint_limits, soft_landing (did you mean "
+     "'contact.mu_static'?)"},
     {"unknown section", "contacts:\n  mu_static: 0.4\n",
      "test.yaml:1:1: contacts: unknown key: found 'contacts'; allowed: name, "
      "description, warm_start, model, task, contact, continuation, solver, "
@@ -83,7 +84,7 @@ const BadConfig kBadConfigs[] = {
     {"section not a map", "task: 3\n",
      "test.yaml:1:7: task: wrong type: found '3'; allowed: a map of period, "
      "sl_guess, min_speed, num_nodes, num_control_points, clearance_height, "
-     "joint_limits"},
+     "joint_limits, soft_landing"},
     {"one node", "task:\n  num_nodes: 1\n",
      "test.yaml:2:14: task.num_nodes: value out of range: found 1; allowed: "
      "an integer in [4, 100000]"},

@@ -300,6 +300,23 @@ struct NodeFunctor {
   }
 };
 
+// A boundary functor of the walking step (TipPlacement, TipVelocity) over
+// the node state z.
+template <class F>
+struct BoundaryFunctor {
+  std::shared_ptr<const PlanarModel> model;
+  int num_inputs() const { return 3 * model->num_links() + 4; }
+  int num_outputs() const { return F::kNumOutputs; }
+  template <typename T>
+  void operator()(const T* z, T* y) const {
+    walking::NodeContext node;
+    node.model = model.get();
+    node.length = 0.8;
+    node.period = 0.5;
+    F{node}(z, y);
+  }
+};
+
 // -------------------------------------------------------------- samplers --
 
 using Sampler = std::function<Vector(std::mt19937*)>;
@@ -451,6 +468,7 @@ std::vector<BatteryCase> AllCases() {
   constexpr int S = kSmallJet;
   const auto seed_ptr = std::make_shared<const PlanarModel>(seed);
   const auto five_ptr = std::make_shared<const PlanarModel>(five);
+  const auto tree_ptr = std::make_shared<const PlanarModel>(tree);
   const int nc_seed = seed.num_coordinates();
   const int nc_tree = tree.num_coordinates();
   using walking::FirstNodeConstraints;
@@ -541,6 +559,18 @@ std::vector<BatteryCase> AllCases() {
                              NodeFunctor<InteriorNodeConstraints>{five_ptr},
                              NodeStateSampler(five)),
                  five),
+      NodeAffine(MakeCase<L>("tip_placement_seed",
+                             BoundaryFunctor<walking::TipPlacement>{seed_ptr},
+                             NodeStateSampler(seed)),
+                 seed),
+      NodeAffine(MakeCase<L>("tip_velocity_seed",
+                             BoundaryFunctor<walking::TipVelocity>{seed_ptr},
+                             NodeStateSampler(seed)),
+                 seed),
+      NodeAffine(MakeCase<L>("tip_velocity_tree",
+                             BoundaryFunctor<walking::TipVelocity>{tree_ptr},
+                             NodeStateSampler(tree)),
+                 tree),
   };
 }
 

@@ -386,7 +386,7 @@ TEST(TrajectoryCsvTest, ColumnsAreNamedAfterTheModel) {
             "qdd_right_shank,qdd_right_thigh,qdd_left_thigh,qdd_left_shank,"
             "tau_x0,tau_y0,tau_rot0,tau_right_shank,tau_right_thigh,"
             "tau_left_thigh,tau_left_shank,lambda_x,lambda_y,foot_x,foot_y,"
-            "foot_xd,foot_yd,clearance,com_x,com_y");
+            "foot_xd,foot_yd,clearance,com_x,com_y,kinetic_energy");
   const Study study = FiveCaseStudy();
   const WalkingStepResult result = MakeResult(study.cases[0], 1, true);
   const std::string csv =

@@ -65,13 +65,22 @@ struct CaseB {
 struct CaseC {
   static WalkingStepOptions Options() { return TableOneCase(0.6, 0.5); }
 };
+// Case B with the swing foot landing at rest (task.soft_landing).
+struct CaseBSoftLanding {
+  static WalkingStepOptions Options() {
+    WalkingStepOptions options = TableOneCaseB();
+    options.task.soft_landing = true;
+    return options;
+  }
+};
 struct CaseName {
   template <typename Case>
   static std::string GetName(int) {
-    return std::is_same<Case, CaseB>::value ? "B" : "C";
+    if (std::is_same<Case, CaseB>::value) return "B";
+    return std::is_same<Case, CaseC>::value ? "C" : "BSoftLanding";
   }
 };
-using Cases = ::testing::Types<CaseB, CaseC>;
+using Cases = ::testing::Types<CaseB, CaseC, CaseBSoftLanding>;
 TYPED_TEST_SUITE(TableOneCaseTest, Cases, CaseName);
 
 TYPED_TEST(TableOneCaseTest, ConvergesToACertifiedKktPoint) {
@@ -153,6 +162,31 @@ TYPED_TEST(TableOneCaseTest, UnloadsTheStanceFootWhereTheSwingFootLands) {
 }
 
 using TableOneCaseCTest = TableOneCaseTest<CaseC>;
+using SoftLandingTest = TableOneCaseTest<CaseBSoftLanding>;
+
+// At rest at T, the foot needs no jump: the next step starts from the state
+// this one ends in, and the mirrored state has the same kinetic energy.
+TEST_F(SoftLandingTest, LandsAtRestWithoutAnEnergyJump) {
+  ASSERT_TRUE(result_->converged()) << result_->message;
+  ASSERT_FALSE(result_->nodes.empty());
+  const TrajectorySample& start = result_->nodes.front();
+  const TrajectorySample& end = result_->nodes.back();
+  EXPECT_NEAR(end.foot_xd, 0.0, 1e-8);
+  EXPECT_NEAR(end.foot_yd, 0.0, 1e-8);
+  const PlanarModel& model = options_->model;
+  const double kinetic_end =
+      KineticEnergy(model, end.q.data(), end.qd.data());
+  EXPECT_NEAR(end.kinetic_energy, kinetic_end, 1e-12 * kinetic_end);
+  EXPECT_NEAR(start.kinetic_energy, kinetic_end, 1e-7 * kinetic_end);
+  // Two rows more than the seed's transcription, both at rest.
+  bool found = false;
+  for (const ConstraintFamilyViolation& v : result_->violations) {
+    if (v.family != "landing_velocity") continue;
+    found = true;
+    EXPECT_LT(v.max_violation, 1e-8);
+  }
+  EXPECT_TRUE(found);
+}
 
 TEST_F(TableOneCaseCTest, PredictsAContactTimeBeforeTheStepEnds) {
   ASSERT_FALSE(std::isnan(result_->contact_time)) << "no contact predicted";

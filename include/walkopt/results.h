@@ -87,7 +87,7 @@ std::string SummaryJson(const std::string& study_name,
 
 // Column names of trajectory.csv and nodes.csv for a model: t, q_x0, q_y0,
 // q_rot0, q_<link>..., qd_*, qdd_*, tau_*, lambda_x, lambda_y, foot_x,
-// foot_y, foot_xd, foot_yd, clearance, com_x, com_y.
+// foot_y, foot_xd, foot_yd, clearance, com_x, com_y, kinetic_energy.
 std::vector<std::string> TrajectoryColumns(const PlanarModel& model);
 std::string TrajectoryCsv(const PlanarModel& model,
                           const std::vector<TrajectorySample>& samples);

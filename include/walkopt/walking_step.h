@@ -34,6 +34,7 @@ struct TrajectorySample {
   double foot_xd = 0.0, foot_yd = 0.0;    // and velocity, m/s
   double clearance = 0.0;                 // eps(t), m
   double com_x = 0.0, com_y = 0.0;        // centre of mass, m
+  double kinetic_energy = 0.0;            // J (forward_dynamics.h)
 };
 
 // The worst violation of one constraint family over all nodes.

@@ -27,6 +27,12 @@ struct StepTask {
   // 0).
   double clearance_height = 0.0;
   bool joint_limits = true;  // impose the model's joint limits
+  // The swing foot lands at rest: its velocity at T is 0, so the next step
+  // starts from the state this one ends in. Without it (the seed) the
+  // landing velocity is free and taken away in a jump that the formulation,
+  // which has no impact map, does not charge (docs/formulation.md,
+  // "Landing at rest").
+  bool soft_landing = false;
 };
 
 // Contact model (seed eqs. 5-8).
