@@ -108,10 +108,10 @@ std::vector<OptionKey> MakeOptionKeys() {
   keys.push_back(Boolean("task", "joint_limits",
                          "impose the model's joint limits",
                          [](O& o) -> bool& { return o.task.joint_limits; }));
-  keys.push_back(Boolean(
-      "task", "soft_landing",
-      "the swing foot lands at rest: its velocity at T is 0 (no jump)",
-      [](O& o) -> bool& { return o.task.soft_landing; }));
+  keys.push_back(
+      Boolean("task", "soft_landing",
+              "the swing foot lands at rest: its velocity at T is 0 (no jump)",
+              [](O& o) -> bool& { return o.task.soft_landing; }));
   // contact
   keys.push_back(Number("contact", "mu_static", "", AtLeast(0),
                         "static friction coefficient mu_S",

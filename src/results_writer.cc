@@ -352,9 +352,9 @@ std::string TrajectoryCsv(const PlanarModel& model,
     append_vector(s.qd);
     append_vector(s.qdd);
     append_vector(s.tau);
-    for (double value : {s.lambda_x, s.lambda_y, s.foot_x, s.foot_y, s.foot_xd,
-                         s.foot_yd, s.clearance, s.com_x, s.com_y,
-                         s.kinetic_energy}) {
+    for (double value :
+         {s.lambda_x, s.lambda_y, s.foot_x, s.foot_y, s.foot_xd, s.foot_yd,
+          s.clearance, s.com_x, s.com_y, s.kinetic_energy}) {
       out += "," + FormatDouble(value);
     }
     out += "\n";

@@ -174,8 +174,7 @@ TEST_F(SoftLandingTest, LandsAtRestWithoutAnEnergyJump) {
   EXPECT_NEAR(end.foot_xd, 0.0, 1e-8);
   EXPECT_NEAR(end.foot_yd, 0.0, 1e-8);
   const PlanarModel& model = options_->model;
-  const double kinetic_end =
-      KineticEnergy(model, end.q.data(), end.qd.data());
+  const double kinetic_end = KineticEnergy(model, end.q.data(), end.qd.data());
   EXPECT_NEAR(end.kinetic_energy, kinetic_end, 1e-12 * kinetic_end);
   EXPECT_NEAR(start.kinetic_energy, kinetic_end, 1e-7 * kinetic_end);
   // Two rows more than the seed's transcription, both at rest.
