@@ -207,6 +207,22 @@ std::string ReadConfigFile(const std::string& path) {
 
 namespace {
 
+// Cases whose legs differ: allowed (a model of one's own may mean it), but
+// the step's symmetry rows then describe no periodic gait.
+std::vector<std::string> AsymmetryWarnings(
+    const std::vector<StudyCase>& cases) {
+  std::vector<std::pair<std::string, std::string>> problems;
+  for (const StudyCase& c : cases) {
+    std::string why;
+    if (c.options.model.IsSymmetric(&why)) continue;
+    problems.push_back(
+        {c.id, why + ": the legs differ, so the step's symmetry rows describe "
+                     "no periodic gait of this model (docs/model.md, Mirror "
+                     "data)"});
+  }
+  return CaseProblemLines(problems);
+}
+
 // ---------------------------------------------------------------------------
 // Node inspection.
 
@@ -1401,6 +1417,7 @@ class StudyLoader {
       study.cases.push_back(
           {build.id, build.options, build.swept, build.warm_start_source});
     }
+    study.warnings = AsymmetryWarnings(study.cases);
     if (study.output_dir.empty()) study.output_dir = "results/" + study.name;
     return study;
   }

@@ -1,5 +1,6 @@
 #include "number_format.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <climits>
@@ -12,6 +13,40 @@ namespace walkopt {
 
 std::string Counted(long count, const std::string& noun) {
   return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
+}
+
+std::string NamedList(const std::vector<std::string>& names, size_t shown) {
+  std::string list;
+  for (size_t k = 0; k < names.size() && k < shown; ++k) {
+    list += (k > 0 ? ", " : "") + names[k];
+  }
+  if (names.size() > shown) {
+    list += " and " + std::to_string(names.size() - shown) + " more";
+  }
+  return list;
+}
+
+std::vector<std::string> CaseProblemLines(
+    const std::vector<std::pair<std::string, std::string>>& problems) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;
+  for (const auto& [id, problem] : problems) {
+    auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) {
+      return g.first == problem;
+    });
+    if (group == groups.end()) {
+      groups.push_back({problem, {}});
+      group = groups.end() - 1;
+    }
+    group->second.push_back(id);
+  }
+  std::vector<std::string> lines;
+  for (const auto& [problem, ids] : groups) {
+    lines.push_back(ids.size() == 1
+                        ? "case " + ids[0] + ": " + problem
+                        : Counted(static_cast<long>(ids.size()), "case") +
+                              " (" + NamedList(ids, 3) + "): " + problem);
+  }
+  return lines;
 }
 
 std::string FormatPrintf(const char* format, double value) {

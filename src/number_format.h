@@ -6,6 +6,8 @@
 #define WALKOPT_SRC_NUMBER_FORMAT_H_
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace walkopt {
 
@@ -17,6 +19,15 @@ std::string FormatPrintf(const char* format, double value);
 
 // "1 case", "3 cases": a count and its noun, plural by an appended "s".
 std::string Counted(long count, const std::string& noun);
+
+// "a, b, c and 8 more": the first `shown` names, then how many are left.
+std::string NamedList(const std::vector<std::string>& names, size_t shown);
+
+// One line per distinct problem, not one per case, in the order the
+// problems first appear: "case A: why" or "11 cases (case-001, case-002,
+// case-003 and 8 more): why". `problems` holds (case id, problem) pairs.
+std::vector<std::string> CaseProblemLines(
+    const std::vector<std::pair<std::string, std::string>>& problems);
 
 // Strict parse of a whole string as a decimal floating-point number (no
 // leading/trailing space, no hex). NaN and Inf spellings parse to NaN/Inf;

@@ -1,5 +1,6 @@
 #include "walkopt/planar_model.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <sstream>
@@ -148,6 +149,50 @@ double PlanarModel::total_mass() const {
   double mass = 0.0;
   for (const Link& link : links_) mass += link.mass;
   return mass;
+}
+
+bool PlanarModel::IsSymmetric(std::string* why) const {
+  auto differ = [](double a, double b) {
+    return std::abs(a - b) > 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
+  };
+  for (int i = 0; i < num_links(); ++i) {
+    const Link& link = links_[i];
+    if (link.mirror <= i) continue;  // each pair once; self-mirrors are fine
+    const Link& mirror = links_[link.mirror];
+    // Where the mirror's mass sits, measured as `link` measures it.
+    const double position = link.mirror_reversed
+                                ? mirror.length - mirror.mass_position
+                                : mirror.mass_position;
+    std::string field;
+    double own = 0.0, mirrored = 0.0;
+    if (differ(link.mass, mirror.mass)) {
+      field = "mass";
+      own = link.mass;
+      mirrored = mirror.mass;
+    } else if (differ(link.inertia, mirror.inertia)) {
+      field = "inertia";
+      own = link.inertia;
+      mirrored = mirror.inertia;
+    } else if (differ(link.mass_position, position)) {
+      field = "mass_position";
+      own = link.mass_position;
+      mirrored = position;
+    } else {
+      continue;
+    }
+    if (why != nullptr) {
+      std::ostringstream out;
+      out << "links '" << link.name << "' and '" << mirror.name
+          << "' are mirrors but differ in " << field << ": " << own
+          << " where the mirror's gives " << mirrored;
+      if (field == "mass_position" && link.mirror_reversed) {
+        out << " (length - " << mirror.mass_position << ")";
+      }
+      *why = out.str();
+    }
+    return false;
+  }
+  return true;
 }
 
 bool PlanarModel::IsValidLinkName(const std::string& name) {

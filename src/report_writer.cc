@@ -346,33 +346,12 @@ std::string Table1Comparison(const StudyReportData& study) {
 // of a large study would list every case of the others.
 void AddUnavailableWarnings(const StudyReportData& study,
                             std::vector<std::string>* warnings) {
-  std::vector<std::pair<std::string, std::vector<std::string>>> groups;
+  std::vector<std::pair<std::string, std::string>> problems;
   for (const CaseReportData& c : study.cases) {
-    if (c.available) continue;
-    auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) {
-      return g.first == c.problem;
-    });
-    if (group == groups.end()) {
-      groups.push_back({c.problem, {}});
-      group = groups.end() - 1;
-    }
-    group->second.push_back(c.id);
+    if (!c.available) problems.push_back({c.id, c.problem});
   }
-  constexpr size_t kNamed = 3;
-  for (const auto& [problem, ids] : groups) {
-    if (ids.size() == 1) {
-      warnings->push_back("case " + ids[0] + ": " + problem);
-      continue;
-    }
-    std::string named;
-    for (size_t k = 0; k < std::min(ids.size(), kNamed); ++k) {
-      named += (k > 0 ? ", " : "") + ids[k];
-    }
-    if (ids.size() > kNamed) {
-      named += " and " + std::to_string(ids.size() - kNamed) + " more";
-    }
-    warnings->push_back(Counted(static_cast<long>(ids.size()), "case") + " (" +
-                        named + "): " + problem);
+  for (std::string& line : CaseProblemLines(problems)) {
+    warnings->push_back(std::move(line));
   }
 }
 
@@ -644,18 +623,10 @@ std::vector<std::string> ForeignCaseFolders(const std::string& run_dir,
 }
 
 std::string ForeignCaseWarning(const std::vector<std::string>& foreign) {
-  constexpr size_t kNamed = 5;
-  std::string names;
-  for (size_t k = 0; k < foreign.size() && k < kNamed; ++k) {
-    names += (k > 0 ? ", " : "") + foreign[k];
-  }
-  if (foreign.size() > kNamed) {
-    names += " and " + std::to_string(foreign.size() - kNamed) + " more";
-  }
   return "cases/ holds " +
          Counted(static_cast<long>(foreign.size()), "folder") +
-         " that study.json does not list, left by another run (" + names +
-         "): not in this report";
+         " that study.json does not list, left by another run (" +
+         NamedList(foreign, 5) + "): not in this report";
 }
 
 }  // namespace

@@ -322,6 +322,24 @@ TEST(CliTest, ValidateEveryShippedConfig) {
                 "  C  task.period=0.6  task.sl_guess=0.5\n");
 }
 
+// A study whose legs differ is valid, and says why it may not mean it.
+TEST(CliTest, ValidateWarnsOfLegsThatDiffer) {
+  const std::string dir = Scratch("uneven_legs");
+  fs::create_directories(dir);
+  WriteFile(dir + "/legs.yaml",
+            "model:\n  preset: seed_biped\n  links:\n    - {name: left_shank, "
+            "mass: 4.0}\n");
+  const Outcome outcome = Walkopt({"validate", dir + "/legs.yaml"});
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_EQ(outcome.err,
+            "walkopt: warning: case case-000: links 'right_shank' and "
+            "'left_shank' are mirrors but differ in mass: 3.2 where the "
+            "mirror's gives 4: the legs differ, so the step's symmetry rows "
+            "describe no periodic gait of this model (docs/model.md, Mirror "
+            "data)\n");
+  EXPECT_TRUE(Walkopt({"validate", Table1()}).err.empty());
+}
+
 TEST(CliTest, IoFailuresExitWithThree) {
   const std::string dir = Scratch("io");
   fs::create_directories(dir);

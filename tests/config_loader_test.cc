@@ -703,9 +703,34 @@ TEST(ConfigLoaderTest, EveryShippedConfigIsValid) {
        std::filesystem::directory_iterator(SourceDir() + "/configs")) {
     if (entry.path().extension() != ".yaml") continue;
     ++count;
-    EXPECT_NO_THROW(LoadStudy(entry.path().string(), {})) << entry.path();
+    Study study;
+    EXPECT_NO_THROW(study = LoadStudy(entry.path().string(), {}))
+        << entry.path();
+    EXPECT_TRUE(study.warnings.empty()) << entry.path();
   }
   EXPECT_GE(count, 5);
+}
+
+// Legs whose masses sit in different places are allowed, with one warning
+// for all the cases that share the difference.
+TEST(ConfigLoaderTest, MirroredLinksThatDifferGiveOneWarning) {
+  const Study study = LoadStudyFromString(
+      "cases:\n"
+      "  - id: even\n"
+      "  - id: uneven\n"
+      "    model:\n"
+      "      links:\n"
+      "        - {name: left_shank, mass_position: 0.2}\n"
+      "sweep: {grid: {task.period: [0.4, 0.5]}}\n",
+      "legs.yaml", {});
+  ASSERT_EQ(study.cases.size(), 4u);
+  ASSERT_EQ(study.warnings.size(), 1u);
+  EXPECT_EQ(study.warnings[0],
+            "2 cases (uneven-000, uneven-001): links 'right_shank' and "
+            "'left_shank' are mirrors but differ in mass_position: 0.272 where "
+            "the mirror's gives 0.2 (length - 0.2): the legs differ, so the "
+            "step's symmetry rows describe no periodic gait of this model "
+            "(docs/model.md, Mirror data)");
 }
 
 TEST(ConfigLoaderTest, GridIsCartesianFirstKeySlowestWithStableIds) {

@@ -216,6 +216,29 @@ TEST(PlanarModelTest, InvalidModelsAreReportedNotUsed) {
   expect_invalid(with(2, [&good](Link* l) { l->name = good[0].name; }),
                  "link 2 ('right_shank'): name already used by link 0");
   std::vector<Link> massless = good;
+  for (const PlanarModel& model :
+       {PlanarModel::SeedBiped(), PlanarModel::FiveLinkBiped(),
+        PlanarModel::DoublePendulum()}) {
+    EXPECT_TRUE(model.IsSymmetric(nullptr)) << model.name();
+  }
+  auto asymmetry = [](const PlanarModel& model) {
+    std::string why;
+    EXPECT_TRUE(model.is_valid()) << model.name();
+    EXPECT_FALSE(model.IsSymmetric(&why)) << model.name();
+    return why;
+  };
+  EXPECT_EQ(asymmetry(with(3, [](Link* l) { l->mass = 3.0; })),
+            "links 'right_shank' and 'left_shank' are mirrors but differ in "
+            "mass: 3.2 where the mirror's gives 3");
+  EXPECT_EQ(asymmetry(with(1, [](Link* l) { l->inertia = 0.01; })),
+            "links 'right_thigh' and 'left_thigh' are mirrors but differ in "
+            "inertia: 0.01 where the mirror's gives 0");
+  // The stance thigh's mass is 0.163 m below the hip only if its own
+  // mass_position, from the knee, is 0.4 - 0.163.
+  EXPECT_EQ(asymmetry(with(1, [](Link* l) { l->mass_position = 0.163; })),
+            "links 'right_thigh' and 'left_thigh' are mirrors but differ in "
+            "mass_position: 0.163 where the mirror's gives 0.237 (length - "
+            "0.163)");
   for (Link& link : massless) link.mass = 0.0;
   expect_invalid(PlanarModel("massless", massless, 3), "total mass");
   // Each mass finite, their sum not.

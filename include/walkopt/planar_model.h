@@ -87,6 +87,12 @@ class PlanarModel {
   // 1 to 64 letters, digits, '_' and '-', other than "root" and "none"
   // (which configs use for "no link").
   static bool IsValidLinkName(const std::string& name);
+  // False, with the first difference, when a link and its mirror differ in
+  // mass, inertia or the place of their mass (mass_position_i = length -
+  // mass_position_mirror for a reversed pair, equal otherwise): the legs then
+  // differ, and a step's symmetry rows describe no periodic gait of the
+  // model. Links without a mirror are not compared. Requires a valid model.
+  bool IsSymmetric(std::string* why) const;
   // IsValid(nullptr), evaluated once at construction (a model is immutable):
   // the cheap check that the templated algorithms make on every call.
   bool is_valid() const { return valid_; }

@@ -61,6 +61,10 @@ struct Study {
   std::string output_dir;   // `output.dir:`, default "results/<name>"
   bool warm_start = false;  // `warm_start:`
   std::vector<StudyCase> cases;
+  // What the config allows but likely does not mean, one line each: cases
+  // whose model's mirrored links differ (PlanarModel::IsSymmetric), grouped
+  // by the difference.
+  std::vector<std::string> warnings;
 
   // Index of the case with this id, or -1.
   int FindCase(const std::string& id) const;

@@ -308,6 +308,7 @@ int Bench(const BenchArguments& arguments) {
   std::vector<SolverBackend> backends;
   if (!ResolveBackends(arguments.backends, &backends)) return kExitUsage;
   const Study study = LoadStudy(arguments.config, arguments.overrides);
+  PrintWarnings(study);
   const std::string folder = arguments.output_dir.empty()
                                  ? study.output_dir + "-bench"
                                  : arguments.output_dir;

@@ -15,6 +15,7 @@ int CheckGradientsCommand(const GradientArguments& arguments) {
   Study study;
   try {
     study = LoadStudy(arguments.config, arguments.overrides);
+    PrintWarnings(study);
   } catch (const ConfigError& error) {
     PrintError(error.what());
     return kExitUsage;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "walkopt/study.h"
+
 namespace walkopt {
 namespace cli {
 
@@ -67,6 +69,8 @@ int BenchCommand(const BenchArguments& arguments);
 
 // "walkopt: error: ..." on stderr.
 void PrintError(const std::string& message);
+// "walkopt: warning: ..." on stderr, one line per Study::warnings entry.
+void PrintWarnings(const Study& study);
 
 // Runs a command and maps what it throws to the documented exit codes: a
 // ConfigError to kExitUsage, an IoError to kExitIo (each printed).

@@ -33,6 +33,12 @@ void PrintError(const std::string& message) {
   std::cerr << "walkopt: error: " << message << "\n";
 }
 
+void PrintWarnings(const Study& study) {
+  for (const std::string& warning : study.warnings) {
+    std::cerr << "walkopt: warning: " << warning << "\n";
+  }
+}
+
 namespace {
 
 std::string SweptText(const StudyCase& study_case) {
@@ -103,6 +109,7 @@ int ExitCodeOf(const std::function<int()>& command) {
 int RunCommand(const RunArguments& arguments) {
   return ExitCodeOf([&]() -> int {
     const Study study = LoadStudy(arguments.config, arguments.overrides);
+    PrintWarnings(study);
     RunOptions options;
     if (!ResolveShard(arguments.shard, &options.shard)) return kExitUsage;
     options.output_dir =
@@ -129,6 +136,7 @@ int ValidateCommand(const std::string& config,
                     bool print_config) {
   try {
     const Study study = LoadStudy(config, overrides);
+    PrintWarnings(study);
     std::cout << config << ": valid study '" << study.name << "', "
               << Counted(static_cast<long>(study.cases.size()), "case")
               << ", results in " << study.output_dir
