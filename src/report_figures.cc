@@ -287,6 +287,32 @@ std::string ClearanceFigure(const CaseReportData& data, const std::string& id) {
   return plot.Render();
 }
 
+std::string EnergyFigure(const CaseReportData& data, const std::string& id) {
+  SvgPlot plot(kWidth, kHeight);
+  plot.set_id(id);
+  plot.set_title(FigureTitle(data, "Kinetic energy"));
+  plot.x_axis().label = "t (s)";
+  plot.y_axis().label = "energy (J)";
+  AddSupportPhases(data, &plot);
+  const std::vector<double> t = data.trajectory.Column("t");
+  const std::vector<double> energy = data.trajectory.Column("kinetic_energy");
+  plot.AddSeries({"kinetic energy", "#222222", t, energy, 2.2});
+  PlotSeries nodes{"at the nodes", "#222222", data.nodes.Column("t"),
+                   data.nodes.Column("kinetic_energy"), 1.5};
+  nodes.line = false;
+  nodes.markers = true;
+  plot.AddSeries(nodes);
+  // The next step starts from the mirrored state, whose energy is this
+  // step's at 0: the gap at T is what the landing jump adds or takes.
+  plot.AddSeries({"at 0, where the next step starts",
+                  "#888888",
+                  {0.0, data.period},
+                  {energy.front(), energy.front()},
+                  1.5,
+                  "6 3"});
+  return plot.Render();
+}
+
 std::string ConvergenceFigure(const CaseReportData& data,
                               const std::string& id) {
   SvgPlot plot(2 * kWidth + 20, kHeight);
@@ -376,6 +402,18 @@ std::vector<ReportFigure> CaseFigures(const CaseReportData& data,
                      "Swing-foot height against the clearance profile it "
                      "must stay above.",
                      ClearanceFigure(data, p + "clearance")});
+  // Results written before the column existed have no energy to draw.
+  if (data.trajectory.Find("kinetic_energy") >= 0 &&
+      data.nodes.Find("kinetic_energy") >= 0) {
+    figures.push_back(
+        {"energy",
+         "Kinetic energy over the step. The next step starts from the "
+         "mirrored state, with the energy at t = 0 (dashed): at T the gap is "
+         "what the jump into it adds or takes away, which no impact map "
+         "charges; none when the swing foot lands at rest "
+         "(task.soft_landing).",
+         EnergyFigure(data, p + "energy")});
+  }
   figures.push_back({"convergence",
                      "Solver history; each vertical line starts a solve: a "
                      "continuation stage with sharper contact (a) and "

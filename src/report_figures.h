@@ -67,6 +67,8 @@ std::string JointTorqueFigure(const CaseReportData& data,
                               const std::string& id);
 // Swing-foot height against the clearance profile eps(t).
 std::string ClearanceFigure(const CaseReportData& data, const std::string& id);
+// Kinetic energy, with the level the next step starts from.
+std::string EnergyFigure(const CaseReportData& data, const std::string& id);
 // Objective, primal and dual infeasibility per iteration across the
 // solves, log scale; a solve's iteration 0 sits at the last iteration of
 // the solve before, so the x axis ends at the case's iteration count.
@@ -74,7 +76,8 @@ std::string ConvergenceFigure(const CaseReportData& data,
                               const std::string& id);
 
 // Every figure of a case, in report order: snapshots, animation, forces,
-// angles, torques, clearance, convergence. Ids are "<case>-<name>".
+// angles, torques, clearance, energy (when the CSVs have the column),
+// convergence. Ids are "<case>-<name>".
 std::vector<ReportFigure> CaseFigures(const CaseReportData& data,
                                       int num_snapshots,
                                       double animation_seconds);

@@ -1318,6 +1318,35 @@ TEST(ReportTest, FiveLinkLabelsComeFromTheModel) {
   EXPECT_TRUE(HasText(Figure(dir, "T0.4", "clearance"), "swing foot y5(t)"));
 }
 
+// The energy figure marks the level the next step starts from: a gap at T
+// with the seed's free landing, none when the foot lands at rest.
+TEST(ReportTest, TheEnergyFigureShowsTheLandingJump) {
+  const std::string dir =
+      SolvedFolder("energy", "soft_landing.yaml", {}, 6, [](Study* study) {
+        study->cases = {study->cases[0], study->cases[3]};  // A and A_soft
+      });
+  double gap[2] = {};
+  for (int k = 0; k < 2; ++k) {
+    const std::string svg = Figure(dir, k == 0 ? "A" : "A_soft", "energy");
+    ASSERT_FALSE(svg.empty());
+    EXPECT_TRUE(HasText(svg, "kinetic energy"));
+    EXPECT_TRUE(HasText(svg, "at 0, where the next step starts"));
+    const auto curve = Polyline(svg, 0), start_level = Polyline(svg, 1);
+    ASSERT_GE(curve.size(), 2u);
+    ASSERT_EQ(start_level.size(), 2u);
+    EXPECT_NEAR(curve.front().second, start_level.front().second, 0.05);
+    gap[k] = std::abs(curve.back().second - start_level.back().second);
+  }
+  EXPECT_GT(gap[0], 5.0);   // pixels: 0.60 J on a range of a few J
+  EXPECT_LT(gap[1], 0.05);  // at rest: none
+  // Results of a version without the column keep the other figures.
+  const std::string fixture = FixtureCopy("no_energy");
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(fixture, &error)) << error;
+  EXPECT_TRUE(Figure(fixture, "A", "energy").empty());
+  EXPECT_FALSE(Figure(fixture, "A", "clearance").empty());
+}
+
 TEST(ReportTest, LargeStudiesDrawOnlyTheFirstCasesInline) {
   const std::string dir = FixtureCopy("inline");
   ReportOptions options;
