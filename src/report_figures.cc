@@ -200,14 +200,33 @@ std::string FigureTitle(const CaseReportData& data, const std::string& title) {
   return data.converged ? title : title + " (not converged)";
 }
 
+// A plot over the step's time with its support phases shaded.
+SvgPlot TimePlot(const CaseReportData& data, const std::string& id,
+                 const std::string& title, const std::string& y_label,
+                 int height = kHeight) {
+  SvgPlot plot(kWidth, height);
+  plot.set_id(id);
+  plot.set_title(FigureTitle(data, title));
+  plot.x_axis().label = "t (s)";
+  plot.y_axis().label = y_label;
+  AddSupportPhases(data, &plot);
+  return plot;
+}
+
+// Dots at the nodes, without a line.
+PlotSeries NodeDots(std::string label, std::string colour,
+                    std::vector<double> t, std::vector<double> y) {
+  PlotSeries dots{std::move(label), std::move(colour), std::move(t),
+                  std::move(y), 1.5};
+  dots.line = false;
+  dots.markers = true;
+  return dots;
+}
+
 std::string GroundReactionFigure(const CaseReportData& data,
                                  const std::string& id) {
-  SvgPlot plot(kWidth, kHeight + 20);
-  plot.set_id(id);
-  plot.set_title(FigureTitle(data, "Ground reaction forces"));
-  plot.x_axis().label = "t (s)";
-  plot.y_axis().label = "force (N)";
-  AddSupportPhases(data, &plot);
+  SvgPlot plot =
+      TimePlot(data, id, "Ground reaction forces", "force (N)", kHeight + 20);
   const CsvTable& f = data.trajectory;
   const std::vector<double> t = f.Column("t");
   const std::string stance = FootSide(data, "stance");
@@ -229,11 +248,8 @@ std::string GroundReactionFigure(const CaseReportData& data,
   const std::vector<double> tn = but_node_zero(data.nodes.Column("t"));
   for (const char* column : {"lambda_y", "lambda_x"}) {
     const bool first = std::string(column) == "lambda_y";
-    PlotSeries nodes{first ? "\u03bb at the nodes" : "", kLeftColour, tn,
-                     but_node_zero(data.nodes.Column(column)), 1.5};
-    nodes.line = false;
-    nodes.markers = true;
-    plot.AddSeries(nodes);
+    plot.AddSeries(NodeDots(first ? "\u03bb at the nodes" : "", kLeftColour, tn,
+                            but_node_zero(data.nodes.Column(column))));
   }
   plot.AddSeries({"", "#888888", {0.0, data.period}, {0.0, 0.0}, 1.0});
   return plot.Render();
@@ -241,37 +257,24 @@ std::string GroundReactionFigure(const CaseReportData& data,
 
 std::string JointAngleFigure(const CaseReportData& data,
                              const std::string& id) {
-  SvgPlot plot(kWidth, kHeight);
-  plot.set_id(id);
-  plot.set_title(
-      FigureTitle(data, "Joint angles (relative, at the joint P_{k})"));
-  plot.x_axis().label = "t (s)";
-  plot.y_axis().label = "angle (deg)";
-  AddSupportPhases(data, &plot);
+  SvgPlot plot = TimePlot(
+      data, id, "Joint angles (relative, at the joint P_{k})", "angle (deg)");
   AddJointSeries(data, "q_", 180.0 / kPi, &plot);
   return plot.Render();
 }
 
 std::string JointTorqueFigure(const CaseReportData& data,
                               const std::string& id) {
-  SvgPlot plot(kWidth, kHeight);
-  plot.set_id(id);
-  plot.set_title(FigureTitle(data, "Joint torques (inverse dynamics)"));
-  plot.x_axis().label = "t (s)";
-  plot.y_axis().label = "torque (N m)";
-  AddSupportPhases(data, &plot);
+  SvgPlot plot =
+      TimePlot(data, id, "Joint torques (inverse dynamics)", "torque (N m)");
   AddJointSeries(data, "tau_", 1.0, &plot);
   plot.AddSeries({"", "#888888", {0.0, data.period}, {0.0, 0.0}, 1.0});
   return plot.Render();
 }
 
 std::string ClearanceFigure(const CaseReportData& data, const std::string& id) {
-  SvgPlot plot(kWidth, kHeight);
-  plot.set_id(id);
-  plot.set_title(FigureTitle(data, "Swing-foot height and ground clearance"));
-  plot.x_axis().label = "t (s)";
-  plot.y_axis().label = "height (mm)";
-  AddSupportPhases(data, &plot);
+  SvgPlot plot = TimePlot(data, id, "Swing-foot height and ground clearance",
+                          "height (mm)");
   const std::vector<double> t = data.trajectory.Column("t");
   plot.AddSeries({"swing foot y_{" + std::to_string(data.tip_link + 1) + "}(t)",
                   kLeftColour, t, Scaled(data.trajectory.Column("foot_y"), 1e3),
@@ -279,29 +282,18 @@ std::string ClearanceFigure(const CaseReportData& data, const std::string& id) {
   plot.AddSeries({"clearance \u03b5(t) (lower bound)", "#444444", t,
                   Scaled(data.trajectory.Column("clearance"), 1e3), 1.8,
                   "6 3"});
-  PlotSeries nodes{"at the nodes", kLeftColour, data.nodes.Column("t"),
-                   Scaled(data.nodes.Column("foot_y"), 1e3), 1.5};
-  nodes.line = false;
-  nodes.markers = true;
-  plot.AddSeries(nodes);
+  plot.AddSeries(NodeDots("at the nodes", kLeftColour, data.nodes.Column("t"),
+                          Scaled(data.nodes.Column("foot_y"), 1e3)));
   return plot.Render();
 }
 
 std::string EnergyFigure(const CaseReportData& data, const std::string& id) {
-  SvgPlot plot(kWidth, kHeight);
-  plot.set_id(id);
-  plot.set_title(FigureTitle(data, "Kinetic energy"));
-  plot.x_axis().label = "t (s)";
-  plot.y_axis().label = "energy (J)";
-  AddSupportPhases(data, &plot);
+  SvgPlot plot = TimePlot(data, id, "Kinetic energy", "energy (J)");
   const std::vector<double> t = data.trajectory.Column("t");
   const std::vector<double> energy = data.trajectory.Column("kinetic_energy");
   plot.AddSeries({"kinetic energy", "#222222", t, energy, 2.2});
-  PlotSeries nodes{"at the nodes", "#222222", data.nodes.Column("t"),
-                   data.nodes.Column("kinetic_energy"), 1.5};
-  nodes.line = false;
-  nodes.markers = true;
-  plot.AddSeries(nodes);
+  plot.AddSeries(NodeDots("at the nodes", "#222222", data.nodes.Column("t"),
+                          data.nodes.Column("kinetic_energy")));
   // The next step starts from the mirrored state, whose energy is this
   // step's at 0: the gap at T is what the landing jump adds or takes.
   plot.AddSeries({"at 0, where the next step starts",
