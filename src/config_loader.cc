@@ -576,9 +576,17 @@ void SetOption(const Context& context, const OptionKey& key,
   build->origins[key.path()] = context.At(where);
 }
 
+// A number key's value; a boolean's as 1 or 0.
 double NumericValue(const OptionKey& key, const WalkingStepOptions& options) {
   WalkingStepOptions& o = const_cast<WalkingStepOptions&>(options);
-  return key.type == OptionType::kInt ? key.integer(o) : key.number(o);
+  switch (key.type) {
+    case OptionType::kInt:
+      return key.integer(o);
+    case OptionType::kBool:
+      return key.boolean(o) ? 1.0 : 0.0;
+    default:
+      return key.number(o);
+  }
 }
 
 std::vector<std::string> SectionKeyNames(const std::string& section) {
@@ -1576,7 +1584,8 @@ class StudyLoader {
         }
       }
       for (const OptionKey& key : OptionKeys()) {
-        if (key.numeric() && build.origins.count(key.path()) != 0) {
+        if (key.type != OptionType::kEnum &&
+            build.origins.count(key.path()) != 0) {
           build.swept.push_back({key.path(), NumericValue(key, build.options)});
         }
       }
@@ -1591,15 +1600,17 @@ class StudyLoader {
       }
       items.push_back(build);
     }
+    // Every key a case sets, of any type, is one that --set may not
+    // override.
+    case_origins_.clear();
+    for (size_t i = 0; i < items.size(); ++i) {
+      for (const auto& origin : items[i].origins) {
+        case_origins_[origin.first] = "cases[" + std::to_string(i) + "]";
+      }
+    }
     // Keep the base's origins for cross checks of keys the case left alone.
     for (CaseBuild& item : items) {
       for (const auto& origin : base.origins) item.origins.insert(origin);
-    }
-    case_origins_.clear();
-    for (size_t i = 0; i < items.size(); ++i) {
-      for (const SweptValue& value : items[i].swept) {
-        case_origins_[value.key] = "cases[" + std::to_string(i) + "]";
-      }
     }
     return items;
   }

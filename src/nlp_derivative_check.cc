@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <utility>
 
 #include "nlp_derivative_check_rows.h"
@@ -82,16 +83,23 @@ void AddTriplets(const std::vector<int>& rows, const std::vector<int>& cols,
 }
 
 // The worst error of exact[i][.] against reference[.][i], relative to the
-// reference row's largest entry (at least 1), and its column.
+// reference row's largest finite entry (at least 1), and its column. A
+// non-finite entry on either side is an infinite error: never a pass.
 std::pair<double, int> RowError(const Columns& exact, const Columns& reference,
                                 int i) {
   double scale = 1.0, worst = 0.0;
   int worst_column = 0;
   for (size_t j = 0; j < reference.size(); ++j) {
-    scale = std::max(scale, std::abs(reference[j][i]));
+    if (std::isfinite(reference[j][i])) {
+      scale = std::max(scale, std::abs(reference[j][i]));
+    }
   }
   for (size_t j = 0; j < reference.size(); ++j) {
-    const double error = std::abs(exact[i][j] - reference[j][i]) / scale;
+    const bool finite =
+        std::isfinite(exact[i][j]) && std::isfinite(reference[j][i]);
+    const double error = finite
+                             ? std::abs(exact[i][j] - reference[j][i]) / scale
+                             : std::numeric_limits<double>::infinity();
     if (error > worst) {
       worst = error;
       worst_column = static_cast<int>(j);
@@ -141,7 +149,8 @@ class PointCheck {
     return true;
   }
 
-  // The residual Jacobian of a least-squares objective.
+  // The residual Jacobian of a least-squares objective, and the objective
+  // against 1/2 |r|^2 (the Gauss-Newton Hessian relies on both).
   bool Residuals() {
     const int r = nlp_.num_residuals();
     Columns exact(r, std::vector<double>(n_, 0.0));
@@ -164,6 +173,18 @@ class PointCheck {
           "residuals", worst,
           "residual " + std::to_string(i) + ", " + nlp_.variable_name(column));
     }
+    std::vector<double> residuals(r);
+    double f = 0.0, half_square = 0.0;
+    if (!nlp_.EvalResiduals(x_.data(), residuals.data()) ||
+        !nlp_.EvalObjective(x_.data(), &f)) {
+      return false;
+    }
+    for (double value : residuals) half_square += 0.5 * value * value;
+    const double error = std::abs(f - half_square) / std::max(1.0, std::abs(f));
+    Record(
+        "residual_objective",
+        std::isfinite(error) ? error : std::numeric_limits<double>::infinity(),
+        "f against 1/2 |r|^2");
     return true;
   }
 
@@ -257,6 +278,15 @@ bool CheckNlpDerivatives(Nlp* nlp, const double* x, const double* multipliers,
   const std::vector<double> at(x, x + nlp->num_variables());
   std::vector<double> y(nlp->num_constraints(), 1.0);
   if (multipliers != nullptr) y.assign(multipliers, multipliers + y.size());
+  for (const auto& [name, values] :
+       {std::pair{"x", &at}, {"multipliers", &y}}) {
+    for (size_t k = 0; k < values->size(); ++k) {
+      if (std::isfinite((*values)[k])) continue;
+      report->message = std::string(name) + "[" + std::to_string(k) +
+                        "] is not finite: the check needs a finite point";
+      return false;
+    }
+  }
   PointCheck check(nlp, at, options.relative_step, report->num_points,
                    row_family);
   if (!check.FirstDerivatives() ||

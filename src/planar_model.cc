@@ -163,32 +163,23 @@ bool PlanarModel::IsSymmetric(std::string* why) const {
     const double position = link.mirror_reversed
                                 ? mirror.length - mirror.mass_position
                                 : mirror.mass_position;
-    std::string field;
-    double own = 0.0, mirrored = 0.0;
+    // No values: a sweep's cases then share one message.
+    std::string difference;
     if (differ(link.mass, mirror.mass)) {
-      field = "mass";
-      own = link.mass;
-      mirrored = mirror.mass;
+      difference = "mass";
     } else if (differ(link.inertia, mirror.inertia)) {
-      field = "inertia";
-      own = link.inertia;
-      mirrored = mirror.inertia;
+      difference = "inertia";
     } else if (differ(link.mass_position, position)) {
-      field = "mass_position";
-      own = link.mass_position;
-      mirrored = position;
+      difference = link.mirror_reversed
+                       ? "mass_position (a pair traversed reversed needs "
+                         "mass_position = length - the mirror's)"
+                       : "mass_position";
     } else {
       continue;
     }
     if (why != nullptr) {
-      std::ostringstream out;
-      out << "links '" << link.name << "' and '" << mirror.name
-          << "' are mirrors but differ in " << field << ": " << own
-          << " where the mirror's gives " << mirrored;
-      if (field == "mass_position" && link.mirror_reversed) {
-        out << " (length - " << mirror.mass_position << ")";
-      }
-      *why = out.str();
+      *why = "links '" + link.name + "' and '" + mirror.name +
+             "' are mirrors but differ in " + difference;
     }
     return false;
   }

@@ -449,6 +449,11 @@ bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
   }
   study->name = Text(root["study"]);
   study->source = Text(root["source"]);
+  if (root["warnings"].IsSequence()) {
+    for (const YAML::Node& warning : root["warnings"]) {
+      study->warnings.push_back(Text(warning));
+    }
+  }
   std::set<std::string> in_shard;
   const YAML::Node shard = root["shard_cases"];
   if (shard.IsSequence()) {

@@ -113,6 +113,7 @@ struct StudyReportData {
   std::string name;
   std::string source;
   std::vector<CaseReportData> cases;  // in study order
+  std::vector<std::string> warnings;  // study.json's (Study::warnings)
 };
 
 bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,

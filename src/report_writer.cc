@@ -651,6 +651,7 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
   result = ReportOutcome();
   StudyReportData study;
   if (!ReadStudyReportData(run_dir, &study, error)) return false;
+  result.warnings = study.warnings;  // the config's, first
   const std::vector<std::string> foreign = ForeignCaseFolders(run_dir, study);
   if (!foreign.empty()) result.warnings.push_back(ForeignCaseWarning(foreign));
   std::set<std::string> inline_cases;

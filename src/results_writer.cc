@@ -617,6 +617,7 @@ struct Manifest {
   std::vector<std::string> cases;
   std::vector<std::string> case_fingerprints;  // parallel to cases
   std::vector<std::string> shard_cases;
+  std::vector<std::string> warnings;  // Study::warnings, for the report
 };
 
 void WriteStrings(const char* key, const std::vector<std::string>& values,
@@ -641,6 +642,7 @@ void WriteManifestFile(const Manifest& m, const std::string& folder) {
   WriteStrings("cases", m.cases, &json);
   WriteStrings("case_fingerprints", m.case_fingerprints, &json);
   WriteStrings("shard_cases", m.shard_cases, &json);
+  WriteStrings("warnings", m.warnings, &json);
   json.EndObject();
   WriteFileAtomically((fs::path(folder) / "study.json").string(), json.str());
 }
@@ -659,6 +661,7 @@ void RunFolder::WriteManifest(const Study& study, const Shard& shard,
     m.case_fingerprints.push_back(CaseFingerprint(study, static_cast<int>(i)));
   }
   for (int i : case_indices) m.shard_cases.push_back(study.cases[i].id);
+  m.warnings = study.warnings;
   WriteManifestFile(m, root_);
 }
 
@@ -803,6 +806,9 @@ Manifest ReadManifest(const std::string& folder) {
     }
     for (const auto& id : root["shard_cases"]) {
       manifest.shard_cases.push_back(ReadJsonString(id));
+    }
+    for (const auto& warning : root["warnings"]) {
+      manifest.warnings.push_back(ReadJsonString(warning));
     }
   } catch (const YAML::Exception& e) {
     throw IoError(manifest.path + ": unreadable (" + e.msg + ")");

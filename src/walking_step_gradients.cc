@@ -36,14 +36,13 @@ bool CheckWalkingStepGradients(const WalkingStepOptions& options,
                                GradientCheckReport* report) {
   if (report == nullptr) return false;
   *report = GradientCheckReport();
-  if (check.num_random_points < 0 ||
-      !(check.relative_step > 0.0 && check.relative_step <= 0.1)) {
-    report->message =
-        "num_random_points must be >= 0 and relative_step in (0, 0.1]";
-    return false;
-  }
   DerivativeCheckOptions at_point;
   at_point.relative_step = check.relative_step;
+  if (!at_point.IsValid(&report->message)) return false;
+  if (check.num_random_points < 0) {
+    report->message = "num_random_points must be >= 0";
+    return false;
+  }
   try {
     WalkingStepProblem problem(options, options.contact.contact_sharpness,
                                options.contact.sliding_sharpness);

@@ -68,6 +68,15 @@ std::string ReadFile(const std::string& path) {
   return text.str();
 }
 
+int Count(const std::string& text, const std::string& part) {
+  int count = 0;
+  for (size_t at = text.find(part); at != std::string::npos;
+       at = text.find(part, at + part.size())) {
+    ++count;
+  }
+  return count;
+}
+
 void WriteFile(const std::string& path, const std::string& text) {
   fs::create_directories(fs::path(path).parent_path());
   std::ofstream(path, std::ios::binary) << text;
@@ -333,11 +342,23 @@ TEST(CliTest, ValidateWarnsOfLegsThatDiffer) {
   EXPECT_EQ(outcome.exit_code, 0) << outcome.err;
   EXPECT_EQ(outcome.err,
             "walkopt: warning: case case-000: links 'right_shank' and "
-            "'left_shank' are mirrors but differ in mass: 3.2 where the "
-            "mirror's gives 4: the legs differ, so the step's symmetry rows "
-            "describe no periodic gait of this model (docs/model.md, Mirror "
-            "data)\n");
+            "'left_shank' are mirrors but differ in mass: the legs differ, so "
+            "the step's symmetry rows describe no periodic gait of this model "
+            "(docs/model.md, Mirror data)\n");
   EXPECT_TRUE(Walkopt({"validate", Table1()}).err.empty());
+  // A run says it once, and keeps it for the report and a later merge.
+  const Outcome run =
+      Walkopt({"run", dir + "/legs.yaml", "-o", dir + "/out", "-q", "--set",
+               "solver.max_iterations=1", "--set", "continuation.stages=1"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_EQ(Count(run.err, "the legs differ"), 1) << run.err;
+  EXPECT_NE(ReadFile(dir + "/out/study.json").find("the legs differ"),
+            std::string::npos);
+  EXPECT_NE(ReadFile(dir + "/out/report.html").find("the legs differ"),
+            std::string::npos);
+  const Outcome report = Walkopt({"report", dir + "/out"});
+  EXPECT_EQ(Count(report.err, "walkopt: warning: case case-000: links"), 1)
+      << report.err;
 }
 
 TEST(CliTest, IoFailuresExitWithThree) {

@@ -711,26 +711,58 @@ TEST(ConfigLoaderTest, EveryShippedConfigIsValid) {
   EXPECT_GE(count, 5);
 }
 
+// A key that a case sets may not be overridden by --set, whatever its type:
+// a boolean or a choice would otherwise replace the case's value silently.
+TEST(ConfigLoaderTest, OverridesOfKeysACaseSetsAreRefusedOfEveryType) {
+  const std::string yaml =
+      "cases:\n  - id: a\n  - id: b\n    task: {soft_landing: true}\n"
+      "    solver: {backend: sqp}\n";
+  for (const char* set : {"task.soft_landing=false", "solver.backend=sqp"}) {
+    try {
+      LoadStudyFromString(yaml, "cases.yaml", {set});
+      ADD_FAILURE() << set << " was accepted";
+    } catch (const ConfigError& error) {
+      EXPECT_NE(std::string(error.what())
+                    .find("cannot override a key that varies between cases"),
+                std::string::npos)
+          << error.what();
+    }
+  }
+  // The boolean is one of the case's swept values, as 1 or 0.
+  const Study study = LoadStudyFromString(yaml, "cases.yaml", {});
+  ASSERT_EQ(study.cases[1].swept.size(), 1u);
+  EXPECT_EQ(study.cases[1].swept[0].key, "task.soft_landing");
+  EXPECT_EQ(study.cases[1].swept[0].value, 1.0);
+  EXPECT_TRUE(study.cases[0].swept.empty());
+}
+
 // Legs whose masses sit in different places are allowed, with one warning
 // for all the cases that share the difference.
-TEST(ConfigLoaderTest, MirroredLinksThatDifferGiveOneWarning) {
+TEST(ConfigLoaderTest, MirroredLinksThatDifferGiveOneWarningPerDifference) {
   const Study study = LoadStudyFromString(
       "cases:\n"
       "  - id: even\n"
       "  - id: uneven\n"
       "    model:\n"
       "      links:\n"
-      "        - {name: left_shank, mass_position: 0.2}\n"
-      "sweep: {grid: {task.period: [0.4, 0.5]}}\n",
+      "        - {name: left_shank, mass_position: 0.1}\n"
+      "sweep: {grid: {model.links.left_shank.mass: [3.0, 3.2, 3.4]}}\n",
       "legs.yaml", {});
-  ASSERT_EQ(study.cases.size(), 4u);
-  ASSERT_EQ(study.warnings.size(), 1u);
+  ASSERT_EQ(study.cases.size(), 6u);
+  // The masses differ at 3.0 and 3.4 kg, in both cases; at the preset's
+  // 3.2 kg the uneven case's mass position is what differs.
+  ASSERT_EQ(study.warnings.size(), 2u);
   EXPECT_EQ(study.warnings[0],
-            "2 cases (uneven-000, uneven-001): links 'right_shank' and "
-            "'left_shank' are mirrors but differ in mass_position: 0.272 where "
-            "the mirror's gives 0.2 (length - 0.2): the legs differ, so the "
-            "step's symmetry rows describe no periodic gait of this model "
-            "(docs/model.md, Mirror data)");
+            "4 cases (even-000, even-002, uneven-000 and 1 more): links "
+            "'right_shank' and 'left_shank' are mirrors but differ in mass: "
+            "the legs differ, so the step's symmetry rows describe no periodic "
+            "gait of this model (docs/model.md, Mirror data)");
+  EXPECT_EQ(study.warnings[1],
+            "case uneven-001: links 'right_shank' and 'left_shank' are "
+            "mirrors but differ in mass_position (a pair traversed reversed "
+            "needs mass_position = length - the mirror's): the legs differ, "
+            "so the step's symmetry rows describe no periodic gait of this "
+            "model (docs/model.md, Mirror data)");
 }
 
 TEST(ConfigLoaderTest, GridIsCartesianFirstKeySlowestWithStableIds) {

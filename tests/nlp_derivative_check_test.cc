@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -23,6 +24,7 @@ class HandWrittenNlp : public Nlp {
   double jacobian_error = 0.0;
   double hessian_error = 0.0;
   bool fails_at_negative_x0 = false;
+  bool nan_in_jacobian = false;  // dc0/dx1
 
   int num_variables() const override { return 3; }
   int num_constraints() const override { return 2; }
@@ -67,7 +69,7 @@ class HandWrittenNlp : public Nlp {
   }
   bool EvalJacobian(const double* x, double* values) override {
     values[0] = x[1];
-    values[1] = x[0];
+    values[1] = nan_in_jacobian ? std::nan("") : x[0];
     values[2] = std::cos(x[1]);
     values[3] = 2 * x[2] + jacobian_error;
     return true;
@@ -136,6 +138,21 @@ TEST(NlpDerivativeCheckTest, AWrongJacobianEntryIsFoundAtItsRowAndColumn) {
   EXPECT_LT(Family(report, "product")->max_relative_error, 1e-8);
 }
 
+// A NaN derivative is never a pass, even though NaN compares below every
+// error.
+TEST(NlpDerivativeCheckTest, ANonFiniteEntryIsAnInfiniteError) {
+  HandWrittenNlp nlp;
+  nlp.nan_in_jacobian = true;
+  GradientCheckReport report;
+  ASSERT_TRUE(CheckNlpDerivatives(&nlp, kX, nullptr, {}, &report));
+  const GradientFamilyError* product = Family(report, "product");
+  ASSERT_NE(product, nullptr);
+  EXPECT_EQ(product->max_relative_error,
+            std::numeric_limits<double>::infinity());
+  EXPECT_EQ(product->worst_entry, "row 0, x[1]");
+  EXPECT_LT(Family(report, "curve")->max_relative_error, 1e-8);
+}
+
 TEST(NlpDerivativeCheckTest, AWrongHessianEntryIsFoundAtItsMultiplier) {
   HandWrittenNlp nlp;
   nlp.hessian_error = 0.01;
@@ -190,9 +207,11 @@ TEST(NlpDerivativeCheckTest, ChecksTheResidualJacobianOfLeastSquares) {
   const GradientFamilyError* residuals = Family(report, "residuals");
   ASSERT_NE(residuals, nullptr);
   EXPECT_LT(residuals->max_relative_error, 1e-8);
+  EXPECT_LT(Family(report, "residual_objective")->max_relative_error, 1e-15);
   EXPECT_LT(Family(report, "lagrangian_hessian")->max_relative_error, 1e-8);
 
-  // A hand-written Jacobian of the same residuals, dr0/dx0 off by 0.5.
+  // A hand-written Jacobian of the same residuals, dr0/dx0 off by 0.5, on
+  // an objective that is not 1/2 |r|^2.
   struct WrongResiduals : HandWrittenNlp {
     bool has_residuals() const override { return true; }
     int num_residuals() const override { return 2; }
@@ -222,6 +241,10 @@ TEST(NlpDerivativeCheckTest, ChecksTheResidualJacobianOfLeastSquares) {
   // Relative to the row's largest entry, |dr0/dx0| = 20 x0 = 10 at x0 = 0.5.
   EXPECT_NEAR(wrong_residuals->max_relative_error, 0.05, 1e-8);
   EXPECT_EQ(wrong_residuals->worst_entry, "residual 0, x[0]");
+  // f = 0.25 - 0.6 + exp(0.3), 1/2 |r|^2 = (14.5^2 + 0.5^2) / 2 = 105.25.
+  const double f = 0.25 - 0.6 + std::exp(0.3);
+  EXPECT_NEAR(Family(wrong_report, "residual_objective")->max_relative_error,
+              (105.25 - f) / std::max(1.0, f), 1e-9);
 }
 
 TEST(NlpDerivativeCheckTest, FailuresAreReportedAndLeaveTheReportAsItWas) {
@@ -235,6 +258,16 @@ TEST(NlpDerivativeCheckTest, FailuresAreReportedAndLeaveTheReportAsItWas) {
   EXPECT_EQ(report.message, "the NLP cannot be evaluated at or near point 1");
   EXPECT_EQ(report.num_points, 1);
   EXPECT_EQ(report.families.size(), before.size());
+
+  const double nan_x[] = {0.5, std::nan(""), 0.3};
+  EXPECT_FALSE(CheckNlpDerivatives(&nlp, nan_x, nullptr, {}, &report));
+  EXPECT_EQ(report.message,
+            "x[1] is not finite: the check needs a finite point");
+  const double inf_y[] = {1.0, std::numeric_limits<double>::infinity()};
+  EXPECT_FALSE(CheckNlpDerivatives(&nlp, kX, inf_y, {}, &report));
+  EXPECT_EQ(report.message,
+            "multipliers[1] is not finite: the check needs a finite point");
+  EXPECT_EQ(report.num_points, 1);
 
   DerivativeCheckOptions bad;
   for (double step : {0.0, -1e-6, 0.5, std::nan("")}) {

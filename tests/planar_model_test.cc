@@ -229,16 +229,23 @@ TEST(PlanarModelTest, InvalidModelsAreReportedNotUsed) {
   };
   EXPECT_EQ(asymmetry(with(3, [](Link* l) { l->mass = 3.0; })),
             "links 'right_shank' and 'left_shank' are mirrors but differ in "
-            "mass: 3.2 where the mirror's gives 3");
+            "mass");
   EXPECT_EQ(asymmetry(with(1, [](Link* l) { l->inertia = 0.01; })),
             "links 'right_thigh' and 'left_thigh' are mirrors but differ in "
-            "inertia: 0.01 where the mirror's gives 0");
+            "inertia");
   // The stance thigh's mass is 0.163 m below the hip only if its own
-  // mass_position, from the knee, is 0.4 - 0.163.
-  EXPECT_EQ(asymmetry(with(1, [](Link* l) { l->mass_position = 0.163; })),
-            "links 'right_thigh' and 'left_thigh' are mirrors but differ in "
-            "mass_position: 0.163 where the mirror's gives 0.237 (length - "
-            "0.163)");
+  // mass_position, from the knee, is 0.4 - 0.163: 0.163 from the knee puts
+  // it elsewhere, and so does a small offset.
+  for (double position : {0.163, 0.2370001}) {
+    EXPECT_EQ(asymmetry(with(
+                  1, [position](Link* l) { l->mass_position = position; })),
+              "links 'right_thigh' and 'left_thigh' are mirrors but differ in "
+              "mass_position (a pair traversed reversed needs mass_position = "
+              "length - the mirror's)")
+        << position;
+  }
+  EXPECT_TRUE(
+      with(1, [](Link* l) { l->mass_position = 0.237; }).IsSymmetric(nullptr));
   for (Link& link : massless) link.mass = 0.0;
   expect_invalid(PlanarModel("massless", massless, 3), "total mass");
   // Each mass finite, their sum not.

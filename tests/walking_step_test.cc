@@ -2,7 +2,8 @@
 // with code independent of the transcription: the Lagrangian mass matrix and
 // bias forces of forward_dynamics.h reproduce the written torques, the
 // contact forces obey the unilateral and friction laws, and the swing foot
-// carries load only on the ground, without sliding. Also the contract for
+// carries load only on the ground, where it stays at x = sl (its velocity
+// is free but at rest with task.soft_landing). Also the contract for
 // bad input: a reported status and message, never an exception.
 #include "walkopt/walking_step.h"
 
@@ -173,11 +174,20 @@ TEST_F(SoftLandingTest, LandsAtRestWithoutAnEnergyJump) {
   const TrajectorySample& end = result_->nodes.back();
   EXPECT_NEAR(end.foot_xd, 0.0, 1e-8);
   EXPECT_NEAR(end.foot_yd, 0.0, 1e-8);
+  // The written energy against 1/2 qd' M(q) qd of the Lagrangian mass
+  // matrix, at both ends: equal, as the mirrored state's at 0 is.
   const PlanarModel& model = options_->model;
-  const double kinetic_end = KineticEnergy(model, end.q.data(), end.qd.data());
+  auto quadratic_form = [&model](const TrajectorySample& s) {
+    Eigen::MatrixXd M;
+    MassMatrix(model, s.q.data(), &M);
+    const Eigen::Map<const Eigen::VectorXd> qd(s.qd.data(), s.qd.size());
+    return 0.5 * qd.dot(M * qd);
+  };
+  const double kinetic_end = quadratic_form(end);
   EXPECT_NEAR(end.kinetic_energy, kinetic_end, 1e-12 * kinetic_end);
+  EXPECT_NEAR(start.kinetic_energy, quadratic_form(start), 1e-12 * kinetic_end);
   EXPECT_NEAR(start.kinetic_energy, kinetic_end, 1e-7 * kinetic_end);
-  // Two rows more than the seed's transcription, both at rest.
+  // The rows of the landing at rest hold to the solver's tolerance.
   bool found = false;
   for (const ConstraintFamilyViolation& v : result_->violations) {
     if (v.family != "landing_velocity") continue;

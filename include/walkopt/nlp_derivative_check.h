@@ -13,9 +13,10 @@
 // Each call adds one point to the report: the constraint Jacobian row by row
 // under the rows' constraint_family, the objective gradient as "objective",
 // the residual Jacobian of a least-squares objective (has_residuals()) as
-// "residuals", and the Hessian of the Lagrangian f + y'c (has_hessian()) as
-// "lagrangian_hessian", at the multipliers y given (all ones for nullptr).
-// Each family keeps its worst error over the points.
+// "residuals" and its objective against 1/2 |r|^2 as "residual_objective"
+// (relative to max(1, |f|)), and the Hessian of the Lagrangian f + y'c
+// (has_hessian()) as "lagrangian_hessian", at the multipliers y given (all ones
+// for nullptr). Each family keeps its worst error over the points.
 //
 // The reference is Richardson's extrapolation of central differences at
 // steps h and h / 2, accurate to O(h^4) (the Hessian's is taken from the
@@ -24,7 +25,8 @@
 // relative to the row's largest reference entry (at least 1). Expect below
 // 1e-8 with the default step for smooth functions of variables of order 1;
 // a function whose length scale is much below max(1, |x_j|) needs a smaller
-// relative_step. A wrong entry shows as an error of its own size.
+// relative_step. A wrong entry shows as an error of its own size, a
+// non-finite one (NaN or Inf on either side) as an infinite error.
 //
 // The check evaluates the NLP 4 n times for the first derivatives and as
 // many times again for the Hessian, and holds dense n x m matrices: it is
@@ -65,8 +67,8 @@ struct GradientCheckReport {
 // `multipliers` (num_constraints() entries, or nullptr for all ones) of the
 // Hessian's Lagrangian, to *report as its point report->num_points. False,
 // with report->message set and the report's errors as before, when the
-// options are invalid or the NLP cannot be evaluated near x; false without a
-// report or an NLP.
+// options are invalid, x or the multipliers are not finite, or the NLP
+// cannot be evaluated near x; false without a report or an NLP.
 bool CheckNlpDerivatives(Nlp* nlp, const double* x, const double* multipliers,
                          const DerivativeCheckOptions& options,
                          GradientCheckReport* report);

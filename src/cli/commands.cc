@@ -2,6 +2,7 @@
 // the documented exit codes: ConfigError -> 2, IoError -> 3.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -67,7 +68,9 @@ bool ResolveShard(const std::string& text, Shard* shard) {
 }
 
 // The study's report.html beside its results; a failure is an I/O error.
-bool WriteReport(const std::string& folder, bool quiet) {
+// The report's warnings are printed but for those `printed` already.
+bool WriteReport(const std::string& folder, bool quiet,
+                 const std::vector<std::string>& printed = {}) {
   ReportOutcome outcome;
   std::string error;
   if (!WriteStudyReport(folder, ReportOptions(), &outcome, &error)) {
@@ -75,6 +78,9 @@ bool WriteReport(const std::string& folder, bool quiet) {
     return false;
   }
   for (const std::string& warning : outcome.warnings) {
+    if (std::find(printed.begin(), printed.end(), warning) != printed.end()) {
+      continue;
+    }
     std::cerr << "walkopt: warning: " << warning << "\n";
   }
   if (!quiet) std::cerr << "walkopt: report in " << outcome.report_path << "\n";
@@ -126,7 +132,9 @@ int RunCommand(const RunArguments& arguments) {
       std::cout << SummaryMarkdown(study.name, report.rows);
       PrintFinalLine(report, options.output_dir);
     }
-    if (!WriteReport(options.output_dir, arguments.quiet)) return kExitIo;
+    if (!WriteReport(options.output_dir, arguments.quiet, study.warnings)) {
+      return kExitIo;
+    }
     return report.num_failed == 0 ? kExitSuccess : kExitNotConverged;
   });
 }
