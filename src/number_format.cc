@@ -29,7 +29,8 @@ std::string NamedList(const std::vector<std::string>& names, size_t shown) {
 std::vector<std::string> CaseProblemLines(
     const std::vector<std::pair<std::string, std::string>>& problems) {
   std::vector<std::pair<std::string, std::vector<std::string>>> groups;
-  for (const auto& [id, problem] : problems) {
+  for (const auto& entry : problems) {
+    const std::string& problem = entry.second;
     auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) {
       return g.first == problem;
     });
@@ -37,7 +38,7 @@ std::vector<std::string> CaseProblemLines(
       groups.push_back({problem, {}});
       group = groups.end() - 1;
     }
-    group->second.push_back(id);
+    group->second.push_back(entry.first);
   }
   std::vector<std::string> lines;
   for (const auto& [problem, ids] : groups) {
