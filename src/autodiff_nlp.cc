@@ -409,6 +409,12 @@ void AutoDiffNlp::GetResidualJacobianStructure(int* rows, int* cols) const {
   std::copy(residual_cols_.begin(), residual_cols_.end(), cols);
 }
 
+bool AutoDiffNlp::has_residuals() const {
+  return !residuals_.empty() && terms_.empty() &&
+         std::none_of(blocks_.begin(), blocks_.end(),
+                      [](const Block& block) { return block.has_objective; });
+}
+
 std::string AutoDiffNlp::constraint_family(int i) const {
   if (i < 0 || i >= num_constraints()) return "c";
   return families_[row_family_[i]];

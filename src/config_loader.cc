@@ -1584,8 +1584,10 @@ class StudyLoader {
         }
       }
       for (const OptionKey& key : OptionKeys()) {
-        if (key.type != OptionType::kEnum &&
-            build.origins.count(key.path()) != 0) {
+        // A boolean is a swept value (1 or 0), but not the log switch.
+        const bool modelling =
+            key.type != OptionType::kEnum && key.path() != "solver.verbose";
+        if (modelling && build.origins.count(key.path()) != 0) {
           build.swept.push_back({key.path(), NumericValue(key, build.options)});
         }
       }

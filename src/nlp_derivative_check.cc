@@ -180,7 +180,9 @@ class PointCheck {
       return false;
     }
     for (double value : residuals) half_square += 0.5 * value * value;
-    const double error = std::abs(f - half_square) / std::max(1.0, std::abs(f));
+    // Relative to the larger side, not to 1: near a solution both are tiny.
+    const double scale = std::max(std::abs(f), half_square);
+    const double error = scale > 0.0 ? std::abs(f - half_square) / scale : 0.0;
     Record(
         "residual_objective",
         std::isfinite(error) ? error : std::numeric_limits<double>::infinity(),
@@ -270,11 +272,6 @@ bool CheckNlpDerivatives(Nlp* nlp, const double* x, const double* multipliers,
     return false;
   }
   if (!options.IsValid(&report->message)) return false;
-  if (nlp->num_variables() == 0) {  // no derivative to check
-    ++report->num_points;
-    report->message.clear();
-    return true;
-  }
   const std::vector<double> at(x, x + nlp->num_variables());
   std::vector<double> y(nlp->num_constraints(), 1.0);
   if (multipliers != nullptr) y.assign(multipliers, multipliers + y.size());
@@ -286,6 +283,11 @@ bool CheckNlpDerivatives(Nlp* nlp, const double* x, const double* multipliers,
                         "] is not finite: the check needs a finite point";
       return false;
     }
+  }
+  if (at.empty()) {  // no derivative to check
+    ++report->num_points;
+    report->message.clear();
+    return true;
   }
   PointCheck check(nlp, at, options.relative_step, report->num_points,
                    row_family);

@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -925,6 +926,15 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
     CopyCaseFolder(copy.first, copy.second);
   }
   Manifest merged = manifests[0];
+  // Every folder's, once: a folder of an earlier version has none.
+  for (const Manifest& m : manifests) {
+    for (const std::string& warning : m.warnings) {
+      if (std::find(merged.warnings.begin(), merged.warnings.end(), warning) ==
+          merged.warnings.end()) {
+        merged.warnings.push_back(warning);
+      }
+    }
+  }
   merged.shard = Shard{1, 1};
   merged.shard_cases = merged.cases;
   WriteManifestFile(merged, output_dir);

@@ -139,6 +139,8 @@ class Runner {
             "every case, or choose another --out");
       }
       slot.row = stored.row;
+      // The study's own: a folder of an earlier version may lack some.
+      slot.row.swept = c.swept;
       slot.warm_start = std::move(stored.warm_start);
       slot.done = slot.resumed = true;
       ++resumed;

@@ -252,6 +252,22 @@ TEST(AutoDiffStateBlockTest, ObjectiveOnlyBlockAddsNoRows) {
   ASSERT_TRUE(nlp.EvalObjective(x.data(), &f));
   // z = (2 * 0.5 + 0.25, -0.25 + 1, -0.25).
   EXPECT_NEAR(f, 1.25 * 0.75 * -0.25, 1e-15);
+  // Its term is not a residual: beside a residual term the objective is no
+  // longer 1/2 |r|^2, so no Gauss-Newton Hessian may be built from r.
+  AutoDiffNlp mixed;
+  mixed.AddVariables(4, -kInf, kInf, 0.3, "x");
+  mixed.AddResidualTerm<1, 1>(
+      [](const auto* u, auto* r) {
+        r[0] = u[0];
+        return true;
+      },
+      {3});
+  EXPECT_TRUE(mixed.has_residuals());
+  mixed.AddStateBlock<kInputs, kState, 1>(block, [](const auto* z, auto* out) {
+    out[0] = z[0] * z[1];
+    return true;
+  });
+  EXPECT_FALSE(mixed.has_residuals());
 }
 
 TEST(AutoDiffStateBlockTest, BadStateMapThrowsWithTheFamily) {

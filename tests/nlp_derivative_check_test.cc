@@ -244,7 +244,7 @@ TEST(NlpDerivativeCheckTest, ChecksTheResidualJacobianOfLeastSquares) {
   // f = 0.25 - 0.6 + exp(0.3), 1/2 |r|^2 = (14.5^2 + 0.5^2) / 2 = 105.25.
   const double f = 0.25 - 0.6 + std::exp(0.3);
   EXPECT_NEAR(Family(wrong_report, "residual_objective")->max_relative_error,
-              (105.25 - f) / std::max(1.0, f), 1e-9);
+              (105.25 - f) / 105.25, 1e-12);
 }
 
 TEST(NlpDerivativeCheckTest, FailuresAreReportedAndLeaveTheReportAsItWas) {

@@ -789,10 +789,9 @@ class AutoDiffNlp : public Nlp {
   std::string constraint_family(int i) const override;
   std::string variable_name(int j) const override;
 
-  // True when the objective is made of residual terms only.
-  bool has_residuals() const override {
-    return !residuals_.empty() && terms_.empty();
-  }
+  // True when the objective is made of residual terms only (no objective
+  // term, and no block that adds one).
+  bool has_residuals() const override;
   int num_residuals() const override { return num_residuals_; }
   int num_residual_jacobian_nonzeros() const override;
   void GetResidualJacobianStructure(int* rows, int* cols) const override;

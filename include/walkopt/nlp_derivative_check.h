@@ -14,9 +14,9 @@
 // under the rows' constraint_family, the objective gradient as "objective",
 // the residual Jacobian of a least-squares objective (has_residuals()) as
 // "residuals" and its objective against 1/2 |r|^2 as "residual_objective"
-// (relative to max(1, |f|)), and the Hessian of the Lagrangian f + y'c
-// (has_hessian()) as "lagrangian_hessian", at the multipliers y given (all ones
-// for nullptr). Each family keeps its worst error over the points.
+// (relative to the larger of the two), and the Hessian of the Lagrangian f +
+// y'c (has_hessian()) as "lagrangian_hessian", at the multipliers y given (all
+// ones for nullptr). Each family keeps its worst error over the points.
 //
 // The reference is Richardson's extrapolation of central differences at
 // steps h and h / 2, accurate to O(h^4) (the Hessian's is taken from the

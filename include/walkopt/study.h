@@ -38,7 +38,8 @@
 
 namespace walkopt {
 
-// One numeric key that a case sets differently from the base config.
+// One number or boolean key (1 or 0) that a case sets differently from the
+// base config.
 struct SweptValue {
   std::string key;  // "task.period", "model.links.right_shank.mass", ...
   double value = 0.0;
