@@ -54,6 +54,7 @@ bool RunBackend(Nlp* nlp, const NlpSolverOptions& options,
       sqp.qp_shortcut_block_solves = options.qp_shortcut_block_solves;
       sqp.hessian_regularization_decreases =
           options.hessian_regularization_decreases;
+      sqp.restart_when_infeasible = options.restart_when_infeasible;
       return SqpSolver(sqp).Solve(nlp, start, summary);
     }
     case SolverBackend::kIpopt:

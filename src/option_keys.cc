@@ -227,6 +227,11 @@ std::vector<OptionKey> MakeOptionKeys() {
       "SQP only: the inertia correction's delta_w is lowered by quarters up "
       "to this many times while the inertia stays right (0: IPOPT's rule)",
       [](O& o) -> int& { return o.solver.hessian_regularization_decreases; }));
+  keys.push_back(Boolean(
+      "solver", "restart_when_infeasible",
+      "SQP only: a stage that ends locally infeasible starts once more from "
+      "its starting point at the maximal penalty",
+      [](O& o) -> bool& { return o.solver.restart_when_infeasible; }));
   keys.push_back(Boolean("solver", "verbose",
                          "also print the per-iteration log on stdout",
                          [](O& o) -> bool& { return o.solver.verbose; }));

@@ -11,7 +11,8 @@
 // step length, lg(rho) log10 of the l1 penalty, ls the line-search trials,
 // qp the KKT factorizations of the iteration (1 = the equality-QP
 // shortcut), note "soc" (second-order correction), "eqp" (shortcut),
-// "elastic" (the QP relaxed the linearized constraints), "qp-inexact".
+// "elastic" (the QP relaxed the linearized constraints), "qp-inexact",
+// "restart" (the starting point again, at the maximal penalty).
 // The header is reprinted every 10 iterations.
 #ifndef WALKOPT_SQP_LOG_H_
 #define WALKOPT_SQP_LOG_H_

@@ -85,11 +85,18 @@ constexpr double kMinStepForMultipliers = 1e-3;
 
 class Minimizer {
  public:
-  Minimizer(const SqpSolver::Options& options, SolverSummary* summary)
+  // A restart (SqpSolver::Solve) continues the first attempt's clock and
+  // iteration count, so that the limits hold for the whole solve.
+  Minimizer(const SqpSolver::Options& options, SolverSummary* summary,
+            Clock::time_point start_time, int first_iteration)
       : options_(options),
         summary_(summary),
         log_(options.log, options.verbose),
-        start_time_(Clock::now()) {}
+        start_time_(start_time),
+        iteration_(first_iteration) {
+    // A restart's first row is the starting point again.
+    if (first_iteration > 0) current_.note = "restart";
+  }
 
   void Run(Nlp* nlp, const WarmStart& start);
 
@@ -864,9 +871,39 @@ void Minimizer::FillSummary() {
   if (!finished_) {
     Finish(TerminationType::kNumericalFailure, "stopped without a status");
   }
-  log_.Text(std::string("EXIT: ") +
-            TerminationTypeToString(summary_->termination_type) + ": " +
-            summary_->message + "\n");
+}
+
+// The first attempt ended locally infeasible below the maximal penalty
+// (SqpSolver::Options::restart_when_infeasible), with budget left.
+bool ShouldRestart(const SqpSolver::Options& options,
+                   const SolverSummary& first, Clock::time_point start_time) {
+  return options.restart_when_infeasible &&
+         first.termination_type == TerminationType::kLocallyInfeasible &&
+         !first.iterations.empty() &&
+         first.iterations.front().penalty < options.max_penalty &&
+         first.num_iterations < options.max_iterations &&
+         Seconds(start_time) < options.max_seconds;
+}
+
+// The restart's summary, with the first attempt's work added: its counts,
+// times and iterations.
+void AddFirstAttempt(const SolverSummary& first, SolverSummary* restart) {
+  restart->num_objective_evaluations += first.num_objective_evaluations;
+  restart->num_gradient_evaluations += first.num_gradient_evaluations;
+  restart->num_constraint_evaluations += first.num_constraint_evaluations;
+  restart->num_jacobian_evaluations += first.num_jacobian_evaluations;
+  restart->num_hessian_evaluations += first.num_hessian_evaluations;
+  restart->num_factorizations += first.num_factorizations;
+  restart->evaluation_seconds += first.evaluation_seconds;
+  restart->linear_solver_seconds += first.linear_solver_seconds;
+  restart->other_seconds =
+      std::max(0.0, restart->total_seconds - restart->evaluation_seconds -
+                        restart->linear_solver_seconds);
+  restart->iterations.insert(restart->iterations.begin(),
+                             first.iterations.begin(), first.iterations.end());
+  restart->message += " (after a restart from the starting point at the "
+                      "maximal penalty; the first attempt: " +
+                      first.message + ")";
 }
 
 }  // namespace
@@ -967,7 +1004,23 @@ bool SqpSolver::Solve(Nlp* nlp, const WarmStart& start,
                       SolverSummary* summary) const {
   if (summary == nullptr) return false;
   *summary = SolverSummary();
-  Minimizer(options_, summary).Run(nlp, start);
+  const Clock::time_point start_time = Clock::now();
+  Minimizer(options_, summary, start_time, 0).Run(nlp, start);
+  SqpLog log(options_.log, options_.verbose);
+  if (ShouldRestart(options_, *summary, start_time)) {
+    log.Text("RESTART: " + summary->message +
+             "; again from the starting point at the maximal penalty\n");
+    Options at_maximum = options_;
+    at_maximum.initial_penalty = options_.max_penalty;
+    SolverSummary restart;
+    Minimizer(at_maximum, &restart, start_time, summary->num_iterations)
+        .Run(nlp, start);
+    AddFirstAttempt(*summary, &restart);
+    *summary = std::move(restart);
+  }
+  log.Text(std::string("EXIT: ") +
+           TerminationTypeToString(summary->termination_type) + ": " +
+           summary->message + "\n");
   return IsSuccess(summary->termination_type);
 }
 

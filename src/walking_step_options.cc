@@ -54,6 +54,12 @@ void CheckKeyRanges(const WalkingStepOptions& options, Checker* check) {
 
 }  // namespace
 
+NlpSolverOptions WalkingStepOptions::DefaultSolverOptions() {
+  NlpSolverOptions options;
+  options.restart_when_infeasible = false;
+  return options;
+}
+
 bool WalkingStepOptions::IsValid(std::string* error) const {
   std::string model_error;
   if (!model.IsValid(&model_error)) {

@@ -16,6 +16,7 @@
 #include "hock_schittkowski.h"
 #include "walkopt/autodiff_nlp.h"
 #include "walkopt/solver_summary.h"
+#include "walkopt/walking_step_options.h"
 
 namespace walkopt {
 namespace {
@@ -174,6 +175,25 @@ TEST(SolveNlpTest, QpToleranceForcingReachesTheSqpBackend) {
     EXPECT_NEAR(summary->objective, problem.f_star, 1e-6 * problem.f_star);
   }
   EXPECT_LT(inexact.num_factorizations, exact.num_factorizations);
+}
+
+// On for SolveNlp, off for the walking step, whose continuation restarts
+// its failed stages itself.
+TEST(SolveNlpTest, TheRestartWhenInfeasibleReachesTheSqpBackend) {
+  const hs::TestProblem problem = hs::Hs106Problem();
+  NlpSolverOptions options;
+  ASSERT_TRUE(options.restart_when_infeasible);
+  SolverSummary restarted, not_restarted;
+  std::unique_ptr<AutoDiffNlp> nlp = problem.make();
+  EXPECT_TRUE(SolveNlp(nlp.get(), options, WarmStart(), &restarted))
+      << restarted.message;
+  EXPECT_NEAR(restarted.objective, problem.f_star, 1e-6 * problem.f_star);
+  options.restart_when_infeasible = false;
+  nlp = problem.make();
+  EXPECT_FALSE(SolveNlp(nlp.get(), options, WarmStart(), &not_restarted));
+  EXPECT_EQ(not_restarted.termination_type,
+            TerminationType::kLocallyInfeasible);
+  EXPECT_FALSE(WalkingStepOptions().solver.restart_when_infeasible);
 }
 
 // max_seconds = +inf is no time limit, on every backend.

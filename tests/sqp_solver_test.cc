@@ -134,7 +134,7 @@ TEST(SqpSolver, InfeasibleProblemIsReportedLocallyInfeasible) {
 // x >= 1 and x <= 0 as two rows: every x in [0, 1] violates them by 1, so
 // no penalty makes the linearization any less violated, and the penalty
 // stays below its maximum. Reported as locally infeasible, not run into
-// the iteration limit.
+// the iteration limit; the restart at the maximal penalty confirms it.
 TEST(SqpSolver, ContradictoryRowsAreLocallyInfeasibleBelowTheMaximalPenalty) {
   const double inf = std::numeric_limits<double>::infinity();
   AutoDiffNlp nlp;
@@ -153,12 +153,24 @@ TEST(SqpSolver, ContradictoryRowsAreLocallyInfeasibleBelowTheMaximalPenalty) {
                                },
                                {x}, {1.0, -inf}, {inf, 0.0});
   nlp.Finalize();
+  SqpSolver::Options options;
+  options.restart_when_infeasible = false;
   SolverSummary summary;
-  SqpSolver(SqpSolver::Options()).Solve(&nlp, WarmStart{}, &summary);
+  SqpSolver(options).Solve(&nlp, WarmStart{}, &summary);
   EXPECT_EQ(summary.termination_type, TerminationType::kLocallyInfeasible)
       << Describe(summary);
   EXPECT_LE(summary.num_iterations, 20);
   EXPECT_NEAR(summary.max_constraint_violation, 1.0, 1e-3);  // 1 - x, x near 0
+
+  SolverSummary restarted;
+  SqpSolver(SqpSolver::Options()).Solve(&nlp, WarmStart{}, &restarted);
+  EXPECT_EQ(restarted.termination_type, TerminationType::kLocallyInfeasible)
+      << Describe(restarted);
+  EXPECT_LE(restarted.num_iterations, 40);
+  // At the maximal penalty the objective hardly counts: x anywhere in
+  // [0, 1], violating one row by max(x, 1 - x).
+  EXPECT_GE(restarted.max_constraint_violation, 0.5 - 1e-6);
+  EXPECT_LE(restarted.max_constraint_violation, 1.0 + 1e-6);
 }
 
 // x in [0, 1] with x >= b > 1: at x = 1 the bound leaves no step, and
@@ -540,21 +552,63 @@ TEST(SqpSolver, Hs116ReachesItsOptimumAfterAnElasticPhase) {
       problem, SolveLogged(problem, OptionsWith(HessianApproximation::kExact)));
 }
 
-// HS106's limitation (docs/solver.md) is its penalty: from the default
-// rho = 10, far below its multipliers (5.2e3 at x*, least-squares estimates
-// of 1.2e4 at the start), the first QPs take x1..x3 to their lower bounds,
-// which the SQP cannot leave; it must not call that point a solution
-// (SQP_TEST_VERBOSE=1 prints this solve's log, then the next one's). From
-// a penalty above them it converges.
-TEST(SqpSolver, Hs106ConvergesFromAPenaltyAboveItsMultipliers) {
+// HS106 from the default rho = 10, far below its multipliers (5.2e3 at x*,
+// least-squares estimates of 1.2e4 at the start): the first QPs take x1..x3
+// to their lower bounds, a stationary point of f + rho v that the penalty's
+// growth cannot leave (docs/solver.md, section 5). The restart from the
+// starting point at the maximal penalty reaches the optimum
+// (SQP_TEST_VERBOSE=1 prints both attempts' log).
+TEST(SqpSolver, Hs106ReachesItsOptimumByTheRestartAtTheMaximalPenalty) {
   const hs::TestProblem problem = hs::Hs106Problem();
   SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
-  const SolverSummary from_default = SolveLogged(problem, options);
-  if (IsSuccess(from_default.termination_type)) {
-    EXPECT_NEAR(from_default.objective, problem.f_star, 1e-6 * problem.f_star);
+  options.restart_when_infeasible = false;
+  const SolverSummary first = SolveLogged(problem, options);
+  ASSERT_EQ(first.termination_type, TerminationType::kLocallyInfeasible)
+      << Describe(first);
+
+  const SolverSummary restarted =
+      SolveLogged(problem, OptionsWith(HessianApproximation::kExact));
+  ExpectPublishedOptimum(problem, restarted);
+  // Both attempts are reported: the first one's iterations, then the
+  // restart's from the starting point again, numbered on.
+  ASSERT_GT(restarted.iterations.size(), first.iterations.size());
+  for (size_t k = 0; k < first.iterations.size(); ++k) {
+    EXPECT_EQ(restarted.iterations[k].iteration, first.iterations[k].iteration);
+    EXPECT_EQ(restarted.iterations[k].objective, first.iterations[k].objective);
   }
-  options.initial_penalty = 1e4;
-  ExpectPublishedOptimum(problem, SolveLogged(problem, options));
+  const IterationSummary& again = restarted.iterations[first.iterations.size()];
+  EXPECT_EQ(again.note, "restart");
+  EXPECT_EQ(again.iteration, first.num_iterations);
+  EXPECT_EQ(again.objective, first.iterations.front().objective);
+  EXPECT_EQ(again.penalty, options.max_penalty);
+  EXPECT_GT(restarted.num_iterations, first.num_iterations);
+  EXPECT_GT(restarted.num_factorizations, first.num_factorizations);
+  EXPECT_GT(restarted.num_objective_evaluations,
+            first.num_objective_evaluations);
+  EXPECT_NE(restarted.message.find("the first attempt: locally infeasible"),
+            std::string::npos)
+      << restarted.message;
+}
+
+// The iteration limit holds for both attempts together.
+TEST(SqpSolver, TheRestartSharesTheIterationLimit) {
+  const hs::TestProblem problem = hs::Hs106Problem();
+  SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
+  options.restart_when_infeasible = false;
+  const int first = SolveLogged(problem, options).num_iterations;
+  options.restart_when_infeasible = true;
+  options.max_iterations = first + 2;
+  const SolverSummary summary = SolveLogged(problem, options);
+  EXPECT_EQ(summary.termination_type, TerminationType::kIterationLimit)
+      << Describe(summary);
+  EXPECT_EQ(summary.num_iterations, first + 2);
+  // A solve that starts at the maximal penalty has nothing to restart.
+  options.max_iterations = 3000;
+  options.initial_penalty = options.max_penalty;
+  const SolverSummary at_maximum = SolveLogged(problem, options);
+  for (const IterationSummary& it : at_maximum.iterations) {
+    EXPECT_NE(it.note, "restart");
+  }
 }
 
 TEST(SqpSolver, FixedVariableStaysFixed) {

@@ -74,6 +74,8 @@ struct NlpSolverOptions : CommonSolverOptions {
   int qp_shortcut_block_solves = 0;
   // SQP backend only: SqpSolver::Options::hessian_regularization_decreases.
   int hessian_regularization_decreases = 8;
+  // SQP backend only: SqpSolver::Options::restart_when_infeasible.
+  bool restart_when_infeasible = true;
   // IPOPT backend only: IpoptSolver::Options::bound_relax_factor (IPOPT's
   // default). 0 keeps the bounds exact, as the SQP does: the two backends'
   // optima then agree more closely (docs/performance.md, "The same

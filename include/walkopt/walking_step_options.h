@@ -93,7 +93,12 @@ struct WalkingStepOptions {
   StepTask task;
   ContactParameters contact;
   ContinuationOptions continuation;
-  NlpSolverOptions solver;
+  // NlpSolverOptions' defaults, but without the SQP's restart of a locally
+  // infeasible solve (solver.restart_when_infeasible): the continuation
+  // restarts a failed stage itself (continuation.restarts), and the
+  // walking step's measurements in docs/ were made so.
+  static NlpSolverOptions DefaultSolverOptions();
+  NlpSolverOptions solver = DefaultSolverOptions();
   OutputOptions output;
 
   // False, with "key: found X, allowed Y", unless every option lies in the
