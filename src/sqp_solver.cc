@@ -901,9 +901,10 @@ void AddFirstAttempt(const SolverSummary& first, SolverSummary* restart) {
                         restart->linear_solver_seconds);
   restart->iterations.insert(restart->iterations.begin(),
                              first.iterations.begin(), first.iterations.end());
-  restart->message += " (after a restart from the starting point at the "
-                      "maximal penalty; the first attempt: " +
-                      first.message + ")";
+  restart->message +=
+      " (after a restart from the starting point at the "
+      "maximal penalty; the first attempt: " +
+      first.message + ")";
 }
 
 }  // namespace

@@ -1370,11 +1370,11 @@ inline std::unique_ptr<AutoDiffNlp> ThrowingResidual() {
   return nlp;
 }
 
-// HS106, badly scaled, and not in AllProblems(): with the default
-// initial penalty the SQP does not solve it (docs/solver.md, Known
-// limitations). f* = 7049.24802 (Schittkowski 2009; the 1981 book prints
-// 7049.330923); the x* printed with it differs from the point that both
-// the SQP and IPOPT reach (x3 = 5109.9707 against 5110.071) by up to 2e-5
+// HS106, badly scaled, and not in AllProblems(): from the default initial
+// penalty the SQP solves it only by its restart at the maximal penalty
+// (docs/solver.md, section 5). f* = 7049.24802 (Schittkowski 2009; the 1981
+// book prints 7049.330923); the x* printed with it differs from the point that
+// both the SQP and IPOPT reach (x3 = 5109.9707 against 5110.071) by up to 2e-5
 // relative: matched to 1e-4.
 inline TestProblem Hs106Problem() {
   TestProblem problem = internal::Optimum(

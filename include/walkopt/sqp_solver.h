@@ -126,14 +126,14 @@ class SqpSolver {
     double max_penalty = 1e8;       // beyond it: locally infeasible
     // A solve that ends locally infeasible, having started below
     // max_penalty, starts once more from the same starting point at
-    // max_penalty, within the same iteration and time limits; only its
-    // outcome is reported. From a penalty far below the NLP's multipliers
-    // the first QPs, nearly LPs, can steer into a stationary point of
-    // f + rho v that the penalty's later growth cannot leave (HS106,
-    // docs/solver.md, section 5); from the maximal penalty the steps put
-    // feasibility first. Solves that end otherwise are not affected.
+    // max_penalty, within the same iteration and time limits; the summary
+    // has its outcome and point, and both attempts' work. From a penalty far
+    // below the NLP's multipliers the first QPs, nearly LPs, can steer into a
+    // stationary point of f + rho v that the penalty's later growth cannot
+    // leave (HS106, docs/solver.md, section 5); from the maximal penalty the
+    // steps put feasibility first. Solves that end otherwise are not affected.
     bool restart_when_infeasible = true;
-    double armijo = 1e-4;           // sufficient decrease of the merit
+    double armijo = 1e-4;  // sufficient decrease of the merit
     double min_step_length = 1e-12;
     // The first trial step moves x by at most this times (1 + max|x|) in
     // the max-norm (SNOPT's "major step limit"): guards against the huge
