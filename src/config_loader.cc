@@ -1591,6 +1591,10 @@ class StudyLoader {
           build.swept.push_back({key.path(), NumericValue(key, build.options)});
         }
       }
+      if (build.origins.count("model.gravity") != 0) {
+        build.swept.push_back(
+            {"model.gravity", build.options.model.gravity()});
+      }
       for (const Link& link : build.options.model.links()) {
         for (const std::string& field : LinkNumericFields()) {
           const std::string path = "model.links." + link.name + "." + field;

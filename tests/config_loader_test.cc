@@ -736,6 +736,19 @@ TEST(ConfigLoaderTest, OverridesOfKeysACaseSetsAreRefusedOfEveryType) {
   EXPECT_TRUE(study.cases[0].swept.empty());
 }
 
+// The gravity a case sets is one of its swept values, as a link's mass is,
+// so that the summary tells the cases apart.
+TEST(ConfigLoaderTest, TheGravityACaseSetsIsASweptValue) {
+  const Study study = LoadStudyFromString(
+      "cases:\n  - id: earth\n  - id: moon\n    model: {gravity: 1.62}\n",
+      "moon.yaml", {});
+  ASSERT_EQ(study.cases.size(), 2u);
+  EXPECT_TRUE(study.cases[0].swept.empty());
+  ASSERT_EQ(study.cases[1].swept.size(), 1u);
+  EXPECT_EQ(study.cases[1].swept[0].key, "model.gravity");
+  EXPECT_EQ(study.cases[1].swept[0].value, 1.62);
+}
+
 // Legs whose masses sit in different places are allowed, with one warning
 // for all the cases that share the difference.
 TEST(ConfigLoaderTest, MirroredLinksThatDifferGiveOneWarningPerDifference) {
