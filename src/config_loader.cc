@@ -1592,8 +1592,7 @@ class StudyLoader {
         }
       }
       if (build.origins.count("model.gravity") != 0) {
-        build.swept.push_back(
-            {"model.gravity", build.options.model.gravity()});
+        build.swept.push_back({"model.gravity", build.options.model.gravity()});
       }
       for (const Link& link : build.options.model.links()) {
         for (const std::string& field : LinkNumericFields()) {
