@@ -13,11 +13,16 @@ constexpr double kSwitchingDelta = 1.0;
 constexpr double kSwitchingExponentTheta = 1.1;
 constexpr double kSwitchingExponentF = 2.3;
 
+// A tenth of IPOPT's bound on the violation: an elastic QP's step may
+// trade violation for objective at a small penalty, as a barrier step
+// cannot (HS072, docs/solver.md, section 5).
+constexpr double kThetaMaxOverTheta0 = 1e3;
+
 }  // namespace
 
 void SqpFilter::Reset(double theta0) {
   entries_.clear();
-  theta_max_ = 1e4 * std::max(1.0, theta0);
+  theta_max_ = kThetaMaxOverTheta0 * std::max(1.0, theta0);
   theta_min_ = 1e-4 * std::max(1.0, theta0);
 }
 

@@ -292,6 +292,88 @@ inline std::unique_ptr<AutoDiffNlp> Hs014() {
   return nlp;
 }
 
+// HS015: Rosenbrock's valley cut by the hyperbola x1 x2 >= 1 and x1 <= 0.5.
+// The start (-2, 1) violates x1 x2 >= 1 and lies on the wrong branch of the
+// hyperbola; the optimum (0.5, 2) is a vertex (two active constraints, f* =
+// 306.5 far above the unconstrained 0). A second local solution lies on the
+// negative branch.
+inline std::unique_ptr<AutoDiffNlp> Hs015() {
+  auto nlp = WithVariables({-2.0, 1.0}, {-kInf, -kInf}, {0.5, kInf});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        const T a = x[1] - x[0] * x[0];
+        const T b = C<T>(1.0) - x[0];
+        f[0] = C<T>(100.0) * a * a + b * b;
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 2>("hyperbola_and_parabola",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] * x[1] - C<T>(1.0);
+                                  c[1] = x[0] + x[1] * x[1];
+                                  return true;
+                                },
+                                {0, 1}, {0.0, 0.0}, {kInf, kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+// HS016: Rosenbrock with two parabolic inequalities; the start (-2, 1)
+// violates the bound x1 >= -0.5, and the optimum (0.5, 0.25) lies at the
+// bound x1 <= 0.5 with x1^2 + x2 >= 0 active. The bounds disagree between
+// sources: -0.5 <= x1 (CUTEst's HS16 as in OptimizationProblems.jl and
+// sif2jax), -2 <= x1 (ROL, NLSProblems.jl). With -2 the start is feasible
+// for the bounds and both the SQP and IPOPT stop at the local solution
+// (-0.990968, 0.995474), f = 3.98206, which x1 >= -0.5 cuts off.
+inline std::unique_ptr<AutoDiffNlp> Hs016() {
+  auto nlp = WithVariables({-2.0, 1.0}, {-0.5, -kInf}, {0.5, 1.0});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        const T a = x[1] - x[0] * x[0];
+        const T b = C<T>(1.0) - x[0];
+        f[0] = C<T>(100.0) * a * a + b * b;
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 2>("parabolas",
+                                [](const auto* x, auto* c) {
+                                  c[0] = x[0] + x[1] * x[1];
+                                  c[1] = x[0] * x[0] + x[1];
+                                  return true;
+                                },
+                                {0, 1}, {0.0, 0.0}, {kInf, kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+// HS018: the start (2, 2) violates both inequalities; the objective weighs
+// x1 by 0.01 and x2 by 1, and at x* = (sqrt(250), sqrt(2.5)) the hyperbola
+// x1 x2 >= 25 is active, the circle not.
+inline std::unique_ptr<AutoDiffNlp> Hs018() {
+  auto nlp = WithVariables({2.0, 2.0}, {2.0, 0.0}, {50.0, 50.0});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = C<T>(0.01) * x[0] * x[0] + x[1] * x[1];
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 2>("hyperbola_and_circle",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] * x[1] - C<T>(25.0);
+                                  c[1] = x[0] * x[0] + x[1] * x[1] -
+                                         C<T>(25.0);
+                                  return true;
+                                },
+                                {0, 1}, {0.0, 0.0}, {kInf, kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
 inline std::unique_ptr<AutoDiffNlp> Hs021() {
   auto nlp = WithVariables({-1.0, -1.0}, {2.0, -50.0}, {50.0, 50.0});
   nlp->AddObjectiveTerm<2>(
@@ -312,6 +394,59 @@ inline std::unique_ptr<AutoDiffNlp> Hs021() {
   return nlp;
 }
 
+// HS023: five inequalities, three of them nonconvex (outside a circle and
+// an ellipse), from the start (3, 1), which violates x2^2 >= x1; at x* =
+// (1, 1) the two parabolas x1^2 >= x2 and x2^2 >= x1 cross and are active.
+inline std::unique_ptr<AutoDiffNlp> Hs023() {
+  auto nlp = WithVariables({3.0, 1.0}, {-50.0, -50.0}, {50.0, 50.0});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        f[0] = x[0] * x[0] + x[1] * x[1];
+        return true;
+      },
+      {0, 1});
+  nlp->AddConstraintBlock<2, 5>(
+      "outside_and_parabolas",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        c[0] = x[0] + x[1] - C<T>(1.0);
+        c[1] = x[0] * x[0] + x[1] * x[1] - C<T>(1.0);
+        c[2] = C<T>(9.0) * x[0] * x[0] + x[1] * x[1] - C<T>(9.0);
+        c[3] = x[0] * x[0] - x[1];
+        c[4] = x[1] * x[1] - x[0];
+        return true;
+      },
+      {0, 1}, std::vector<double>(5, 0.0), std::vector<double>(5, kInf));
+  nlp->Finalize();
+  return nlp;
+}
+
+// HS026: a quartic objective (x1 - x2)^2 + (x2 - x3)^4 with a nonlinear
+// equality; at x* = (1, 1, 1) the Hessian of the Lagrangian is singular on
+// the tangent space (f = 0 with a zero multiplier), so convergence is only
+// linear and x is determined to about f^(1/4): tolerance 1e-3.
+inline std::unique_ptr<AutoDiffNlp> Hs026() {
+  auto nlp = Free({-2.6, 2.0, 2.0});
+  nlp->AddObjectiveTerm<3>(
+      [](const auto* x, auto* f) {
+        const auto a = x[0] - x[1], b = x[1] - x[2];
+        f[0] = a * a + b * b * b * b;
+        return true;
+      },
+      {0, 1, 2});
+  nlp->AddConstraintBlock<3, 1>("quartic",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = (C<T>(1.0) + x[1] * x[1]) * x[0] +
+                                         x[2] * x[2] * x[2] * x[2] -
+                                         C<T>(3.0);
+                                  return true;
+                                },
+                                {0, 1, 2}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
 inline std::unique_ptr<AutoDiffNlp> Hs028() {
   auto nlp = Free({-4.0, 1.0, 1.0});
   nlp->AddObjectiveTerm<3>(
@@ -328,6 +463,57 @@ inline std::unique_ptr<AutoDiffNlp> Hs028() {
                                   return true;
                                 },
                                 {0, 1, 2}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+// HS032: a convex quadratic over a simplex cut by a cubic inequality; the
+// optimum (0, 0, 1) is a vertex of the bounds and the equality, the cubic
+// row inactive there.
+inline std::unique_ptr<AutoDiffNlp> Hs032() {
+  auto nlp =
+      WithVariables({0.1, 0.7, 0.2}, {0.0, 0.0, 0.0}, {kInf, kInf, kInf});
+  nlp->AddObjectiveTerm<3>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        const T a = x[0] + C<T>(3.0) * x[1] + x[2], b = x[0] - x[1];
+        f[0] = a * a + C<T>(4.0) * b * b;
+        return true;
+      },
+      {0, 1, 2});
+  nlp->AddConstraintBlock<3, 2>("cubic_and_simplex",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = C<T>(6.0) * x[1] + C<T>(4.0) * x[2] -
+                                         x[0] * x[0] * x[0] - C<T>(3.0);
+                                  c[1] = C<T>(1.0) - x[0] - x[1] - x[2];
+                                  return true;
+                                },
+                                {0, 1, 2}, {0.0, 0.0}, {kInf, 0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+// HS034: nested exponentials x2 >= exp(x1), x3 >= exp(x2) with x3 <= 10;
+// x* = (ln ln 10, ln 10, 10), f* = -ln ln 10. The linearization of exp far
+// from x* overshoots: a full step in x1 of 1 raises exp(exp(x1)) by e^e.
+inline std::unique_ptr<AutoDiffNlp> Hs034() {
+  auto nlp = WithVariables({0.0, 1.05, 2.9}, {0.0, 0.0, 0.0},
+                           {100.0, 100.0, 10.0});
+  nlp->AddObjectiveTerm<1>(
+      [](const auto* x, auto* f) {
+        f[0] = -x[0];
+        return true;
+      },
+      {0});
+  nlp->AddConstraintBlock<3, 2>("exponentials",
+                                [](const auto* x, auto* c) {
+                                  using std::exp;
+                                  c[0] = x[1] - exp(x[0]);
+                                  c[1] = x[2] - exp(x[1]);
+                                  return true;
+                                },
+                                {0, 1, 2}, {0.0, 0.0}, {kInf, kInf});
   nlp->Finalize();
   return nlp;
 }
@@ -464,6 +650,37 @@ struct SquaredDistanceToOne {
   }
 };
 
+// HS046: two nonlinear equalities (one with a sine) and an objective with
+// quartic and sixth-power terms; at x* = (1, 1, 1, 1, 1), f* = 0, the
+// Lagrangian's Hessian is singular on the tangent space, so convergence is
+// slow and x is determined to about f^(1/6) only: tolerance 1e-2.
+inline std::unique_ptr<AutoDiffNlp> Hs046() {
+  auto nlp = Free({0.5 * std::sqrt(2.0), 1.75, 0.5, 2.0, 2.0});
+  nlp->AddObjectiveTerm<2>(SquaredDifference(), {0, 1});
+  nlp->AddObjectiveTerm<1>(SquaredDistanceToOne(), {2});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        const T a = x[0] - C<T>(1.0), b = x[1] - C<T>(1.0);
+        const T a2 = a * a, b2 = b * b;
+        f[0] = a2 * a2 + b2 * b2 * b2;
+        return true;
+      },
+      {3, 4});
+  nlp->AddConstraintBlock<5, 2>(
+      "equalities",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        using std::sin;
+        c[0] = x[0] * x[0] * x[3] + sin(x[3] - x[4]) - C<T>(1.0);
+        c[1] = x[1] + x[2] * x[2] * x[2] * x[2] * x[3] * x[3] - C<T>(2.0);
+        return true;
+      },
+      {0, 1, 2, 3, 4}, {0.0, 0.0}, {0.0, 0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
 inline std::unique_ptr<AutoDiffNlp> Hs048() {
   auto nlp = Free({3.0, 5.0, -3.0, 2.0, -2.0});
   nlp->AddObjectiveTerm<1>(SquaredDistanceToOne(), {0});
@@ -520,6 +737,83 @@ inline std::unique_ptr<AutoDiffNlp> Hs051() {
   return nlp;
 }
 
+// HS060: HS026's quartic equality shifted (x1 (1 + x2^2) + x3^4 = 4 +
+// 3 sqrt 2) with an objective that no longer vanishes at x*: a regular
+// solution on a curved manifold, within the box [-10, 10]^3.
+inline std::unique_ptr<AutoDiffNlp> Hs060() {
+  auto nlp = WithVariables({2.0, 2.0, 2.0}, {-10.0, -10.0, -10.0},
+                           {10.0, 10.0, 10.0});
+  nlp->AddObjectiveTerm<3>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        const T a = x[0] - C<T>(1.0), b = x[0] - x[1], d = x[1] - x[2];
+        f[0] = a * a + b * b + d * d * d * d;
+        return true;
+      },
+      {0, 1, 2});
+  nlp->AddConstraintBlock<3, 1>("quartic",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = x[0] * (C<T>(1.0) + x[1] * x[1]) +
+                                         x[2] * x[2] * x[2] * x[2] -
+                                         C<T>(4.0 + 3.0 * std::sqrt(2.0));
+                                  return true;
+                                },
+                                {0, 1, 2}, {0.0}, {0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+// HS065: the start (-5, 5, 0) lies outside the bounds |x1|, |x2| <= 4.5;
+// the optimum is on the sphere |x|^2 <= 48 with the bounds inactive.
+inline std::unique_ptr<AutoDiffNlp> Hs065() {
+  auto nlp = WithVariables({-5.0, 5.0, 0.0}, {-4.5, -4.5, -5.0},
+                           {4.5, 4.5, 5.0});
+  nlp->AddObjectiveTerm<3>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        const T a = x[0] - x[1], b = x[0] + x[1] - C<T>(10.0),
+                d = x[2] - C<T>(5.0);
+        f[0] = a * a + b * b / C<T>(9.0) + d * d;
+        return true;
+      },
+      {0, 1, 2});
+  nlp->AddConstraintBlock<3, 1>("sphere",
+                                [](const auto* x, auto* c) {
+                                  using T = ScalarOf<decltype(x)>;
+                                  c[0] = C<T>(48.0) - x[0] * x[0] -
+                                         x[1] * x[1] - x[2] * x[2];
+                                  return true;
+                                },
+                                {0, 1, 2}, {0.0}, {kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
+// HS066: HS034's nested exponentials with the linear objective 0.2 x3 -
+// 0.8 x1: both exponential rows active at x*, no bound.
+inline std::unique_ptr<AutoDiffNlp> Hs066() {
+  auto nlp = WithVariables({0.0, 1.05, 2.9}, {0.0, 0.0, 0.0},
+                           {100.0, 100.0, 10.0});
+  nlp->AddObjectiveTerm<2>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = C<T>(0.2) * x[1] - C<T>(0.8) * x[0];
+        return true;
+      },
+      {0, 2});
+  nlp->AddConstraintBlock<3, 2>("exponentials",
+                                [](const auto* x, auto* c) {
+                                  using std::exp;
+                                  c[0] = x[1] - exp(x[0]);
+                                  c[1] = x[2] - exp(x[1]);
+                                  return true;
+                                },
+                                {0, 1, 2}, {0.0, 0.0}, {kInf, kInf});
+  nlp->Finalize();
+  return nlp;
+}
+
 inline std::unique_ptr<AutoDiffNlp> Hs071() {
   auto nlp = WithVariables({1.0, 5.0, 5.0, 1.0}, {1.0, 1.0, 1.0, 1.0},
                            {5.0, 5.0, 5.0, 5.0});
@@ -542,6 +836,37 @@ inline std::unique_ptr<AutoDiffNlp> Hs071() {
                                   return true;
                                 },
                                 {0, 1, 2, 3}, {40.0}, {40.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+// HS072: badly scaled: the start (1, 1, 1, 1) violates 0.0401 >= 4/x1 +
+// 2.25/x2 + 1/x3 + 0.25/x4 by 7.5, about 200 times the row's constant; the
+// optimum near x = 190 has row gradients of 1e-4, bounds from 1e-3 to 4e5.
+// The upper bounds (5 - i) 1e5 of the book (and OptimizationProblems.jl's
+// ADNLPProblems); its older JuMP model reads (5 - i) 10e5, inactive either
+// way.
+inline std::unique_ptr<AutoDiffNlp> Hs072() {
+  auto nlp = WithVariables({1.0, 1.0, 1.0, 1.0}, {0.001, 0.001, 0.001, 0.001},
+                           {4e5, 3e5, 2e5, 1e5});
+  nlp->AddObjectiveTerm<4>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = C<T>(1.0) + x[0] + x[1] + x[2] + x[3];
+        return true;
+      },
+      {0, 1, 2, 3});
+  nlp->AddConstraintBlock<4, 2>(
+      "reciprocals",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        c[0] = C<T>(0.0401) - C<T>(4.0) / x[0] - C<T>(2.25) / x[1] -
+               C<T>(1.0) / x[2] - C<T>(0.25) / x[3];
+        c[1] = C<T>(0.010085) - C<T>(0.16) / x[0] - C<T>(0.36) / x[1] -
+               C<T>(0.64) / x[2] - C<T>(0.64) / x[3];
+        return true;
+      },
+      {0, 1, 2, 3}, {0.0, 0.0}, {kInf, kInf});
   nlp->Finalize();
   return nlp;
 }
@@ -680,6 +1005,35 @@ inline std::unique_ptr<AutoDiffNlp> Hs079() {
   return nlp;
 }
 
+// HS080: HS078's three equalities with the objective exp(x1 x2 x3 x4 x5)
+// and bounds: the same minimizer as HS078 (f* = exp(-2.9197)), an
+// exponential objective whose gradient scales with f.
+inline std::unique_ptr<AutoDiffNlp> Hs080() {
+  auto nlp = WithVariables({-2.0, 2.0, 2.0, -1.0, -1.0},
+                           {-2.3, -2.3, -3.2, -3.2, -3.2},
+                           {2.3, 2.3, 3.2, 3.2, 3.2});
+  nlp->AddObjectiveTerm<5>(
+      [](const auto* x, auto* f) {
+        using std::exp;
+        f[0] = exp(x[0] * x[1] * x[2] * x[3] * x[4]);
+        return true;
+      },
+      {0, 1, 2, 3, 4});
+  nlp->AddConstraintBlock<5, 3>(
+      "equalities",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        c[0] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3] +
+               x[4] * x[4] - C<T>(10.0);
+        c[1] = x[1] * x[2] - C<T>(5.0) * x[3] * x[4];
+        c[2] = x[0] * x[0] * x[0] + x[1] * x[1] * x[1] + C<T>(1.0);
+        return true;
+      },
+      {0, 1, 2, 3, 4}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
 inline std::unique_ptr<AutoDiffNlp> Hs100() {
   auto nlp = Free({1.0, 2.0, 0.0, 4.0, 0.0, 1.0, 1.0});
   // The objective split in two terms over different subsets.
@@ -763,6 +1117,118 @@ inline std::unique_ptr<AutoDiffNlp> Hs106() {
       },
       {0, 1, 2, 3, 4, 5, 6, 7}, std::vector<double>(6, 0.0),
       std::vector<double>(6, kInf));
+  nlp->Finalize();
+  return nlp;
+}
+
+// HS111: chemical equilibrium in log variables (HS112 with x = exp(y)):
+// f = sum_j e^xj (c_j + x_j - log sum_k e^xk), three equalities in e^x.
+// The species fractions at x* range from 7e-4 to 0.78 (x from -7.3 to
+// -0.24): exponentials with gradients over three orders of magnitude.
+// f* = -47.76109026 (Schittkowski 2009; the 1981 book prints -47.707579).
+// The x* printed with HS111 (-3.201212, -1.912060, -0.2444413, -6.537489,
+// ...) is not the minimizer that both the SQP and IPOPT reach (x4 =
+// -6.561177 against -6.537489); the logarithms of HS112's printed x* are
+// (to 1e-6): x* is taken from those, matched to 1e-5.
+inline std::unique_ptr<AutoDiffNlp> Hs111() {
+  auto nlp = WithVariables(std::vector<double>(10, -2.3),
+                           std::vector<double>(10, -100.0),
+                           std::vector<double>(10, 100.0));
+  nlp->AddObjectiveTerm<10>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        using std::exp;
+        using std::log;
+        static constexpr double kC[10] = {-6.089, -17.164, -34.054, -5.914,
+                                          -24.721, -14.986, -24.1,  -10.708,
+                                          -26.662, -22.179};
+        T e[10];
+        T sum = C<T>(0.0);
+        for (int j = 0; j < 10; ++j) {
+          e[j] = exp(x[j]);
+          sum = sum + e[j];
+        }
+        const T log_sum = log(sum);
+        T value = C<T>(0.0);
+        for (int j = 0; j < 10; ++j) {
+          value = value + e[j] * (C<T>(kC[j]) + x[j] - log_sum);
+        }
+        f[0] = value;
+        return true;
+      },
+      {0, 1, 2, 3, 4, 5, 6, 7, 8, 9});
+  nlp->AddConstraintBlock<10, 3>(
+      "balances",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        using std::exp;
+        c[0] = exp(x[0]) + C<T>(2.0) * exp(x[1]) + C<T>(2.0) * exp(x[2]) +
+               exp(x[5]) + exp(x[9]) - C<T>(2.0);
+        c[1] = exp(x[3]) + C<T>(2.0) * exp(x[4]) + exp(x[5]) + exp(x[6]) -
+               C<T>(1.0);
+        c[2] = exp(x[2]) + exp(x[6]) + exp(x[7]) + C<T>(2.0) * exp(x[8]) +
+               exp(x[9]) - C<T>(1.0);
+        return true;
+      },
+      {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0});
+  nlp->Finalize();
+  return nlp;
+}
+
+// HS114: the alkylation process (Bracken and McCormick): 10 variables from
+// 1e-5 to 1.6e4, three equalities (one rational), eight inequalities that
+// come in pairs bounding a quantity from both sides within a factor
+// 1/0.99^2, a bilinear objective term; badly scaled. f* = -1768.80696 as
+// printed; the printed x* (1698.096, 15818.73, 54.10228, 3031.226, 2000,
+// 90.11537, 95, 10.49336, 1.561636, 153.53535) violates 1.22 x4 = x1 + x5
+// by 2.8e-4 and differs from the point that both the SQP and IPOPT reach
+// by up to 7e-6 relative (x3 = 54.10268): x* is that point (they agree to
+// 4e-7), matched to 1e-5.
+inline std::unique_ptr<AutoDiffNlp> Hs114() {
+  auto nlp = WithVariables(
+      {1745.0, 12000.0, 110.0, 3048.0, 1974.0, 89.2, 92.8, 8.0, 3.6, 145.0},
+      {1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 85.0, 90.0, 3.0, 1.2, 145.0},
+      {2000.0, 16000.0, 120.0, 5000.0, 2000.0, 93.0, 95.0, 12.0, 4.0, 162.0});
+  nlp->AddObjectiveTerm<10>(
+      [](const auto* x, auto* f) {
+        using T = ScalarOf<decltype(x)>;
+        f[0] = C<T>(5.04) * x[0] + C<T>(0.035) * x[1] + C<T>(10.0) * x[2] +
+               C<T>(3.36) * x[4] - C<T>(0.063) * x[3] * x[6];
+        return true;
+      },
+      {0, 1, 2, 3, 4, 5, 6, 7, 8, 9});
+  nlp->AddConstraintBlock<10, 11>(
+      "alkylation",
+      [](const auto* x, auto* c) {
+        using T = ScalarOf<decltype(x)>;
+        const double a = 0.99, b = 0.9;
+        const T g1 = C<T>(35.82) - C<T>(0.222) * x[9] - C<T>(b) * x[8];
+        const T g2 = C<T>(-133.0) + C<T>(3.0) * x[6] - C<T>(a) * x[9];
+        const T g5 = C<T>(1.12) * x[0] + C<T>(0.13167) * x[0] * x[7] -
+                     C<T>(0.00667) * x[0] * x[7] * x[7] - C<T>(a) * x[3];
+        const T g6 = C<T>(57.425) + C<T>(1.098) * x[7] -
+                     C<T>(0.038) * x[7] * x[7] + C<T>(0.325) * x[5] -
+                     C<T>(a) * x[6];
+        c[0] = g1;
+        c[1] = g2;
+        c[2] = -g1 + C<T>(1.0 / b - b) * x[8];
+        c[3] = -g2 + C<T>(1.0 / a - a) * x[9];
+        c[4] = g5;
+        c[5] = g6;
+        c[6] = -g5 + C<T>(1.0 / a - a) * x[3];
+        c[7] = -g6 + C<T>(1.0 / a - a) * x[6];
+        c[8] = C<T>(1.22) * x[3] - x[0] - x[4];
+        // Quotients as products with a reciprocal: ceres::Jet divides so,
+        // and the rows' cancellation would show the rounding difference
+        // between the Jet's value and the double evaluation.
+        c[9] = C<T>(98000.0) * x[2] *
+                   (C<T>(1.0) / (x[3] * x[8] + C<T>(1000.0) * x[2])) -
+               x[5];
+        c[10] = (x[1] + x[4]) * (C<T>(1.0) / x[0]) - x[7];
+        return true;
+      },
+      {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, std::vector<double>(11, 0.0),
+      {kInf, kInf, kInf, kInf, kInf, kInf, kInf, kInf, 0.0, 0.0, 0.0});
   nlp->Finalize();
   return nlp;
 }
@@ -1199,9 +1665,25 @@ inline std::vector<TestProblem> MakeAllProblems() {
               "1e-2"),
       Optimum("hs014", Hs014, {0.5 * (sqrt7 - 1.0), 0.25 * (sqrt7 + 1.0)},
               9.0 - 23.0 * sqrt7 / 8.0, "an equality and an inequality"),
+      Optimum("hs015", Hs015, {0.5, 2.0}, 306.5,
+              "Rosenbrock at a vertex of x1 x2 >= 1 and x1 <= 0.5; the "
+              "start violates the hyperbola"),
+      Optimum("hs018", Hs018, {std::sqrt(250.0), std::sqrt(2.5)}, 5.0,
+              "two nonconvex inequalities, both violated at the start"),
       Optimum("hs021", Hs021, {2.0, 0.0}, -99.96,
               "active bound, start outside the bounds"),
+      Optimum("hs023", Hs023, {1.0, 1.0}, 2.0,
+              "five inequalities, three nonconvex; infeasible start"),
+      Optimum("hs026", Hs026, {1.0, 1.0, 1.0}, 0.0,
+              "nonlinear equality, quartic objective; singular reduced "
+              "Hessian at x*: x only to about f^(1/4), tolerance 1e-3"),
       Optimum("hs028", Hs028, {0.5, -0.5, 0.5}, 0.0, "linear equality"),
+      Optimum("hs032", Hs032, {0.0, 0.0, 1.0}, 1.0,
+              "cubic inequality and a simplex; x1 >= 0 weakly active at x* "
+              "(zero multiplier): tolerance 1e-4"),
+      Optimum("hs034", Hs034,
+              {std::log(std::log(10.0)), std::log(10.0), 10.0},
+              -std::log(std::log(10.0)), "nested exponential inequalities"),
       Optimum("hs035", Hs035, {4.0 / 3.0, 7.0 / 9.0, 4.0 / 9.0}, 1.0 / 9.0,
               "convex QP with bounds"),
       Optimum("hs039", Hs039, {1.0, 1.0, 0.0, 0.0}, -1.0,
@@ -1212,12 +1694,25 @@ inline std::vector<TestProblem> MakeAllProblems() {
               -0.25, "three equalities; one block repeats an input"),
       Optimum("hs043", Hs043, {0.0, 1.0, 2.0, -1.0}, -44.0,
               "Rosen-Suzuki, three inequalities"),
+      Optimum("hs046", Hs046, {1.0, 1.0, 1.0, 1.0, 1.0}, 0.0,
+              "two nonlinear equalities; singular reduced Hessian at x*: x "
+              "only to about f^(1/6), tolerance 1e-2"),
       Optimum("hs048", Hs048, {1.0, 1.0, 1.0, 1.0, 1.0}, 0.0,
               "linear equalities, objective in three terms"),
       Optimum("hs051", Hs051, {1.0, 1.0, 1.0, 1.0, 1.0}, 0.0,
               "sparse linear equalities, objective in four terms"),
+      Optimum("hs060", Hs060, {1.104859024, 1.196674194, 1.535262257},
+              0.03256820025, "one quartic equality within bounds"),
+      Optimum("hs065", Hs065, {3.650461821, 3.650461821, 4.6204170507},
+              0.9535288567, "start outside the bounds; a sphere inequality"),
+      Optimum("hs066", Hs066, {0.1841264879, 1.202167873, 3.327322322},
+              0.5181632741, "nested exponential inequalities, both active"),
       Optimum("hs071", Hs071, {1.0, 4.74299963, 3.82114998, 1.37940829},
               17.0140173, "the IPOPT tutorial problem"),
+      Optimum("hs072", Hs072, {193.4071, 179.5475, 185.0186, 168.7062},
+              727.67937,
+              "badly scaled reciprocal inequalities, start far infeasible; "
+              "seven-digit x*"),
       Optimum("hs076", Hs076, {3.0 / 11.0, 23.0 / 11.0, 0.0, 6.0 / 11.0},
               -103.0 / 22.0, "QP with linear inequalities and bounds"),
       Optimum("hs077", Hs077,
@@ -1232,10 +1727,32 @@ inline std::vector<TestProblem> MakeAllProblems() {
       Optimum("hs079", Hs079,
               {1.191127, 1.362603, 1.472818, 1.635017, 1.679081}, 0.0787768209,
               "three nonlinear equalities over variable subsets"),
+      Optimum("hs080", Hs080,
+              {-1.717142, 1.595708, 1.827248, -0.7636429, -0.7636435},
+              0.0539498478,
+              "HS078's equalities with an exponential objective and bounds; "
+              "HS078's x*, accurate to about 2e-6: tolerance 1e-5"),
       Optimum("hs100", Hs100,
               {2.330499, 1.951372, -0.4775414, 4.365726, -0.6244870, 1.038131,
                1.594227},
               680.6300573, "four nonlinear inequalities, 7 variables"),
+      Optimum("hs111", Hs111,
+              {std::log(0.0406681), std::log(0.14773), std::log(0.783153),
+               std::log(0.00141422), std::log(0.485247),
+               std::log(0.000693175), std::log(0.0273993),
+               std::log(0.0179473), std::log(0.0373144),
+               std::log(0.0968713)},
+              -47.76109026,
+              "chemical equilibrium in log variables: exponentials in the "
+              "objective and the three equalities; x* from HS112's "
+              "six-digit x*"),
+      Optimum("hs114", Hs114,
+              {1698.094765, 15818.61492, 54.10268233, 3031.225217, 2000.0,
+               90.1154222, 95.0, 10.49329831, 1.561636364, 153.5353535},
+              -1768.80696,
+              "alkylation process: badly scaled, a rational equality, "
+              "paired inequalities; x* as reached (the printed one is "
+              "infeasible by 3e-4)"),
       Optimum("dependent_equalities", DependentEqualities,
               {1.5, 0.5, 1.0, 1.0, 1.0}, 5.5,
               "degenerate: four consistent equalities of rank two"),
@@ -1250,7 +1767,19 @@ inline std::vector<TestProblem> MakeAllProblems() {
         problem.name == "complementarity") {
       problem.degenerate = true;
     }
-    if (problem.name == "hs078") problem.tolerance = 1e-5;
+    if (problem.name == "hs078" || problem.name == "hs080") {
+      problem.tolerance = 1e-5;
+    }
+    if (problem.name == "hs026") problem.tolerance = 1e-3;
+    if (problem.name == "hs046") problem.tolerance = 1e-2;
+    // x1 >= 0 is active at x* with a zero multiplier (no strict
+    // complementarity): IPOPT stops at x1 = 2e-5, f 2e-8 above f*.
+    if (problem.name == "hs032") problem.tolerance = 1e-4;
+    // Seven printed digits; IPOPT's point (inside its relaxed bounds and
+    // rows, gradients of 1e-4) differs from them by 4e-6 relative.
+    if (problem.name == "hs072") problem.tolerance = 1e-5;
+    if (problem.name == "hs111") problem.tolerance = 1e-5;
+    if (problem.name == "hs114") problem.tolerance = 1e-5;
     // At the cusp a violation eps of x2 >= 0 (IPOPT relaxes bounds by 1e-8)
     // admits x1 - 1 ~ eps^(1/3), about 2e-3, and f lower by as much.
     if (problem.name == "hs013") problem.tolerance = 1e-2;
@@ -1368,6 +1897,18 @@ inline std::unique_ptr<AutoDiffNlp> ThrowingResidual() {
       },
       {0});
   return nlp;
+}
+
+// HS016, not in AllProblems(): a local method may stop at either local
+// minimizer. The SQP moves the start (-2, 1) onto the box (x1 = -0.5) and
+// slides to the corner (-0.5, 1/sqrt(2)) where x1 + x2^2 >= 0 is active, a
+// strict local minimizer, f = 100 (1/sqrt(2) - 1/4)^2 + 9/4; IPOPT, started
+// inside the box, reaches the published x* = (0.5, 0.25), f* = 0.25.
+inline TestProblem Hs016Problem() {
+  return internal::Optimum(
+      "hs016", internal::Hs016, {0.5, 0.25}, 0.25,
+      "Rosenbrock with two parabolic inequalities; the start violates a "
+      "bound, and a second local minimizer lies at a corner");
 }
 
 // HS106, badly scaled, and not in AllProblems(): from the default initial

@@ -52,11 +52,14 @@ TEST(IpoptSolverTest, SolveNlpReportsIpoptUnavailable) {
 double kInf() { return std::numeric_limits<double>::infinity(); }
 
 // max-norm of grad f + J' y - z at the solution, walkopt's sign convention
-// (L = f + y'c, z = z_lower - z_upper).
+// (L = f + y'c, z = z_lower - z_upper), relative to max(1, max |grad f|):
+// IPOPT's tolerance is on its scaled problem (HS015's gradient is 351).
 double StationarityResidual(Nlp* nlp, const SolverSummary& summary) {
   const int n = nlp->num_variables();
   std::vector<double> residual(n);
   EXPECT_TRUE(nlp->EvalGradient(summary.x.data(), residual.data()));
+  double gradient = 1.0;
+  for (double g : residual) gradient = std::max(gradient, std::abs(g));
   const int nnz = nlp->num_jacobian_nonzeros();
   std::vector<int> rows(nnz), cols(nnz);
   std::vector<double> values(nnz);
@@ -69,7 +72,7 @@ double StationarityResidual(Nlp* nlp, const SolverSummary& summary) {
   for (int j = 0; j < n; ++j) {
     norm = std::max(norm, std::abs(residual[j] - summary.bound_multipliers[j]));
   }
-  return norm;
+  return norm / gradient;
 }
 
 std::vector<hs::TestProblem> Select(bool (*keep)(const hs::TestProblem&)) {
@@ -102,6 +105,20 @@ double MaxViolationAt(Nlp* nlp, const std::vector<double>& x) {
     violation = std::max({violation, cl[i] - c[i], c[i] - cu[i]});
   }
   return violation;
+}
+
+// The largest finite |bound| of a variable or constraint.
+double LargestFiniteBound(Nlp* nlp) {
+  const int n = nlp->num_variables(), m = nlp->num_constraints();
+  std::vector<double> xl(n), xu(n), cl(m), cu(m);
+  nlp->GetBounds(xl.data(), xu.data(), cl.data(), cu.data());
+  double largest = 0.0;
+  for (const std::vector<double>* v : {&xl, &xu, &cl, &cu}) {
+    for (double b : *v) {
+      if (std::isfinite(b)) largest = std::max(largest, std::abs(b));
+    }
+  }
+  return largest;
 }
 
 void ExpectConsistentSummary(Nlp* nlp, const SolverSummary& summary) {
@@ -146,8 +163,10 @@ TEST_P(IpoptOptimumTest, ExactHessianReachesKnownOptimum) {
       << summary.FullReport();
   EXPECT_EQ(summary.termination_type, TerminationType::kConverged);
   EXPECT_EQ(hs::OptimumMismatch(problem, summary.x, summary.objective), "");
-  // IPOPT relaxes bounds by bound_relax_factor * max(1, |bound|).
-  EXPECT_LE(summary.max_constraint_violation, 1e-6);
+  // IPOPT relaxes bounds by bound_relax_factor (1e-8) * max(1, |bound|):
+  // 2e-5 at HS114's x5 <= 2000.
+  EXPECT_LE(summary.max_constraint_violation,
+            std::max(1e-6, 1e-8 * LargestFiniteBound(nlp.get())));
   EXPECT_GT(summary.num_hessian_evaluations, 0);
   EXPECT_LE(StationarityResidual(nlp.get(), summary), 1e-6);
   ExpectConsistentSummary(nlp.get(), summary);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -36,13 +37,15 @@ void ExpectOptimum(const hs::TestProblem& problem,
       << TerminationTypeToString(summary.termination_type) << ": "
       << summary.message;
   ASSERT_EQ(summary.x.size(), problem.x_star.size());
+  // 1e-6 but where the problem's note says why its x* allows no better.
+  const double tolerance = std::max(1e-6, problem.tolerance);
   for (size_t j = 0; j < problem.x_star.size(); ++j) {
     EXPECT_NEAR(summary.x[j], problem.x_star[j],
-                1e-6 * (1.0 + std::abs(problem.x_star[j])))
+                tolerance * (1.0 + std::abs(problem.x_star[j])))
         << "x[" << j << "]";
   }
   EXPECT_NEAR(summary.objective, problem.f_star,
-              1e-6 * (1.0 + std::abs(problem.f_star)));
+              tolerance * (1.0 + std::abs(problem.f_star)));
   EXPECT_LE(summary.max_constraint_violation, 1e-6);
 }
 
@@ -550,6 +553,26 @@ TEST(SqpSolver, Hs116ReachesItsOptimumAfterAnElasticPhase) {
   const hs::TestProblem problem = hs::Hs116Problem();
   ExpectPublishedOptimum(
       problem, SolveLogged(problem, OptionsWith(HessianApproximation::kExact)));
+}
+
+// HS016's start lies outside its box; the SQP's first step onto the box
+// leads it to the other local minimizer, a corner (hock_schittkowski.h).
+TEST(SqpSolver, Hs016StopsAtTheCornerLocalMinimizer) {
+  const hs::TestProblem problem = hs::Hs016Problem();
+  const SolverSummary summary =
+      SolveLogged(problem, OptionsWith(HessianApproximation::kExact));
+  ASSERT_EQ(summary.termination_type, TerminationType::kConverged)
+      << Describe(summary);
+  const double x2 = std::sqrt(0.5);
+  ASSERT_EQ(summary.x.size(), 2u);
+  EXPECT_NEAR(summary.x[0], -0.5, 1e-8);
+  EXPECT_NEAR(summary.x[1], x2, 1e-8);
+  EXPECT_NEAR(summary.objective, 100.0 * (x2 - 0.25) * (x2 - 0.25) + 2.25,
+              1e-8);
+  // Strict: the bound's and the active row's multipliers are positive
+  // (z = z_lower - z_upper; a >= row's y is negative, L = f + y'c).
+  EXPECT_GT(summary.bound_multipliers[0], 1.0);
+  EXPECT_LT(summary.constraint_multipliers[0], -1.0);
 }
 
 // HS106 from the default rho = 10, far below its multipliers (5.2e3 at x*,
