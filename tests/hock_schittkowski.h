@@ -365,8 +365,7 @@ inline std::unique_ptr<AutoDiffNlp> Hs018() {
                                 [](const auto* x, auto* c) {
                                   using T = ScalarOf<decltype(x)>;
                                   c[0] = x[0] * x[1] - C<T>(25.0);
-                                  c[1] = x[0] * x[0] + x[1] * x[1] -
-                                         C<T>(25.0);
+                                  c[1] = x[0] * x[0] + x[1] * x[1] - C<T>(25.0);
                                   return true;
                                 },
                                 {0, 1}, {0.0, 0.0}, {kInf, kInf});
@@ -438,8 +437,7 @@ inline std::unique_ptr<AutoDiffNlp> Hs026() {
                                 [](const auto* x, auto* c) {
                                   using T = ScalarOf<decltype(x)>;
                                   c[0] = (C<T>(1.0) + x[1] * x[1]) * x[0] +
-                                         x[2] * x[2] * x[2] * x[2] -
-                                         C<T>(3.0);
+                                         x[2] * x[2] * x[2] * x[2] - C<T>(3.0);
                                   return true;
                                 },
                                 {0, 1, 2}, {0.0}, {0.0});
@@ -498,8 +496,8 @@ inline std::unique_ptr<AutoDiffNlp> Hs032() {
 // x* = (ln ln 10, ln 10, 10), f* = -ln ln 10. The linearization of exp far
 // from x* overshoots: a full step in x1 of 1 raises exp(exp(x1)) by e^e.
 inline std::unique_ptr<AutoDiffNlp> Hs034() {
-  auto nlp = WithVariables({0.0, 1.05, 2.9}, {0.0, 0.0, 0.0},
-                           {100.0, 100.0, 10.0});
+  auto nlp =
+      WithVariables({0.0, 1.05, 2.9}, {0.0, 0.0, 0.0}, {100.0, 100.0, 10.0});
   nlp->AddObjectiveTerm<1>(
       [](const auto* x, auto* f) {
         f[0] = -x[0];
@@ -741,8 +739,8 @@ inline std::unique_ptr<AutoDiffNlp> Hs051() {
 // 3 sqrt 2) with an objective that no longer vanishes at x*: a regular
 // solution on a curved manifold, within the box [-10, 10]^3.
 inline std::unique_ptr<AutoDiffNlp> Hs060() {
-  auto nlp = WithVariables({2.0, 2.0, 2.0}, {-10.0, -10.0, -10.0},
-                           {10.0, 10.0, 10.0});
+  auto nlp =
+      WithVariables({2.0, 2.0, 2.0}, {-10.0, -10.0, -10.0}, {10.0, 10.0, 10.0});
   nlp->AddObjectiveTerm<3>(
       [](const auto* x, auto* f) {
         using T = ScalarOf<decltype(x)>;
@@ -767,8 +765,8 @@ inline std::unique_ptr<AutoDiffNlp> Hs060() {
 // HS065: the start (-5, 5, 0) lies outside the bounds |x1|, |x2| <= 4.5;
 // the optimum is on the sphere |x|^2 <= 48 with the bounds inactive.
 inline std::unique_ptr<AutoDiffNlp> Hs065() {
-  auto nlp = WithVariables({-5.0, 5.0, 0.0}, {-4.5, -4.5, -5.0},
-                           {4.5, 4.5, 5.0});
+  auto nlp =
+      WithVariables({-5.0, 5.0, 0.0}, {-4.5, -4.5, -5.0}, {4.5, 4.5, 5.0});
   nlp->AddObjectiveTerm<3>(
       [](const auto* x, auto* f) {
         using T = ScalarOf<decltype(x)>;
@@ -793,8 +791,8 @@ inline std::unique_ptr<AutoDiffNlp> Hs065() {
 // HS066: HS034's nested exponentials with the linear objective 0.2 x3 -
 // 0.8 x1: both exponential rows active at x*, no bound.
 inline std::unique_ptr<AutoDiffNlp> Hs066() {
-  auto nlp = WithVariables({0.0, 1.05, 2.9}, {0.0, 0.0, 0.0},
-                           {100.0, 100.0, 10.0});
+  auto nlp =
+      WithVariables({0.0, 1.05, 2.9}, {0.0, 0.0, 0.0}, {100.0, 100.0, 10.0});
   nlp->AddObjectiveTerm<2>(
       [](const auto* x, auto* f) {
         using T = ScalarOf<decltype(x)>;
@@ -1009,9 +1007,9 @@ inline std::unique_ptr<AutoDiffNlp> Hs079() {
 // and bounds: the same minimizer as HS078 (f* = exp(-2.9197)), an
 // exponential objective whose gradient scales with f.
 inline std::unique_ptr<AutoDiffNlp> Hs080() {
-  auto nlp = WithVariables({-2.0, 2.0, 2.0, -1.0, -1.0},
-                           {-2.3, -2.3, -3.2, -3.2, -3.2},
-                           {2.3, 2.3, 3.2, 3.2, 3.2});
+  auto nlp =
+      WithVariables({-2.0, 2.0, 2.0, -1.0, -1.0},
+                    {-2.3, -2.3, -3.2, -3.2, -3.2}, {2.3, 2.3, 3.2, 3.2, 3.2});
   nlp->AddObjectiveTerm<5>(
       [](const auto* x, auto* f) {
         using std::exp;
@@ -1139,8 +1137,8 @@ inline std::unique_ptr<AutoDiffNlp> Hs111() {
         using T = ScalarOf<decltype(x)>;
         using std::exp;
         using std::log;
-        static constexpr double kC[10] = {-6.089, -17.164, -34.054, -5.914,
-                                          -24.721, -14.986, -24.1,  -10.708,
+        static constexpr double kC[10] = {-6.089,  -17.164, -34.054, -5.914,
+                                          -24.721, -14.986, -24.1,   -10.708,
                                           -26.662, -22.179};
         T e[10];
         T sum = C<T>(0.0);
@@ -1681,8 +1679,7 @@ inline std::vector<TestProblem> MakeAllProblems() {
       Optimum("hs032", Hs032, {0.0, 0.0, 1.0}, 1.0,
               "cubic inequality and a simplex; x1 >= 0 weakly active at x* "
               "(zero multiplier): tolerance 1e-4"),
-      Optimum("hs034", Hs034,
-              {std::log(std::log(10.0)), std::log(10.0), 10.0},
+      Optimum("hs034", Hs034, {std::log(std::log(10.0)), std::log(10.0), 10.0},
               -std::log(std::log(10.0)), "nested exponential inequalities"),
       Optimum("hs035", Hs035, {4.0 / 3.0, 7.0 / 9.0, 4.0 / 9.0}, 1.0 / 9.0,
               "convex QP with bounds"),
@@ -1738,9 +1735,8 @@ inline std::vector<TestProblem> MakeAllProblems() {
               680.6300573, "four nonlinear inequalities, 7 variables"),
       Optimum("hs111", Hs111,
               {std::log(0.0406681), std::log(0.14773), std::log(0.783153),
-               std::log(0.00141422), std::log(0.485247),
-               std::log(0.000693175), std::log(0.0273993),
-               std::log(0.0179473), std::log(0.0373144),
+               std::log(0.00141422), std::log(0.485247), std::log(0.000693175),
+               std::log(0.0273993), std::log(0.0179473), std::log(0.0373144),
                std::log(0.0968713)},
               -47.76109026,
               "chemical equilibrium in log variables: exponentials in the "
