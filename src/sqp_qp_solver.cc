@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "nonnegative_qp.h"
 
@@ -94,6 +95,7 @@ void QpSolver::Initialize(const QpOptions& options, SqpKktSystem* kkt) {
   kkt_ = kkt;
   row_type_.assign(m_, kFree);
   IndexTriplets(kkt->jacobian_rows(), m_, &row_start_, &row_entries_);
+  ip_.Resize(n_, m_);
   ResetActiveSet();
 }
 
@@ -644,27 +646,31 @@ bool QpSolver::SecondOrderCorrection(const QpProblem& qp, const double* c_trial,
 
 namespace {
 
-// The interior-point iterate: primal d, s (inequality rows), elastic p, q;
-// multipliers y and one per finite bound.
-// Slacks of finite bounds are kept as variables of their own: wl = d - l,
-// wu = u - d, wsl = s - c_l, wsu = c_u - s.
 struct StepLengths {
   double primal = 1.0, dual = 1.0;
 };
 
-struct IpState {
-  std::vector<double> d, zl, zu, wl, wu;         // n
-  std::vector<double> y, s, zsl, zsu, wsl, wsu;  // m
-  std::vector<double> p, zp, q, zq;              // m
-  void Resize(int n, int m) {
-    for (auto* v : {&d, &zl, &zu, &wl, &wu}) v->assign(n, 0.0);
-    for (auto* v : {&y, &s, &zsl, &zsu, &wsl, &wsu, &p, &zp, &q, &zq}) {
-      v->assign(m, 0.0);
-    }
-  }
-};
-
 }  // namespace
+
+void QpSolver::IpState::Resize(int n, int m) {
+  for (auto* v : {&d, &zl, &zu, &wl, &wu}) v->assign(n, 0.0);
+  for (auto* v : {&y, &s, &zsl, &zsu, &wsl, &wsu, &p, &zp, &q, &zq}) {
+    v->assign(m, 0.0);
+  }
+}
+
+void QpSolver::IpWorkspace::Resize(int n, int m) {
+  for (auto* state : {&x, &dx, &aff, &least}) state->Resize(n, m);
+  fixed.assign(n, 0);
+  dropped.assign(m, 0);
+  for (auto* v : {&rd, &hd, &jty, &sigma_d, &tl, &tu}) v->assign(n, 0.0);
+  for (auto* v : {&lin, &rs, &rp, &rq, &rc, &jd, &dual_diag, &tsl, &tsu, &tp,
+                  &tq, &bp, &bq, &bs, &sig_p, &sig_q, &sig_s}) {
+    v->assign(m, 0.0);
+  }
+  rhs.assign(n + m, 0.0);
+  sol.assign(n + m, 0.0);
+}
 
 bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   last_was_shortcut_ = false;
@@ -675,7 +681,8 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   const double* u = qp.d_upper;
   const double* cl = qp.c_lower;
   const double* cu = qp.c_upper;
-  std::vector<char> fixed(n, 0), dropped(m, 0);
+  std::vector<char>& fixed = ip_.fixed;
+  std::vector<char>& dropped = ip_.dropped;
   for (int j = 0; j < n; ++j) fixed[j] = var_state_[j] == kFixed;
   for (int i = 0; i < m; ++i) dropped[i] = row_type_[i] == kFree;
   auto has_s = [&](int i) { return row_type_[i] == kInequality; };
@@ -688,8 +695,15 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   // onto the row. Absorbed, the row's distance from the bound would start
   // its elastic variable relaxed, the multiplier would head for the wrong
   // end of [-rho, rho], and the steps jam against the stiff slack.
-  IpState x, dx, aff;
+  // Every entry of dx, aff and least is written before it is read; x
+  // starts at zero, which fixed variables and free rows keep.
+  IpState &x = ip_.x, &dx = ip_.dx, &aff = ip_.aff;
   x.Resize(n, m);
+  // A stalled solve returns its least-error iterate: the iterations after
+  // it may have wandered off (a jam against a slack's bound). The step
+  // from it writes into the other buffers, so it is kept without a copy.
+  IpState& least = ip_.least;
+  bool recorded = false, x_is_least = false;
   const double mu0 = kInitialMu;
   for (int j = 0; j < n; ++j) {
     if (fixed[j]) continue;
@@ -703,7 +717,7 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
       x.zu[j] = mu0 / x.wu[j];
     }
   }
-  std::vector<double> lin(m);
+  std::vector<double>& lin = ip_.lin;
   JacobianTimes(qp.jacobian, x.d.data(), lin.data());
   const double theta = std::max(mu0 / rho, 1e-10);
   for (int i = 0; i < m; ++i) {
@@ -737,13 +751,16 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   for (int i = 0; i < m; ++i) c_norm = std::max(c_norm, std::abs(qp.c[i]));
   const double tol_primal = options_.primal_tolerance * c_norm;
 
-  std::vector<double> rd(n), rs(m), rp(m), rq(m), rc(m);
-  std::vector<double> hd(n), jty(n), jd(m);
-  std::vector<double> sigma_d(n), dual_diag(m), rhs(n + m), sol(n + m);
+  std::vector<double>&rd = ip_.rd, &rs = ip_.rs, &rp = ip_.rp, &rq = ip_.rq,
+  &rc = ip_.rc;
+  std::vector<double>&hd = ip_.hd, &jty = ip_.jty, &jd = ip_.jd;
+  std::vector<double>&sigma_d = ip_.sigma_d, &dual_diag = ip_.dual_diag,
+  &rhs = ip_.rhs, &sol = ip_.sol;
   // Per-pair complementarity targets of the current Newton system.
-  std::vector<double> tl(n), tu(n), tsl(m), tsu(m), tp(m), tq(m);
-  std::vector<double> bp(m), bq(m), bs(m);
-  std::vector<double> sig_p(m), sig_q(m), sig_s(m);
+  std::vector<double>&tl = ip_.tl, &tu = ip_.tu, &tsl = ip_.tsl, &tsu = ip_.tsu,
+  &tp = ip_.tp, &tq = ip_.tq;
+  std::vector<double>&bp = ip_.bp, &bq = ip_.bq, &bs = ip_.bs;
+  std::vector<double>&sig_p = ip_.sig_p, &sig_q = ip_.sig_q, &sig_s = ip_.sig_s;
 
   // On dependent active rows, whose diagonal D falls far below delta_c, a
   // residual without the center's term would leave delta_c |dy| behind at
@@ -951,37 +968,37 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
     return pairs > 0 ? sum / pairs : 0.0;
   };
 
+  // x += a dir; when x is the least-error iterate, the buffers swap first
+  // and x = least + a dir.
   auto update = [&](const IpState& dir, const StepLengths& a) {
-    auto axpy = [](double alpha, const std::vector<double>& v,
-                   std::vector<double>* b) {
-      for (size_t k = 0; k < v.size(); ++k) (*b)[k] += alpha * v[k];
+    const bool keep = x_is_least;
+    if (keep) std::swap(x, least);
+    x_is_least = false;
+    const IpState& from = keep ? least : x;
+    auto axpy = [](const std::vector<double>& b, double alpha,
+                   const std::vector<double>& v, std::vector<double>* out) {
+      for (size_t k = 0; k < v.size(); ++k) (*out)[k] = b[k] + alpha * v[k];
     };
     const double ap = a.primal, ad = a.dual;
-    axpy(ap, dir.d, &x.d);
+    axpy(from.d, ap, dir.d, &x.d);
     // Slacks are updated, never recomputed as differences: near an active
     // bound, s - c_l would lose every digit.
-    for (int j = 0; j < n; ++j) {
-      x.wl[j] += ap * dir.d[j];
-      x.wu[j] -= ap * dir.d[j];
-    }
-    for (int i = 0; i < m; ++i) {
-      x.wsl[i] += ap * dir.s[i];
-      x.wsu[i] -= ap * dir.s[i];
-    }
-    axpy(ad, dir.zl, &x.zl);
-    axpy(ad, dir.zu, &x.zu);
-    axpy(ad, dir.y, &x.y);
-    axpy(ap, dir.s, &x.s);
-    axpy(ad, dir.zsl, &x.zsl);
-    axpy(ad, dir.zsu, &x.zsu);
-    axpy(ap, dir.p, &x.p);
-    axpy(ad, dir.zp, &x.zp);
-    axpy(ap, dir.q, &x.q);
-    axpy(ad, dir.zq, &x.zq);
+    axpy(from.wl, ap, dir.d, &x.wl);
+    axpy(from.wu, -ap, dir.d, &x.wu);
+    axpy(from.wsl, ap, dir.s, &x.wsl);
+    axpy(from.wsu, -ap, dir.s, &x.wsu);
+    axpy(from.zl, ad, dir.zl, &x.zl);
+    axpy(from.zu, ad, dir.zu, &x.zu);
+    axpy(from.y, ad, dir.y, &x.y);
+    axpy(from.s, ap, dir.s, &x.s);
+    axpy(from.zsl, ad, dir.zsl, &x.zsl);
+    axpy(from.zsu, ad, dir.zsu, &x.zsu);
+    axpy(from.p, ap, dir.p, &x.p);
+    axpy(from.zp, ad, dir.zp, &x.zp);
+    axpy(from.q, ap, dir.q, &x.q);
+    axpy(from.zq, ad, dir.zq, &x.zq);
   };
 
-  dx.Resize(n, m);
-  aff.Resize(n, m);
   SqpKktSystem::Values values;
   values.hessian = qp.hessian;
   values.jacobian = qp.jacobian;
@@ -995,9 +1012,6 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
   int iteration = 0;
   double best_error = std::numeric_limits<double>::infinity();
   int best_iteration = 0;
-  // A stalled solve returns its least-error iterate: the iterations after
-  // it may have wandered off (a jam against a slack's bound).
-  IpState least;
   for (; iteration < options_.max_iterations; ++iteration) {
     double mu = 0.0;
     const int pairs = residuals(&mu);
@@ -1020,9 +1034,9 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
       solution->error = error;
       break;
     }
-    if (least.d.empty() || error < solution->error) {
+    if (!recorded || error < solution->error) {
       solution->error = error;
-      least = x;
+      recorded = x_is_least = true;
     }
     // Stalled (no progress, or a rounding floor above the tolerance).
     if (error < 0.5 * best_error) {
@@ -1076,7 +1090,7 @@ bool QpSolver::SolveInteriorPoint(const QpProblem& qp, QpSolution* solution) {
     }
     if (std::max(alpha.primal, alpha.dual) < 1e-14) break;  // stalled
   }
-  if (!converged && !least.d.empty()) x = std::move(least);
+  if (!converged && recorded && !x_is_least) std::swap(x, least);
   solution->iterations = iteration;
   solution->converged = converged;
 

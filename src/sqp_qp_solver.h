@@ -192,6 +192,31 @@ class QpSolver {
   void JacobianProducts(const double* jacobian, const double* d,
                         const double* y, double* jd, double* jty) const;
 
+  // The interior point's iterate: primal d, s (inequality rows), elastic
+  // p, q; multipliers y and one per finite bound. Slacks of finite bounds
+  // are kept as variables of their own: wl = d - l, wu = u - d,
+  // wsl = s - c_l, wsu = c_u - s.
+  struct IpState {
+    std::vector<double> d, zl, zu, wl, wu;         // n
+    std::vector<double> y, s, zsl, zsu, wsl, wsu;  // m
+    std::vector<double> p, zp, q, zq;              // m
+    void Resize(int n, int m);
+  };
+  // The interior point's iterates and work vectors, allocated once: on
+  // 2000 nodes, allocating them for every QP (17 MB, zeroed and faulted
+  // in) and copying the least-error iterate took a fifth of the time
+  // outside evaluation and factorization (docs/performance.md).
+  struct IpWorkspace {
+    IpState x, dx, aff, least;
+    std::vector<char> fixed, dropped;                        // n, m
+    std::vector<double> rd, hd, jty, sigma_d, tl, tu;        // n
+    std::vector<double> lin, rs, rp, rq, rc, jd, dual_diag;  // m
+    std::vector<double> tsl, tsu, tp, tq, bp, bq, bs;        // m
+    std::vector<double> sig_p, sig_q, sig_s;                 // m
+    std::vector<double> rhs, sol;                            // n + m
+    void Resize(int n, int m);
+  };
+
   int n_ = 0, m_ = 0;
   QpOptions options_;
   SqpKktSystem* kkt_ = nullptr;
@@ -204,6 +229,7 @@ class QpSolver {
   bool last_was_shortcut_ = false;
   bool last_was_interior_point_ = false;
   double delta_w_ = 0.0;  // regularization of the QP being solved
+  IpWorkspace ip_;
   std::string error_;
 };
 
