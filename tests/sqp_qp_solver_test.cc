@@ -156,6 +156,31 @@ TEST_F(DependentRowsQp, LooserToleranceStopsTheInteriorPointEarlier) {
   EXPECT_EQ(same.d, exact.d);
 }
 
+// The interior point's vectors outlive a QP (they are allocated once): a
+// QP solved after one with finite bounds, which writes the bound
+// multipliers and slacks this QP has none of, comes out bit for bit as the
+// first solve of the solver did.
+TEST_F(DependentRowsQp, InteriorPointIsTheSameAfterAnotherQp) {
+  const std::vector<double> y0 = {0.3, 0.0, 0.0};
+  QpSolution first, bounded, again;
+  ASSERT_TRUE(solver_.Solve(Problem(y0), &first)) << solver_.error();
+  ASSERT_TRUE(first.converged);
+  // Both bounds active, every row inactive: d* = (0.2, 0.2), z* = -0.8.
+  d_upper_ = {0.2, 0.2};
+  solver_.ResetActiveSet();
+  ASSERT_TRUE(solver_.Solve(Problem(y0), &bounded)) << solver_.error();
+  ASSERT_TRUE(bounded.converged);
+  EXPECT_NEAR(bounded.d[0], 0.2, 1e-7);
+  EXPECT_NEAR(bounded.z[1], -0.8, 1e-7);
+  d_upper_ = {kInf, kInf};
+  solver_.ResetActiveSet();
+  ASSERT_TRUE(solver_.Solve(Problem(y0), &again)) << solver_.error();
+  EXPECT_EQ(again.iterations, first.iterations);
+  EXPECT_EQ(again.d, first.d);
+  EXPECT_EQ(again.y, first.y);
+  EXPECT_EQ(again.z, first.z);
+}
+
 // min 1/2 h d^2 + g d  s.t.  -1 <= d <= 1, one inequality row. With h = -1
 // and g = 0.2 the QP is nonconvex: d = 1 is a local minimizer (the row,
 // held at its upper bound, leaves no null space), d = -1 the global one.
