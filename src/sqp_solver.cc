@@ -83,6 +83,13 @@ constexpr double kProximalGrowth = 10.0;
 // 1e-1 on a 30-solve grid of steps (docs/performance.md).
 constexpr double kMinStepForMultipliers = 1e-3;
 
+// The time outside evaluation and the linear solver.
+void SetOtherSeconds(SolverSummary* summary) {
+  summary->other_seconds =
+      std::max(0.0, summary->total_seconds - summary->evaluation_seconds -
+                        summary->linear_solver_seconds);
+}
+
 class Minimizer {
  public:
   // A restart (SqpSolver::Solve) continues the first attempt's clock and
@@ -865,9 +872,7 @@ void Minimizer::FillSummary() {
   summary_->num_factorizations = kkt_.num_factorizations();
   summary_->linear_solver_seconds = kkt_.seconds();
   summary_->total_seconds = Seconds(start_time_);
-  summary_->other_seconds =
-      std::max(0.0, summary_->total_seconds - summary_->evaluation_seconds -
-                        summary_->linear_solver_seconds);
+  SetOtherSeconds(summary_);
   if (!finished_) {
     Finish(TerminationType::kNumericalFailure, "stopped without a status");
   }
@@ -896,9 +901,7 @@ void AddFirstAttempt(const SolverSummary& first, SolverSummary* restart) {
   restart->num_factorizations += first.num_factorizations;
   restart->evaluation_seconds += first.evaluation_seconds;
   restart->linear_solver_seconds += first.linear_solver_seconds;
-  restart->other_seconds =
-      std::max(0.0, restart->total_seconds - restart->evaluation_seconds -
-                        restart->linear_solver_seconds);
+  SetOtherSeconds(restart);
   restart->iterations.insert(restart->iterations.begin(),
                              first.iterations.begin(), first.iterations.end());
   restart->message +=
