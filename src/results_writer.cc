@@ -107,6 +107,29 @@ void MakeDirectories(const std::string& path) {
   }
 }
 
+void RemoveFiles(const std::string& folder,
+                 const std::vector<std::string>& names) {
+  std::vector<fs::path> paths;
+  for (const std::string& name : names) {
+    paths.push_back(fs::path(folder) / name);
+  }
+  for (const fs::path& path : paths) {
+    std::error_code error;
+    if (fs::is_directory(fs::symlink_status(path, error))) {
+      throw IoError("cannot remove " + path.string() +
+                    ": a folder where walkopt writes a file; remove or rename "
+                    "it");
+    }
+  }
+  for (const fs::path& path : paths) {
+    std::error_code error;
+    fs::remove(path, error);
+    if (error) {
+      throw IoError("cannot remove " + path.string() + ": " + error.message());
+    }
+  }
+}
+
 // POSIX reads: an ifstream opens a folder and throws from inside its
 // buffer (EISDIR) instead of failing. O_NONBLOCK: a FIFO in a file's place
 // is refused below instead of waiting for a writer.
@@ -735,27 +758,8 @@ bool RunFolder::ReadCase(const std::string& case_id, StoredCase* stored,
 }
 
 void RunFolder::RemoveSummaries() const {
-  std::vector<fs::path> paths;
-  for (const char* name :
-       {"summary.csv", "summary.md", "summary.json", "report.html"}) {
-    paths.push_back(fs::path(root_) / name);
-  }
-  // A folder in a file's place fails before any summary is gone.
-  for (const fs::path& path : paths) {
-    std::error_code error;
-    if (fs::is_directory(fs::symlink_status(path, error))) {
-      throw IoError("cannot remove " + path.string() +
-                    ": a folder where walkopt writes a file; remove or rename "
-                    "it");
-    }
-  }
-  for (const fs::path& path : paths) {
-    std::error_code error;
-    fs::remove(path, error);
-    if (error) {
-      throw IoError("cannot remove " + path.string() + ": " + error.message());
-    }
-  }
+  RemoveFiles(root_,
+              {"summary.csv", "summary.md", "summary.json", "report.html"});
 }
 
 void RunFolder::WriteSummaries(const std::string& study_name,

@@ -1133,6 +1133,26 @@ TEST(CliBenchTest, ThroughputComparesOneAndTwoThreads) {
   // Both runs are ordinary results folders of the study runner.
   EXPECT_TRUE(fs::exists(dir + "/throughput-1/summary.csv"));
   EXPECT_TRUE(fs::exists(dir + "/throughput-2/summary.csv"));
+
+  // A bench without --throughput into the same folder leaves no
+  // throughput.csv of the earlier one beside its tables.
+  const Outcome again = Walkopt({"bench", SmallStudy(), "--repeats", "1",
+                                 "--backends", "sqp", "--quiet", "-o", dir});
+  EXPECT_TRUE(again.exit_code == 0 || again.exit_code == 1) << again.err;
+  EXPECT_TRUE(fs::exists(dir + "/bench.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/throughput.csv"));
+  EXPECT_EQ(ReadFile(dir + "/bench.md").find("Throughput"), std::string::npos);
+}
+
+TEST(CliBenchTest, AFolderInATablesPlaceExitsWithThree) {
+  const std::string dir = Scratch("bench_folder_in_place");
+  fs::create_directories(dir + "/bench.md");
+  const Outcome outcome = Walkopt({"bench", SmallStudy(), "--repeats", "1",
+                                   "--backends", "sqp", "-o", dir});
+  EXPECT_EQ(outcome.exit_code, 3) << outcome.err;
+  EXPECT_NE(outcome.err.find("a folder where walkopt writes a file"),
+            std::string::npos)
+      << outcome.err;
 }
 
 TEST(CliRunTest, CheckGradientsReportsEveryFamily) {

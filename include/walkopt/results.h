@@ -52,6 +52,10 @@ class IoError : public std::runtime_error {
 void WriteFileAtomically(const std::string& path, const std::string& contents);
 // mkdir -p. Throws IoError.
 void MakeDirectories(const std::string& path);
+// Removes those of the files `names` in `folder` that exist; a folder in a
+// file's place fails before any file is gone. Throws IoError.
+void RemoveFiles(const std::string& folder,
+                 const std::vector<std::string>& names);
 // The whole file. Throws IoError.
 std::string ReadWholeFile(const std::string& path);
 

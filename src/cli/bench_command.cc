@@ -331,6 +331,10 @@ int Bench(const BenchArguments& arguments) {
   const ThroughputResult* measured =
       arguments.throughput ? &throughput : nullptr;
   WriteInto(folder, [&] {
+    // An earlier bench's tables go first: none may stay beside this one's
+    // (throughput.csv when this bench measures none), nor survive an
+    // interrupt between two of its files.
+    RemoveFiles(folder, {"bench.md", "bench.csv", "throughput.csv"});
     if (measured != nullptr) {
       WriteFileAtomically(folder + "/throughput.csv",
                           ThroughputCsv(throughput));
