@@ -472,8 +472,9 @@ double ReadNumber(const Context& context, const YAML::Node& value,
 // model.gravity, in the file and in sweeps and overrides alike.
 double ReadGravity(const Context& context, const YAML::Node& value,
                    const YAML::Node& where, const std::string& path) {
-  return ReadNumber(context, value, where, path, {0.0, 1e308, false, true},
-                    "a number > 0 (m/s^2; f0 and COT divide by it)");
+  return ReadNumber(context, value, where, path, GravityRange(),
+                    "a number " + GravityRange().ToString() +
+                        " (m/s^2; f0 and COT divide by it)");
 }
 
 int ReadInteger(const Context& context, const YAML::Node& value,
@@ -678,20 +679,6 @@ struct ModelBuild {
     return PlanarModel(name, links, tip_link, gravity);
   }
 };
-
-std::string LinkFieldAllowed(const std::string& field) {
-  if (field == "joint_min" || field == "joint_max") {
-    return "a number or .inf/-.inf (rad)";
-  }
-  if (field == "inertia") return "a number >= 0 (kg m^2)";
-  if (field == "mass") return "a number >= 0 (kg)";
-  return "a number >= 0 (m)";
-}
-
-OptionRange LinkFieldRange(const std::string& field) {
-  if (field == "joint_min" || field == "joint_max") return OptionRange();
-  return {0.0, 1e308, true, true};
-}
 
 void SetLinkNumber(const Context& context, const YAML::Node& value,
                    const YAML::Node& where, const std::string& error_path,
@@ -1331,6 +1318,13 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
     throw ConfigError(OriginOf(build, {"model"}, file), "model",
                       "invalid model" + in_case, error,
                       "a model as described in docs/config.md");
+  }
+  if (o.model.total_mass() < kMinTotalMass) {
+    // f0 divides by M^2: below this it leaves double precision.
+    throw ConfigError(
+        OriginOf(build, {"model"}, file), "model", "invalid model" + in_case,
+        "a total mass of " + FormatDouble(o.model.total_mass()) + " kg",
+        "a total mass of at least " + FormatDouble(kMinTotalMass) + " kg");
   }
   if (!o.IsValid(&error)) {
     throw ConfigError(file, "", "invalid options" + in_case, error,

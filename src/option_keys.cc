@@ -85,7 +85,7 @@ std::vector<OptionKey> MakeOptionKeys() {
   using O = WalkingStepOptions;
   std::vector<OptionKey> keys;
   // task
-  keys.push_back(Number("task", "period", "s", Above(0), "step period T",
+  keys.push_back(Number("task", "period", "s", AtLeast(1e-3), "step period T",
                         [](O& o) -> double& { return o.task.period; }));
   keys.push_back(Number("task", "sl_guess", "m", Above(0),
                         "half step length of the initial guess (sl_IG)",
@@ -219,7 +219,7 @@ std::vector<OptionKey> MakeOptionKeys() {
               "they changed as one block up to this many times (0: off)",
               [](O& o) -> int& { return o.solver.qp_shortcut_block_solves; }));
   keys.push_back(Number(
-      "solver", "ipopt_bound_relax_factor", "", AtLeast(0),
+      "solver", "ipopt_bound_relax_factor", "", Between(0, 1e-4),
       "IPOPT only: its relaxation of every bound, relative (0: exact bounds)",
       [](O& o) -> double& { return o.solver.ipopt_bound_relax_factor; }));
   keys.push_back(Integer(
@@ -337,6 +337,24 @@ double& LinkNumericField(Link& link, const std::string& field) {
   if (field == "inertia") return link.inertia;
   if (field == "joint_min") return link.joint_min;
   return link.joint_max;
+}
+
+OptionRange GravityRange() { return Between(1e-2, 1e3); }
+
+OptionRange LinkFieldRange(const std::string& field) {
+  if (field == "joint_min" || field == "joint_max") return OptionRange();
+  if (field == "mass" || field == "inertia") return Between(0, 1e6);
+  return Between(0, 100);  // length, mass_position
+}
+
+std::string LinkFieldAllowed(const std::string& field) {
+  if (field == "joint_min" || field == "joint_max") {
+    return "a number or .inf/-.inf (rad)";
+  }
+  const std::string unit = field == "inertia" ? "kg m^2"
+                           : field == "mass"  ? "kg"
+                                              : "m";
+  return "a number " + LinkFieldRange(field).ToString() + " (" + unit + ")";
 }
 
 int EditDistance(const std::string& a, const std::string& b) {

@@ -68,6 +68,17 @@ const std::vector<std::string>& OptionSections();
 const std::vector<std::string>& LinkNumericFields();
 double& LinkNumericField(Link& link, const std::string& field);
 
+// The walking step's model, within PlanarModel's own rules: f0 and COT
+// divide by powers of M and g, and beyond these ranges the dynamics'
+// products leave double precision (a gravity or a mass of 1e300 made every
+// cost 0 and f0 NaN). The loader and WalkingStepOptions::IsValid both
+// apply them.
+OptionRange GravityRange();                            // m/s^2
+OptionRange LinkFieldRange(const std::string& field);  // of LinkNumericFields
+// "a number in [0, 1e+06] (kg)", and so on.
+std::string LinkFieldAllowed(const std::string& field);
+constexpr double kMinTotalMass = 1e-6;  // kg
+
 // Edit distance, for "did you mean".
 int EditDistance(const std::string& a, const std::string& b);
 // The closest candidate within a small distance, or "".

@@ -52,6 +52,25 @@ void CheckKeyRanges(const WalkingStepOptions& options, Checker* check) {
   }
 }
 
+// The ranges the loader allows a model (option_keys.h).
+void CheckModelRanges(const PlanarModel& model, Checker* check) {
+  check->Check("model.gravity", model.gravity(),
+               GravityRange().Contains(model.gravity()),
+               "a number " + GravityRange().ToString());
+  for (Link link : model.links()) {
+    // The joint limits may be infinite: PlanarModel checks them.
+    for (const char* field : {"length", "mass", "mass_position", "inertia"}) {
+      const double value = LinkNumericField(link, field);
+      check->Check("model.links." + link.name + "." + field, value,
+                   LinkFieldRange(field).Contains(value),
+                   LinkFieldAllowed(field));
+    }
+  }
+  check->Check("model total mass", model.total_mass(),
+               model.total_mass() >= kMinTotalMass,
+               "at least " + FormatDouble(kMinTotalMass) + " kg");
+}
+
 }  // namespace
 
 NlpSolverOptions WalkingStepOptions::DefaultSolverOptions() {
@@ -67,8 +86,7 @@ bool WalkingStepOptions::IsValid(std::string* error) const {
     return false;
   }
   Checker check;
-  // f0 and COT divide by powers of M g.
-  check.Positive("model.gravity", model.gravity());
+  CheckModelRanges(model, &check);
   CheckKeyRanges(*this, &check);
   // More control points than nodes leave motions between the nodes that no
   // row and no cost term sees.

@@ -258,7 +258,7 @@ TEST(CliTest, BadConfigsExitWithTwoAndOneExactMessage) {
   const BadConfig bad[] = {
       {"negative.yaml", "task:\n  period: -0.4\n",
        "negative.yaml:2:11: task.period: value out of range: found -0.4; "
-       "allowed: a number > 0 (s)"},
+       "allowed: a number >= 0.001 (s)"},
       {"typo.yaml", "contact:\n  mu_statik: 0.8\n",
        "typo.yaml:2:3: contact.mu_statik: unknown key: found 'mu_statik'; "
        "allowed: mu_static, mu_dynamic, contact_sharpness, "

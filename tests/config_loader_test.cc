@@ -46,10 +46,10 @@ struct BadConfig {
 const BadConfig kBadConfigs[] = {
     {"negative period", "task:\n  period: -0.4\n",
      "test.yaml:2:11: task.period: value out of range: found -0.4; allowed: "
-     "a number > 0 (s)"},
+     "a number >= 0.001 (s)"},
     {"zero period", "task: {period: 0}\n",
      "test.yaml:1:16: task.period: value out of range: found 0; allowed: a "
-     "number > 0 (s)"},
+     "number >= 0.001 (s)"},
     {"unknown key with did-you-mean", "task:\n  perod: 0.4\n",
      "test.yaml:2:3: task.perod: unknown key: found 'perod'; allowed: period, "
      "sl_guess, min_speed, num_nodes, num_control_points, clearance_height, "
@@ -71,16 +71,16 @@ const BadConfig kBadConfigs[] = {
      "1, column 1); allowed: each key once per map"},
     {"quoted number", "task:\n  period: \"0.4\"\n",
      "test.yaml:2:11: task.period: wrong type: found a string \"0.4\"; "
-     "allowed: a number > 0 (s)"},
+     "allowed: a number >= 0.001 (s)"},
     {"word for a number", "task:\n  period: fast\n",
      "test.yaml:2:11: task.period: wrong type: found 'fast'; allowed: a "
-     "number > 0 (s)"},
+     "number >= 0.001 (s)"},
     {"list for a number", "task:\n  period: [0.4]\n",
      "test.yaml:2:11: task.period: wrong type: found a list; allowed: a "
-     "number > 0 (s)"},
+     "number >= 0.001 (s)"},
     {"null value", "task:\n  period:\n",
      "test.yaml:2:3: task.period: wrong type: found nothing (null); allowed: "
-     "a number > 0 (s)"},
+     "a number >= 0.001 (s)"},
     {"section not a map", "task: 3\n",
      "test.yaml:1:7: task: wrong type: found '3'; allowed: a map of period, "
      "sl_guess, min_speed, num_nodes, num_control_points, clearance_height, "
@@ -117,7 +117,7 @@ const BadConfig kBadConfigs[] = {
      "allowed: a number >= 0"},
     {"Inf", "task:\n  period: .inf\n",
      "test.yaml:2:11: task.period: not a finite number: found '.inf'; "
-     "allowed: a number > 0 (s)"},
+     "allowed: a number >= 0.001 (s)"},
     {"time limit of minus infinity", "solver:\n  max_seconds: -.inf\n",
      "test.yaml:2:16: solver.max_seconds: value out of range: found -.inf; "
      "allowed: a number > 0 (s) or .inf (no limit)"},
@@ -126,7 +126,7 @@ const BadConfig kBadConfigs[] = {
      "allowed: a number > 0 (s) or .inf (no limit)"},
     {"overflow", "task:\n  period: 1e999\n",
      "test.yaml:2:11: task.period: not a finite number: found '1e999'; "
-     "allowed: a number > 0 (s)"},
+     "allowed: a number >= 0.001 (s)"},
     {"negative friction", "contact:\n  mu_static: -0.1\n",
      "test.yaml:2:14: contact.mu_static: value out of range: found -0.1; "
      "allowed: a number >= 0"},
@@ -243,7 +243,7 @@ const BadConfig kBadConfigs[] = {
      "model:\n  tip_link: a\n  links:\n    - {name: a, parent: root, length: "
      "1, mass_position: 0.5}\n",
      "test.yaml:4:7: model.links.a.mass: missing required key: found "
-     "nothing; allowed: a number >= 0 (kg)"},
+     "nothing; allowed: a number in [0, 1000000] (kg)"},
     {"mass off the link",
      "model:\n  tip_link: a\n  links:\n    - {name: a, parent: root, length: "
      "1, mass: 1, mass_position: 1.5}\n",
@@ -327,7 +327,7 @@ const BadConfig kBadConfigs[] = {
      "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
      "mass: -3}\n",
      "test.yaml:4:33: model.links.right_shank.mass: value out of range: "
-     "found -3; allowed: a number >= 0 (kg)"},
+     "found -3; allowed: a number in [0, 1000000] (kg)"},
     // A link's keys are named by the link's name, as the file names the
     // link and as sweeps and --set write them; only an entry whose name
     // is the problem is named by its position.
@@ -362,7 +362,7 @@ const BadConfig kBadConfigs[] = {
      "cases:\n  - id: A\n  - id: B\n    model:\n      links:\n        - "
      "{name: right_thigh, inertia: -1}\n",
      "test.yaml:6:40: cases[1].model.links.right_thigh.inertia: value out of "
-     "range: found -1; allowed: a number >= 0 (kg m^2)"},
+     "range: found -1; allowed: a number in [0, 1000000] (kg m^2)"},
     {"unknown mirror in a case",
      "cases:\n  - id: A\n    model:\n      links:\n        - {name: "
      "right_shank, mirror: left_shin}\n",
@@ -395,10 +395,33 @@ const BadConfig kBadConfigs[] = {
      "'right_shank' again; allowed: each preset link once in model.links"},
     {"negative gravity", "model:\n  gravity: -9.81\n",
      "test.yaml:2:12: model.gravity: value out of range: found -9.81; "
-     "allowed: a number > 0 (m/s^2; f0 and COT divide by it)"},
+     "allowed: a number in [0.01, 1000] (m/s^2; f0 and COT divide by it)"},
     {"zero gravity", "model:\n  gravity: 0\n",
      "test.yaml:2:12: model.gravity: value out of range: found 0; "
-     "allowed: a number > 0 (m/s^2; f0 and COT divide by it)"},
+     "allowed: a number in [0.01, 1000] (m/s^2; f0 and COT divide by it)"},
+    {"gravity that overflows f0's scale", "model:\n  gravity: 1e300\n",
+     "test.yaml:2:12: model.gravity: value out of range: found 1e300; "
+     "allowed: a number in [0.01, 1000] (m/s^2; f0 and COT divide by it)"},
+    {"mass that overflows f0's scale",
+     "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
+     "mass: 1e300}\n",
+     "test.yaml:4:33: model.links.right_shank.mass: value out of range: "
+     "found 1e300; allowed: a number in [0, 1000000] (kg)"},
+    {"total mass below f0's scale",
+     "model:\n  preset: seed_biped\n  links:\n"
+     "    - {name: right_shank, mass: 1e-300}\n"
+     "    - {name: left_shank, mass: 1e-300}\n"
+     "    - {name: right_thigh, mass: 1e-300}\n"
+     "    - {name: left_thigh, mass: 1e-300}\n",
+     "test.yaml:1:1: model: invalid model: found a total mass of 4e-300 kg; "
+     "allowed: a total mass of at least 1e-06 kg"},
+    {"period below a millisecond", "task:\n  period: 1e-300\n",
+     "test.yaml:2:11: task.period: value out of range: found 1e-300; "
+     "allowed: a number >= 0.001 (s)"},
+    {"bound relaxation that lets IPOPT leave the step's domain",
+     "solver:\n  ipopt_bound_relax_factor: 0.3\n",
+     "test.yaml:2:29: solver.ipopt_bound_relax_factor: value out of range: "
+     "found 0.3; allowed: a number in [0, 0.0001]"},
     {"integer too large in exponent form", "task:\n  num_nodes: 1e6\n",
      "test.yaml:2:14: task.num_nodes: value out of range: found 1e6; "
      "allowed: an integer in [4, 100000]"},
@@ -430,7 +453,7 @@ const BadConfig kBadConfigs[] = {
     {"sweep value out of range",
      "sweep:\n  grid:\n    task.period: [0.4, -0.5]\n",
      "test.yaml:3:24: sweep.grid.task.period[1]: value out of range: found "
-     "-0.5; allowed: a number > 0 (s)"},
+     "-0.5; allowed: a number >= 0.001 (s)"},
     {"empty sweep list", "sweep:\n  grid:\n    task.period: []\n",
      "test.yaml:3:18: sweep.grid.task.period: wrong type: found a list; "
      "allowed: a non-empty list of numbers"},
@@ -494,7 +517,7 @@ const BadConfig kBadConfigs[] = {
      "'task'?)"},
     {"case value out of range", "cases:\n  - {id: A, task: {period: -1}}\n",
      "test.yaml:2:28: cases[0].task.period: value out of range: found -1; "
-     "allowed: a number > 0 (s)"},
+     "allowed: a number >= 0.001 (s)"},
     {"bad warm_start", "warm_start: 1\n",
      "test.yaml:1:13: warm_start: wrong type: found '1'; allowed: true or "
      "false"},
@@ -544,7 +567,7 @@ TEST(ConfigLoaderTest, ErrorFieldsMatchTheMessage) {
     EXPECT_EQ(error.key_path(), "task.period");
     EXPECT_EQ(error.problem(), "value out of range");
     EXPECT_EQ(error.found(), "-0.4");
-    EXPECT_EQ(error.allowed(), "a number > 0 (s)");
+    EXPECT_EQ(error.allowed(), "a number >= 0.001 (s)");
   }
 }
 
@@ -577,7 +600,7 @@ TEST(ConfigLoaderTest, BadOverridesGiveTheirExactMessage) {
             0u);
   EXPECT_EQ(LoadError("{}", {"task.period="}),
             "--set task.period=: task.period: wrong type: found nothing "
-            "(null); allowed: a number > 0 (s)");
+            "(null); allowed: a number >= 0.001 (s)");
   EXPECT_EQ(LoadError(table1, {"task.period=0.7"}),
             "--set task.period=0.7: task.period: cannot override a key that "
             "varies between cases: found 'task.period' set by cases[1]; "

@@ -430,6 +430,28 @@ TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
        [](WalkingStepOptions* o) { o->solver.max_iterations = 0; }},
       {"contact.mu_static: found nan",
        [](WalkingStepOptions* o) { o->contact.mu_static = std::nan(""); }},
+      // the model's ranges, beyond which f0 leaves double precision
+      {"model.gravity: found 1e+300, allowed a number in [0.01, 1000]",
+       [](WalkingStepOptions* o) {
+         o->model = PlanarModel(o->model.name(), o->model.links(),
+                                o->model.tip_link(), 1e300);
+       }},
+      {"model.links.right_shank.mass: found 1e+300",
+       [](WalkingStepOptions* o) {
+         std::vector<Link> links = o->model.links();
+         for (Link& link : links) {
+           if (link.name == "right_shank") link.mass = 1e300;
+         }
+         o->model = PlanarModel("heavy", links, o->model.tip_link());
+       }},
+      {"model total mass: found 4e-300, allowed at least 1e-06 kg",
+       [](WalkingStepOptions* o) {
+         std::vector<Link> links = o->model.links();
+         for (Link& link : links) link.mass = 1e-300;
+         o->model = PlanarModel("light", links, o->model.tip_link());
+       }},
+      {"solver.ipopt_bound_relax_factor",
+       [](WalkingStepOptions* o) { o->solver.ipopt_bound_relax_factor = 1; }},
       {"name already used",
        [](WalkingStepOptions* o) {
          std::vector<Link> links = o->model.links();
