@@ -188,8 +188,10 @@ std::string CaseConfigYaml(const Study& study, const StudyCase& study_case) {
       << (study.warm_start ? " (from the automatic initial guess, not "
                              "warm-started)"
                            : "")
-      << ".\n";
-  out << "name: " << study.name << "\n";
+      << ",\n# as a study of its own: its default folder is not the study's.\n";
+  // The study's name would send the rerun into the study's folder, which
+  // it would then replace with its one case.
+  out << "name: " << (study.name + "-" + study_case.id).substr(0, 64) << "\n";
   if (!study.description.empty()) {
     out << "description: " << QuoteString(study.description) << "\n";
   }

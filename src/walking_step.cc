@@ -41,6 +41,12 @@ void EvaluateResult(WalkingStepProblem* problem, const std::vector<double>& x,
   result->violations = problem->Violations(x);
   result->max_violation = 0.0;
   for (const ConstraintFamilyViolation& v : result->violations) {
+    // A family not evaluated makes the whole unknown, not 0 (std::max
+    // would drop its NaN).
+    if (std::isnan(v.max_violation)) {
+      result->max_violation = v.max_violation;
+      break;
+    }
     result->max_violation = std::max(result->max_violation, v.max_violation);
   }
   result->contact_time = std::numeric_limits<double>::quiet_NaN();

@@ -934,7 +934,8 @@ TEST(ConfigLoaderTest, ResolvedCaseConfigReloadsToTheSameCase) {
     const Study again = LoadStudyFromString(yaml, "resolved.yaml", {});
     ASSERT_EQ(again.cases.size(), 1u);
     EXPECT_EQ(again.cases[0].id, c.id);
-    EXPECT_EQ(again.name, study.name);
+    // A study of its own, so that its default folder is not the study's.
+    EXPECT_EQ(again.name, study.name + "-" + c.id);
     EXPECT_EQ(CaseConfigJson(again.cases[0]), CaseConfigJson(c)) << yaml;
     // The five-link biped's swing thigh hangs from the hip, the trunk's
     // proximal joint: the reloaded model must say so too.

@@ -371,6 +371,9 @@ TEST(RunFolderTest, SolutionJsonHoldsEveryResultField) {
   const Study again =
       LoadStudy(folder.CaseDir("case-001") + "/config.yaml", {});
   EXPECT_EQ(CaseConfigJson(again.cases[0]), CaseConfigJson(study.cases[1]));
+  // ... as a study of its own, whose default folder is not the study's.
+  EXPECT_EQ(again.name, study.name + "-case-001");
+  EXPECT_NE(again.output_dir, study.output_dir);
 }
 
 TEST(TrajectoryCsvTest, ColumnsAreNamedAfterTheModel) {
