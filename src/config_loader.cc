@@ -1409,8 +1409,14 @@ class StudyLoader {
     std::vector<CaseBuild> builds = Expand(items, axes, cases != nullptr);
     for (CaseBuild& build : builds) ApplyOverrides(&build);
     AssignIds(&builds);
-    if (!study.warm_start) {
-      for (CaseBuild& build : builds) build.warm_start_source = -1;
+    for (CaseBuild& build : builds) {
+      // A neighbour whose solution cannot start this case is no warm start.
+      const int source = build.warm_start_source;
+      if (!study.warm_start ||
+          (source >= 0 &&
+           !WarmStartFits(builds[source].options, build.options))) {
+        build.warm_start_source = -1;
+      }
     }
     for (const CaseBuild& build : builds) {
       ValidateCase(build, file, builds.size() > 1);

@@ -280,10 +280,22 @@ void Refine(const WalkingStepProblem& source, WalkingStepProblem* problem,
   RaisePenalty(options, a, b, stage, stages, result);
 }
 
+// Whether grid sequencing starts on a grid of its own: a coarse grid equal
+// to the task's or with at least its nodes leaves the plain continuation.
+bool HasCoarseGrid(const WalkingStepOptions& options) {
+  if (options.continuation.coarse_num_nodes == 0) return false;
+  const WalkingStepOptions task_grid =
+      OnGrid(options, options.continuation.grid_levels - 1);
+  const WalkingStepOptions coarse = OnGrid(options, 0);
+  return coarse.task.num_nodes < task_grid.task.num_nodes ||
+         (coarse.task.num_nodes == task_grid.task.num_nodes &&
+          coarse.task.num_control_points != task_grid.task.num_control_points);
+}
+
 // Grid sequencing (continuation.coarse_num_nodes): the continuation on the
 // coarse grid, then one last stage on each finer grid from the one before.
-// A warm start of the task's size, or a coarse grid equal to the task's or
-// with at least its nodes, leaves the plain continuation.
+// A warm start of the task's size, or no coarse grid of its own, leaves the
+// plain continuation.
 void ContinueFromCoarseGrid(const WalkingStepOptions& options,
                             const WarmStart* warm_start,
                             WalkingStepResult* result) {
@@ -293,10 +305,7 @@ void ContinueFromCoarseGrid(const WalkingStepOptions& options,
   const WalkingStepOptions task_grid = OnGrid(options, levels - 1);
   const WalkingStepOptions coarse = OnGrid(options, 0);
   WalkingStepProblem problem(task_grid, a, b);
-  if (Fits(warm_start, problem) ||
-      coarse.task.num_nodes > task_grid.task.num_nodes ||
-      (coarse.task.num_nodes == task_grid.task.num_nodes &&
-       coarse.task.num_control_points == task_grid.task.num_control_points)) {
+  if (Fits(warm_start, problem) || !HasCoarseGrid(options)) {
     Continue(task_grid, warm_start, result);
     return;
   }
@@ -315,6 +324,14 @@ void ContinueFromCoarseGrid(const WalkingStepOptions& options,
 }
 
 }  // namespace
+
+bool WarmStartFits(const WalkingStepOptions& from,
+                   const WalkingStepOptions& to) {
+  const int n = WalkingStepProblem::NumVariables(from);
+  return n == WalkingStepProblem::NumVariables(to) ||
+         (HasCoarseGrid(to) &&
+          n == WalkingStepProblem::NumVariables(OnGrid(to, 0)));
+}
 
 bool SolveWalkingStep(const WalkingStepOptions& options,
                       const WarmStart* warm_start, WalkingStepResult* result) {

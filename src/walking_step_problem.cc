@@ -1,6 +1,7 @@
 #include "walkopt/walking_step_problem.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -119,6 +120,11 @@ const std::string& WalkingStepProblem::row_family(int i) const {
   return row_families_[i];
 }
 
+int WalkingStepProblem::NumVariables(const WalkingStepOptions& options) {
+  return options.model.num_links() * options.task.num_control_points +
+         2 * (options.task.num_nodes - 1) + 2;
+}
+
 void WalkingStepProblem::AddVariables() {
   const int n = num_joints_ * num_control_points_;
   nlp_->AddVariables(n, -kInf, kInf, 0.0, "control_point");
@@ -134,6 +140,7 @@ void WalkingStepProblem::AddVariables() {
   sl_index_ = nlp_->AddVariables(1, sl_lower_, kInf,
                                  std::max(task.sl_guess, sl_lower_), "sl");
   slack_index_ = nlp_->AddVariables(1, 0.0, kInf, 0.0, "complementarity_slack");
+  assert(nlp_->num_variables() == NumVariables(options_));
 }
 
 // The node's control points, lambda and sl, padded with sl's index (the

@@ -18,6 +18,7 @@
 #include "option_keys.h"
 #include "walkopt/config_error.h"
 #include "walkopt/study.h"
+#include "walkopt/walking_step.h"
 
 namespace walkopt {
 namespace {
@@ -832,6 +833,32 @@ TEST(ConfigLoaderTest, ZipPairsListsAndWarmStartsChainAlongIt) {
     EXPECT_NEAR(study.cases[i].options.task.sl_guess, 0.3 + 0.1 * i, 1e-15);
     EXPECT_EQ(study.cases[i].warm_start_source, i - 1);
   }
+}
+
+// A neighbour is a warm start only where its solution fits: of the case's
+// size, or of its coarse grid under grid sequencing.
+TEST(ConfigLoaderTest, WarmStartsChainOnlyWhereTheSolutionFits) {
+  const Study nodes = LoadStudyFromString(
+      "warm_start: true\nsweep:\n  zip:\n    task.num_nodes: [19, 23, 23]\n",
+      "nodes.yaml", {});
+  EXPECT_EQ(nodes.cases[1].warm_start_source, -1);
+  EXPECT_EQ(nodes.cases[2].warm_start_source, 1);
+  const Study models = LoadStudyFromString(
+      "warm_start: true\ncases:\n  - id: A\n"
+      "  - {id: B, model: {preset: five_link_biped}}\n"
+      "  - {id: C, model: {preset: five_link_biped}, "
+      "task: {num_control_points: 10}}\n",
+      "models.yaml", {});
+  EXPECT_EQ(models.cases[1].warm_start_source, -1);
+  EXPECT_EQ(models.cases[2].warm_start_source, -1);
+  const Study coarse = LoadStudyFromString(
+      "warm_start: true\ntask: {num_control_points: 9}\n"
+      "continuation: {coarse_num_nodes: 19, coarse_num_control_points: 9}\n"
+      "sweep:\n  zip:\n    task.num_nodes: [19, 50]\n",
+      "coarse.yaml", {});
+  EXPECT_EQ(coarse.cases[1].warm_start_source, 0);
+  EXPECT_TRUE(WarmStartFits(coarse.cases[0].options, coarse.cases[1].options));
+  EXPECT_FALSE(WarmStartFits(coarse.cases[1].options, coarse.cases[0].options));
 }
 
 TEST(ConfigLoaderTest, NamedCasesWithASweepGetSuffixedIds) {

@@ -187,8 +187,9 @@ TEST(RunStudyTest, AWarmStartPassesOverAFailedCaseAndNamesItsSource) {
   EXPECT_EQ(source("case-002"), "case-000");
 }
 
-// A converged neighbour whose solution does not fit (another grid) starts
-// nothing: the case starts from the automatic guess, and says so.
+// A neighbour whose solution does not fit (another grid) starts nothing:
+// the study chains no warm start to it, and the case starts from the
+// automatic guess and says so.
 TEST(RunStudyTest, AWarmStartThatDoesNotFitIsNoSource) {
   const Study study = LoadStudyFromString(
       "name: grids\nwarm_start: true\n"
@@ -196,7 +197,7 @@ TEST(RunStudyTest, AWarmStartThatDoesNotFitIsNoSource) {
       "continuation: {stages: 1, restarts: 0}\n"
       "sweep:\n  grid:\n    task.num_nodes: [7, 8]\n",
       "grids.yaml", {});
-  ASSERT_EQ(study.cases[1].warm_start_source, 0);
+  ASSERT_EQ(study.cases[1].warm_start_source, -1);
   RunOptions options;
   options.output_dir = ::testing::TempDir() + "/run_study_grids";
   options.threads = 1;

@@ -108,6 +108,13 @@ struct WalkingStepResult {
 bool SolveWalkingStep(const WalkingStepOptions& options,
                       const WarmStart* warm_start, WalkingStepResult* result);
 
+// Whether the solution of a step solved with `from` can warm-start
+// SolveWalkingStep(to, ...): it has the size of to's problem, or, under grid
+// sequencing, of to's coarse grid. A study chains a case to its neighbour
+// only where it does (docs/config.md, "Sweeps").
+bool WarmStartFits(const WalkingStepOptions& from,
+                   const WalkingStepOptions& to);
+
 }  // namespace walkopt
 
 #endif  // WALKOPT_WALKING_STEP_H_

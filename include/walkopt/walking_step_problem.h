@@ -65,6 +65,10 @@ class WalkingStepProblem {
   double sl_lower() const { return sl_lower_; }
   // The half step's lower bound sl_LB = max(v_min T, 1 mm).
   static double SlLower(const StepTask& task);
+  // The size of the decision vector for `options`, without building the
+  // problem: control points per joint, lambda at nodes 1 to N-1, sl and the
+  // complementarity slack.
+  static int NumVariables(const WalkingStepOptions& options);
 
   // Whether InitialGuess can be built for valid `options`: the model must be
   // a biped (four links with mirror_reversed: true from P0 to the tip) whose
