@@ -812,10 +812,49 @@ void ReadLinks(const Context& context, const Entry& links,
   }
 }
 
-// The model section of the study (`prefix` empty) or of a case entry
-// (`prefix` "cases[i].", which its messages' key paths start with).
+// A case entry that switches preset keeps what the top level set on top of
+// its preset, as a --set would: the gravity, and the numeric fields of the
+// links it overrides by name (not those of a model it defines in full,
+// which the preset replaces). A link the new preset lacks is an error.
+void CarryTopLevelModel(const CaseBuild& base, const std::string& path,
+                        const std::string& preset, ModelBuild* model) {
+  const PlanarModel& top = base.options.model;
+  const auto& origins = base.origins;
+  if (origins.count("model.gravity") != 0) model->gravity = top.gravity();
+  const bool defined = origins.count("model.preset") == 0;
+  const std::string prefix = "model.links.";
+  for (const auto& [key, origin] : origins) {
+    if (defined || key.rfind(prefix, 0) != 0) continue;
+    const size_t dot = key.rfind('.');
+    const std::string name = key.substr(prefix.size(), dot - prefix.size());
+    const std::string field = key.substr(dot + 1);
+    const std::vector<std::string>& numeric = LinkNumericFields();
+    if (std::find(numeric.begin(), numeric.end(), field) == numeric.end()) {
+      continue;
+    }
+    const auto named = [&](const Link& link) { return link.name == name; };
+    const auto from =
+        std::find_if(top.links().begin(), top.links().end(), named);
+    const auto to =
+        std::find_if(model->links.begin(), model->links.end(), named);
+    if (to == model->links.end()) {
+      throw ConfigError(origin, key, "unknown link in " + path,
+                        "'" + name + "', which preset '" + preset + "' lacks",
+                        "top-level overrides of links every case's preset "
+                        "has (or set the link in the case entries)");
+    }
+    Link source = *from;
+    LinkNumericField(*to, field) = LinkNumericField(source, field);
+  }
+}
+
+// The model section of the study (`prefix` empty, `base` null) or of a
+// case entry (`prefix` "cases[i].", which its messages' key paths start
+// with; `base` the study's top level).
 void ReadModel(const Context& context, const Entry& section,
-               const std::string& prefix, bool top_level, CaseBuild* build) {
+               const std::string& prefix, const CaseBuild* base,
+               CaseBuild* build) {
+  const bool top_level = base == nullptr;
   const std::string path = prefix + "model";
   const std::vector<Entry> entries =
       Entries(context, section.value, section.key_node, path,
@@ -830,6 +869,7 @@ void ReadModel(const Context& context, const Entry& section,
           ReadChoice(context, entry.value, WhereOf(entry), path + ".preset",
                      {"seed_biped", "five_link_biped"});
       model = ModelBuild::From(Preset(preset));
+      if (!top_level) CarryTopLevelModel(*base, path, preset, &model);
       has_preset = true;
       build->origins["model.preset"] = context.At(WhereOf(entry));
     } else if (entry.key == "links") {
@@ -1391,7 +1431,7 @@ class StudyLoader {
         study.warm_start =
             ReadBool(context_, entry.value, WhereOf(entry), "warm_start");
       } else if (entry.key == "model") {
-        ReadModel(context_, entry, "", true, &base);
+        ReadModel(context_, entry, "", nullptr, &base);
       } else if (entry.key == "cases") {
         cases = &entry;
       } else if (entry.key == "sweep") {
@@ -1577,7 +1617,7 @@ class StudyLoader {
           build.id_location = context_.At(WhereOf(entry));
           build.id_path = prefix + "id";
         } else if (entry.key == "model") {
-          ReadModel(context_, entry, prefix, false, &build);
+          ReadModel(context_, entry, prefix, &base, &build);
         } else {
           std::string unused;
           ReadSection(context_, entry, prefix, false, &build, &unused);

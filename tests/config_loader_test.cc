@@ -400,6 +400,14 @@ const BadConfig kBadConfigs[] = {
     {"zero gravity", "model:\n  gravity: 0\n",
      "test.yaml:2:12: model.gravity: value out of range: found 0; "
      "allowed: a number in [0.01, 1000] (m/s^2; f0 and COT divide by it)"},
+    {"top-level override of a link a case's preset lacks",
+     "model:\n  preset: five_link_biped\n  links:\n    - {name: trunk, "
+     "mass: 10}\ncases:\n  - id: A\n  - {id: B, model: {preset: "
+     "seed_biped}}\n",
+     "test.yaml:4:27: model.links.trunk.mass: unknown link in cases[1].model: "
+     "found 'trunk', which preset 'seed_biped' lacks; allowed: top-level "
+     "overrides of links every case's preset has (or set the link in the "
+     "case entries)"},
     {"gravity that overflows f0's scale", "model:\n  gravity: 1e300\n",
      "test.yaml:2:12: model.gravity: value out of range: found 1e300; "
      "allowed: a number in [0.01, 1000] (m/s^2; f0 and COT divide by it)"},
@@ -833,6 +841,26 @@ TEST(ConfigLoaderTest, ZipPairsListsAndWarmStartsChainAlongIt) {
     EXPECT_NEAR(study.cases[i].options.task.sl_guess, 0.3 + 0.1 * i, 1e-15);
     EXPECT_EQ(study.cases[i].warm_start_source, i - 1);
   }
+}
+
+// A case that switches preset keeps the top level's gravity and link
+// overrides, as --set would give it.
+TEST(ConfigLoaderTest, ACaseThatSwitchesPresetKeepsTheTopLevelsSettings) {
+  const Study study = LoadStudyFromString(
+      "model:\n  gravity: 5\n  links:\n    - {name: right_shank, mass: 4}\n"
+      "  preset: seed_biped\n"
+      "cases:\n  - id: A\n  - id: B\n    model: {preset: five_link_biped}\n",
+      "switch.yaml", {});
+  ASSERT_EQ(study.cases.size(), 2u);
+  for (const StudyCase& c : study.cases) {
+    const PlanarModel& model = c.options.model;
+    EXPECT_EQ(model.gravity(), 5.0) << c.id;
+    for (const Link& link : model.links()) {
+      if (link.name == "right_shank") EXPECT_EQ(link.mass, 4.0) << c.id;
+      if (link.name == "left_shank") EXPECT_EQ(link.mass, 3.2) << c.id;
+    }
+  }
+  EXPECT_EQ(study.cases[1].options.model.num_links(), 5);
 }
 
 // A neighbour is a warm start only where its solution fits: of the case's
