@@ -1144,6 +1144,23 @@ TEST(CliBenchTest, ThroughputComparesOneAndTwoThreads) {
   EXPECT_EQ(ReadFile(dir + "/bench.md").find("Throughput"), std::string::npos);
 }
 
+// bench.md says why each solve that did not converge stopped.
+TEST(CliBenchTest, ListsTheReasonOfEverySolveThatDidNotConverge) {
+  const std::string dir = Scratch("bench_not_converged");
+  const Outcome outcome =
+      Walkopt({"bench", SmallStudy(), "--repeats", "1", "--backends", "sqp",
+               "--quiet", "--set", "solver.max_iterations=1", "-o", dir});
+  EXPECT_EQ(outcome.exit_code, 1) << outcome.err;
+  const std::string md = ReadFile(dir + "/bench.md");
+  for (const char* id : {"A", "B", "C"}) {
+    EXPECT_NE(md.find(std::string("\n- ") + id +
+                      " (sqp): iteration_limit: stage 1/1 (restart 2): "
+                      "iteration limit (1) reached"),
+              std::string::npos)
+        << md;
+  }
+}
+
 TEST(CliBenchTest, AFolderInATablesPlaceExitsWithThree) {
   const std::string dir = Scratch("bench_folder_in_place");
   fs::create_directories(dir + "/bench.md");

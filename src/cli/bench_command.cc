@@ -184,6 +184,7 @@ BenchRow MakeRow(const StudyCase& study_case, SolverBackend backend,
   row.case_id = study_case.id;
   row.backend = SolverBackendToString(backend);
   row.status = TerminationTypeToString(result.termination_type);
+  row.message = result.message;
   row.converged = result.converged();
   row.model = study_case.options.model.name();
   row.num_nodes = study_case.options.task.num_nodes;

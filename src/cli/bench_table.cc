@@ -333,7 +333,13 @@ std::string BenchMarkdown(const std::string& preamble,
         << failed << " of " << rows.size()
         << " solves did not converge: their times, objectives and "
            "violations are those of the point where the solver stopped "
-           "(status column), not of an optimum.\n";
+           "(status column), not of an optimum (none where the case stopped "
+           "before its first solve: nan).\n\n";
+    for (const BenchRow& row : rows) {
+      if (row.converged) continue;
+      out << "- " << row.case_id << " (" << row.backend << "): " << row.status
+          << ": " << row.message << "\n";
+    }
   }
   if (throughput != nullptr) {
     out << "\n## Batch throughput\n\n" << ThroughputMarkdown(*throughput);

@@ -5,6 +5,7 @@
 #define WALKOPT_SRC_CLI_BENCH_TABLE_H_
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct BenchRow {
   std::string case_id;
   std::string backend;  // "sqp", "ipopt"
   std::string status;   // TerminationTypeToString of the last stage
+  std::string message;  // the solve's reason for its status
   bool converged = false;
   std::string model;  // PlanarModel::name()
   int num_nodes = 0;  // the case's own grid
@@ -47,8 +49,9 @@ struct BenchRow {
   double min_seconds = 0.0;  // solver seconds over the repeats
   double max_seconds = 0.0;
   int64_t peak_heap_bytes = -1;  // the largest over the repeats
-  double objective = 0.0;        // of the last stage
-  double max_violation = 0.0;    // of the last stage, unscaled
+  // Of the last stage; NaN when the case stopped before its first stage.
+  double objective = std::numeric_limits<double>::quiet_NaN();
+  double max_violation = std::numeric_limits<double>::quiet_NaN();  // unscaled
   // The case's solver.tolerance and solver.ipopt_bound_relax_factor, which
   // set how accurate IPOPT's objective is (SameOptimumSummary).
   double solver_tolerance = 0.0;
