@@ -120,7 +120,7 @@ std::string GuessError(const PlanarModel& model, const std::vector<int>& path,
     return "the guessed half step max(task.sl_guess, task.min_speed * "
            "task.period) = " +
            FormatPrintf("%.6g", sl) +
-           " m is too long for the model's legs (at most " +
+           " m is too long for the model's legs (it must be below " +
            FormatPrintf("%.6g", 2.0 * reach) + " m)";
   }
   return "";

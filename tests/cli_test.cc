@@ -676,6 +676,9 @@ TEST(CliRunTest, KillThenResumeEqualsOneRun) {
   const Outcome again =
       Walkopt({"run", SmallStudy(), "--out", dir, "--resume"});
   EXPECT_EQ(again.exit_code, resumed.exit_code);
+  EXPECT_NE(again.err.find("walkopt: 0 cases to run (3 of 3 already done)\n"),
+            std::string::npos)
+      << again.err;
   EXPECT_EQ(ReadFile(dir + "/summary.csv"), summary);
   EXPECT_EQ(ReadFile(dir + "/summary.json"), json);
   // Resuming with a different config is refused, and changes nothing.

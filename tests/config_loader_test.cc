@@ -205,14 +205,16 @@ const BadConfig kBadConfigs[] = {
     {"a half step the legs cannot reach", "task:\n  sl_guess: 2.5\n",
      "test.yaml:2:13: task.sl_guess: no automatic initial guess: found the "
      "guessed half step max(task.sl_guess, task.min_speed * task.period) = "
-     "2.5 m is too long for the model's legs (at most 1.52 m); allowed: a "
+     "2.5 m is too long for the model's legs (it must be below 1.52 m); "
+     "allowed: a "
      "half step the legs reach (lower task.sl_guess, task.min_speed or "
      "task.period)"},
     {"a least speed the legs cannot reach",
      "task:\n  period: 0.5\n  min_speed: 4\n",
      "test.yaml:3:14: task.min_speed: no automatic initial guess: found the "
      "guessed half step max(task.sl_guess, task.min_speed * task.period) = "
-     "2 m is too long for the model's legs (at most 1.52 m); allowed: a half "
+     "2 m is too long for the model's legs (it must be below 1.52 m); allowed: "
+     "a half "
      "step the legs reach (lower task.sl_guess, task.min_speed or "
      "task.period)"},
     {"a model that is not a biped",

@@ -35,8 +35,9 @@ void ProgressDisplay::OnStart(int total, int resumed) {
   resumed_ = resumed;
   start_ = std::chrono::steady_clock::now();
   if (!terminal_) {
-    std::cerr << "walkopt: " << Counted(total, "case") << " to run";
-    if (resumed > 0) std::cerr << " (" << resumed << " already done)";
+    std::cerr << "walkopt: " << Counted(total - resumed, "case") << " to run";
+    if (resumed > 0)
+      std::cerr << " (" << resumed << " of " << total << " already done)";
     std::cerr << "\n";
   } else {
     Redraw();
