@@ -1334,23 +1334,21 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
               FormatDouble(other->length),
           "the length of its mirror link (a symmetric gait needs equal legs)");
     }
+    // Named at the key whose line is shown: the one a case or --set set.
+    const ConfigLocation model_origin = OriginOf(build, {"model"}, file);
     if (link.mass_position > link.length) {
-      throw ConfigError(
-          OriginOf(build, {base + "mass_position", base + "length"},
-                   OriginOf(build, {"model"}, file)),
-          base + "mass_position", "value out of range" + in_case,
-          FormatDouble(link.mass_position) +
-              " > length = " + FormatDouble(link.length),
-          "a number in [0, length] (m)");
+      ThrowOrderError(build, model_origin, in_case,
+                      {base + "mass_position", FormatDouble(link.mass_position),
+                       "a number in [0, length] (m)"},
+                      {base + "length", FormatDouble(link.length),
+                       "a number >= mass_position (m)"});
     }
     if (link.joint_min > link.joint_max) {
-      throw ConfigError(
-          OriginOf(build, {base + "joint_min", base + "joint_max"},
-                   OriginOf(build, {"model"}, file)),
-          base + "joint_min", "value out of range" + in_case,
-          FormatDouble(link.joint_min) +
-              " > joint_max = " + FormatDouble(link.joint_max),
-          "joint_min <= joint_max");
+      ThrowOrderError(build, model_origin, in_case,
+                      {base + "joint_min", FormatDouble(link.joint_min),
+                       "joint_min <= joint_max"},
+                      {base + "joint_max", FormatDouble(link.joint_max),
+                       "joint_max >= joint_min"});
     }
   }
   std::string error;

@@ -251,7 +251,14 @@ const BadConfig kBadConfigs[] = {
      "model:\n  tip_link: a\n  links:\n    - {name: a, parent: root, length: "
      "1, mass: 1, mass_position: 1.5}\n",
      "test.yaml:4:66: model.links.a.mass_position: value out of range: found "
-     "1.5 > length = 1; allowed: a number in [0, length] (m)"},
+     "1.5 > model.links.a.length = 1; allowed: a number in [0, length] (m)"},
+    {"link shortened below its mass by a case",
+     "model:\n  preset: five_link_biped\n  links:\n    - {name: trunk, "
+     "mass_position: 0.5}\ncases:\n  - id: A\n  - id: B\n    model: {links: "
+     "[{name: trunk, length: 0.4}]}\n",
+     "test.yaml:8:43: model.links.trunk.length: value out of range in case "
+     "'B': found 0.4 < model.links.trunk.mass_position = 0.5; allowed: a "
+     "number >= mass_position (m)"},
     {"unknown parent",
      "model:\n  tip_link: b\n  links:\n    - {name: a, parent: root, length: "
      "1, mass: 1, mass_position: 0.5}\n    - {name: b, parent: aa, length: 1, "
