@@ -102,7 +102,7 @@ std::vector<OptionKey> MakeOptionKeys() {
               "B-spline control points per moving joint",
               [](O& o) -> int& { return o.task.num_control_points; }));
   keys.push_back(
-      Number("task", "clearance_height", "m", AtLeast(0),
+      Number("task", "clearance_height", "m", Between(0, 100),
              "swing-foot clearance peak h, eps(t) = 4 h (t/T)(1 - t/T)",
              [](O& o) -> double& { return o.task.clearance_height; }));
   keys.push_back(Boolean("task", "joint_limits",

@@ -433,6 +433,9 @@ const BadConfig kBadConfigs[] = {
      "    - {name: left_thigh, mass: 1e-300}\n",
      "test.yaml:1:1: model: invalid model: found a total mass of 4e-300 kg; "
      "allowed: a total mass of at least 1e-06 kg"},
+    {"clearance beyond any link's reach", "task:\n  clearance_height: 1e6\n",
+     "test.yaml:2:21: task.clearance_height: value out of range: found 1e6; "
+     "allowed: a number in [0, 100] (m)"},
     {"period below a millisecond", "task:\n  period: 1e-300\n",
      "test.yaml:2:11: task.period: value out of range: found 1e-300; "
      "allowed: a number >= 0.001 (s)"},
