@@ -761,7 +761,14 @@ TEST(CliRunTest, ReportIsWrittenByRunAndRegeneratedIdentically) {
   EXPECT_EQ(regenerated.exit_code, 0) << regenerated.err;
   EXPECT_EQ(ReadFile(dir + "/report.html"), report);
   const Outcome not_results = Walkopt({"report", Scratch("no_results")});
-  EXPECT_EQ(not_results.exit_code, 3) << not_results.err;
+  EXPECT_EQ(not_results.exit_code, 2) << not_results.err;
+  EXPECT_NE(not_results.err.find("is not a folder"), std::string::npos)
+      << not_results.err;
+  // A report that cannot be written is an I/O failure.
+  fs::remove(dir + "/report.html");
+  fs::create_directories(dir + "/report.html");
+  const Outcome unwritable = Walkopt({"report", dir});
+  EXPECT_EQ(unwritable.exit_code, 3) << unwritable.err;
 }
 
 // ---------------------------------------------------------------------------

@@ -9,6 +9,7 @@
 #include "cli/cli.h"
 #include "cli/progress.h"
 #include "number_format.h"
+#include "report_data.h"
 #include "walkopt/config_error.h"
 #include "walkopt/report.h"
 #include "walkopt/results.h"
@@ -188,7 +189,15 @@ int MergeCommand(const std::vector<std::string>& inputs,
   });
 }
 
+// A folder that is not a results folder is bad input (2, as for merge);
+// only a report that cannot be written is an I/O failure (3).
 int ReportCommand(const std::string& folder) {
+  StudyReportData study;
+  std::string error;
+  if (!ReadStudyReportData(folder, &study, &error)) {
+    PrintError(error);
+    return kExitUsage;
+  }
   return WriteReport(folder, /*quiet=*/false) ? kExitSuccess : kExitIo;
 }
 
