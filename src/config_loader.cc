@@ -1500,6 +1500,25 @@ class StudyLoader {
     }
   }
 
+  // yaml-cpp reports a tab that indents a key as an error elsewhere on its
+  // line ("illegal map value" at the colon): a syntax error at or after a
+  // line indented with a tab is reported at that tab.
+  void ThrowOnIndentingTab(int error_line) const {
+    std::istringstream lines(text_);
+    std::string line;
+    for (int number = 1;
+         std::getline(lines, line) && (error_line == 0 || number <= error_line);
+         ++number) {
+      const size_t indent = line.find_first_not_of(" \t");
+      const size_t tab = line.find('\t');
+      if (tab != std::string::npos && tab < indent) {
+        throw ConfigError({context_.source, number, static_cast<int>(tab) + 1},
+                          "", "YAML syntax error: a tab in the indentation", "",
+                          "spaces to indent (YAML does not allow tabs)");
+      }
+    }
+  }
+
   YAML::Node Parse() {
     CheckCharacters();
     std::vector<YAML::Node> documents;
@@ -1518,6 +1537,7 @@ class StudyLoader {
         where.line = e.mark.line + 1;
         where.column = e.mark.column + 1;
       }
+      ThrowOnIndentingTab(where.line);
       throw ConfigError(where, "", "YAML syntax error: " + e.msg, "",
                         "well-formed YAML (https://yaml.org/spec/1.2/)");
     }

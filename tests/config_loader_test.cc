@@ -436,6 +436,9 @@ const BadConfig kBadConfigs[] = {
     {"clearance beyond any link's reach", "task:\n  clearance_height: 1e6\n",
      "test.yaml:2:21: task.clearance_height: value out of range: found 1e6; "
      "allowed: a number in [0, 100] (m)"},
+    {"a tab that indents a key", "task:\n\tperiod: 0.5\n",
+     "test.yaml:2:1: YAML syntax error: a tab in the indentation; allowed: "
+     "spaces to indent (YAML does not allow tabs)"},
     {"period below a millisecond", "task:\n  period: 1e-300\n",
      "test.yaml:2:11: task.period: value out of range: found 1e-300; "
      "allowed: a number >= 0.001 (s)"},
