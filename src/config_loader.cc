@@ -254,8 +254,13 @@ struct Entry {
   YAML::Node value;
 };
 
+// Untagged and unquoted, or tagged with YAML's own number or boolean type
+// (`!!float 0.5`), whose text the readers then check as for untagged ones.
 bool IsPlainScalar(const YAML::Node& node) {
-  return node.IsScalar() && node.Tag() == "?";
+  if (!node.IsScalar()) return false;
+  const std::string& tag = node.Tag();
+  return tag == "?" || tag == "tag:yaml.org,2002:float" ||
+         tag == "tag:yaml.org,2002:int" || tag == "tag:yaml.org,2002:bool";
 }
 
 std::string Describe(const YAML::Node& node) {

@@ -858,6 +858,22 @@ TEST(ConfigLoaderTest, ZipPairsListsAndWarmStartsChainAlongIt) {
   }
 }
 
+// YAML's own number and boolean tags read as the untagged values; a string
+// tag is a string, as quotes make one.
+TEST(ConfigLoaderTest, CoreSchemaTagsReadAsTheirTypes) {
+  const Study study = LoadStudyFromString(
+      "task:\n  period: !!float 0.45\n  num_nodes: !!int 21\n"
+      "  joint_limits: !!bool true\n",
+      "tags.yaml", {});
+  const StepTask& task = study.cases[0].options.task;
+  EXPECT_EQ(task.period, 0.45);
+  EXPECT_EQ(task.num_nodes, 21);
+  EXPECT_TRUE(task.joint_limits);
+  EXPECT_EQ(LoadError("task:\n  period: !!str 0.45\n"),
+            "test.yaml:2:11: task.period: wrong type: found a string "
+            "\"0.45\"; allowed: a number >= 0.001 (s)");
+}
+
 // A case that switches preset keeps the top level's gravity and link
 // overrides, as --set would give it.
 TEST(ConfigLoaderTest, ACaseThatSwitchesPresetKeepsTheTopLevelsSettings) {
