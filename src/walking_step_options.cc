@@ -12,10 +12,6 @@ namespace {
 // Accumulates the first failed check as "key: found X, allowed Y".
 class Checker {
  public:
-  void Positive(const char* key, double value) {
-    Check(key, value, std::isfinite(value) && value > 0.0,
-          "a finite number > 0");
-  }
   void Check(const std::string& key, double value, bool ok,
              const std::string& allowed) {
     Check(key, FormatDouble(value), ok, allowed);

@@ -36,8 +36,9 @@ void ProgressDisplay::OnStart(int total, int resumed) {
   start_ = std::chrono::steady_clock::now();
   if (!terminal_) {
     std::cerr << "walkopt: " << Counted(total - resumed, "case") << " to run";
-    if (resumed > 0)
+    if (resumed > 0) {
       std::cerr << " (" << resumed << " of " << total << " already done)";
+    }
     std::cerr << "\n";
   } else {
     Redraw();
