@@ -254,13 +254,15 @@ struct Entry {
   YAML::Node value;
 };
 
-// Untagged and unquoted, or tagged with YAML's own number or boolean type
-// (`!!float 0.5`), whose text the readers then check as for untagged ones.
 bool IsPlainScalar(const YAML::Node& node) {
-  if (!node.IsScalar()) return false;
-  const std::string& tag = node.Tag();
-  return tag == "?" || tag == "tag:yaml.org,2002:float" ||
-         tag == "tag:yaml.org,2002:int" || tag == "tag:yaml.org,2002:bool";
+  return node.IsScalar() && node.Tag() == "?";
+}
+
+// A tag other than quotes' ("!"), as written: "!!float" for YAML's own
+// types, else the tag itself.
+std::string WrittenTag(const std::string& tag) {
+  const std::string core = "tag:yaml.org,2002:";
+  return tag.rfind(core, 0) == 0 ? "!!" + tag.substr(core.size()) : tag;
 }
 
 std::string Describe(const YAML::Node& node) {
@@ -270,6 +272,11 @@ std::string Describe(const YAML::Node& node) {
   std::string text = node.Scalar();
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   if (IsPlainScalar(node)) return "'" + text + "'";
+  if (node.Tag() != "!") {
+    // walkopt reads a scalar by its key, never by its tag.
+    return "'" + text + "' tagged " + WrittenTag(node.Tag()) +
+           " (write values without tags)";
+  }
   return "a string " + QuoteString(text);
 }
 
@@ -1506,17 +1513,19 @@ class StudyLoader {
   }
 
   // yaml-cpp reports a tab that indents a key as an error elsewhere on its
-  // line ("illegal map value" at the colon): a syntax error at or after a
-  // line indented with a tab is reported at that tab.
+  // line ("illegal map value" at the colon): a syntax error on a line that
+  // a tab indents is reported at that tab. Only on the error's line: a tab
+  // may indent a comment, a block scalar's text or a flow continuation.
   void ThrowOnIndentingTab(int error_line) const {
     std::istringstream lines(text_);
     std::string line;
-    for (int number = 1;
-         std::getline(lines, line) && (error_line == 0 || number <= error_line);
+    for (int number = 1; number <= error_line && std::getline(lines, line);
          ++number) {
+      if (number < error_line) continue;
       const size_t indent = line.find_first_not_of(" \t");
       const size_t tab = line.find('\t');
-      if (tab != std::string::npos && tab < indent) {
+      const bool comment = indent != std::string::npos && line[indent] == '#';
+      if (tab != std::string::npos && tab < indent && !comment) {
         throw ConfigError({context_.source, number, static_cast<int>(tab) + 1},
                           "", "YAML syntax error: a tab in the indentation", "",
                           "spaces to indent (YAML does not allow tabs)");

@@ -180,6 +180,17 @@ void WriteModelJson(const PlanarModel& model, JsonWriter* json) {
 
 }  // namespace
 
+// The name of a case's resolved config: with the study's, a rerun would go
+// into the study's folder and replace the study with its one case. The
+// case's whole id keeps the cases' names apart, within the 64 characters a
+// name may have; the study's name is shortened to fit.
+std::string RerunName(const std::string& study, const std::string& id) {
+  const size_t room = id.size() < 63 ? 63 - id.size() : 0;
+  std::string name = room > 0 ? study.substr(0, room) + "-" + id : id;
+  if (name == study) name[0] = name[0] == '_' ? 'x' : '_';
+  return name;
+}
+
 std::string CaseConfigYaml(const Study& study, const StudyCase& study_case) {
   std::ostringstream out;
   out << "# The resolved config of case '" << study_case.id << "' of study '"
@@ -189,9 +200,7 @@ std::string CaseConfigYaml(const Study& study, const StudyCase& study_case) {
                              "warm-started)"
                            : "")
       << ",\n# as a study of its own: its default folder is not the study's.\n";
-  // The study's name would send the rerun into the study's folder, which
-  // it would then replace with its one case.
-  out << "name: " << (study.name + "-" + study_case.id).substr(0, 64) << "\n";
+  out << "name: " << RerunName(study.name, study_case.id) << "\n";
   if (!study.description.empty()) {
     out << "description: " << QuoteString(study.description) << "\n";
   }

@@ -436,6 +436,13 @@ const BadConfig kBadConfigs[] = {
     {"clearance beyond any link's reach", "task:\n  clearance_height: 1e6\n",
      "test.yaml:2:21: task.clearance_height: value out of range: found 1e6; "
      "allowed: a number in [0, 100] (m)"},
+    {"a tagged value", "task:\n  period: !!float 0.5\n",
+     "test.yaml:2:11: task.period: wrong type: found '0.5' tagged !!float "
+     "(write values without tags); allowed: a number >= 0.001 (s)"},
+    {"a tab-indented comment before an error elsewhere",
+     "task:\n\t# note\n  period: [0.5\n",
+     "test.yaml:4:1: YAML syntax error: end of sequence flow not found; "
+     "allowed: well-formed YAML (https://yaml.org/spec/1.2/)"},
     {"a tab that indents a key", "task:\n\tperiod: 0.5\n",
      "test.yaml:2:1: YAML syntax error: a tab in the indentation; allowed: "
      "spaces to indent (YAML does not allow tabs)"},
@@ -858,20 +865,26 @@ TEST(ConfigLoaderTest, ZipPairsListsAndWarmStartsChainAlongIt) {
   }
 }
 
-// YAML's own number and boolean tags read as the untagged values; a string
-// tag is a string, as quotes make one.
-TEST(ConfigLoaderTest, CoreSchemaTagsReadAsTheirTypes) {
-  const Study study = LoadStudyFromString(
-      "task:\n  period: !!float 0.45\n  num_nodes: !!int 21\n"
-      "  joint_limits: !!bool true\n",
-      "tags.yaml", {});
-  const StepTask& task = study.cases[0].options.task;
-  EXPECT_EQ(task.period, 0.45);
-  EXPECT_EQ(task.num_nodes, 21);
-  EXPECT_TRUE(task.joint_limits);
-  EXPECT_EQ(LoadError("task:\n  period: !!str 0.45\n"),
-            "test.yaml:2:11: task.period: wrong type: found a string "
-            "\"0.45\"; allowed: a number >= 0.001 (s)");
+// A case's resolved config names a study of its own, other than the study
+// and than its other cases', however long the names.
+TEST(ConfigLoaderTest, ResolvedCaseConfigsNameStudiesOfTheirOwn) {
+  for (const std::string& name :
+       {std::string(64, 'n'), std::string(60, 'm'), std::string(62, 'q') + "-A",
+        std::string("s")}) {
+    const Study study = LoadStudyFromString(
+        "name: " + name + "\ncases:\n  - id: A\n  - id: caseB\n  - id: " +
+            std::string(64, 'c') + "\n",
+        "long.yaml", {});
+    std::set<std::string> names;
+    for (const StudyCase& c : study.cases) {
+      const Study again =
+          LoadStudyFromString(CaseConfigYaml(study, c), "resolved.yaml", {});
+      EXPECT_NE(again.name, study.name) << c.id;
+      EXPECT_NE(again.output_dir, study.output_dir) << c.id;
+      names.insert(again.name);
+    }
+    EXPECT_EQ(names.size(), study.cases.size()) << name;
+  }
 }
 
 // A case that switches preset keeps the top level's gravity and link

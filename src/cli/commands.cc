@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/cli.h"
@@ -189,14 +190,18 @@ int MergeCommand(const std::vector<std::string>& inputs,
   });
 }
 
-// A folder that is not a results folder is bad input (2, as for merge);
-// only a report that cannot be written is an I/O failure (3).
+// A folder without study.json is no results folder: bad input (2, as for
+// merge). A study.json that cannot be read, or a report that cannot be
+// written, is an I/O failure (3).
 int ReportCommand(const std::string& folder) {
   StudyReportData study;
   std::string error;
   if (!ReadStudyReportData(folder, &study, &error)) {
     PrintError(error);
-    return kExitUsage;
+    std::error_code ignored;
+    const bool results = std::filesystem::exists(
+        std::filesystem::path(folder) / "study.json", ignored);
+    return results ? kExitIo : kExitUsage;
   }
   return WriteReport(folder, /*quiet=*/false) ? kExitSuccess : kExitIo;
 }
