@@ -842,7 +842,15 @@ void CarryTopLevelModel(const CaseBuild& base, const std::string& path,
     const std::string field = key.substr(dot + 1);
     const std::vector<std::string>& numeric = LinkNumericFields();
     if (std::find(numeric.begin(), numeric.end(), field) == numeric.end()) {
-      continue;
+      // parent, mirror and the flags shape the top level's model, not
+      // another preset's.
+      throw ConfigError(origin, key, "not carried to " + path,
+                        "a top-level change of the link's structure, while "
+                        "the case switches to preset '" +
+                            preset + "'",
+                        "structure keys in the case entry that switches "
+                        "preset (top-level overrides of numeric fields "
+                        "carry)");
     }
     const auto named = [&](const Link& link) { return link.name == name; };
     const auto from =

@@ -327,10 +327,18 @@ void ContinueFromCoarseGrid(const WalkingStepOptions& options,
 
 bool WarmStartFits(const WalkingStepOptions& from,
                    const WalkingStepOptions& to) {
+  // The decision vector is laid out joint by joint: a model with other
+  // links reads another model's solution as nonsense, even of its size.
+  const std::vector<Link>& a = from.model.links();
+  const std::vector<Link>& b = to.model.links();
+  const bool same_joints =
+      std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                 [](const Link& x, const Link& y) { return x.name == y.name; });
   const int n = WalkingStepProblem::NumVariables(from);
-  return n == WalkingStepProblem::NumVariables(to) ||
-         (HasCoarseGrid(to) &&
-          n == WalkingStepProblem::NumVariables(OnGrid(to, 0)));
+  return same_joints &&
+         (n == WalkingStepProblem::NumVariables(to) ||
+          (HasCoarseGrid(to) &&
+           n == WalkingStepProblem::NumVariables(OnGrid(to, 0))));
 }
 
 bool SolveWalkingStep(const WalkingStepOptions& options,

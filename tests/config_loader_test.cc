@@ -409,6 +409,16 @@ const BadConfig kBadConfigs[] = {
     {"zero gravity", "model:\n  gravity: 0\n",
      "test.yaml:2:12: model.gravity: value out of range: found 0; "
      "allowed: a number in [0.01, 1000] (m/s^2; f0 and COT divide by it)"},
+    {"top-level change of a link's structure with a case that switches "
+     "preset",
+     "model:\n  preset: five_link_biped\n  links:\n    - {name: left_thigh, "
+     "attach_to_parent_proximal: false}\ncases:\n  - id: A\n  - {id: B, "
+     "model: {preset: five_link_biped}}\n",
+     "test.yaml:4:53: model.links.left_thigh.attach_to_parent_proximal: not "
+     "carried to cases[1].model: found a top-level change of the link's "
+     "structure, while the case switches to preset 'five_link_biped'; "
+     "allowed: structure keys in the case entry that switches preset "
+     "(top-level overrides of numeric fields carry)"},
     {"top-level override of a link a case's preset lacks",
      "model:\n  preset: five_link_biped\n  links:\n    - {name: trunk, "
      "mass: 10}\ncases:\n  - id: A\n  - {id: B, model: {preset: "
@@ -923,6 +933,13 @@ TEST(ConfigLoaderTest, WarmStartsChainOnlyWhereTheSolutionFits) {
       "models.yaml", {});
   EXPECT_EQ(models.cases[1].warm_start_source, -1);
   EXPECT_EQ(models.cases[2].warm_start_source, -1);
+  // Another model of the same size (4 x 10 = 5 x 8 control points).
+  const Study same_size = LoadStudyFromString(
+      "warm_start: true\ncases:\n  - {id: A, task: {num_control_points: 10}}\n"
+      "  - {id: B, model: {preset: five_link_biped}, "
+      "task: {num_control_points: 8}}\n",
+      "same_size.yaml", {});
+  EXPECT_EQ(same_size.cases[1].warm_start_source, -1);
   const Study coarse = LoadStudyFromString(
       "warm_start: true\ntask: {num_control_points: 9}\n"
       "continuation: {coarse_num_nodes: 19, coarse_num_control_points: 9}\n"
