@@ -178,8 +178,6 @@ void WriteModelJson(const PlanarModel& model, JsonWriter* json) {
   json->EndObject();
 }
 
-}  // namespace
-
 // The name of a case's resolved config: with the study's, a rerun would go
 // into the study's folder and replace the study with its one case. The
 // case's whole id keeps the cases' names apart, within the 64 characters a
@@ -190,6 +188,8 @@ std::string RerunName(const std::string& study, const std::string& id) {
   if (name == study) name[0] = name[0] == '_' ? 'x' : '_';
   return name;
 }
+
+}  // namespace
 
 std::string CaseConfigYaml(const Study& study, const StudyCase& study_case) {
   std::ostringstream out;
