@@ -12,6 +12,13 @@
 // arithmetic is CHOLMOD's own, operation for operation, so the results are
 // those of handing CHOLMOD the lower triangle, to the bit (checked on
 // SuiteSparse 5.12: docs/performance.md, "The KKT glue").
+//
+// The numeric factorization is CHOLMOD's row-by-row LDL' too, but with the
+// pattern of every row of L traced once, in Analyze, instead of at every
+// factorization: the factor is cholmod_factorize's to the bit, in its
+// layout, and cholmod_solve2 solves with it (docs/performance.md, "The KKT
+// factorization: row patterns traced once"; tests/kkt_solver_test.cc
+// compares the two).
 #include <cholmod.h>
 
 #include <Eigen/Core>
@@ -33,7 +40,7 @@ constexpr double kRefinementTolerance = 1e-14;
 
 class CholmodKktSolver : public KktSolver {
  public:
-  CholmodKktSolver() {
+  explicit CholmodKktSolver(bool reference) : reference_(reference) {
     cholmod_start(&common_);
     common_.print = 0;
     common_.supernodal = CHOLMOD_SIMPLICIAL;
@@ -61,6 +68,7 @@ class CholmodKktSolver : public KktSolver {
     if (!BuildPermutedUpper()) return false;
     factor_ = AnalyzeNaturalOrder(upper_);
     if (factor_ == nullptr) return Fail("cholmod_analyze failed");
+    if (!LayOutFactor()) return false;
     previous_factor_ = cholmod_copy_factor(factor_, &common_);
     if (previous_factor_ == nullptr) return Fail("cholmod_copy_factor failed");
     rhs_ = cholmod_zeros(n, 1, CHOLMOD_REAL, &common_);
@@ -176,12 +184,13 @@ class CholmodKktSolver : public KktSolver {
   bool FactorizeSlots() {
     norm_a_ = RowSumNorm(slots_.data());
     if (!std::isfinite(norm_a_)) return Fail("non-finite matrix entry");
-    cholmod_factorize(upper_, factor_, &common_);
-    // CHOLMOD_NOT_POSDEF is a warning in LDL' mode: a zero pivot, counted
-    // in the inertia below.
-    if (common_.status < CHOLMOD_OK) return Fail("cholmod_factorize failed");
-    if (factor_->is_super || factor_->is_ll) {
-      return Fail("CHOLMOD returned a factor other than simplicial LDL'");
+    if (reference_) {
+      cholmod_factorize(upper_, factor_, &common_);
+      // CHOLMOD_NOT_POSDEF is a warning in LDL' mode: a zero pivot, counted
+      // in the inertia below.
+      if (common_.status < CHOLMOD_OK) return Fail("cholmod_factorize failed");
+    } else {
+      FactorizeRows();
     }
     CountInertia();
     factorized_ = true;
@@ -275,6 +284,107 @@ class CholmodKktSolver : public KktSolver {
       row[upper_slot_[s]] = r;
     });
     return true;
+  }
+
+  // factor_ as CHOLMOD lays out a numeric simplicial LDL' (the columns of
+  // L with room to grow, each row index in its slot), from one
+  // factorization of the pattern with a unit diagonal; then the schedule of
+  // FactorizeRows, in the order of CHOLMOD's row-by-row factorization.
+  bool LayOutFactor() {
+    const int n = pattern_.dimension;
+    double* upper_values = static_cast<double*>(upper_->x);
+    std::fill_n(upper_values, pattern_.num_slots(), 0.0);
+    for (int s : pattern_.diagonal_slot) {
+      if (s >= 0) upper_values[upper_slot_[s]] = 1.0;
+    }
+    cholmod_factorize(upper_, factor_, &common_);
+    if (common_.status < CHOLMOD_OK || factor_->is_super || factor_->is_ll) {
+      return Fail("cholmod_factorize failed");
+    }
+    const int* lp = static_cast<const int*>(factor_->p);
+    const int* li = static_cast<const int*>(factor_->i);
+    const int* lnz = static_cast<const int*>(factor_->nz);
+    const int* ap = static_cast<const int*>(upper_->p);
+    const int* ai = static_cast<const int*>(upper_->i);
+    // The elimination tree: a column's first entry below the diagonal.
+    std::vector<int> parent(n), filled(n, 1), flag(n, -1), stack(n);
+    for (int j = 0; j < n; ++j) parent[j] = lnz[j] > 1 ? li[lp[j] + 1] : n;
+    row_start_.assign(1, 0);
+    row_column_.clear();
+    row_slot_.clear();
+    for (int k = 0; k < n; ++k) {
+      // Row k's pattern: the etree paths from the entries of column k of
+      // triu(A) up to k, the last entry's path first, each from its entry.
+      int top = n;
+      flag[k] = k;
+      for (int p = ap[k]; p < ap[k + 1]; ++p) {
+        int len = 0;
+        for (int i = ai[p]; i < k && flag[i] != k; i = parent[i]) {
+          stack[len++] = i;
+          flag[i] = k;
+        }
+        while (len > 0) stack[--top] = stack[--len];
+      }
+      for (int t = top; t < n; ++t) {
+        const int i = stack[t];
+        const int slot = lp[i] + filled[i]++;
+        if (li[slot] != k) return Fail("unexpected layout of CHOLMOD's factor");
+        row_column_.push_back(i);
+        row_slot_.push_back(slot);
+      }
+      row_start_.push_back(static_cast<int>(row_column_.size()));
+    }
+    for (int j = 0; j < n; ++j) {
+      if (filled[j] != lnz[j])
+        return Fail("unexpected layout of CHOLMOD's factor");
+    }
+    work_.assign(n, 0.0);
+    return true;
+  }
+
+  // The numeric LDL' of upper_ into `factor`'s fixed layout, by rows, with
+  // CHOLMOD's own arithmetic in CHOLMOD's order (cholmod_rowfac for a real
+  // simplicial LDL' of triu(A), beta = 0), so that the factor is the one
+  // cholmod_factorize computes, to the bit; only the pattern's traversal
+  // is done once (LayOutFactor) instead of per row. A zero pivot ends the
+  // factorization as CHOLMOD's does: D is 0 from there on.
+  void FactorizeRows() {
+    const int n = pattern_.dimension;
+    const int* lp = static_cast<const int*>(factor_->p);
+    const int* li = static_cast<const int*>(factor_->i);
+    double* lx = static_cast<double*>(factor_->x);
+    const int* ap = static_cast<const int*>(upper_->p);
+    const int* ai = static_cast<const int*>(upper_->i);
+    const double* ax = static_cast<const double*>(upper_->x);
+    double* w = work_.data();
+    int minor = n;
+    for (int k = 0; k < n; ++k) {
+      for (int p = ap[k]; p < ap[k + 1]; ++p) w[ai[p]] = ax[p];
+      double dk = w[k] + 0.0;  // CHOLMOD adds beta = 0: -0.0 becomes 0.0
+      w[k] = 0.0;
+      for (int t = row_start_[k]; t < row_start_[k + 1]; ++t) {
+        const int i = row_column_[t];
+        const int slot = row_slot_[t];
+        const double y = w[i];
+        w[i] = 0.0;
+        const double di = lx[lp[i]];
+        double lki = 0.0;
+        if (di != 0.0) {  // else i is at or after the first zero pivot
+          for (int p = lp[i] + 1; p < slot; ++p) w[li[p]] -= lx[p] * y;
+          lki = y / di;
+          dk -= lki * y;
+        }
+        lx[slot] = lki;
+      }
+      if (k >= minor) {
+        dk = 0.0;
+      } else if (dk == 0.0) {
+        dk = 0.0;  // and -0.0 too, as CHOLMOD's
+        minor = k;
+      }
+      lx[lp[k]] = dk;
+    }
+    factor_->minor = minor;
   }
 
   // The symbolic factorization of an already permuted matrix: natural
@@ -399,6 +509,7 @@ class CholmodKktSolver : public KktSolver {
     return true;
   }
 
+  const bool reference_;  // cholmod_factorize instead of FactorizeRows
   cholmod_common common_;
   cholmod_sparse* upper_ = nullptr;  // triu(P A P'), values per factorization
   cholmod_factor* factor_ = nullptr;
@@ -424,13 +535,17 @@ class CholmodKktSolver : public KktSolver {
   Inertia previous_inertia_;
   bool previous_factorized_ = false;
   std::vector<double> residual_, correction_, product_, row_norm_;
+  // FactorizeRows' schedule: for row k of L, entries row_start_[k] to
+  // row_start_[k + 1] - 1, each L(k, row_column_[t]) at row_slot_[t].
+  std::vector<int> row_start_, row_column_, row_slot_;
+  std::vector<double> work_;  // zero between factorizations
   std::string error_;
 };
 
 }  // namespace
 
-std::unique_ptr<KktSolver> CreateCholmodKktSolver() {
-  return std::make_unique<CholmodKktSolver>();
+std::unique_ptr<KktSolver> CreateCholmodKktSolver(bool reference) {
+  return std::make_unique<CholmodKktSolver>(reference);
 }
 
 }  // namespace walkopt

@@ -5,13 +5,15 @@
 
 namespace walkopt {
 
-std::unique_ptr<KktSolver> CreateCholmodKktSolver();
+std::unique_ptr<KktSolver> CreateCholmodKktSolver(bool reference);
 std::unique_ptr<KktSolver> CreateDenseKktSolver();
 
 std::unique_ptr<KktSolver> CreateKktSolver(KktBackend backend) {
   switch (backend) {
     case KktBackend::kCholmod:
-      return CreateCholmodKktSolver();
+      return CreateCholmodKktSolver(/*reference=*/false);
+    case KktBackend::kCholmodReference:
+      return CreateCholmodKktSolver(/*reference=*/true);
     case KktBackend::kDense:
       return CreateDenseKktSolver();
   }

@@ -42,7 +42,10 @@ struct Inertia {
 
 enum class KktBackend {
   kCholmod,  // sparse simplicial LDL' (production)
-  kDense,    // dense Eigen eigendecomposition (reference for tests)
+  // kCholmod with cholmod_factorize's own numeric factorization, which
+  // kCholmod reproduces to the bit (reference for tests)
+  kCholmodReference,
+  kDense,  // dense Eigen eigendecomposition (reference for tests)
 };
 
 class KktSolver {

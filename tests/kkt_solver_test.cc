@@ -8,6 +8,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace walkopt {
@@ -336,6 +337,86 @@ TEST(KktSolver, FactorizeDiagonalIsFactorizeWithThatDiagonal) {
     ASSERT_TRUE(solver->Factorize(first.values.data()));
     ASSERT_TRUE(solver->FactorizeDiagonal(d1.data()));
     expect_same(WithDiagonal(first, d1));
+  }
+}
+
+// The production factorization against cholmod_factorize's own: the same
+// inertia and, where it solves, the same solution and residual to the bit,
+// through refactorizations with new values and new diagonals, on matrices
+// with zero pivots (exact and by cancellation), without some diagonal
+// entries, and on quasi-definite and indefinite ones.
+TEST(KktSolver, FactorizationIsCholmodsToTheBit) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Triplets> matrices;
+  for (int trial = 0; trial < 8; ++trial) {
+    matrices.push_back(QuasiDefinite(6 + 5 * trial, 3 + 4 * trial,
+                                     trial % 2 ? 1e-8 : 1e-3, &rng));
+    matrices.push_back(Indefinite(5 + 6 * trial, &rng));
+  }
+  // [[1, 1], [1, 1]] (rows 0 and 1) tied by row 2 to a clique of rows 2
+  // to 5: the ordering eliminates rows 0 and 1 first, and the pivot 1 - 1
+  // = 0 comes before the clique's, which are then 0 as well.
+  Triplets singular;
+  singular.n = 6;
+  singular.Add(0, 0, 1.0);
+  singular.Add(1, 0, 1.0);
+  singular.Add(1, 1, 1.0);
+  singular.Add(2, 1, 1.0);
+  for (int i = 2; i < 6; ++i) {
+    for (int j = 2; j < i; ++j) singular.Add(i, j, 1.0);
+    singular.Add(i, i, 8.0);
+  }
+  matrices.push_back(singular);
+  const Triplets full = Indefinite(12, &rng);
+  Triplets hollow;  // without some diagonal entries in the pattern
+  hollow.n = full.n;
+  for (size_t k = 0; k < full.rows.size(); ++k) {
+    if (full.rows[k] != full.cols[k] || full.rows[k] % 3 != 1) {
+      hollow.Add(full.rows[k], full.cols[k], full.values[k]);
+    }
+  }
+  matrices.push_back(hollow);
+
+  for (size_t m = 0; m < matrices.size(); ++m) {
+    SCOPED_TRACE("matrix " + std::to_string(m));
+    const Triplets& t = matrices[m];
+    auto solver = CreateKktSolver(KktBackend::kCholmod);
+    auto reference = CreateKktSolver(KktBackend::kCholmodReference);
+    ASSERT_TRUE(solver->Analyze(t.n, t.rows, t.cols)) << solver->error();
+    ASSERT_TRUE(reference->Analyze(t.n, t.rows, t.cols));
+    std::vector<double> rhs(t.n);
+    for (double& v : rhs) v = u(rng);
+    auto expect_same = [&] {
+      const Inertia a = solver->inertia(), b = reference->inertia();
+      EXPECT_EQ(a.positive, b.positive);
+      EXPECT_EQ(a.negative, b.negative);
+      EXPECT_EQ(a.zero, b.zero);
+      std::vector<double> x(t.n), x_reference(t.n);
+      double r = 0.0, r_reference = 0.0;
+      const bool solved = solver->Solve(rhs.data(), x.data(), &r);
+      ASSERT_EQ(solved,
+                reference->Solve(rhs.data(), x_reference.data(), &r_reference));
+      if (!solved) return;
+      EXPECT_EQ(x, x_reference);
+      EXPECT_EQ(r, r_reference);
+    };
+    std::vector<double> values = t.values;
+    for (int round = 0; round < 3; ++round) {
+      ASSERT_TRUE(solver->Factorize(values.data())) << solver->error();
+      ASSERT_TRUE(reference->Factorize(values.data()));
+      expect_same();
+      // The pattern's diagonal entries moved, some across zero.
+      std::vector<double> diagonal(t.n, 0.0);
+      for (size_t k = 0; k < t.rows.size(); ++k) {
+        if (t.rows[k] == t.cols[k]) diagonal[t.rows[k]] = u(rng);
+      }
+      ASSERT_TRUE(solver->FactorizeDiagonal(diagonal.data()))
+          << solver->error();
+      ASSERT_TRUE(reference->FactorizeDiagonal(diagonal.data()));
+      expect_same();
+      for (double& v : values) v *= 1.0 + 0.5 * u(rng);
+    }
   }
 }
 

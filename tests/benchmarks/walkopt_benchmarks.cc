@@ -248,7 +248,10 @@ BENCHMARK(BM_Hessian)->Apply(GridArguments);
 
 // ---- KKT factorization -----------------------------------------------------
 
-// [H + I, J'; J, -1e-8 I] in the lower-triangle triplet form of kkt_solver.h.
+// [H + I, J'; J, -1e-8 I] in the lower-triangle triplet form of kkt_solver.h,
+// by the production backend and by cholmod_factorize itself, whose factor
+// it reproduces to the bit.
+template <KktBackend kBackend>
 void BM_KktFactorizeAndSolve(benchmark::State& state) {
   auto problem = MakeProblem(state.range(0));
   Nlp& nlp = problem->nlp();
@@ -277,7 +280,7 @@ void BM_KktFactorizeAndSolve(benchmark::State& state) {
     cols.push_back(i);
     values.push_back(i < n ? 1.0 : -1e-8);
   }
-  std::unique_ptr<KktSolver> solver = CreateKktSolver(KktBackend::kCholmod);
+  std::unique_ptr<KktSolver> solver = CreateKktSolver(kBackend);
   if (!solver->Analyze(n + m, rows, cols)) {
     state.SkipWithError(solver->error().c_str());
     return;
@@ -290,7 +293,9 @@ void BM_KktFactorizeAndSolve(benchmark::State& state) {
   }
   state.counters["dimension"] = n + m;
 }
-BENCHMARK(BM_KktFactorizeAndSolve)->Apply(GridArguments);
+BENCHMARK(BM_KktFactorizeAndSolve<KktBackend::kCholmod>)->Apply(GridArguments);
+BENCHMARK(BM_KktFactorizeAndSolve<KktBackend::kCholmodReference>)
+    ->Apply(GridArguments);
 
 // An interior point's KKT systems differ from one another only in their
 // diagonals: the full assembly (Hessian, Jacobian and diagonals gathered
