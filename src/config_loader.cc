@@ -1384,12 +1384,9 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
         "a total mass of " + FormatDouble(o.model.total_mass()) + " kg",
         "a total mass of at least " + FormatDouble(kMinTotalMass) + " kg");
   }
-  if (!o.IsValid(&error)) {
-    throw ConfigError(file, "", "invalid options" + in_case, error,
-                      "options as described in docs/config.md");
-  }
   // Every stage starts from the automatic guess's problem, so a case
-  // without one could only end as invalid_input.
+  // without one could only end as invalid_input. Before IsValid, which
+  // refuses it too but cannot say where.
   std::string key;
   if (!WalkingStepProblem::CanGuess(o, &error, &key)) {
     const bool model = key.rfind("model", 0) == 0;
@@ -1402,6 +1399,10 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
         model ? "a biped model (docs/model.md)"
               : "a half step the legs reach (lower task.sl_guess, "
                 "task.min_speed or task.period)");
+  }
+  if (!o.IsValid(&error)) {
+    throw ConfigError(file, "", "invalid options" + in_case, error,
+                      "options as described in docs/config.md");
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -22,6 +23,39 @@ int Study::FindCase(const std::string& id) const {
   return -1;
 }
 
+namespace {
+
+bool Fail(std::string* error, const std::string& message) {
+  if (error != nullptr) *error = message;
+  return false;
+}
+
+}  // namespace
+
+bool Study::IsValid(std::string* error) const {
+  std::set<std::string> ids;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const StudyCase& c = cases[i];
+    const std::string what =
+        "Study: case " + std::to_string(i) + " ('" + c.id + "'): ";
+    if (!IsValidCaseId(c.id)) {
+      return Fail(error, what +
+                             "the id must be 1 to 64 characters of "
+                             "[A-Za-z0-9_.-], other than '.' and '..'");
+    }
+    if (!ids.insert(c.id).second) {
+      return Fail(error, what + "the id of an earlier case");
+    }
+    if (c.warm_start_source < -1 ||
+        c.warm_start_source >= static_cast<int>(i)) {
+      return Fail(error, what + "warm_start_source " +
+                             std::to_string(c.warm_start_source) +
+                             ": need -1 or the index of an earlier case");
+    }
+  }
+  return true;
+}
+
 // ---------------------------------------------------------------------------
 // Sharding.
 
@@ -30,11 +64,6 @@ namespace {
 bool ParsePositive(const std::string& text, int* value) {
   return ParseInt(text, value) && *value >= 0 && text[0] != '+' &&
          text[0] != '-';
-}
-
-bool Fail(std::string* error, const std::string& message) {
-  if (error != nullptr) *error = message;
-  return false;
 }
 
 }  // namespace

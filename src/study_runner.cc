@@ -36,6 +36,7 @@ int DefaultThreadCount() {
 void SolveStudyCase(const StudyCase& study_case, const WarmStart* warm_start,
                     bool verbose, std::ostream* log,
                     WalkingStepResult* result) {
+  if (result == nullptr) return;
   WalkingStepOptions options = study_case.options;
   options.solver.log = log;
   options.solver.verbose = verbose;
@@ -72,7 +73,9 @@ class Runner {
 
   RunReport Run() {
     std::string error;
-    if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+    if (!options_.IsValid(&error) || !study_.IsValid(&error)) {
+      throw std::invalid_argument(error);
+    }
     folder_.Prepare();
     const std::vector<int> indices = ShardCaseIndices(study_, options_.shard);
     MakeSlots(indices);

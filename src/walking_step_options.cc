@@ -5,6 +5,7 @@
 
 #include "number_format.h"
 #include "option_keys.h"
+#include "walkopt/walking_step_problem.h"
 
 namespace walkopt {
 namespace {
@@ -111,6 +112,13 @@ bool WalkingStepOptions::IsValid(std::string* error) const {
   std::string solver_error;
   if (!solver.IsValid(&solver_error)) {
     if (error != nullptr) *error = "solver: " + solver_error;
+    return false;
+  }
+  // Every solve starts from the automatic guess's problem, warm-started or
+  // not (walking_step.h).
+  std::string guess_error, guess_key;
+  if (!WalkingStepProblem::CanGuess(*this, &guess_error, &guess_key)) {
+    if (error != nullptr) *error = guess_key + ": " + guess_error;
     return false;
   }
   return true;

@@ -157,6 +157,51 @@ TEST(RunStudyTest, InvalidOptionsThrowBeforeWriting) {
   EXPECT_FALSE(fs::exists(dir));
 }
 
+// A study built in code is checked before the folder is touched: an id
+// that would leave the results folder or repeat an earlier case's, and a
+// warm-start source that is no earlier case.
+TEST(RunStudyTest, InvalidStudiesThrowBeforeWriting) {
+  const Study loaded = LoadStudy(SourceDir() + "/configs/table1.yaml", {});
+  ASSERT_EQ(loaded.cases.size(), 3u);
+  EXPECT_TRUE(loaded.IsValid(nullptr));
+  const std::string dir = ::testing::TempDir() + "/run_study_invalid_study";
+  fs::remove_all(dir);
+  RunOptions options;
+  options.output_dir = dir;
+  options.threads = 1;
+  const std::pair<const char*, std::function<void(Study*)>> spoilers[] = {
+      {"case 1 ('../../escaped'): the id",
+       [](Study* s) { s->cases[1].id = "../../escaped"; }},
+      {"case 2 ('..'): the id", [](Study* s) { s->cases[2].id = ".."; }},
+      {"case 0 (''): the id", [](Study* s) { s->cases[0].id.clear(); }},
+      {"case 2 ('A'): the id of an earlier case",
+       [](Study* s) { s->cases[2].id = "A"; }},
+      {"warm_start_source 5: need -1 or the index of an earlier case",
+       [](Study* s) { s->cases[1].warm_start_source = 5; }},
+      {"case 1 ('B'): warm_start_source 1",
+       [](Study* s) { s->cases[1].warm_start_source = 1; }},
+      {"case 0 ('A'): warm_start_source 2",
+       [](Study* s) { s->cases[0].warm_start_source = 2; }},
+      {"warm_start_source -2",
+       [](Study* s) { s->cases[2].warm_start_source = -2; }}};
+  for (const auto& [named, spoil] : spoilers) {
+    Study study = loaded;
+    spoil(&study);
+    std::string error;
+    EXPECT_FALSE(study.IsValid(&error)) << named;
+    EXPECT_NE(error.find(named), std::string::npos) << error;
+    try {
+      RunStudy(study, options, nullptr);
+      ADD_FAILURE() << "no exception for " << named;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), error);
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir));
+  // A null result solves nothing, as SolveWalkingStep's.
+  SolveStudyCase(loaded.cases[0], nullptr, false, nullptr, nullptr);
+}
+
 // A case whose neighbour failed starts from the nearest converged case up
 // its chain, and solution.json names that case, not the neighbour.
 TEST(RunStudyTest, AWarmStartPassesOverAFailedCaseAndNamesItsSource) {
@@ -1280,7 +1325,8 @@ TEST(ReportTest, ACaseWithoutASolutionGivesItsReason) {
       "invalid", "table1.yaml", {}, 1,
       [](Study* study) { study->cases[0].options.task.min_speed = 5.0; });
   const std::string html = ReadText(dir + "/report.html");
-  EXPECT_NE(html.find("no solution: invalid_input (the guessed half step "
+  EXPECT_NE(html.find("no solution: invalid_input (task.min_speed: the "
+                      "guessed half step "
                       "max(task.sl_guess, task.min_speed * task.period) = 2 "
                       "m is too long for the model&#39;s legs"),
             std::string::npos)

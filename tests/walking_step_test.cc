@@ -470,6 +470,10 @@ TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
   for (const BadInput& input : inputs) {
     WalkingStepOptions options;
     input.spoil(&options);
+    // Refused by IsValid itself, as a config file's options would be.
+    std::string error;
+    EXPECT_FALSE(options.IsValid(&error)) << input.named;
+    EXPECT_NE(error.find(input.named), std::string::npos) << error;
     WalkingStepResult result;
     EXPECT_FALSE(SolveWalkingStep(options, nullptr, &result)) << input.named;
     EXPECT_EQ(result.termination_type, TerminationType::kInvalidInput)

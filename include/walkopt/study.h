@@ -46,12 +46,14 @@ struct SweptValue {
 };
 
 struct StudyCase {
-  std::string id;  // [A-Za-z0-9_.-]+, unique in the study
+  // 1 to 64 characters of [A-Za-z0-9_.-], not "." or "..", unique in the
+  // study: the case's folder name.
+  std::string id;
   WalkingStepOptions options;
   // Keys set by the case's `cases:` entry, then by the sweep, in that order.
   std::vector<SweptValue> swept;
-  // Index in Study::cases of the case to warm-start from, or -1 (always -1
-  // when Study::warm_start is false).
+  // Index in Study::cases of an earlier case to warm-start from, or -1
+  // (always -1 when Study::warm_start is false).
   int warm_start_source = -1;
 };
 
@@ -69,6 +71,10 @@ struct Study {
 
   // Index of the case with this id, or -1.
   int FindCase(const std::string& id) const;
+  // Every case id valid and unique (StudyCase::id) and every
+  // warm_start_source -1 or an earlier case's index; else false with the
+  // reason. LoadStudy's studies are; RunStudy refuses one that is not.
+  bool IsValid(std::string* error) const;
 };
 
 // Loads and validates a study config. `overrides` are `key.path=value`

@@ -15,8 +15,9 @@
 // `resume`, a case whose solution.json is present and was computed from the
 // same config and warm start is read back instead of solved again.
 //
-// Pitfalls: RunStudy throws std::invalid_argument for options that are not
-// valid (RunOptions::IsValid), before it touches the folder; IoError when a
+// Pitfalls: RunStudy throws std::invalid_argument for options or a study
+// that are not valid (RunOptions::IsValid, Study::IsValid: a study built in
+// code may not be), before it touches the folder; IoError when a
 // file cannot be written (the cases finished so far stay on disk, and
 // --resume picks up from there); and ConfigError when `resume` finds
 // results of a different config in the folder. Observer callbacks come from
@@ -89,6 +90,7 @@ RunReport RunStudy(const Study& study, const RunOptions& options,
 // The per-iteration log goes to `log`, and to stdout exactly when `verbose`
 // (the case's own solver.verbose is the caller's to weigh).
 // `result->solve_seconds` is the wall time when the solver leaves it 0.
+// A null result solves nothing.
 void SolveStudyCase(const StudyCase& study_case, const WarmStart* warm_start,
                     bool verbose, std::ostream* log, WalkingStepResult* result);
 

@@ -102,9 +102,11 @@ struct WalkingStepOptions {
   OutputOptions output;
 
   // False, with "key: found X, allowed Y", unless every option lies in the
-  // range docs/config.md gives for its key and the rules between keys hold
-  // (control points <= nodes, mu_dynamic <= mu_static, ...): options built
-  // in code meet exactly the rules a config file must.
+  // range docs/config.md gives for its key, the rules between keys hold
+  // (control points <= nodes, mu_dynamic <= mu_static, ...) and the
+  // automatic initial guess, from which every solve starts, exists
+  // (WalkingStepProblem::CanGuess: a biped whose legs reach the half step):
+  // options built in code meet exactly the rules a config file must.
   bool IsValid(std::string* error) const;
 };
 
