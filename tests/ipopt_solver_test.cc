@@ -22,6 +22,8 @@
 #include "walkopt/nlp_solver.h"
 #include "walkopt/solver_summary.h"
 #include "walkopt/sqp_solver.h"
+#include "walkopt/walking_step_options.h"
+#include "walkopt/walking_step_problem.h"
 #ifdef WALKOPT_WITH_IPOPT
 #include "walkopt/ipopt_solver.h"
 #endif
@@ -408,6 +410,28 @@ TEST(IpoptSolverTest, WarmStartFromTheSolutionNeedsFewerIterations) {
       << warm.FullReport();
   EXPECT_LT(warm.num_iterations, cold.num_iterations);
   EXPECT_EQ(hs::OptimumMismatch(problem, warm.x, warm.objective), "");
+}
+
+// The walking step's case B, where IPOPT's own warm-start defaults (a push
+// of 1e-3 into the bounds, the barrier again at mu = 0.1) left its solution
+// for another optimum, 139 iterations away.
+TEST(IpoptSolverTest, WarmStartFromTheSolutionStaysThere) {
+  const WalkingStepOptions options;
+  WalkingStepProblem problem(options, options.contact.contact_sharpness,
+                             options.contact.sliding_sharpness);
+  NlpSolverOptions ipopt = options.solver;
+  ipopt.backend = SolverBackend::kIpopt;
+  SolverSummary cold, warm;
+  ASSERT_TRUE(SolveNlp(&problem.nlp(), ipopt,
+                       WarmStart{problem.InitialGuess(), {}, {}}, &cold))
+      << cold.FullReport();
+  ASSERT_TRUE(SolveNlp(
+      &problem.nlp(), ipopt,
+      WarmStart{cold.x, cold.constraint_multipliers, cold.bound_multipliers},
+      &warm))
+      << warm.FullReport();
+  EXPECT_LE(warm.num_iterations, 5);
+  EXPECT_NEAR(warm.objective, cold.objective, 1e-6 * cold.objective);
 }
 
 TEST(IpoptSolverTest, IterationLimit) {

@@ -99,7 +99,9 @@ class IpoptSolver {
   explicit IpoptSolver(Options options);
 
   // Solves `nlp` from `start` (empty vectors: the NLP's starting point, zero
-  // multipliers; given multipliers switch on IPOPT's warm start). Returns
+  // multipliers; given multipliers switch on IPOPT's warm start, which
+  // keeps the point and the multipliers within 1e-9 of their bounds and
+  // starts the barrier at mu = 1e-6, so that a solution stays one). Returns
   // IsSuccess(summary->termination_type); never throws.
   bool Solve(Nlp* nlp, const WarmStart& start, SolverSummary* summary) const;
 

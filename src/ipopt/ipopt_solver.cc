@@ -44,6 +44,12 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// A warm start (given multipliers) is kept this close to its bounds, and
+// the barrier starts at this mu, as IPOPT's documentation advises for a
+// start near a solution.
+constexpr double kWarmStartPush = 1e-9;
+constexpr double kWarmStartMuInit = 1e-6;
+
 // IPOPT treats bounds beyond +-1e19 as absent; infinities are mapped there
 // explicitly rather than relying on comparisons with inf inside IPOPT.
 constexpr double kIpoptInfinity = 1e20;
@@ -600,6 +606,19 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
     const bool warm = !start.constraint_multipliers.empty() ||
                       !start.bound_multipliers.empty();
     set.String("warm_start_init_point", warm ? "yes" : "no");
+    if (warm) {
+      // IPOPT's defaults push a warm start 1e-3 into its bounds and restart
+      // the barrier at mu = 0.1, which moves a solution's own start away
+      // from it: the walking step's case B took 139 iterations to another
+      // optimum (docs/performance.md, "IPOPT's warm start").
+      for (const char* push :
+           {"warm_start_bound_push", "warm_start_bound_frac",
+            "warm_start_slack_bound_push", "warm_start_slack_bound_frac",
+            "warm_start_mult_bound_push"}) {
+        set.Numeric(push, kWarmStartPush);
+      }
+      set.Numeric("mu_init", kWarmStartMuInit);
+    }
     if (!set.first_rejected().empty()) {
       return Reject("IPOPT rejected option " + set.first_rejected(), summary);
     }
