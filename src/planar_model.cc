@@ -249,8 +249,10 @@ bool PlanarModel::IsValid(std::string* error) const {
     if (!std::isfinite(link.inertia) || link.inertia < 0.0) {
       return Fail(error, where + "inertia must be finite and >= 0");
     }
-    if (std::isnan(link.joint_min) || std::isnan(link.joint_max) ||
-        link.joint_min > link.joint_max) {
+    if (std::isnan(link.joint_min) || std::isnan(link.joint_max)) {
+      return Fail(error, where + "joint_min and joint_max must not be NaN");
+    }
+    if (link.joint_min > link.joint_max) {
       return Fail(error, where + "joint_min must not exceed joint_max");
     }
     if (link.mirror < -1 || link.mirror >= num_links()) {

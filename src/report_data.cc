@@ -311,6 +311,24 @@ bool IsSeedBiped(const PlanarModel& model) {
                     seed.links().begin(), seed.links().end(), SameLink);
 }
 
+// The seed's problem but for the period and the guess's half step, which
+// set its case: the seed's biped, and for every other task and contact key
+// walkopt's default, which is the seed's Table 1 setting.
+bool PosesTheSeedsProblem(const WalkingStepOptions& o) {
+  const WalkingStepOptions seed;
+  const StepTask &t = o.task, &st = seed.task;
+  const ContactParameters &c = o.contact, &sc = seed.contact;
+  return IsSeedBiped(o.model) && t.min_speed == st.min_speed &&
+         t.num_nodes == st.num_nodes &&
+         t.num_control_points == st.num_control_points &&
+         t.clearance_height == st.clearance_height &&
+         t.joint_limits == st.joint_limits &&
+         t.soft_landing == st.soft_landing && c.mu_static == sc.mu_static &&
+         c.mu_dynamic == sc.mu_dynamic &&
+         c.contact_sharpness == sc.contact_sharpness &&
+         c.sliding_sharpness == sc.sliding_sharpness;
+}
+
 }  // namespace
 
 int CsvTable::Find(const std::string& name) const {
@@ -481,7 +499,8 @@ bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
   for (CaseReportData& c : study->cases) {
     WalkingStepOptions options;
     const bool configured = ConfiguredOptions(run_dir, c.id, &options);
-    c.seed_biped = configured && IsSeedBiped(options.model);
+    c.seed_problem = configured && PosesTheSeedsProblem(options);
+    c.configured_sl_guess = configured ? options.task.sl_guess : kNaN;
     if (!c.available) c.period = configured ? options.task.period : kNaN;
   }
   return true;

@@ -83,10 +83,14 @@ struct CaseReportData {
   std::string status;  // termination type
   std::string message;
   std::string warm_start_from;  // the id of the case it started from, or ""
-  // Its config.yaml's model is the seed's biped (PlanarModel::SeedBiped(),
-  // every parameter the same, whatever its name): only then is it compared
-  // with the seed's Table 1. False without a readable config.yaml.
-  bool seed_biped = false;
+  // Its config.yaml poses the seed's problem but for the period and the
+  // guess's half step: the seed's biped (PlanarModel::SeedBiped(), every
+  // parameter the same, whatever its name) and the seed's Table 1 setting
+  // of every other task and contact key. Only then, at the period and half
+  // step of the seed's case of its id, is it compared with the seed's Table
+  // 1. False without a readable config.yaml.
+  bool seed_problem = false;
+  double configured_sl_guess = 0.0;  // task.sl_guess of its config.yaml
   int num_samples = 0;  // num_trajectory_samples: 0 without a solution
   bool converged = false;
   double period = 0.0, sl_guess = 0.0, sl_lower = 0.0, sl = 0.0, speed = 0.0;

@@ -80,26 +80,30 @@ bool WriteReportFile(const std::string& path, const std::string& text,
 // --- The seed's Table 1 (contact-prediction-walking, section 4).
 
 struct SeedRow {
-  double period;  // T, s
+  double period, sl_guess;  // T, s; sl_IG, m
   double sl, tc_percent, speed, f0, cot;
 };
 
 const std::map<std::string, SeedRow>& SeedTable1() {
   static const std::map<std::string, SeedRow>* rows =
       new std::map<std::string, SeedRow>{
-          {"A", {0.4, 0.304, 77.8, 0.76, 1.45e-1, 0.338}},
-          {"B", {0.5, 0.355, 72.2, 0.71, 8.99e-2, 0.246}},
-          {"C", {0.6, 0.336, 72.2, 0.56, 7.53e-2, 0.198}},
+          {"A", {0.4, 0.3, 0.304, 77.8, 0.76, 1.45e-1, 0.338}},
+          {"B", {0.5, 0.4, 0.355, 72.2, 0.71, 8.99e-2, 0.246}},
+          {"C", {0.6, 0.5, 0.336, 72.2, 0.56, 7.53e-2, 0.198}},
       };
   return *rows;
 }
 
 // The seed's row a case compares with: that of its id, when the case is
-// the seed's biped at the seed's period for it (its config.yaml says so).
+// the seed's problem at the period and guess of that row (its config.yaml
+// says so).
 const SeedRow* SeedRowFor(const CaseReportData& c) {
   const auto it = SeedTable1().find(c.id);
-  if (it == SeedTable1().end() || !c.seed_biped) return nullptr;
-  return std::abs(c.period - it->second.period) < 1e-9 ? &it->second : nullptr;
+  if (it == SeedTable1().end() || !c.seed_problem) return nullptr;
+  const SeedRow& row = it->second;
+  const bool same_case = std::abs(c.period - row.period) < 1e-9 &&
+                         std::abs(c.configured_sl_guess - row.sl_guess) < 1e-9;
+  return same_case ? &row : nullptr;
 }
 
 // --- Page parts.
@@ -116,7 +120,7 @@ th{background:#f0f0f0}td.id,th.id{text-align:left}
 .ok{color:#1a7f37;font-weight:bold}.fail{color:#c62828;font-weight:bold}
 .outcome{padding:6px 10px;font-size:14px;border:1px solid #9fd3ad;background:#eef8f0}
 .outcome.warn{border-color:#e0a0a0;background:#fdecea}
-td.unconverged{color:#999;font-style:italic}th .fail{font-size:11px}
+td.unconverged{color:#999;font-style:italic}td.reason{white-space:normal;min-width:16em}th .fail{font-size:11px}
 .seed{color:#666}.note{background:#fff8e1;border:1px solid #f0d080;padding:6px 10px;font-size:13px}
 .key{font-size:13px}.swatch{display:inline-block;width:22px;height:4px;vertical-align:middle;margin:0 4px 0 10px}
 .figures{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:14px 18px}
@@ -180,20 +184,27 @@ const char kScript[] = R"(<script>
 
 std::string StatusCell(const CaseReportData& c) {
   if (!c.available)
-    return "<td class=\"id fail\">" + XmlEscape(c.problem) + "</td>";
+    return "<td class=\"id fail reason\">" + XmlEscape(c.problem) + "</td>";
   return std::string("<td class=\"id ") + (c.converged ? "ok" : "fail") +
          "\">" + XmlEscape(c.status) + "</td>";
 }
 
 // t_c in s and % T; "none" where no contact is predicted, which is a
 // result, not a missing value.
-std::string ContactCells(const CaseReportData& c) {
+std::string ContactCells(const CaseReportData& c, const std::string& td) {
   if (!std::isfinite(c.tc)) {
     return "<td title=\"no contact predicted\">none</td>"
            "<td title=\"no contact predicted\">none</td>";
   }
-  return "<td>" + Format("%.3f", c.tc) + "</td><td>" +
+  return td + Format("%.3f", c.tc) + "</td>" + td +
          Format("%.1f", c.tc_percent) + "</td>";
+}
+
+// A result cell: greyed where the solve did not converge, since its values
+// are where the solver stopped, not an optimum.
+std::string ResultTd(const CaseReportData& c) {
+  return c.converged ? "<td>"
+                     : "<td class=\"unconverged\" title=\"not converged\">";
 }
 
 std::vector<std::string> SweptKeys(const StudyReportData& study) {
@@ -238,7 +249,9 @@ std::string SummaryTable(const StudyReportData& study,
       for (const auto& s : c.swept) {
         if (s.first == key) value = s.second;
       }
-      out += "<td>" + Format("%.4g", value) + "</td>";
+      // Without results a case's swept values are not known here.
+      out += c.available ? "<td>" + Format("%.4g", value) + "</td>"
+                         : "<td title=\"not known without results\">?</td>";
     }
     if (!c.available) {
       out += "<td>" + Format("%.3g", c.period) +
@@ -246,13 +259,15 @@ std::string SummaryTable(const StudyReportData& study,
              "<td></td><td></td></tr>\n";
       continue;
     }
+    const std::string td = ResultTd(c);
     out += "<td>" + Format("%.3g", c.period) + "</td><td>" +
            Format("%.3g", c.sl_guess) + "</td><td>" +
-           Format("%.3g", c.sl_lower) + "</td><td>" + Format("%.3f", c.sl) +
-           "</td>" + ContactCells(c) + "<td>" + Format("%.2f", c.speed) +
-           "</td><td>" + Significant(c.f0) + "</td><td>" + Significant(c.cot) +
-           "</td>" + StatusCell(c) + "<td>" + std::to_string(c.iterations) +
-           "</td><td>" + Format("%.1e", c.max_violation) + "</td></tr>\n";
+           Format("%.3g", c.sl_lower) + "</td>" + td + Format("%.3f", c.sl) +
+           "</td>" + ContactCells(c, td) + td + Format("%.2f", c.speed) +
+           "</td>" + td + Significant(c.f0) + "</td>" + td +
+           Significant(c.cot) + "</td>" + StatusCell(c) + "<td>" +
+           std::to_string(c.iterations) + "</td><td>" +
+           Format("%.1e", c.max_violation) + "</td></tr>\n";
     if (const SeedRow* seed = SeedRowFor(c)) {
       const SeedRow& s = *seed;
       out += "<tr class=\"seed\"><td class=\"id\">" + XmlEscape(c.id) +

@@ -77,13 +77,16 @@ NlpSolverOptions WalkingStepOptions::DefaultSolverOptions() {
 }
 
 bool WalkingStepOptions::IsValid(std::string* error) const {
+  // The ranges first: they name the key and what it allows, which the
+  // model's own check (a gravity >= 0, say) is wider than.
+  Checker check;
+  CheckModelRanges(model, &check);
+  if (!check.Report(error)) return false;
   std::string model_error;
   if (!model.IsValid(&model_error)) {
     if (error != nullptr) *error = "model: " + model_error;
     return false;
   }
-  Checker check;
-  CheckModelRanges(model, &check);
   CheckKeyRanges(*this, &check);
   // More control points than nodes leave motions between the nodes that no
   // row and no cost term sees.

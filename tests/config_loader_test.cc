@@ -910,8 +910,12 @@ TEST(ConfigLoaderTest, ACaseThatSwitchesPresetKeepsTheTopLevelsSettings) {
     const PlanarModel& model = c.options.model;
     EXPECT_EQ(model.gravity(), 5.0) << c.id;
     for (const Link& link : model.links()) {
-      if (link.name == "right_shank") EXPECT_EQ(link.mass, 4.0) << c.id;
-      if (link.name == "left_shank") EXPECT_EQ(link.mass, 3.2) << c.id;
+      if (link.name == "right_shank") {
+        EXPECT_EQ(link.mass, 4.0) << c.id;
+      }
+      if (link.name == "left_shank") {
+        EXPECT_EQ(link.mass, 3.2) << c.id;
+      }
     }
   }
   EXPECT_EQ(study.cases[1].options.model.num_links(), 5);

@@ -843,7 +843,7 @@ TEST(ReportTest, CasesWithoutResultsForOneReasonAreOneWarning) {
             "4 cases (C, D, E and 1 more): in another shard of the study "
             "(walkopt merge)");
   const std::string html = ReadText(dir + "/report.html");
-  EXPECT_EQ(Count(html, "<td class=\"id fail\">in another shard"), 4);
+  EXPECT_EQ(Count(html, "<td class=\"id fail reason\">in another shard"), 4);
   EXPECT_EQ(Count(html, "<li>4 cases (C, D, E and 1 more)"), 1);
 }
 
@@ -1048,9 +1048,10 @@ TEST(ReportTest, FailedCasesAreFlaggedEverywhere) {
                       "converged</span></th>"),
             std::string::npos);
   EXPECT_NE(html.find("(A) T = 0.4 s</th>"), std::string::npos);
-  // Five figures of merit of B, none of A.
+  // Five figures of merit of B in the comparison and its six results in
+  // the summary (sl, t_c in s and % T, v, f0, COT), none of A.
   EXPECT_EQ(Count(html, "<td class=\"unconverged\" title=\"not converged\">"),
-            5);
+            11);
   EXPECT_NE(html.find("<td class=\"unconverged\" title=\"not "
                       "converged\">0.350</td>"),
             std::string::npos);
@@ -1121,6 +1122,15 @@ TEST(ReportTest, CaseHeadingsNameSweptValuesAndWarmStarts) {
                       "href=\"#case-A\">A</a>. Model seed_biped"),
             std::string::npos);
   EXPECT_EQ(Count(html, "Warm-started from"), 1);
+
+  // Without results, a case's swept values are not known: "?", not the
+  // "–" of a key it does not set.
+  fs::remove(dir + "/cases/A/solution.json");
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  const std::string without = ReadText(dir + "/report.html");
+  EXPECT_NE(without.find("<td class=\"id\">A</td><td title=\"not known "
+                         "without results\">?</td>"),
+            std::string::npos);
 }
 
 // A case is compared with the seed's Table 1 only as the seed's biped at
@@ -1141,6 +1151,25 @@ TEST(ReportTest, OnlyTheSeedsCasesAreComparedWithTheSeed) {
   EXPECT_EQ(html.find("B (seed)"), std::string::npos);
   EXPECT_EQ(html.find(">0.355</td>"), std::string::npos);
   EXPECT_EQ(html.find(">0.336</td>"), std::string::npos);  // C's, elsewhere
+
+  // Another setting of the task or the contact, or another guess, poses
+  // another problem than the seed's A.
+  const std::string config = dir + "/cases/A/config.yaml";
+  const std::string seeds = ReadText(config);
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{
+           {"min_speed: 0.5", "min_speed: 0.7"},
+           {"sl_guess: 0.3", "sl_guess: 0.35"},
+           {"cases:", "contact:\n  mu_static: 1.0\ncases:"},
+           {"min_speed: 0.5", "min_speed: 0.5\n  num_nodes: 31"}}) {
+    std::ofstream(config) << seeds;
+    ReplaceInFile(config, from, to);
+    EXPECT_NO_THROW(LoadStudy(config, {})) << to;  // refused for its values
+    ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+    EXPECT_EQ(ReadText(dir + "/report.html").find("(seed)"), std::string::npos)
+        << to;
+  }
+  std::ofstream(config) << seeds;
 
   // Another gravity makes another model, whatever its name.
   std::ofstream(dir + "/cases/A/config.yaml", std::ios::app)

@@ -6,7 +6,7 @@
 // read) is thrown as a ConfigError whose what() is one line of the form
 //
 //   configs/table1.yaml:7:11: task.period: value out of range: found -0.4;
-//   allowed: a number > 0 (s)
+//   allowed: a number >= 0.001 (s)
 //
 // (printed on one line), so that editors can jump to it. The fields are also
 // available one by one for programs that present errors their own way.

@@ -87,7 +87,9 @@ struct WalkingStepResult {
   std::vector<ContinuationStage> stages;
   std::vector<TrajectorySample> nodes;       // at the N optimization nodes
   std::vector<TrajectorySample> trajectory;  // on the fine uniform grid
-  std::vector<double> x;  // the final decision vector, for warm starts
+  // The final decision vector, for warm starts; the multipliers that go
+  // with it are stages.back().summary's (WarmStart's other fields).
+  std::vector<double> x;
   // Whether the first solve started from the warm start given: false when
   // there was none or it did not fit (its size is neither the task grid's
   // nor, with grid sequencing, the coarse grid's), and the automatic
@@ -110,8 +112,9 @@ bool SolveWalkingStep(const WalkingStepOptions& options,
 
 // Whether the solution of a step solved with `from` can warm-start
 // SolveWalkingStep(to, ...): the models have the same links, and it has the
-// size of to's problem, or, under grid sequencing, of to's coarse grid. A study chains a case to its neighbour
-// only where it does (docs/config.md, "Warm starts").
+// size of to's problem, or, under grid sequencing, of to's coarse grid. A study
+// chains a case to its neighbour only where it does (docs/config.md, "Warm
+// starts").
 bool WarmStartFits(const WalkingStepOptions& from,
                    const WalkingStepOptions& to);
 

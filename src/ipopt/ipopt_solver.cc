@@ -342,7 +342,9 @@ constexpr StatusMapping kStatusMappings[] = {
      "not enough degrees of freedom (more equalities than variables)"},
     {Ipopt::Invalid_Problem_Definition, TerminationType::kInvalidInput,
      "invalid problem definition (e.g. lower bound above upper bound)"},
-    {Ipopt::Invalid_Option, TerminationType::kInvalidInput, "invalid option"},
+    {Ipopt::Invalid_Option, TerminationType::kInvalidInput,
+     "invalid option (e.g. a linear_solver this IPOPT was not built with; "
+     "Debian's has mumps)"},
     {Ipopt::Invalid_Number_Detected, TerminationType::kEvaluationError,
      "invalid number in NLP function or derivative detected"},
     {Ipopt::Unrecoverable_Exception, TerminationType::kNumericalFailure,
