@@ -130,7 +130,7 @@ td.unconverged{color:#999;font-style:italic}td.reason{white-space:normal;min-wid
 .figures svg{width:100%;height:auto;display:block;border:1px solid #eee}
 figcaption{font-size:12px;color:#555;margin-top:3px}
 button{font-size:13px;margin:4px 6px 0 0;padding:2px 10px}
-nav a{margin-right:10px}
+nav a{margin-right:10px;white-space:nowrap}
 </style>
 )";
 

@@ -47,8 +47,9 @@ void AddPaths(const CaseReportData& data, SvgPlot* plot) {
   bool any_clearance = false;
   for (double c : clearance) any_clearance = any_clearance || c > 0.0;
   if (any_clearance) {
+    // Long dashes: the centre of mass's dots are as thin and as grey.
     plot->AddSeries({"clearance \u03b5(t) under the foot", "#999999", foot_x,
-                     clearance, 1.2, "2 2"});
+                     clearance, 1.2, "6 3"});
   }
   if (t.Find("com_x") >= 0 && t.Find("com_y") >= 0) {
     plot->AddSeries({"centre of mass", kNeutralColour, t.Column("com_x"),
