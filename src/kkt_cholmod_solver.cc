@@ -289,9 +289,8 @@ class CholmodKktSolver : public KktSolver {
   // factor_ as CHOLMOD lays out a numeric simplicial LDL' (the columns of
   // L with room to grow, each row index in its slot), from one
   // factorization of the pattern with a unit diagonal; then the schedule of
-  // FactorizeRows, in the order of CHOLMOD's row-by-row factorization.
+  // FactorizeRows.
   bool LayOutFactor() {
-    const int n = pattern_.dimension;
     double* upper_values = static_cast<double*>(upper_->x);
     std::fill_n(upper_values, pattern_.num_slots(), 0.0);
     for (int s : pattern_.diagonal_slot) {
@@ -301,6 +300,13 @@ class CholmodKktSolver : public KktSolver {
     if (common_.status < CHOLMOD_OK || factor_->is_super || factor_->is_ll) {
       return Fail("cholmod_factorize failed");
     }
+    return TraceRows();
+  }
+
+  // Every row's pattern of L in the order CHOLMOD's row-by-row
+  // factorization visits it, with the slot of each entry in factor_.
+  bool TraceRows() {
+    const int n = pattern_.dimension;
     const int* lp = static_cast<const int*>(factor_->p);
     const int* li = static_cast<const int*>(factor_->i);
     const int* lnz = static_cast<const int*>(factor_->nz);
@@ -342,11 +348,11 @@ class CholmodKktSolver : public KktSolver {
     return true;
   }
 
-  // The numeric LDL' of upper_ into `factor`'s fixed layout, by rows, with
+  // The numeric LDL' of upper_ into factor_'s fixed layout, by rows, with
   // CHOLMOD's own arithmetic in CHOLMOD's order (cholmod_rowfac for a real
   // simplicial LDL' of triu(A), beta = 0), so that the factor is the one
   // cholmod_factorize computes, to the bit; only the pattern's traversal
-  // is done once (LayOutFactor) instead of per row. A zero pivot ends the
+  // is done once (TraceRows) instead of per row. A zero pivot ends the
   // factorization as CHOLMOD's does: D is 0 from there on.
   void FactorizeRows() {
     const int n = pattern_.dimension;
