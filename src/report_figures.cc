@@ -341,7 +341,8 @@ std::string ConvergenceFigure(const CaseReportData& data,
                        static_cast<int>(stage.iterations.size()) - 1);
   }
   plot.x_axis().min = 0.0;
-  plot.x_axis().max = std::max(1, offset);
+  // At least 10: ticks on whole iterations, also for a solve of a few.
+  plot.x_axis().max = std::max(10, offset);
   auto add = [&](const std::string& label, const char* colour,
                  const std::vector<double>& y, const char* dash) {
     PlotSeries s{label, colour, k, y, 2.0, dash};

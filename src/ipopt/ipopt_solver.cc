@@ -45,8 +45,8 @@ double SecondsSince(Clock::time_point start) {
 }
 
 // A warm start (given multipliers) is kept this close to its bounds, and
-// the barrier starts at this mu, as IPOPT's documentation advises for a
-// start near a solution.
+// the barrier starts at this mu: a start near a solution stays near it
+// (docs/performance.md, "IPOPT's warm start", has the values measured).
 constexpr double kWarmStartPush = 1e-9;
 constexpr double kWarmStartMuInit = 1e-6;
 
