@@ -432,6 +432,7 @@ bool ReadCaseReportData(const std::string& case_dir, const std::string& id,
                     (data->message.empty() ? "" : " (" + data->message + ")");
     return false;
   }
+  data->available = true;
   const std::vector<std::string> required = RequiredColumns(*data);
   if (!ReadTable(case_dir, "trajectory.csv", required, &data->trajectory,
                  &error) ||
@@ -440,7 +441,7 @@ bool ReadCaseReportData(const std::string& case_dir, const std::string& id,
     return false;
   }
   ThinRows(kMaxDrawnSamples, &data->trajectory);
-  data->available = true;
+  data->drawable = true;
   return true;
 }
 

@@ -6,12 +6,15 @@
 //   std::string error;
 //   if (!ReadStudyReportData("results/table1", &study, &error)) ...
 //   for (const CaseReportData& c : study.cases)
-//     if (c.available) ... c.trajectory.Column("lambda_y") ...
+//     if (c.drawable) ... c.trajectory.Column("lambda_y") ...
 //
 // A case that is missing or unreadable does not fail the study: it is kept
 // with available = false and the reason in `problem`, so the report can say
-// so; its period still comes from its config.yaml when that is there.
-// Only a folder without a readable study.json is an error.
+// so; its period still comes from its config.yaml when that is there. A
+// case whose solution.json reads but whose trajectory.csv or nodes.csv does
+// not is available (its summary) but not drawable (its figures), with the
+// reason in `problem` too. Only a folder without a readable study.json is
+// an error.
 #ifndef WALKOPT_REPORT_DATA_H_
 #define WALKOPT_REPORT_DATA_H_
 
@@ -76,8 +79,9 @@ struct ReportStage {
 
 struct CaseReportData {
   std::string id;
-  bool available = false;
-  std::string problem;  // why not available
+  bool available = false;  // solution.json read, with a motion
+  bool drawable = false;   // and trajectory.csv and nodes.csv: the figures
+  std::string problem;     // why not available, or not drawable
 
   // solution.json
   std::string status;  // termination type
@@ -123,7 +127,8 @@ struct StudyReportData {
 bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
                          std::string* error);
 
-// Reads one case folder (cases/<id>); false with the reason in `problem`.
+// Reads one case folder (cases/<id>); false, with the reason in `problem`,
+// unless it is drawable.
 bool ReadCaseReportData(const std::string& case_dir, const std::string& id,
                         CaseReportData* data);
 

@@ -234,7 +234,7 @@ std::string SummaryTable(const StudyReportData& study,
       "violation</th></tr>\n";
   for (const CaseReportData& c : study.cases) {
     out += "<tr><td class=\"id\">";
-    if (!c.available) {
+    if (!c.drawable) {
       out += XmlEscape(c.id);
     } else if (inline_cases.count(c.id)) {
       out += "<a href=\"#case-" + XmlEscape(c.id) + "\">" + XmlEscape(c.id) +
@@ -357,13 +357,17 @@ std::string Table1Comparison(const StudyReportData& study) {
   return out + "</table>\n";
 }
 
-// One warning per reason a case has no results, not one per case: a shard
-// of a large study would list every case of the others.
+// One warning per reason a case has no results or no figures, not one per
+// case: a shard of a large study would list every case of the others.
 void AddUnavailableWarnings(const StudyReportData& study,
                             std::vector<std::string>* warnings) {
   std::vector<std::pair<std::string, std::string>> problems;
   for (const CaseReportData& c : study.cases) {
-    if (!c.available) problems.push_back({c.id, c.problem});
+    if (!c.available) {
+      problems.push_back({c.id, c.problem});
+    } else if (!c.drawable) {
+      problems.push_back({c.id, c.problem + " (no figures drawn)"});
+    }
   }
   for (std::string& line : CaseProblemLines(problems)) {
     warnings->push_back(std::move(line));
@@ -672,7 +676,7 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
   std::set<std::string> inline_cases;
   int not_inline = 0;
   for (const CaseReportData& c : study.cases) {
-    if (!c.available) continue;
+    if (!c.drawable) continue;
     if (static_cast<int>(inline_cases.size()) < options.max_inline_cases) {
       inline_cases.insert(c.id);
     } else {
@@ -696,7 +700,7 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
   AddUnavailableWarnings(study, &result.warnings);
   std::string nav;
   for (const CaseReportData& c : study.cases) {
-    if (!c.available) continue;
+    if (!c.drawable) continue;
     std::vector<std::string> notes;
     const double mismatch = TipMismatch(c);
     if (mismatch > kTipTolerance) {

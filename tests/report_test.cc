@@ -870,7 +870,19 @@ TEST(ReportTest, MissingAndBrokenCasesAreListedNotFatal) {
       << error;
   ASSERT_EQ(outcome.warnings.size(), 1u);
   EXPECT_EQ(outcome.warnings[0],
-            "case B: trajectory.csv:3: 2 fields, the header has 38");
+            "case B: trajectory.csv:3: 2 fields, the header has 38 (no "
+            "figures drawn)");
+  // Its solution.json reads: its summary row and its outcome stand, as in
+  // summary.csv; only its figures are missing.
+  EXPECT_EQ(outcome.num_cases_drawn, 1);
+  html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("<b>1 of 2 cases converged.</b> Not converged: B "
+                      "(iteration_limit)."),
+            std::string::npos);
+  EXPECT_EQ(html.find("Without results"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td class=\"id\">B</td><td>0.5</td><td>0.4</td>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("id=\"case-B\""), std::string::npos);
 
   // A file that cannot be read is named within its case, not by the path
   // the folder was given as: the page stays the same from anywhere.
