@@ -172,6 +172,9 @@ class Minimizer {
   bool elastic_multipliers_ = false;
   int tiny_steps_ = 0;  // consecutive iterations that did not move x
   bool bfgs_reset_ = false;
+  // The last line search evaluated the NLP to a finite merit at one trial
+  // point at least.
+  bool search_evaluated_ = true;
   KktErrors last_errors_;
   bool have_multipliers_ = false;
   bool start_evaluated_ = false;  // point_ holds values, not zero fill
@@ -572,6 +575,7 @@ bool Minimizer::LineSearch(const QpSolution& qp, SqpPoint* trial, double* alpha,
   // first.
   const double alpha0 = *alpha;
   std::vector<double> corrected, correction, arc;
+  search_evaluated_ = false;
   while (*alpha >= options_.min_step_length) {
     ++*trials;
     double merit = 0.0;
@@ -586,6 +590,7 @@ bool Minimizer::LineSearch(const QpSolution& qp, SqpPoint* trial, double* alpha,
     }
     bool accepted = TryPoint(*direction, *alpha, merit0, pred, trial, &merit) ||
                     (noise_level && merit <= merit0 + noise);
+    search_evaluated_ = search_evaluated_ || std::isfinite(merit);
     if (!accepted && *trials == 1 && std::isfinite(merit) &&
         options_.second_order_correction &&
         qp_solver_.SecondOrderCorrection(MakeQp(), trial->c.data(), qp.d,
@@ -783,6 +788,13 @@ bool Minimizer::HandleLineSearchFailure() {
     qp_solver_.ResetActiveSet();
     bfgs_reset_ = true;
     return true;
+  }
+  if (!search_evaluated_) {
+    Finish(TerminationType::kEvaluationError,
+           "the NLP could not be evaluated (a failed or non-finite "
+           "evaluation) at any trial point of the line search, down to "
+           "min_step_length");
+    return false;
   }
   Finish(TerminationType::kNumericalFailure,
          "line search failed: no acceptable step along the QP direction");

@@ -497,6 +497,43 @@ class TransformedNlp : public Nlp {
   bool hide_hessian_ = false;
 };
 
+// The objective turns NaN everywhere after its first evaluations: no
+// trial point of a line search can be evaluated, which is the NLP's
+// evaluation error (as IPOPT reports it), not a numerical failure of the
+// solver's.
+class PoisonedObjective : public TransformedNlp {
+ public:
+  PoisonedObjective(Nlp* base, int good_calls)
+      : TransformedNlp(base, 1.0,
+                       std::vector<double>(base->num_constraints(), 1.0)),
+        good_calls_(good_calls) {}
+  bool EvalObjective(const double* x, double* f) override {
+    if (!TransformedNlp::EvalObjective(x, f)) return false;
+    if (++calls_ > good_calls_) *f = std::nan("");
+    return true;
+  }
+
+ private:
+  int good_calls_;
+  int calls_ = 0;
+};
+
+TEST(SqpSolver, AnObjectiveThatTurnsNanEverywhereIsAnEvaluationError) {
+  auto base = hs::ProblemNamed("hs071").make();
+  PoisonedObjective nlp(base.get(), 5);
+  SolverSummary summary;
+  EXPECT_FALSE(SqpSolver(OptionsWith(HessianApproximation::kExact))
+                   .Solve(&nlp, WarmStart(), &summary));
+  EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
+      << Describe(summary);
+  EXPECT_NE(summary.message.find("any trial point of the line search"),
+            std::string::npos)
+      << summary.message;
+  // The point returned is the last one evaluated, with its values.
+  EXPECT_TRUE(std::isfinite(summary.objective));
+  EXPECT_EQ(summary.x.size(), 4u);
+}
+
 TEST(SqpSolver, BadlyScaledProblemConvergesAndReportsUnscaledMultipliers) {
   const hs::TestProblem& problem = hs::ProblemNamed("hs071");
   const SqpSolver::Options options = OptionsWith(HessianApproximation::kExact);
