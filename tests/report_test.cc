@@ -1339,6 +1339,20 @@ TEST(ReportTest, ConvergenceNamesRestartsAndCountsIterationsOnce) {
 
 // The audit's run: Table 1's case A with every solve capped at 3
 // iterations fails, its last stage restarted twice.
+// A solve of a few iterations: the iteration axis still has ticks on
+// whole iterations, out to 10.
+TEST(ReportTest, ConvergenceOfAShortSolveTicksWholeIterations) {
+  const std::string dir =
+      SolvedFolder("short", "table1.yaml",
+                   {"solver.max_iterations=2", "continuation.stages=1",
+                    "continuation.restarts=0"},
+                   1);
+  const std::string texts = "\n" + Texts(Figure(dir, "A", "convergence"));
+  EXPECT_NE(texts.find("\n10\n"), std::string::npos) << texts;
+  EXPECT_NE(texts.find("\n1\n"), std::string::npos) << texts;
+  EXPECT_EQ(texts.find("\n0.5\n"), std::string::npos) << texts;
+}
+
 TEST(ReportTest, ConvergenceOfARealFailedSolve) {
   const std::string dir =
       SolvedFolder("restarts", "table1.yaml", {"solver.max_iterations=3"}, 1);
