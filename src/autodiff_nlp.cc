@@ -105,6 +105,22 @@ void AutoDiffNlp::SetVariableBounds(int index, double lower, double upper) {
   x_upper_[index] = upper;
 }
 
+void AutoDiffNlp::SetConstraintFamily(int row, const std::string& family) {
+  if (row < 0 || row >= num_constraints()) {
+    throw std::invalid_argument("AutoDiffNlp::SetConstraintFamily: row " +
+                                std::to_string(row) + " out of range [0, " +
+                                std::to_string(num_constraints()) + ")");
+  }
+  row_family_[row] = FamilyIndex(family);
+}
+
+int AutoDiffNlp::FamilyIndex(const std::string& family) {
+  const auto it = std::find(families_.begin(), families_.end(), family);
+  if (it != families_.end()) return static_cast<int>(it - families_.begin());
+  families_.push_back(family);
+  return static_cast<int>(families_.size()) - 1;
+}
+
 void AutoDiffNlp::CheckNotFinalized(const char* what) const {
   if (finalized_) {
     throw std::logic_error(std::string(what) +
@@ -154,9 +170,7 @@ int AutoDiffNlp::AddBlock(const std::string& family,
   }
   for (int r = 0; r < m; ++r) CheckBounds(what, r, lower[r], upper[r]);
 
-  auto family_it = std::find(families_.begin(), families_.end(), family);
-  const int family_index = static_cast<int>(family_it - families_.begin());
-  if (family_it == families_.end()) families_.push_back(family);
+  const int family_index = FamilyIndex(family);
 
   Block block;
   block.linear = function->is_linear();

@@ -115,9 +115,9 @@ int WalkingStepProblem::lambda_y_index(int node) const {
   return node == 0 ? -1 : lambda_offset_ + 2 * (node - 1) + 1;
 }
 
-const std::string& WalkingStepProblem::row_family(int i) const {
-  CheckIndex("constraint row", i, static_cast<int>(row_families_.size()));
-  return row_families_[i];
+std::string WalkingStepProblem::row_family(int i) const {
+  CheckIndex("constraint row", i, nlp_->num_constraints());
+  return nlp_->constraint_family(i);
 }
 
 int WalkingStepProblem::NumVariables(const WalkingStepOptions& options) {
@@ -161,8 +161,12 @@ std::vector<int> WalkingStepProblem::NodeInputs(int node) const {
   return inputs;
 }
 
-void WalkingStepProblem::AppendRows(const std::vector<std::string>& families) {
-  row_families_.insert(row_families_.end(), families.begin(), families.end());
+// Names the rows just added, the last families.size() ones, in the NLP.
+void WalkingStepProblem::NameRows(const std::vector<std::string>& families) {
+  const int first = nlp_->num_constraints() - static_cast<int>(families.size());
+  for (size_t k = 0; k < families.size(); ++k) {
+    nlp_->SetConstraintFamily(first + static_cast<int>(k), families[k]);
+  }
 }
 
 namespace {
@@ -226,12 +230,13 @@ void WalkingStepProblem::AddNodeBlocks() {
     node.cost_weight = TrapezoidWeight(options_.task, h) / normalization;
     const std::vector<int> inputs = NodeInputs(h);
     BlockRequest request;
+    std::vector<std::string> rows;
     if (h == 0) {
       request = Request(BlockKind::kFirstNode, node, inputs, {0.0, 0.0, 0.0},
                         {kInf, kInf, kInf});
       request.family = "stance_contact";
-      AppendRows({"stance_unilateral", "stance_friction_cone",
-                  "stance_friction_cone"});
+      rows = {"stance_unilateral", "stance_friction_cone",
+              "stance_friction_cone"};
     } else if (h < last) {
       request = Request(
           BlockKind::kInteriorNode, node, inputs,
@@ -239,21 +244,29 @@ void WalkingStepProblem::AddNodeBlocks() {
           {0.0, kInf, 0.0, kInf, 0.0, kInf, kInf, kInf, kInf, kInf, kInf,
            kInf});
       request.family = "node_contact";
-      AppendRows({"normal_force", "normal_force", "friction", "friction",
-                  "sliding_avoidance", "sliding_avoidance",
-                  "swing_friction_cone", "swing_friction_cone",
-                  "stance_unilateral", "stance_friction_cone",
-                  "stance_friction_cone", "clearance"});
+      rows = {"normal_force",
+              "normal_force",
+              "friction",
+              "friction",
+              "sliding_avoidance",
+              "sliding_avoidance",
+              "swing_friction_cone",
+              "swing_friction_cone",
+              "stance_unilateral",
+              "stance_friction_cone",
+              "stance_friction_cone",
+              "clearance"};
     } else {
       request = Request(BlockKind::kLastNode, node, inputs,
                         {-kInf, 0.0, -kInf, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
                         {0.0, kInf, 0.0, kInf, kInf, kInf, 0.0, 0.0, 0.0});
       request.family = "final_contact";
-      AppendRows({"normal_force", "normal_force", "friction", "friction",
-                  "swing_friction_cone", "swing_friction_cone",
-                  "final_unloading", "final_unloading", "final_unloading"});
+      rows = {"normal_force",    "normal_force",        "friction",
+              "friction",        "swing_friction_cone", "swing_friction_cone",
+              "final_unloading", "final_unloading",     "final_unloading"};
     }
     AddRequest(request, num_joints_, nlp_.get());
+    NameRows(rows);
   }
 }
 
@@ -283,13 +296,13 @@ void WalkingStepProblem::AddBoundaryBlocks() {
                              NodeInputs(last), {0.0, 0.0}, {0.0, 0.0});
   end.family = "foot_placement";
   AddRequest(end, num_joints_, nlp_.get());
-  AppendRows({"foot_placement", "foot_placement"});
+  NameRows({"foot_placement", "foot_placement"});
   if (options_.task.soft_landing) {
     BlockRequest landing = Request(BlockKind::kTipVelocity, last_node,
                                    NodeInputs(last), {0.0, 0.0}, {0.0, 0.0});
     landing.family = "landing_velocity";
     AddRequest(landing, num_joints_, nlp_.get());
-    AppendRows({"landing_velocity", "landing_velocity"});
+    NameRows({"landing_velocity", "landing_velocity"});
   }
   if (!StartPlacementIsImplied(options_.model)) {
     BlockRequest start = Request(BlockKind::kTipPlacement, first_node,
@@ -297,7 +310,7 @@ void WalkingStepProblem::AddBoundaryBlocks() {
     start.sign = -1.0;
     start.family = "foot_placement";
     AddRequest(start, num_joints_, nlp_.get());
-    AppendRows({"foot_placement", "foot_placement"});
+    NameRows({"foot_placement", "foot_placement"});
   }
 
   // Symmetry: both boundary nodes' control points, 4 per joint each. The
@@ -323,7 +336,7 @@ void WalkingStepProblem::AddBoundaryBlocks() {
       nlp_->AddLinearConstraintBlock<kPaddedSymmetryInputs, 2>(
           "symmetry", symmetry, padded, {0.0, 0.0}, {0.0, 0.0});
     }
-    AppendRows({"symmetry_posture", "symmetry_velocity"});
+    NameRows({"symmetry_posture", "symmetry_velocity"});
   }
 }
 
@@ -346,7 +359,7 @@ void WalkingStepProblem::AddJointLimitBlocks() {
       }
       nlp_->AddLinearConstraintBlock<4, 1>("joint_limits", angle, inputs,
                                            {link.joint_min}, {link.joint_max});
-      AppendRows({"joint_limits"});
+      NameRows({"joint_limits"});
     }
   }
 }
@@ -457,7 +470,7 @@ double WalkingStepProblem::ComplementarityResidual(
   if (!nlp_->EvalConstraints(x.data(), c.data())) return 0.0;
   double worst = 0.0;
   for (size_t i = 0; i < c.size(); ++i) {
-    const std::string& f = row_families_[i];
+    const std::string f = nlp_->constraint_family(i);
     if (f == "normal_force" || f == "friction" || f == "sliding_avoidance") {
       worst = std::max(worst, std::abs(c[i]));
     }
@@ -487,7 +500,7 @@ std::vector<ConstraintFamilyViolation> WalkingStepProblem::Violations(
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < m; ++i) {
     const double v = finite ? std::max({cl[i] - c[i], c[i] - cu[i], 0.0}) : nan;
-    record(row_families_[i], v);
+    record(nlp_->constraint_family(static_cast<int>(i)), v);
   }
   double bounds = 0.0;
   for (int j = 0; j < n; ++j) {

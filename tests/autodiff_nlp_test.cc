@@ -532,6 +532,14 @@ TEST(AutoDiffNlpTest, NamesAndIndices) {
   EXPECT_EQ(nlp.constraint_family(1), "dynamics");
   EXPECT_EQ(nlp.constraint_family(3), "friction_cone");
   EXPECT_EQ(nlp.constraint_family(5), "dynamics");
+  nlp.SetConstraintFamily(3, "friction_slope");
+  nlp.SetConstraintFamily(4, "friction_cone");
+  EXPECT_EQ(nlp.constraint_family(2), "friction_cone");
+  EXPECT_EQ(nlp.constraint_family(3), "friction_slope");
+  EXPECT_EQ(nlp.constraint_family(4), "friction_cone");
+  EXPECT_EQ(nlp.constraint_family(5), "dynamics");
+  EXPECT_THROW(nlp.SetConstraintFamily(6, "x"), std::invalid_argument);
+  EXPECT_THROW(nlp.SetConstraintFamily(-1, "x"), std::invalid_argument);
 
   nlp.SetStartingPoint(3, 0.5);
   nlp.SetVariableBounds(0, -1.0, 1.0);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -223,6 +224,22 @@ TEST_P(WalkingStepProblemTest, IndicesOutsideTheProblemThrow) {
   EXPECT_THROW(p.lambda_y_index(-1), std::out_of_range);
   EXPECT_THROW(p.row_family(p.nlp().num_constraints()), std::out_of_range);
   EXPECT_FALSE(p.row_family(0).empty());
+}
+
+// Reports on the NLP (CheckNlpDerivatives) and on the problem
+// (CheckWalkingStepGradients, Violations) name the rows alike.
+TEST_P(WalkingStepProblemTest, TheNlpNamesEveryRowAsTheProblemDoes) {
+  WalkingStepProblem& p = *problem_;
+  std::set<std::string> names;
+  for (int i = 0; i < p.nlp().num_constraints(); ++i) {
+    EXPECT_EQ(p.nlp().constraint_family(i), p.row_family(i)) << "row " << i;
+    names.insert(p.row_family(i));
+  }
+  EXPECT_TRUE(names.count("normal_force"));
+  EXPECT_TRUE(names.count("stance_unilateral"));
+  EXPECT_TRUE(names.count("symmetry_posture"));
+  EXPECT_FALSE(names.count("node_contact"));
+  EXPECT_FALSE(names.count("symmetry"));
 }
 
 TEST_P(WalkingStepProblemTest, ResampleCarriesTheMotionAcrossGrids) {

@@ -665,6 +665,10 @@ class AutoDiffNlp : public Nlp {
   // Changes one variable after it was added (also after Finalize()).
   void SetStartingPoint(int index, double value);
   void SetVariableBounds(int index, double lower, double upper);
+  // Renames one constraint row in reports (constraint_family), for blocks
+  // whose rows are of several kinds; also after Finalize(). Throws
+  // std::invalid_argument for a row the NLP does not have.
+  void SetConstraintFamily(int row, const std::string& family);
 
   // Appends kNumOutputs constraints lower[r] <= y_r(u) <= upper[r], where
   // u_k = x[input_indices[k]] and y = functor(u) (see the header comment),
@@ -837,6 +841,8 @@ class AutoDiffNlp : public Nlp {
     bool valid = false;
   };
 
+  // The index of `family` in families_, added if new.
+  int FamilyIndex(const std::string& family);
   int AddBlock(const std::string& family,
                std::unique_ptr<internal::AutoDiffBlock> function,
                std::vector<int> inputs, std::vector<double> lower,

@@ -110,7 +110,8 @@ class WalkingStepProblem {
 
   // The family of constraint row i ("normal_force", "symmetry_posture", ...;
   // docs/formulation.md); std::out_of_range for a row it does not have.
-  const std::string& row_family(int i) const;
+  // The same names as nlp().constraint_family(i).
+  std::string row_family(int i) const;
 
   // The worst violation of each constraint family (and "bounds") at x.
   std::vector<ConstraintFamilyViolation> Violations(
@@ -130,7 +131,7 @@ class WalkingStepProblem {
   // at node 0), times `scale`: 1 for the variables' units of M g, M g for N.
   std::array<double, 2> Lambda(const std::vector<double>& x, double t,
                                double scale) const;
-  void AppendRows(const std::vector<std::string>& families);
+  void NameRows(const std::vector<std::string>& families);
 
   WalkingStepOptions options_;
   double contact_sharpness_;
@@ -143,7 +144,6 @@ class WalkingStepProblem {
   int slack_index_ = 0;
   double sl_lower_ = 0.0;  // max(v_min T, 1 mm)
   std::unique_ptr<AutoDiffNlp> nlp_;
-  std::vector<std::string> row_families_;  // the family of every row
 };
 
 }  // namespace walkopt
