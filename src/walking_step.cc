@@ -327,6 +327,8 @@ void ContinueFromCoarseGrid(const WalkingStepOptions& options,
 
 bool WarmStartFits(const WalkingStepOptions& from,
                    const WalkingStepOptions& to) {
+  // Sizes of invalid options mean nothing (a negative node count, say).
+  if (!from.IsValid(nullptr) || !to.IsValid(nullptr)) return false;
   // The decision vector is laid out joint by joint: a model with other
   // links reads another model's solution as nonsense, even of its size.
   const std::vector<Link>& a = from.model.links();

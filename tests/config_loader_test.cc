@@ -952,6 +952,11 @@ TEST(ConfigLoaderTest, WarmStartsChainOnlyWhereTheSolutionFits) {
   EXPECT_EQ(coarse.cases[1].warm_start_source, 0);
   EXPECT_TRUE(WarmStartFits(coarse.cases[0].options, coarse.cases[1].options));
   EXPECT_FALSE(WarmStartFits(coarse.cases[1].options, coarse.cases[0].options));
+  // Options that fail IsValid fit nothing, even at the same sizes.
+  WalkingStepOptions invalid = coarse.cases[0].options;
+  invalid.task.period = -0.5;
+  EXPECT_FALSE(WarmStartFits(coarse.cases[0].options, invalid));
+  EXPECT_FALSE(WarmStartFits(invalid, coarse.cases[0].options));
 }
 
 TEST(ConfigLoaderTest, NamedCasesWithASweepGetSuffixedIds) {

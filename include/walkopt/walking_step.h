@@ -112,7 +112,8 @@ bool SolveWalkingStep(const WalkingStepOptions& options,
 
 // Whether the solution of a step solved with `from` can warm-start
 // SolveWalkingStep(to, ...): the models have the same links, and it has the
-// size of to's problem, or, under grid sequencing, of to's coarse grid. A study
+// size of to's problem, or, under grid sequencing, of to's coarse grid; false
+// when either is invalid (WalkingStepOptions::IsValid). A study
 // chains a case to its neighbour only where it does (docs/config.md, "Warm
 // starts").
 bool WarmStartFits(const WalkingStepOptions& from,
