@@ -88,6 +88,23 @@ bool ReadFile(const std::string& path, const std::string& name,
 
 // --- JSON through yaml-cpp (JSON is YAML).
 
+// False with *error ("name:line:column: not valid JSON: what") when `text`
+// does not parse; the position is where the parser gave up.
+bool ParseJson(const std::string& text, const std::string& name,
+               YAML::Node* root, std::string* error) {
+  try {
+    *root = YAML::Load(text);
+    return true;
+  } catch (const YAML::Exception& e) {
+    std::string where = name;
+    if (!e.mark.is_null()) {
+      where += ":" + std::to_string(e.mark.line + 1) + ":" +
+               std::to_string(e.mark.column + 1);
+    }
+    return Fail(error, where + ": not valid JSON: " + e.msg);
+  }
+}
+
 double Number(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull() || !node.IsScalar()) return kNaN;
   double value = kNaN;
@@ -201,11 +218,7 @@ bool ReadSolution(const std::string& path, CaseReportData* data,
     return Fail(error, reason);
   }
   YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    return Fail(error, "solution.json: not valid JSON (" + e.msg + ")");
-  }
+  if (!ParseJson(text, "solution.json", &root, error)) return false;
   if (!root.IsMap()) return Fail(error, "solution.json: not a JSON object");
   const YAML::Node summary = root["summary"];
   if (!summary.IsMap()) return Fail(error, "solution.json: no summary");
@@ -458,11 +471,7 @@ bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
     return Fail(error, "'" + run_dir + "' is not a results folder: " + reason);
   }
   YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    return Fail(error, path + ": not valid JSON (" + e.msg + ")");
-  }
+  if (!ParseJson(text, path, &root, error)) return false;
   if (!root.IsMap() || !root["cases"].IsSequence()) {
     return Fail(error, path + ": no list of cases");
   }

@@ -895,6 +895,17 @@ TEST(ReportTest, MissingAndBrokenCasesAreListedNotFatal) {
       << outcome.warnings[0];
   html = ReadText(dir + "/report.html");
   EXPECT_EQ(html.find(dir), std::string::npos);
+
+  // A truncated solution.json is located where the parser gave up: at its
+  // end, after the second line.
+  WriteText(dir + "/cases/B/solution.json", "{\n  \"summary\": [1, 2\n");
+  ASSERT_TRUE(WriteStudyReport(dir, ReportOptions(), &outcome, &error))
+      << error;
+  ASSERT_EQ(outcome.warnings.size(), 1u);
+  EXPECT_EQ(outcome.warnings[0].rfind(
+                "case B: solution.json:3:1: not valid JSON: ", 0),
+            0u)
+      << outcome.warnings[0];
 }
 
 // output.trajectory_samples may reach 1e6: the figures draw at most 2001
