@@ -27,6 +27,17 @@ if(WALKOPT_ASSERTIONS)
            "${CMAKE_CXX_FLAGS_${cfg}}")
   endforeach()
 endif()
+# The nested Jets of the Hessian are chains of small inline operators over
+# 16-double vectors. At GCC's default limits on how much inlining may grow a
+# translation unit and a function, inlining stops halfway through the node
+# functors and leaves out-of-line copies and sums of those vectors; raised,
+# the Hessian takes 2.8 x less time, with the same arithmetic
+# (docs/performance.md, "Derivative evaluation, fourth change").
+# Used by the library and by the benchmarks of its node functors; the ABI
+# does not depend on them.
+set(WALKOPT_INLINING_OPTIONS
+    $<$<CXX_COMPILER_ID:GNU>:--param=inline-unit-growth=1000>
+    $<$<CXX_COMPILER_ID:GNU>:--param=large-function-growth=400>)
 if(WALKOPT_FUZZ)
   # Coverage instrumentation and sanitizers over the library it exercises.
   add_compile_options(-fsanitize=fuzzer-no-link)

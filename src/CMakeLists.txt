@@ -15,7 +15,14 @@ target_include_directories(walkopt
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(walkopt PUBLIC cxx_std_17)
-target_compile_options(walkopt PRIVATE -Wall -Wextra)
+target_compile_options(walkopt PRIVATE -Wall -Wextra ${WALKOPT_INLINING_OPTIONS})
+# The library calls its own copies of the Jet operators it instantiates: a
+# program that instantiates the same templates (Jet functors of its own)
+# would otherwise interpose its copies, compiled as that program was
+# (without the inlining limits of ../CMakeLists.txt, say).
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_link_options(walkopt PRIVATE -Wl,-Bsymbolic-functions)
+endif()
 target_link_libraries(walkopt
   PUBLIC Eigen3::Eigen Ceres::ceres
   PRIVATE walkopt::cholmod yaml-cpp Threads::Threads)
