@@ -92,8 +92,14 @@
 // its Jacobian, ~560 us for its Hessian); a state block pays for kNumState
 // instead (the same functor over 15 states: ~7 us and ~200 us, its cost
 // term included), and with curved states (below) only for those, ~100 us
-// (docs/performance.md). Evaluations do not allocate: scratch
-// is sized at Finalize() (nested-Jet scratch once per thread and block size).
+// (docs/performance.md). Those times are at GCC's default inlining limits,
+// which stop inlining the nested Jets' operators partway through a large
+// functor; the translation unit that adds the blocks instantiates the
+// functors and may be compiled with --param=inline-unit-growth=1000
+// --param=large-function-growth=400, as walkopt's own are (its node Hessians
+// take 2.8 x less time so: "Derivative evaluation, fourth change"). Evaluations
+// do not allocate: scratch is sized at Finalize() (nested-Jet scratch once
+// per thread and block size).
 // f, the gradient, c and the Jacobian are cached at the last point, so asking
 // for f after the gradient at the same x (or c after the Jacobian) is free;
 // so are the residuals and their Jacobian. A residual term's Hessian costs
