@@ -123,6 +123,9 @@ th{background:#f0f0f0}td.id,th.id{text-align:left}
 td.unconverged{color:#999;font-style:italic}td.reason{white-space:normal;min-width:16em}th .fail{font-size:11px}
 .seed{color:#666}.note{background:#fff8e1;border:1px solid #f0d080;padding:6px 10px;font-size:13px}
 .key{font-size:13px}.swatch{display:inline-block;width:22px;height:4px;vertical-align:middle;margin:0 4px 0 10px}
+.violations{display:grid;grid-template-columns:repeat(auto-fill,minmax(230px,1fr));font-size:13px;margin:6px 0 12px}
+.violations div{display:flex;justify-content:space-between;border:1px solid #d0d0d0;margin:0 -1px -1px 0;padding:3px 8px}
+.violations dt{color:#444}.violations dd{margin:0 0 0 10px}
 .figures{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:14px 18px}
 .figures figure{margin:0}.figures figure.wide{grid-column:1/-1;overflow-x:auto}
 .figures figure.wide svg{min-width:760px}
@@ -439,15 +442,18 @@ std::string ColourKey(const StudyReportData& study) {
   return out;
 }
 
-std::string ViolationTable(const CaseReportData& c) {
+// One cell per constraint family, in as many columns as the page is wide:
+// a row of 15 families overflowed even a desktop page.
+std::string ViolationList(const CaseReportData& c) {
   if (c.violations.empty()) return "";
-  std::string out = "<table class=\"violations\"><tr>";
-  for (const auto& v : c.violations)
-    out += "<th>" + XmlEscape(v.first) + "</th>";
-  out += "</tr><tr>";
-  for (const auto& v : c.violations)
-    out += "<td>" + Format("%.1e", v.second) + "</td>";
-  return out + "</tr></table>\n";
+  std::string out =
+      "<p class=\"meta\">Largest violation of each constraint family:</p>\n"
+      "<dl class=\"violations\">";
+  for (const auto& v : c.violations) {
+    out += "<div><dt>" + XmlEscape(v.first) + "</dt><dd>" +
+           Format("%.1e", v.second) + "</dd></div>";
+  }
+  return out + "</dl>\n";
 }
 
 // "a", "a and b", "a, b and c".
@@ -551,7 +557,7 @@ std::string CaseSection(const CaseReportData& c,
          "/trajectory.csv\">trajectory.csv</a>, <a href=\"cases/" + id +
          "/nodes.csv\">nodes.csv</a>, <a href=\"cases/" + id +
          "/solver.log\">solver.log</a>.</p>\n";
-  out += ViolationTable(c);
+  out += ViolationList(c);
   for (const std::string& note : notes) {
     out += "<p class=\"note\">" + XmlEscape(note) + "</p>\n";
   }

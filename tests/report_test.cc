@@ -786,6 +786,10 @@ TEST(ReportTest, WritesReportAndEveryFigureFile) {
         << seed;
   }
   EXPECT_EQ(html.find(">0.336</td>"), std::string::npos);  // no case C
+  // Each case's worst violation per family, one cell each.
+  EXPECT_NE(html.find("<dl class=\"violations\"><div><dt>dynamics</dt><dd>"
+                      "1.0e-10</dd></div><div><dt>friction_cone</dt>"),
+            std::string::npos);
   // Labelled axes with units and the support phases.
   for (const char* text :
        {"t (s)", "force (N)", "angle (deg)", "torque (N m)", "height (mm)",
@@ -1245,7 +1249,8 @@ TEST(ReportTest, TypographyIsConsistent) {
   std::string error;
   ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
   const std::string html = ReadText(dir + "/report.html");
-  EXPECT_NE(html.find("<td>0.0e+00</td>"), std::string::npos);
+  EXPECT_NE(html.find("<dt>friction_cone</dt><dd>0.0e+00</dd>"),
+            std::string::npos);
   EXPECT_EQ(html.find("-0.0e+00"), std::string::npos);
   EXPECT_NE(html.find("<td>0.0400</td><td>0.0396</td>"), std::string::npos);
   EXPECT_NE(html.find("f<sub>0</sub> = 0.0400, COT = 0.0396."),
