@@ -84,11 +84,15 @@ int AutoDiffNlp::AddVariables(const std::vector<double>& lower,
 }
 
 void AutoDiffNlp::SetStartingPoint(int index, double value) {
-  if (index < 0 || index >= num_variables() || !std::isfinite(value)) {
-    throw std::invalid_argument("AutoDiffNlp::SetStartingPoint: index " +
-                                std::to_string(index) + " out of range [0, " +
-                                std::to_string(num_variables()) +
-                                ") or value not finite");
+  const std::string what = "AutoDiffNlp::SetStartingPoint";
+  if (index < 0 || index >= num_variables()) {
+    throw std::invalid_argument(what + ": index " + std::to_string(index) +
+                                " out of range [0, " +
+                                std::to_string(num_variables()) + ")");
+  }
+  if (!std::isfinite(value)) {
+    throw std::invalid_argument(what + ": the value of variable " +
+                                std::to_string(index) + " is not finite");
   }
   x_start_[index] = value;
 }
@@ -151,12 +155,12 @@ void AutoDiffNlp::CheckInputs(const std::string& what,
   }
 }
 
-int AutoDiffNlp::AddBlock(const std::string& family,
+int AutoDiffNlp::AddBlock(const char* method, const std::string& family,
                           std::unique_ptr<internal::AutoDiffBlock> function,
                           std::vector<int> inputs, std::vector<double> lower,
                           std::vector<double> upper, bool has_objective) {
   const std::string what =
-      "AutoDiffNlp::AddConstraintBlock(\"" + family + "\")";
+      std::string("AutoDiffNlp::") + method + "(\"" + family + "\")";
   CheckNotFinalized(what.c_str());
   CheckInputs(what, *function, inputs);
   // The objective term, when there is one, is the last output.
@@ -164,8 +168,11 @@ int AutoDiffNlp::AddBlock(const std::string& family,
   if (static_cast<int>(lower.size()) != m ||
       static_cast<int>(upper.size()) != m) {
     throw std::invalid_argument(
-        what + ": lower and upper need kNumOutputs = " + std::to_string(m) +
-        " entries, got " + std::to_string(lower.size()) + " and " +
+        what + ": lower and upper need " + std::to_string(m) +
+        " entries, one per constraint row (" +
+        (has_objective ? "kNumOutputs - 1: the last output is the objective"
+                       : "kNumOutputs") +
+        "), got " + std::to_string(lower.size()) + " and " +
         std::to_string(upper.size()));
   }
   for (int r = 0; r < m; ++r) CheckBounds(what, r, lower[r], upper[r]);

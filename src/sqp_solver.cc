@@ -109,7 +109,8 @@ class Minimizer {
 
  private:
   bool Iterate();
-  void DescribeStep(const QpSolution& qp, double alpha, int trials, bool soc);
+  void DescribeStep(const QpSolution& qp, double alpha, int trials, bool soc,
+                    int factorizations);
   bool HandleLineSearchFailure();
   void AdaptProximal(double alpha);
   bool RaisePenaltyToMaximum();
@@ -708,6 +709,9 @@ bool Minimizer::SearchStep(const QpSolution& qp, SqpPoint* trial, double* alpha,
 bool Minimizer::Iterate() {
   ++iteration_;
   current_ = IterationSummary();
+  // The QP's and the line search's (second-order corrections), so that the
+  // iterations' counts add up to the solve's.
+  const int factorizations_before = kkt_.num_factorizations();
   if (!ComputeHessian()) return false;
   QpSolution qp;
   if (!SolveQp(last_errors_, &qp)) return false;
@@ -716,7 +720,8 @@ bool Minimizer::Iterate() {
   int trials = 0;
   bool soc = false;
   const bool moved = SearchStep(qp, &trial, &alpha, &trials, &soc);
-  DescribeStep(qp, alpha, trials, soc);
+  DescribeStep(qp, alpha, trials, soc,
+               kkt_.num_factorizations() - factorizations_before);
   if (!moved) return HandleLineSearchFailure();
   AdaptProximal(alpha);
   bfgs_reset_ = false;
@@ -743,12 +748,12 @@ bool Minimizer::RaisePenaltyToMaximum() {
 }
 
 void Minimizer::DescribeStep(const QpSolution& qp, double alpha, int trials,
-                             bool soc) {
+                             bool soc, int factorizations) {
   current_.step_norm = NormInf(qp.d);
   current_.step_length = alpha;
   current_.regularization = qp.regularization;
   current_.line_search_trials = trials;
-  current_.factorizations = qp.factorizations;
+  current_.factorizations = factorizations;
   current_.note = soc ? "soc" : (qp.shortcut ? "eqp" : "");
   if (qp.shortcut && !soc && qp.repairs > 0) {
     current_.note += "+" + std::to_string(qp.repairs);

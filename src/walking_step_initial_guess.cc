@@ -239,6 +239,7 @@ std::vector<double> WalkingStepProblem::InitialGuess() const {
     x[lambda_y_index(h)] = u * u * (3.0 - 2.0 * u);  // in units of M g
   }
   x[sl_index_] = sl;
+  x[slack_index_] = ComplementarityResidual(x);
   return x;
 }
 

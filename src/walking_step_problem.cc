@@ -83,8 +83,7 @@ WalkingStepProblem::WalkingStepProblem(const WalkingStepOptions& options,
       walking::ElasticPenalty{options_.contact.complementarity_penalty},
       {slack_index_});
   nlp_->Finalize();
-  std::vector<double> guess = InitialGuess();
-  guess[slack_index_] = ComplementarityResidual(guess);
+  const std::vector<double> guess = InitialGuess();
   for (int j = 0; j < static_cast<int>(guess.size()); ++j) {
     nlp_->SetStartingPoint(j, guess[j]);
   }

@@ -819,6 +819,14 @@ TEST(AutoDiffNlpTest, BadBuildingArgumentsThrowWithAMessage) {
     EXPECT_NE(std::string(e.what()).find("7"), std::string::npos);
   }
   EXPECT_THROW(nlp.SetStartingPoint(5, 0.0), std::invalid_argument);
+  try {
+    nlp.SetStartingPoint(0, std::nan(""));
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "AutoDiffNlp::SetStartingPoint: the value of variable 0 is not "
+              "finite");
+  }
   EXPECT_THROW(nlp.SetVariableBounds(0, 2.0, 1.0), std::invalid_argument);
   // Nothing was added by the failed calls.
   EXPECT_EQ(nlp.num_variables(), 2);

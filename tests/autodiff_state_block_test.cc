@@ -293,8 +293,29 @@ TEST(AutoDiffStateBlockTest, BadStateMapThrowsWithTheFamily) {
                std::invalid_argument);
   block.state_map = Map();
   block.lower = {0.0};  // the rows are 2: the third output is the objective
-  EXPECT_THROW((nlp.AddStateBlock<kInputs, kState, 3>(block, StateFunctor())),
-               std::invalid_argument);
+  try {
+    nlp.AddStateBlock<kInputs, kState, 3>(block, StateFunctor());
+    FAIL() << "bounds of the wrong size were accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("AddStateBlock(\"dynamics\")"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("need 2 entries"), std::string::npos) << message;
+    EXPECT_NE(message.find("the last output is the objective"),
+              std::string::npos)
+        << message;
+  }
+  block.lower = {0.0, 0.0};
+  block.inputs.pop_back();
+  try {
+    nlp.AddStateBlock<kInputs, kState, 3>(block, StateFunctor());
+    FAIL() << "too few inputs were accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("AddStateBlock(\"dynamics\")"),
+              std::string::npos)
+        << e.what();
+  }
+  block.inputs = kBlockInputs;
   // After Finalize() any addition is the logic error of adding late, a bad
   // one as well (not the invalid_argument, itself a logic_error, of its map).
   nlp.Finalize();

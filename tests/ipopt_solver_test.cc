@@ -431,7 +431,10 @@ TEST(IpoptSolverTest, WarmStartFromTheSolutionStaysThere) {
       &warm))
       << warm.FullReport();
   EXPECT_LE(warm.num_iterations, 5);
-  EXPECT_NEAR(warm.objective, cold.objective, 1e-6 * cold.objective);
+  // At IPOPT's default tolerances its objective is accurate to about 5e-5
+  // (docs/performance.md, "IPOPT's objective at its returned point"); the
+  // other optima are further apart than that.
+  EXPECT_NEAR(warm.objective, cold.objective, 1e-4 * cold.objective);
 }
 
 TEST(IpoptSolverTest, IterationLimit) {

@@ -333,6 +333,19 @@ TEST(SolveNlpTest, ANonFiniteDerivativeIsAnEvaluationErrorOnEveryBackend) {
       EXPECT_FALSE(SolveNlp(&nlp, options, WarmStart(), &summary));
       EXPECT_EQ(summary.termination_type, TerminationType::kEvaluationError)
           << summary.message;
+      // What docs/solver.md, section 1, says each backend reports.
+      const bool sqp = backend == SolverBackend::kSqp;
+      if (fault == Fault::kNanHessian) {
+        EXPECT_EQ(summary.num_iterations, sqp ? 1 : 0);
+      }
+      if (sqp && fault != Fault::kNanHessian) {
+        EXPECT_TRUE(std::isnan(summary.objective)) << summary.objective;
+        EXPECT_EQ(summary.max_constraint_violation,
+                  std::numeric_limits<double>::infinity());
+      } else {
+        EXPECT_TRUE(std::isfinite(summary.objective)) << summary.objective;
+        EXPECT_TRUE(std::isfinite(summary.max_constraint_violation));
+      }
     }
   }
 }

@@ -28,6 +28,16 @@ SqpSolver::Options OptionsWith(HessianApproximation hessian) {
   return options;
 }
 
+// The iterations' counts include the line search's second-order
+// corrections.
+void ExpectFactorizationsAddUp(const SolverSummary& summary) {
+  int sum = 0;
+  for (const IterationSummary& it : summary.iterations) {
+    sum += it.factorizations;
+  }
+  EXPECT_EQ(sum, summary.num_factorizations);
+}
+
 void ExpectOptimum(const hs::TestProblem& problem,
                    const SolverSummary& summary) {
   // Iteration and factorization counts in the XML report, for comparisons.
@@ -47,6 +57,7 @@ void ExpectOptimum(const hs::TestProblem& problem,
   EXPECT_NEAR(summary.objective, problem.f_star,
               tolerance * (1.0 + std::abs(problem.f_star)));
   EXPECT_LE(summary.max_constraint_violation, 1e-6);
+  ExpectFactorizationsAddUp(summary);
 }
 
 class SqpOnTable : public ::testing::TestWithParam<hs::TestProblem> {
@@ -1003,6 +1014,7 @@ TEST(SqpSolver, MaratosExampleTakesCorrectedFullSteps) {
   }
   EXPECT_GE(corrected_full_steps, 1);
   EXPECT_LE(summary.num_iterations, 8);
+  ExpectFactorizationsAddUp(summary);
 }
 
 }  // namespace

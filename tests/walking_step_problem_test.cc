@@ -181,6 +181,17 @@ TEST_P(WalkingStepProblemTest, InitialGuessIsSymmetricAndOnTheGround) {
   }
 }
 
+// A user who passes InitialGuess as a warm start solves from the automatic
+// starting point, the slack of the complementarity rows included.
+TEST_P(WalkingStepProblemTest, InitialGuessIsTheNlpsStartingPoint) {
+  const std::vector<double> guess = problem_->InitialGuess();
+  std::vector<double> start(problem_->nlp().num_variables());
+  problem_->nlp().GetStartingPoint(start.data());
+  EXPECT_EQ(guess, start);
+  EXPECT_EQ(guess[problem_->slack_index()],
+            problem_->ComplementarityResidual(guess));
+}
+
 // Onto its own grid the refit is exact (the spline represents itself);
 // onto a finer one it follows the motion to the fit's accuracy, and lambda is
 // the source's piecewise-linear profile at the new nodes.

@@ -685,7 +685,7 @@ class AutoDiffNlp : public Nlp {
                          std::vector<int> input_indices,
                          std::vector<double> lower, std::vector<double> upper) {
     return AddBlock(
-        family,
+        "AddConstraintBlock", family,
         std::make_unique<
             internal::AutoDiffBlockImpl<kNumInputs, kNumOutputs, Functor>>(
             std::move(functor)),
@@ -702,7 +702,7 @@ class AutoDiffNlp : public Nlp {
                                std::vector<double> lower,
                                std::vector<double> upper) {
     return AddBlock(
-        family,
+        "AddLinearConstraintBlock", family,
         std::make_unique<
             internal::LinearBlockImpl<kNumInputs, kNumOutputs, Functor>>(
             std::move(functor)),
@@ -753,7 +753,7 @@ class AutoDiffNlp : public Nlp {
   int AddStateBlock(const StateBlockOptions& options, Functor functor) {
     CheckStateOptions(options, kNumInputs, kNumState, kNumOutputs, kNumCurved);
     return AddBlock(
-        options.family,
+        "AddStateBlock", options.family,
         std::make_unique<internal::StateBlockImpl<
             kNumInputs, kNumState, kNumOutputs, kNumCurved, Functor>>(
             std::move(functor), options.state_map, options.curved_states,
@@ -849,7 +849,8 @@ class AutoDiffNlp : public Nlp {
 
   // The index of `family` in families_, added if new.
   int FamilyIndex(const std::string& family);
-  int AddBlock(const std::string& family,
+  // `method`: the public method that adds the block, for its errors.
+  int AddBlock(const char* method, const std::string& family,
                std::unique_ptr<internal::AutoDiffBlock> function,
                std::vector<int> inputs, std::vector<double> lower,
                std::vector<double> upper, bool has_objective = false);

@@ -35,7 +35,7 @@
 //   stray ./ipopt.opt cannot change a run.
 //
 // Pitfalls:
-// - IPOPT solves run one at a time. IPOPT 3.11 with the sequential MUMPS 4
+// - IPOPT solves run one at a time. IPOPT 3.11 with the sequential MUMPS 5.5
 //   of Debian keeps global state, and two solves at once in one process
 //   crash, so Solve holds a process-wide lock for the whole IPOPT solve:
 //   calling it from several threads is safe and gives the same results as

@@ -50,8 +50,10 @@ struct IterationSummary {
   double regularization = 0.0;  // Hessian shift of the inertia fix
   double penalty = 0.0;         // merit-function penalty parameter
   int line_search_trials = 0;
-  // KKT factorizations this iteration; -1 when the backend does not report
-  // them (IPOPT).
+  // KKT factorizations of the step that led here: its QP's and its line
+  // search's (second-order corrections); -1 when the backend does not
+  // report them (IPOPT). Over a solve that ends at a recorded iterate they
+  // add up to SolverSummary::num_factorizations.
   int factorizations = 0;
   std::string note;  // e.g. "soc", "elastic", "restore"
 };

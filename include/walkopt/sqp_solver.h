@@ -9,7 +9,9 @@
 //
 // Each major iteration solves one convex QP subproblem on a regularized,
 // quasi-definite KKT system factorized by sparse LDL' (CHOLMOD), globalized
-// by an l1 merit function with backtracking and a second-order correction.
+// by a backtracking line search with a second-order correction that accepts
+// steps by a filter (Options::filter_line_search, the default) or by an l1
+// merit function.
 // The QP is elastic (l1 penalty on the linearized constraints), so it is
 // always feasible: rank-deficient or inconsistent linearizations do not stop
 // the solver, and a stationary point of the infeasibility is reported as

@@ -1,12 +1,15 @@
 // walkopt: runs the cases of a study (or of one shard of it) in parallel and
-// writes the results folder (results.h). This is `walkopt run` without the
-// command line:
+// writes the results folder (results.h). With WriteStudyReport (report.h)
+// after it, which adds report.html and figures/, this is `walkopt run`
+// without the command line:
 //
 //   walkopt::Study study = walkopt::LoadStudy("configs/table1.yaml", {});
 //   walkopt::RunOptions options;
 //   options.output_dir = study.output_dir;
 //   options.threads = 2;
 //   walkopt::RunReport report = walkopt::RunStudy(study, options, nullptr);
+//   std::string error;
+//   if (!walkopt::WriteStudyReport(options.output_dir, &error)) ...
 //   return report.num_failed == 0 ? 0 : 1;
 //
 // One solve per thread; cases are taken in study order. A case that is

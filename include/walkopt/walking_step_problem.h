@@ -82,7 +82,9 @@ class WalkingStepProblem {
   // The automatic initial guess (docs/formulation.md): symmetric start and
   // end postures by inverse kinematics for a step of options.task.sl_guess,
   // a smooth interpolation with swing-leg flexion, and a lambda profile that
-  // loads the swing foot over the last quarter of the step.
+  // loads the swing foot over the last quarter of the step; the elastic
+  // slack at the complementarity residual. The NLP's starting point
+  // (nlp().GetStartingPoint).
   std::vector<double> InitialGuess() const;
 
   // This problem's decision vector for the motion that `source`'s x

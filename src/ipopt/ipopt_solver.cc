@@ -27,7 +27,7 @@
 namespace walkopt {
 namespace {
 
-// IPOPT 3.11 with MUMPS 4 (sequential, Debian's build) keeps global state:
+// IPOPT 3.11 with MUMPS 5.5 (sequential, Debian's build) keeps global state:
 // two IpoptApplications solving at once in one process crash (a segfault
 // in `walkopt run -j3 --set solver.backend=ipopt`). Every IPOPT solve in
 // the process holds this lock for the application's whole lifetime.
