@@ -128,9 +128,9 @@ td.unconverged{color:#999;font-style:italic}td.reason{white-space:normal;min-wid
 .violations dt{color:#444}.violations dd{margin:0 0 0 10px}
 .figures{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:14px 18px}
 .figures figure{margin:0}.figures figure.wide{grid-column:1/-1;overflow-x:auto}
-.figures figure.wide svg{min-width:760px}
+.figures figure.wide svg{min-width:980px}
 @media (max-width:900px){.figures{grid-template-columns:minmax(0,1fr)}main{padding:10px 8px 30px}.figures figure{overflow-x:auto}.figures svg{min-width:480px}}
-.figures svg{width:100%;height:auto;display:block;border:1px solid #eee}
+.figures svg{width:100%;height:auto;display:block;border:1px solid #eee;box-sizing:border-box}
 figcaption{font-size:12px;color:#555;margin-top:3px}
 button{font-size:13px;margin:4px 6px 0 0;padding:2px 10px}
 nav a{margin-right:10px;white-space:nowrap}
