@@ -109,6 +109,24 @@ ConfigError::ConfigError(ConfigLocation location, std::string key_path,
 // ---------------------------------------------------------------------------
 // Small helpers shared with the writers.
 
+std::string PrintableText(const std::string& text) {
+  std::string out;
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const size_t length = Utf8Length(text, i);
+    if (length == 0 || (c < 0x20 && c != '\t') || c == 0x7F) {
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "\\x%02X", c);
+      out += hex;
+      ++i;
+    } else {
+      out.append(text, i, length);
+      i += length;
+    }
+  }
+  return out;
+}
+
 std::string QuoteString(const std::string& text) {
   std::string out = "\"";
   for (unsigned char c : text) {
@@ -267,8 +285,8 @@ std::string WrittenTag(const std::string& tag) {
 
 std::string Describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing (null)";
-  if (node.IsMap()) return "a map";
-  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return node.size() == 0 ? "an empty map" : "a map";
+  if (node.IsSequence()) return node.size() == 0 ? "an empty list" : "a list";
   std::string text = node.Scalar();
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   if (IsPlainScalar(node)) return "'" + text + "'";
@@ -355,16 +373,34 @@ std::string LinkEntryPath(const std::string& list_path, const YAML::Node& item,
   return name.empty() ? position : list_path + "." + name;
 }
 
+// A key path of a deeply nested node, its middle left out.
+std::string ShortPath(const std::string& path) {
+  constexpr size_t kHead = 60, kTail = 30;
+  if (path.size() <= kHead + kTail + 5) return path;
+  return path.substr(0, kHead) + " ... " + path.substr(path.size() - kTail);
+}
+
 // Duplicate keys, non-scalar keys, unclosed quotes, excessive nesting and
 // alias expansion, over the whole tree; `visited` counts the nodes walked so
-// far.
+// far, `ancestors` are the nodes above this one.
 void CheckTree(const Context& context, const YAML::Node& node,
-               const std::string& path, int depth, long* visited) {
+               const std::string& path, int depth, long* visited,
+               std::vector<YAML::Node>* ancestors) {
+  const bool cycle =
+      (node.IsMap() || node.IsSequence()) &&
+      std::any_of(ancestors->begin(), ancestors->end(),
+                  [&](const YAML::Node& above) { return above.is(node); });
+  if (cycle) {
+    throw ConfigError(context.At(node), path, "recursive alias",
+                      "an alias inside the node it names",
+                      "aliases of nodes outside themselves");
+  }
   if (depth > kMaxDepth) {
-    throw ConfigError(context.At(node), path, "nested too deeply",
+    throw ConfigError(context.At(node), ShortPath(path), "nested too deeply",
                       "more than " + std::to_string(kMaxDepth) + " levels",
                       "the structure of docs/config.md");
   }
+  ancestors->push_back(node);
   if (++*visited > kMaxExpandedNodes) {
     throw ConfigError(context.At(node), path, "document too large",
                       "more than " + std::to_string(kMaxExpandedNodes) +
@@ -392,16 +428,17 @@ void CheckTree(const Context& context, const YAML::Node& node,
                               std::to_string(first.column + 1) + ")",
                           "each key once per map");
       }
-      CheckTree(context, item.second, child, depth + 1, visited);
+      CheckTree(context, item.second, child, depth + 1, visited, ancestors);
     }
   } else if (node.IsSequence()) {
     const bool links = IsLinkList(path);
     for (size_t i = 0; i < node.size(); ++i) {
       const std::string child = links ? LinkEntryPath(path, node[i], i)
                                       : path + "[" + std::to_string(i) + "]";
-      CheckTree(context, node[i], child, depth + 1, visited);
+      CheckTree(context, node[i], child, depth + 1, visited, ancestors);
     }
   }
+  ancestors->pop_back();
 }
 
 // The entries of a map, each key checked against `allowed`.
@@ -1057,7 +1094,12 @@ double AssignPath(const Context& context, const std::string& path,
         AssignablePaths(build->options, numeric_only);
     std::string match = SameKeyElsewhere(path, candidates);
     if (match.empty()) match = ClosestMatch(path, candidates);
-    const bool non_numeric = key != nullptr || FindOptionKey(path) != nullptr;
+    // The study's own keys exist too, but are neither set per case nor
+    // numbers.
+    const bool study_key = path == "name" || path == "description" ||
+                           path == "warm_start" || path == "output.dir";
+    const bool non_numeric =
+        key != nullptr || FindOptionKey(path) != nullptr || study_key;
     throw ConfigError(
         context.At(where), error_path,
         non_numeric ? "not a numeric key" : "unknown key", "'" + path + "'",
@@ -1078,6 +1120,7 @@ struct SweepAxis {
   std::vector<std::string> keys;                // one, or several for the zip
   std::vector<std::vector<YAML::Node>> values;  // [key][point]
   std::vector<std::string> paths;               // for error messages
+  std::vector<YAML::Node> key_nodes;            // where each key is written
   size_t size() const { return values.empty() ? 0 : values[0].size(); }
 };
 
@@ -1115,6 +1158,7 @@ std::vector<SweepAxis> ReadSweep(const Context& context, const Entry& sweep) {
         axis.keys.push_back(key);
         axis.values.push_back(values);
         axis.paths.push_back(path);
+        axis.key_nodes.push_back(item.first);
         axes.push_back(axis);
       } else {
         if (!zip.keys.empty() && values.size() != zip.size()) {
@@ -1126,6 +1170,7 @@ std::vector<SweepAxis> ReadSweep(const Context& context, const Entry& sweep) {
         zip.keys.push_back(key);
         zip.values.push_back(values);
         zip.paths.push_back(path);
+        zip.key_nodes.push_back(item.first);
       }
     }
   }
@@ -1146,8 +1191,14 @@ std::vector<Override> ParseOverrides(const std::vector<std::string>& texts) {
   std::vector<Override> overrides;
   for (const std::string& text : texts) {
     Override override;
-    override.context.source = "--set " + text;
+    override.context.source = "--set " + PrintableText(text);
     override.context.has_lines = false;
+    if (PrintableText(text) != text) {
+      throw ConfigError({override.context.source, 0, 0}, "", "not a text value",
+                        "bytes that are not UTF-8 text, or control "
+                        "characters (shown as \\xHH)",
+                        "UTF-8 text");
+    }
     const size_t equals = text.find('=');
     if (equals == std::string::npos || equals == 0) {
       throw ConfigError({override.context.source, 0, 0}, "",
@@ -1371,18 +1422,19 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
                        "joint_max >= joint_min"});
     }
   }
-  std::string error;
-  if (!o.model.IsValid(&error)) {
-    throw ConfigError(OriginOf(build, {"model"}, file), "model",
-                      "invalid model" + in_case, error,
-                      "a model as described in docs/config.md");
-  }
-  if (o.model.total_mass() < kMinTotalMass) {
+  // Before IsValid, which refuses a zero mass too but states no floor.
+  if (!(o.model.total_mass() >= kMinTotalMass)) {
     // f0 divides by M^2: below this it leaves double precision.
     throw ConfigError(
         OriginOf(build, {"model"}, file), "model", "invalid model" + in_case,
         "a total mass of " + FormatDouble(o.model.total_mass()) + " kg",
         "a total mass of at least " + FormatDouble(kMinTotalMass) + " kg");
+  }
+  std::string error;
+  if (!o.model.IsValid(&error)) {
+    throw ConfigError(OriginOf(build, {"model"}, file), "model",
+                      "invalid model" + in_case, error,
+                      "a model as described in docs/config.md");
   }
   // Every stage starts from the automatic guess's problem, so a case
   // without one could only end as invalid_input. Before IsValid, which
@@ -1390,12 +1442,15 @@ void ValidateCase(const CaseBuild& build, const ConfigLocation& file,
   std::string key;
   if (!WalkingStepProblem::CanGuess(o, &error, &key)) {
     const bool model = key.rfind("model", 0) == 0;
-    const std::vector<std::string> keys =
-        model ? std::vector<std::string>{key, "model"}
-              : std::vector<std::string>{key, "task.period"};
+    // The step is sl_guess, or min_speed times the period: only then is
+    // the period to blame as well.
+    std::vector<std::string> keys{key};
+    if (model) keys.push_back("model");
+    if (key == "task.min_speed") keys.push_back("task.period");
+    const std::string& blamed = KeyToBlame(build, keys);
     throw ConfigError(
-        OriginOf(build, keys, OriginOf(build, {"model", "task"}, file)), key,
-        "no automatic initial guess" + in_case, error,
+        OriginOf(build, {blamed}, OriginOf(build, {"model", "task"}, file)),
+        blamed, "no automatic initial guess" + in_case, error,
         model ? "a biped model (docs/model.md)"
               : "a half step the legs reach (lower task.sl_guess, "
                 "task.min_speed or task.period)");
@@ -1428,7 +1483,8 @@ class StudyLoader {
   Study Load() {
     const YAML::Node root = Parse();
     long visited = 0;
-    CheckTree(context_, root, "", 0, &visited);
+    std::vector<YAML::Node> ancestors;
+    CheckTree(context_, root, "", 0, &visited, &ancestors);
     const ConfigLocation file{context_.source, 0, 0};
     const std::vector<Entry> entries = Entries(
         context_, root, root, "",
@@ -1552,7 +1608,7 @@ class StudyLoader {
       // yaml-cpp's own limit, far beyond the loader's kMaxDepth.
       throw ConfigError({context_.source, e.mark.line + 1, e.mark.column + 1},
                         "", "nested too deeply",
-                        "more than " + std::to_string(e.depth()) + " levels",
+                        "more than " + std::to_string(kMaxDepth) + " levels",
                         "the structure of docs/config.md");
     } catch (const YAML::Exception& e) {
       ConfigLocation where{context_.source, 0, 0};
@@ -1736,19 +1792,33 @@ class StudyLoader {
 
   static constexpr size_t kNoCase = static_cast<size_t>(-1);
 
-  // One swept value. A key that one entry of the cases list lacks (its own
-  // preset has no such link) is reported for that entry.
-  double AssignSwept(const std::string& key, const YAML::Node& value,
-                     const std::string& error_path, size_t case_entry,
-                     CaseBuild* build) {
+  // The k-th key of `axis` at its `point`-th value. An error about the key
+  // itself, not the value, is reported where the key is written; a key
+  // that one entry of the cases list lacks (its own preset has no such
+  // link) is reported for that entry.
+  double AssignSwept(const SweepAxis& axis, size_t k, size_t point,
+                     size_t case_entry, CaseBuild* build) {
+    const std::string value_path =
+        axis.paths[k] + "[" + std::to_string(point) + "]";
+    const YAML::Node& value = axis.values[k][point];
     try {
-      return AssignPath(context_, key, value, value, error_path, true, build);
+      return AssignPath(context_, axis.keys[k], value, value, value_path, true,
+                        build);
     } catch (const ConfigError& error) {
-      if (case_entry == kNoCase || error.problem() != "unknown key") throw;
+      const std::string& problem = error.problem();
+      const bool unknown = problem == "unknown key";
+      if (!unknown && problem != "not a numeric key" &&
+          problem != "a key only the config file sets") {
+        throw;
+      }
+      const bool for_entry = unknown && case_entry != kNoCase;
       throw ConfigError(
-          error.location(), error.key_path(), error.problem(),
-          error.found() + " for cases[" + std::to_string(case_entry) + "]",
-          "a numeric key of every case's model", error.hint());
+          context_.At(axis.key_nodes[k]), axis.paths[k], problem,
+          for_entry
+              ? error.found() + " for cases[" + std::to_string(case_entry) + "]"
+              : error.found(),
+          for_entry ? "a numeric key of every case's model" : error.allowed(),
+          error.hint());
     }
   }
 
@@ -1780,10 +1850,8 @@ class StudyLoader {
         }
         for (size_t a = 0; a < axes.size(); ++a) {
           for (size_t k = 0; k < axes[a].keys.size(); ++k) {
-            const YAML::Node& value = axes[a].values[k][index[a]];
             const double number = AssignSwept(
-                axes[a].keys[k], value,
-                axes[a].paths[k] + "[" + std::to_string(index[a]) + "]",
+                axes[a], k, index[a],
                 explicit_cases && items.size() > 1 ? c : kNoCase, &build);
             build.swept.push_back({axes[a].keys[k], number});
           }

@@ -25,6 +25,12 @@ bool IsValidCaseId(const std::string& id);
 // and YAML.
 std::string QuoteString(const std::string& text);
 
+// The text with each byte that is not part of a UTF-8 sequence, and each
+// control character but tab (line breaks too), written as \xHH: a file name or
+// value from the command line made safe for one line of a YAML comment,
+// a JSON string and an error message.
+std::string PrintableText(const std::string& text);
+
 }  // namespace walkopt
 
 #endif  // WALKOPT_SRC_CONFIG_LOADER_H_

@@ -429,7 +429,9 @@ bool ReadCaseReportData(const std::string& case_dir, const std::string& id,
   data->id = id;
   std::error_code code;
   if (!fs::exists(fs::path(case_dir) / "solution.json", code)) {
-    data->problem = "not finished (no solution.json)";
+    data->problem = code && code != std::errc::no_such_file_or_directory
+                        ? "cannot read " + case_dir + ": " + code.message()
+                        : "not finished (no solution.json)";
     return false;
   }
   std::string error;

@@ -102,8 +102,13 @@ void MakeDirectories(const std::string& path) {
   std::error_code error;
   fs::create_directories(path, error);
   if (error || !fs::is_directory(path)) {
+    std::error_code ignored;
+    const bool dangling = fs::is_symlink(fs::symlink_status(path, ignored)) &&
+                          !fs::exists(path, ignored);
     throw IoError("cannot create folder '" + path + "': " +
-                  (error ? error.message() : "a file of that name exists"));
+                  (dangling ? "a symbolic link to nothing is in its place"
+                   : error  ? error.message()
+                            : "a file of that name exists"));
   }
 }
 
@@ -614,6 +619,39 @@ std::string RunFolder::SolutionPath(const std::string& case_id) const {
   return (fs::path(CaseDir(case_id)) / "solution.json").string();
 }
 
+void RunFolder::CheckOwner(const std::string& study_name) const {
+  std::error_code code;
+  if (!fs::is_directory(root_, code)) return;  // Prepare reports a file
+  const std::string stored = StoredStudyName();
+  if (!stored.empty()) {
+    if (stored == study_name) return;
+    throw ConfigError(
+        {(fs::path(root_) / "study.json").string(), 0, 0}, "",
+        "results of another study",
+        "the folder holds study '" + stored + "', not '" + study_name + "'",
+        "a new folder, or one of study '" + study_name +
+            "' (choose another --out, or delete this folder)");
+  }
+  std::string other;
+  for (fs::directory_iterator it(root_, code), end; !code && it != end;
+       it.increment(code)) {
+    if (it->path().filename() != "cases") {
+      other = it->path().filename().string();
+      break;
+    }
+  }
+  if (code) {
+    throw IoError("cannot read folder '" + root_ + "': " + code.message());
+  }
+  if (!other.empty()) {
+    throw ConfigError(
+        {root_, 0, 0}, "", "not a results folder",
+        "the folder exists and holds '" + other + "', but no study.json",
+        "a new or empty folder, or one that walkopt run or "
+        "merge wrote (choose another --out)");
+  }
+}
+
 void RunFolder::Prepare() const {
   MakeDirectories(root_);
   MakeDirectories((fs::path(root_) / "cases").string());
@@ -677,7 +715,7 @@ void RunFolder::WriteManifest(const Study& study, const Shard& shard,
                               const std::vector<int>& case_indices) const {
   Manifest m;
   m.study = study.name;
-  m.source = study.source;
+  m.source = PrintableText(study.source);
   m.fingerprint = StudyFingerprint(study);
   m.shard = shard;
   for (size_t i = 0; i < study.cases.size(); ++i) {
@@ -714,6 +752,10 @@ bool RunFolder::ReadCase(const std::string& case_id, StoredCase* stored,
   const std::string path = SolutionPath(case_id);
   std::error_code code;
   if (!fs::exists(path, code)) {
+    // A folder that cannot be searched hides whether the case finished.
+    if (code && code != std::errc::no_such_file_or_directory) {
+      throw IoError("cannot read " + path + ": " + code.message());
+    }
     if (error != nullptr) *error = "no " + path;
     return false;
   }
@@ -920,6 +962,7 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
         "missing shards with `walkopt run --resume`)");
   }
   RunFolder out(output_dir);
+  out.CheckOwner(manifests[0].study);
   out.Prepare();
   for (const auto& copy : copies) {
     std::error_code error;

@@ -223,7 +223,7 @@ std::string RerunName(const std::string& study, const std::string& id) {
 std::string CaseConfigYaml(const Study& study, const StudyCase& study_case) {
   std::ostringstream out;
   out << "# The resolved config of case '" << study_case.id << "' of study '"
-      << study.name << "' (from " << study.source << ").\n"
+      << study.name << "' (from " << PrintableText(study.source) << ").\n"
       << "# `walkopt run` on this file reruns exactly this case"
       << (study.warm_start ? " (from the automatic initial guess, not "
                              "warm-started)"

@@ -76,6 +76,7 @@ class Runner {
     if (!options_.IsValid(&error) || !study_.IsValid(&error)) {
       throw std::invalid_argument(error);
     }
+    folder_.CheckOwner(study_.name);
     folder_.Prepare();
     const std::vector<int> indices = ShardCaseIndices(study_, options_.shard);
     MakeSlots(indices);
@@ -119,16 +120,6 @@ class Runner {
   }
 
   int Resume() {
-    const std::string stored = folder_.StoredStudyName();
-    if (!stored.empty() && stored != study_.name) {
-      throw ConfigError(
-          {(std::filesystem::path(folder_.root()) / "study.json").string(), 0,
-           0},
-          "", "results of another config",
-          "the folder holds study '" + stored + "', not '" + study_.name + "'",
-          "a folder of this study; run without --resume to start over, or "
-          "choose another --out");
-    }
     int resumed = 0;
     for (Slot& slot : slots_) {
       const StudyCase& c = study_.cases[slot.case_index];

@@ -6,8 +6,10 @@
 // ($<TARGET_FILE:walkopt_cli>).
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <pty.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/ioctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -172,11 +174,19 @@ TEST(CliTest, VersionAndHelp) {
   }
   const Outcome run_help = Walkopt({"run", "--help"});
   EXPECT_EQ(run_help.exit_code, 0);
-  for (const char* text :
-       {"--out", "--threads", "--shard", "--resume", "--set", "--verbose",
-        "--quiet", "SLURM_ARRAY_TASK_ID", "Exit codes:"}) {
+  for (const char* text : {"--out", "--threads", "--shard", "--resume", "--set",
+                           "--verbose", "--quiet", "SLURM_ARRAY_TASK_ID",
+                           "Exit codes:", "-o,--out DIR ", "-j,--threads N "}) {
     EXPECT_NE(run_help.out.find(text), std::string::npos) << text;
   }
+  // The options' types stand alone, without their checks' descriptions.
+  EXPECT_EQ(run_help.out.find("DIR:"), std::string::npos) << run_help.out;
+  EXPECT_EQ(run_help.out.find("N:"), std::string::npos) << run_help.out;
+  // As docs/cli.md says: a folder without study.json is bad input.
+  const Outcome report_help = Walkopt({"report", "--help"});
+  EXPECT_NE(report_help.out.find("2  bad usage, or not a results folder"),
+            std::string::npos)
+      << report_help.out;
 }
 
 TEST(CliTest, BadNumbersSayWhatIsAllowed) {
@@ -191,7 +201,11 @@ TEST(CliTest, BadNumbersSayWhatIsAllowed) {
       {{"bench", Table1(), "--repeats", "0"},
        "--repeats: found '0'; allowed: an integer in [1, 2147483647]"},
       {{"check-gradients", Table1(), "--tolerance", "-1"},
-       "--tolerance: found '-1'; allowed: a number > 0"},
+       "--tolerance: found '-1'; allowed: a finite number > 0"},
+      {{"check-gradients", Table1(), "--tolerance", "inf"},
+       "--tolerance: found 'inf'; allowed: a finite number > 0"},
+      {{"check-gradients", Table1(), "--case", ""},
+       "--case: found ''; allowed: a case id of the study"},
       {{"check-gradients", Table1(), "--points", "-2"},
        "--points: found '-2'; allowed: an integer in [0, 2147483647]"},
       {{"check-gradients", Table1(), "--seed", "-1"},
@@ -515,14 +529,87 @@ TEST(CliRunTest, AFolderInASummarysPlaceChangesNothing) {
   fs::remove(dir + "/report.html");
   fs::create_directories(dir + "/report.html/inside");
   const std::string manifest = ReadFile(dir + "/study.json");
-  const Outcome outcome =
-      Walkopt({"run", SmallStudy(), "--set", "name=other", "-o", dir, "-q"});
+  const Outcome outcome = Walkopt({"run", SmallStudy(), "-o", dir, "-q"});
   EXPECT_EQ(outcome.exit_code, 3) << outcome.err;
   EXPECT_NE(outcome.err.find("a folder where walkopt writes a file"),
             std::string::npos)
       << outcome.err;
   EXPECT_EQ(ReadFile(dir + "/study.json"), manifest);
   EXPECT_TRUE(fs::exists(dir + "/summary.csv"));
+}
+
+// A folder walkopt did not write, or wrote for another study, is refused
+// before anything in it changes: results never overwrite a user's files
+// or mix with another study's.
+TEST(CliRunTest, RunRefusesAFolderOfOtherFiles) {
+  const std::string dir = Scratch("user_folder");
+  WriteFile(dir + "/summary.csv", "the user's own table\n");
+  const Outcome user = Walkopt({"run", SmallStudy(), "-o", dir, "-q"});
+  EXPECT_EQ(user.exit_code, 2) << user.err;
+  EXPECT_NE(user.err.find("not a results folder"), std::string::npos)
+      << user.err;
+  EXPECT_NE(user.err.find("holds 'summary.csv', but no study.json"),
+            std::string::npos)
+      << user.err;
+  EXPECT_EQ(ReadFile(dir + "/summary.csv"), "the user's own table\n");
+  EXPECT_FALSE(fs::exists(dir + "/study.json"));
+  EXPECT_FALSE(fs::exists(dir + "/cases"));
+
+  const std::string other = Scratch("other_study");
+  fs::copy(Reference(), other, fs::copy_options::recursive);
+  const std::string manifest = ReadFile(other + "/study.json");
+  const Outcome renamed =
+      Walkopt({"run", SmallStudy(), "--set", "name=other", "-o", other, "-q"});
+  EXPECT_EQ(renamed.exit_code, 2) << renamed.err;
+  EXPECT_NE(renamed.err.find("results of another study"), std::string::npos)
+      << renamed.err;
+  EXPECT_EQ(ReadFile(other + "/study.json"), manifest);
+  EXPECT_TRUE(fs::exists(other + "/summary.csv"));
+}
+
+// On a terminal the bar is redrawn in place: every drawing fits in one
+// line of the terminal's width (here 50 columns), so that none wraps.
+TEST(CliRunTest, ProgressBarFitsANarrowTerminal) {
+  const std::string dir = Scratch("narrow_terminal");
+  std::vector<std::string> argv_strings = {
+      CliPath(), "run", SmallStudy(), "--out", dir, "--threads", "1"};
+  std::vector<char*> argv;
+  for (std::string& a : argv_strings) argv.push_back(&a[0]);
+  argv.push_back(nullptr);
+  std::vector<std::string> env_strings = Environment({});
+  std::vector<char*> envp;
+  for (std::string& e : env_strings) envp.push_back(&e[0]);
+  envp.push_back(nullptr);
+  winsize size{};
+  size.ws_row = 24;
+  size.ws_col = 50;
+  int terminal = -1;
+  const pid_t pid = forkpty(&terminal, nullptr, nullptr, &size);
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execve(argv[0], argv.data(), envp.data());
+    _exit(127);
+  }
+  std::string output;
+  char buffer[4096];
+  for (ssize_t n; (n = read(terminal, buffer, sizeof(buffer))) > 0;) {
+    output.append(buffer, n);
+  }
+  close(terminal);
+  EXPECT_EQ(Wait(pid), ExpectedExitCode(ReadFile(dir + "/summary.csv")))
+      << output;
+  const std::string redraw = "\r\033[K";
+  int bars = 0;
+  for (size_t at = output.find(redraw); at != std::string::npos;
+       at = output.find(redraw, at + 1)) {
+    const size_t begin = at + redraw.size();
+    const std::string line =
+        output.substr(begin, output.find_first_of("\r\n", begin) - begin);
+    if (line.find(" done, ") == std::string::npos) continue;
+    ++bars;
+    EXPECT_LE(line.size(), 49u) << line;
+  }
+  EXPECT_GT(bars, 0) << output;
 }
 
 TEST(CliRunTest, ThreadCountDoesNotChangeTheResults) {
@@ -614,6 +701,16 @@ TEST(CliRunTest, ThreeShardsMergeToTheSingleRun) {
   ExpectSameSummaries(slurm, shards[1]);
   EXPECT_EQ(ReadFile(slurm + "/study.json"),
             ReadFile(shards[1] + "/study.json"));
+  // Nor does a merge write into a folder of other files.
+  const std::string user = Scratch("merge_into_user_folder");
+  WriteFile(user + "/notes.txt", "mine\n");
+  const Outcome refused =
+      Walkopt({"merge", shards[0], shards[1], shards[2], "--out", user});
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("not a results folder"), std::string::npos)
+      << refused.err;
+  EXPECT_EQ(ReadFile(user + "/notes.txt"), "mine\n");
+  EXPECT_FALSE(fs::exists(user + "/cases"));
   // Merging an incomplete set is refused.
   const Outcome incomplete =
       Walkopt({"merge", shards[0], shards[2], "--out", Scratch("incomplete")});

@@ -209,6 +209,20 @@ const BadConfig kBadConfigs[] = {
      "allowed: a "
      "half step the legs reach (lower task.sl_guess, task.min_speed or "
      "task.period)"},
+    {"a half step the legs cannot reach, the period after it",
+     "task:\n  sl_guess: 2.5\n  period: 0.5\n",
+     "test.yaml:2:13: task.sl_guess: no automatic initial guess: found the "
+     "guessed half step max(task.sl_guess, task.min_speed * task.period) = "
+     "2.5 m is too long for the model's legs (it must be below 1.52 m); "
+     "allowed: a half step the legs reach (lower task.sl_guess, "
+     "task.min_speed or task.period)"},
+    {"a least speed the legs cannot reach, the period after it",
+     "task:\n  min_speed: 4\n  period: 0.5\n",
+     "test.yaml:3:11: task.period: no automatic initial guess: found the "
+     "guessed half step max(task.sl_guess, task.min_speed * task.period) = "
+     "2 m is too long for the model's legs (it must be below 1.52 m); "
+     "allowed: a half step the legs reach (lower task.sl_guess, "
+     "task.min_speed or task.period)"},
     {"a least speed the legs cannot reach",
      "task:\n  period: 0.5\n  min_speed: 4\n",
      "test.yaml:3:14: task.min_speed: no automatic initial guess: found the "
@@ -387,7 +401,7 @@ const BadConfig kBadConfigs[] = {
      "model:\n  preset: five_link_biped\nsweep:\n  grid:\n    "
      "model.links.trunk.mass: [1, 2]\ncases:\n  - id: A\n  - id: B\n    "
      "model: {preset: seed_biped}\n",
-     "test.yaml:5:30: sweep.grid.model.links.trunk.mass[0]: unknown key: "
+     "test.yaml:5:5: sweep.grid.model.links.trunk.mass: unknown key: "
      "found 'model.links.trunk.mass' for cases[1]; allowed: a numeric key of "
      "every case's model (did you mean 'model.links.left_shank.mass'?)"},
     {"unclosed double quote", "description: \"abc\ntask:\n  period: 0.5\n",
@@ -443,6 +457,14 @@ const BadConfig kBadConfigs[] = {
      "    - {name: left_thigh, mass: 1e-300}\n",
      "test.yaml:1:1: model: invalid model: found a total mass of 4e-300 kg; "
      "allowed: a total mass of at least 1e-06 kg"},
+    {"massless model",
+     "model:\n  preset: seed_biped\n  links:\n"
+     "    - {name: right_shank, mass: 0}\n"
+     "    - {name: left_shank, mass: 0}\n"
+     "    - {name: right_thigh, mass: 0}\n"
+     "    - {name: left_thigh, mass: 0}\n",
+     "test.yaml:1:1: model: invalid model: found a total mass of 0 kg; "
+     "allowed: a total mass of at least 1e-06 kg"},
     {"clearance beyond any link's reach", "task:\n  clearance_height: 1e6\n",
      "test.yaml:2:21: task.clearance_height: value out of range: found 1e6; "
      "allowed: a number in [0, 100] (m)"},
@@ -483,21 +505,28 @@ const BadConfig kBadConfigs[] = {
      "values once its aliases are expanded; allowed: aliases that expand to "
      "fewer values"},
     {"unknown sweep key", "sweep:\n  grid:\n    task.perod: [0.4]\n",
-     "test.yaml:3:18: sweep.grid.task.perod[0]: unknown key: found "
+     "test.yaml:3:5: sweep.grid.task.perod: unknown key: found "
      "'task.perod'; allowed: a numeric key of docs/config.md (task.period, "
      "contact.mu_static, model.links.<link>.mass, ...) (did you mean "
      "'task.period'?)"},
     {"non-numeric sweep key", "sweep:\n  grid:\n    solver.backend: [sqp]\n",
-     "test.yaml:3:22: sweep.grid.solver.backend[0]: not a numeric key: found "
+     "test.yaml:3:5: sweep.grid.solver.backend: not a numeric key: found "
      "'solver.backend'; allowed: a numeric key of docs/config.md "
+     "(task.period, contact.mu_static, model.links.<link>.mass, ...)"},
+    {"swept study key", "sweep:\n  grid:\n    output.dir: [1]\n",
+     "test.yaml:3:5: sweep.grid.output.dir: not a numeric key: found "
+     "'output.dir'; allowed: a numeric key of docs/config.md "
      "(task.period, contact.mu_static, model.links.<link>.mass, ...)"},
     {"sweep value out of range",
      "sweep:\n  grid:\n    task.period: [0.4, -0.5]\n",
      "test.yaml:3:24: sweep.grid.task.period[1]: value out of range: found "
      "-0.5; allowed: a number >= 0.001 (s)"},
     {"empty sweep list", "sweep:\n  grid:\n    task.period: []\n",
-     "test.yaml:3:18: sweep.grid.task.period: wrong type: found a list; "
-     "allowed: a non-empty list of numbers"},
+     "test.yaml:3:18: sweep.grid.task.period: wrong type: found an empty "
+     "list; allowed: a non-empty list of numbers"},
+    {"empty sweep grid", "sweep:\n  grid: {}\n",
+     "test.yaml:2:9: sweep.grid: wrong type: found an empty map; allowed: a "
+     "map of numeric key paths to non-empty lists"},
     {"zip length mismatch",
      "sweep:\n  zip:\n    task.period: [0.4, 0.5]\n    task.sl_guess: "
      "[0.3]\n",
@@ -550,8 +579,8 @@ const BadConfig kBadConfigs[] = {
      "test.yaml:2:9: cases[0].id: value not allowed: found 'a/b'; allowed: 1 "
      "to 64 of letters, digits, '_', '-', '.'"},
     {"empty cases list", "cases: []\n",
-     "test.yaml:1:8: cases: wrong type: found a list; allowed: a non-empty "
-     "list of case overrides"},
+     "test.yaml:1:8: cases: wrong type: found an empty list; allowed: a "
+     "non-empty list of case overrides"},
     {"unknown key in a case", "cases:\n  - {id: A, tsk: {period: 0.4}}\n",
      "test.yaml:2:13: cases[0].tsk: unknown key: found 'tsk'; allowed: id, "
      "model, task, contact, continuation, solver, output (did you mean "
@@ -619,6 +648,10 @@ TEST(ConfigLoaderTest, BadOverridesGiveTheirExactMessage) {
   EXPECT_EQ(LoadError("{}", {"task.num_nodes=-3"}),
             "--set task.num_nodes=-3: task.num_nodes: value out of range: "
             "found -3; allowed: an integer in [4, 100000]");
+  EXPECT_EQ(LoadError("{}", {"description=\xff\xfe"}),
+            "--set description=\\xFF\\xFE: not a text value: found bytes "
+            "that are not UTF-8 text, or control characters (shown as "
+            "\\xHH); allowed: UTF-8 text");
   EXPECT_EQ(LoadError("{}", {"foo"}),
             "--set foo: malformed override: found \"foo\"; allowed: "
             "key.path=value");
@@ -712,10 +745,27 @@ TEST(ConfigLoaderTest, DeepNestingIsReportedAsSuchAtEveryDepth) {
     const std::string yaml =
         "task: " + std::string(depth, '[') + std::string(depth, ']') + "\n";
     const std::string message = LoadError(yaml);
-    EXPECT_NE(message.find(": nested too deeply: found more than "),
+    EXPECT_NE(message.find(": nested too deeply: found more than 64 levels"),
               std::string::npos)
         << depth << ": " << message;
+    // The key path is shortened, not 64 entries long.
+    EXPECT_LT(message.size(), 250u) << message;
   }
+}
+
+// An alias inside the node it names would nest forever.
+TEST(ConfigLoaderTest, ARecursiveAliasIsNamedSo) {
+  EXPECT_EQ(LoadError("task: &t {period: *t}\n"),
+            "test.yaml:1:7: task.period: recursive alias: found an alias "
+            "inside the node it names; allowed: aliases of nodes outside "
+            "themselves");
+  // The same node twice, neither inside the other, is no recursion.
+  EXPECT_EQ(LoadStudyFromString("contact: &c {mu_static: 0.7}\ncases:\n"
+                                "  - {id: A, contact: *c}\n",
+                                "test.yaml", {})
+                .cases[0]
+                .options.contact.mu_static,
+            0.7);
 }
 
 TEST(ConfigLoaderTest, QuotesWithEscapedQuotesInsideAreClosed) {
@@ -1076,6 +1126,23 @@ TEST(ConfigLoaderTest, ResolvedCaseConfigReloadsToTheSameCase) {
     }
     EXPECT_EQ(attached, 1);
   }
+}
+
+// A config file name that is not UTF-8 or holds a line break stays inside
+// the resolved config's comment, which reloads (and the file is UTF-8).
+TEST(ConfigLoaderTest, ResolvedConfigKeepsAStrangeFileNameInItsComment) {
+  for (const std::string& name : {std::string("bad\xff"
+                                              "name.yaml"),
+                                  std::string("nl\ntask: 5.yaml")}) {
+    const Study study = LoadStudyFromString("name: odd\n", name, {});
+    const std::string yaml = CaseConfigYaml(study, study.cases[0]);
+    EXPECT_EQ(yaml.find('\xff'), std::string::npos) << yaml;
+    EXPECT_EQ(yaml.find("\ntask: 5"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find(PrintableText(name)), std::string::npos) << yaml;
+    const Study again = LoadStudyFromString(yaml, "resolved.yaml", {});
+    EXPECT_EQ(CaseConfigJson(again.cases[0]), CaseConfigJson(study.cases[0]));
+  }
+  EXPECT_EQ(PrintableText("a\xff\n\tb\xc3\xa9"), "a\\xFF\\x0A\tb\xc3\xa9");
 }
 
 // "No time limit" is written as YAML's infinity, in the file and in --set,

@@ -129,6 +129,12 @@ class RunFolder {
   std::string CaseDir(const std::string& case_id) const;
   std::string SolutionPath(const std::string& case_id) const;
 
+  // Refuses (ConfigError) to write study `study_name` into a folder that
+  // holds something else: files but no study.json (not a results folder:
+  // the user's own, or /), or the study.json of another study. A missing
+  // or empty folder, or one holding only cases/ (a run stopped before it
+  // wrote study.json), is accepted.
+  void CheckOwner(const std::string& study_name) const;
   // Creates the folder and removes temporaries a killed run left.
   void Prepare() const;
   // study.json: study name, fingerprint, every case id, this shard's ids.

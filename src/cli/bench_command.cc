@@ -258,6 +258,12 @@ ThroughputResult MeasureThroughput(const Study& study,
     RunOptions options;
     options.output_dir = folder + "/throughput-" + std::to_string(threads);
     options.threads = threads;
+    // An earlier bench's run of this or another study: bench's own
+    // scratch, which RunStudy would refuse to mix with this study's.
+    if (!RunFolder(options.output_dir).StoredStudyName().empty()) {
+      std::error_code ignored;
+      std::filesystem::remove_all(options.output_dir, ignored);
+    }
     const auto start = std::chrono::steady_clock::now();
     const RunReport report = RunStudy(study, options, nullptr);
     const double seconds = SecondsSince(start);

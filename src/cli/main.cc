@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <iostream>
@@ -75,11 +76,13 @@ CLI::Validator AtLeast(T floor, bool strict, const std::string& allowed) {
       [floor, strict, allowed](std::string& value) -> std::string {
         T number{};
         const bool ok = CLI::detail::lexical_cast(value, number) &&
+                        std::isfinite(static_cast<double>(number)) &&
                         (strict ? number > floor : number >= floor);
         return ok ? std::string()
                   : "found '" + value + "'; allowed: " + allowed;
       },
-      allowed);
+      // No description: the help would append it to the option's type.
+      "");
 }
 
 // int options: a value past INT_MAX fails the cast, so the range is stated.
@@ -87,16 +90,21 @@ const CLI::Validator kPositiveInteger =
     AtLeast(1, false, "an integer in [1, 2147483647]");
 const CLI::Validator kCount =
     AtLeast(0, false, "an integer in [0, 2147483647]");
-const CLI::Validator kPositiveNumber = AtLeast(0.0, true, "a number > 0");
+const CLI::Validator kPositiveNumber =
+    AtLeast(0.0, true, "a finite number > 0");
 const CLI::Validator kSeed =
     AtLeast(0u, false, "an integer in [0, 4294967295]");
 
-// --out '' would fall back to the default folder unnoticed.
-const CLI::Validator kFolder(
-    [](std::string& value) -> std::string {
-      return value.empty() ? "found ''; allowed: a folder path" : "";
-    },
-    "DIR");
+// --out '' would fall back to the default folder unnoticed, --case '' to
+// every case.
+CLI::Validator NonEmpty(const std::string& allowed) {
+  return CLI::Validator(
+      [allowed](std::string& value) -> std::string {
+        return value.empty() ? "found ''; allowed: " + allowed : "";
+      },
+      "");
+}
+const CLI::Validator kFolder = NonEmpty("a folder path");
 
 }  // namespace
 
@@ -194,8 +202,9 @@ int main(int argc, char** argv) {
       ->required()
       ->type_name("DIR");
   report_command->footer(
-      "Exit codes:\n  0  report written\n  2  bad usage\n"
-      "  3  not a results folder, or a file could not be read or written\n");
+      "Exit codes:\n  0  report written\n"
+      "  2  bad usage, or not a results folder (no study.json)\n"
+      "  3  a file could not be read or written\n");
 
   cli::GradientArguments gradients;
   CLI::App* gradients_command = app.add_subcommand(
@@ -208,8 +217,11 @@ int main(int argc, char** argv) {
       ->required()
       ->type_name("CONFIG");
   AddOverrides(gradients_command, &gradients.overrides);
-  gradients_command->add_option("--case", gradients.case_id,
-                                "Check only this case (default: every case)");
+  gradients_command
+      ->add_option("--case", gradients.case_id,
+                   "Check only this case (default: every case)")
+      ->check(NonEmpty("a case id of the study"))
+      ->type_name("ID");
   gradients_command
       ->add_option("--points", gradients.random_points,
                    "Random points besides the initial guess")
@@ -255,7 +267,8 @@ int main(int argc, char** argv) {
                    "Comma-separated backends, each sqp or ipopt and at most "
                    "once; an empty item (sqp,,ipopt) is an error (default: "
                    "sqp, and ipopt when walkopt was built with it)")
-      ->type_name("LIST");
+      ->type_name("LIST")
+      ->allow_extra_args(false);
   bench_command->add_flag(
       "--throughput", bench.throughput,
       "Also run the whole study with the study runner on 1 and on 2 "

@@ -1,5 +1,9 @@
 #include "cli/progress.h"
 
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -94,11 +98,41 @@ std::string ProgressDisplay::StatusText() const {
   return text;
 }
 
+std::string ProgressLine(int done, int total, const std::string& status,
+                         int columns) {
+  constexpr int kBarWidth = 30, kMinBarWidth = 5;
+  // A line that fills the last column wraps on some terminals, and a
+  // wrapped line is no longer redrawn in place.
+  const size_t room = static_cast<size_t>(std::max(columns - 1, 1));
+  const int width = std::min(
+      kBarWidth, static_cast<int>(room) - static_cast<int>(status.size()) - 3);
+  std::string line = status;
+  if (width >= kMinBarWidth) {
+    const int filled = total > 0 ? width * done / total : width;
+    line = "[" + std::string(filled, '#') + std::string(width - filled, '.') +
+           "] " + status;
+  }
+  if (line.size() > room) line.resize(room);
+  return line;
+}
+
+namespace {
+
+// stderr's width in columns; 80 where it cannot be read.
+int TerminalColumns() {
+  winsize size{};
+  if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) {
+    return size.ws_col;
+  }
+  return 80;
+}
+
+}  // namespace
+
+// Measured at every redraw: the window may be resized during a run.
 void ProgressDisplay::Redraw() {
-  constexpr int kWidth = 30;
-  const int filled = total_ > 0 ? kWidth * done_ / total_ : kWidth;
-  std::cerr << "\r\033[K[" << std::string(filled, '#')
-            << std::string(kWidth - filled, '.') << "] " << StatusText()
+  std::cerr << "\r\033[K"
+            << ProgressLine(done_, total_, StatusText(), TerminalColumns())
             << std::flush;
   drawn_ = true;
 }

@@ -15,6 +15,12 @@
 namespace walkopt {
 namespace cli {
 
+// The bar's line for a terminal `columns` wide: the bar narrowed (down to
+// 5 cells, then left out) and the status cut so that the line fits in one
+// column less.
+std::string ProgressLine(int done, int total, const std::string& status,
+                         int columns);
+
 class ProgressDisplay : public RunObserver {
  public:
   // `terminal`: redraw a bar (and tick every second); otherwise plain lines.
