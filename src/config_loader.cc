@@ -1191,9 +1191,10 @@ std::vector<Override> ParseOverrides(const std::vector<std::string>& texts) {
   std::vector<Override> overrides;
   for (const std::string& text : texts) {
     Override override;
-    override.context.source = "--set " + PrintableText(text);
+    const std::string printable = PrintableText(text);
+    override.context.source = "--set " + printable;
     override.context.has_lines = false;
-    if (PrintableText(text) != text) {
+    if (printable != text) {
       throw ConfigError({override.context.source, 0, 0}, "", "not a text value",
                         "bytes that are not UTF-8 text, or control "
                         "characters (shown as \\xHH)",
