@@ -107,7 +107,17 @@ std::string GuessError(const PlanarModel& model, const std::vector<int>& path,
              " of them between P0 and tip link '" +
              model.links()[model.tip_link()].name + "')";
     }
-    if (key != nullptr) *key = "model";
+    if (key != nullptr) {
+      // A mirrored link between P0 and the tip that lacks the flag.
+      *key = "model";
+      for (int i = model.tip_link(); i >= 0; i = model.links()[i].parent) {
+        const Link& link = model.links()[i];
+        if (!link.mirror_reversed && link.mirror >= 0 && link.mirror != i) {
+          *key = "model.links." + link.name + ".mirror_reversed";
+          break;
+        }
+      }
+    }
     return "the automatic initial guess needs a biped: two 2-link legs from "
            "P0 to the tip, mirrored and reversed (model '" +
            model.name() + "' has " + std::to_string(path.size()) +

@@ -239,6 +239,15 @@ const BadConfig kBadConfigs[] = {
      "mirrored and reversed (model 'custom' has 0 links with "
      "mirror_reversed: true between P0 and its tip link; the four leg links "
      "need it, docs/model.md); allowed: a biped model (docs/model.md)"},
+    {"a leg link without mirror_reversed",
+     "model:\n  preset: seed_biped\n  links:\n"
+     "    - {name: left_thigh, mirror_reversed: false}\n",
+     "test.yaml:4:43: model.links.left_thigh.mirror_reversed: no automatic "
+     "initial guess: found the automatic initial guess needs a biped: two "
+     "2-link legs from P0 to the tip, mirrored and reversed (model "
+     "'seed_biped' has 3 links with mirror_reversed: true between P0 and its "
+     "tip link; the four leg links need it, docs/model.md); allowed: a biped "
+     "model (docs/model.md)"},
     {"a tip link short of the swing leg's end",
      "model:\n  preset: seed_biped\n  tip_link: left_thigh\n",
      "test.yaml:3:13: model.tip_link: no automatic initial guess: found the "

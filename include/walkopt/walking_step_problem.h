@@ -75,7 +75,9 @@ class WalkingStepProblem {
   // legs reach the half step max(task.sl_guess, SlLower). Else false, with
   // the reason in *error (what the constructor would throw) and in *key,
   // each when given, the config key it is about: "model", "model.tip_link",
-  // "task.sl_guess" or "task.min_speed" (whichever sets the step).
+  // "model.links.<name>.mirror_reversed" (a mirrored link between P0 and
+  // the tip without the flag), "task.sl_guess" or "task.min_speed"
+  // (whichever sets the step).
   static bool CanGuess(const WalkingStepOptions& options, std::string* error,
                        std::string* key = nullptr);
 
