@@ -182,6 +182,9 @@ TEST(CliTest, VersionAndHelp) {
   // The options' types stand alone, without their checks' descriptions.
   EXPECT_EQ(run_help.out.find("DIR:"), std::string::npos) << run_help.out;
   EXPECT_EQ(run_help.out.find("N:"), std::string::npos) << run_help.out;
+  // One KEY=VALUE per --set, as the parser takes it.
+  EXPECT_EQ(run_help.out.find("KEY=VALUE ..."), std::string::npos)
+      << run_help.out;
   // As docs/cli.md says: a folder without study.json is bad input.
   const Outcome report_help = Walkopt({"report", "--help"});
   EXPECT_NE(report_help.out.find("2  bad usage, or not a results folder"),

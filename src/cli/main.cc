@@ -65,6 +65,10 @@ void AddOverrides(CLI::App* command, std::vector<std::string>* overrides) {
                    "Override a config key for every case, e.g. "
                    "--set task.num_nodes=40 (repeatable)")
       ->type_name("KEY=VALUE")
+      // One value per --set (so that `--set k=v CONFIG` leaves CONFIG
+      // alone), which the help then shows without "...".
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->allow_extra_args(false);
 }
 
