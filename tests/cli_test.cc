@@ -15,9 +15,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -588,7 +590,7 @@ TEST(CliRunTest, ProgressBarFitsANarrowTerminal) {
   size.ws_col = 50;
   int terminal = -1;
   const pid_t pid = forkpty(&terminal, nullptr, nullptr, &size);
-  ASSERT_GE(pid, 0);
+  if (pid < 0) GTEST_SKIP() << "no pseudo-terminal: " << std::strerror(errno);
   if (pid == 0) {
     execve(argv[0], argv.data(), envp.data());
     _exit(127);
