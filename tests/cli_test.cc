@@ -103,18 +103,22 @@ std::vector<std::string> Environment(
   return env;
 }
 
+// The strings as a null-terminated array for exec (they must outlive it).
+std::vector<char*> Pointers(std::vector<std::string>* strings) {
+  std::vector<char*> pointers;
+  for (std::string& s : *strings) pointers.push_back(&s[0]);
+  pointers.push_back(nullptr);
+  return pointers;
+}
+
 pid_t Spawn(const std::vector<std::string>& args,
             const std::map<std::string, std::string>& extra_env,
             const std::string& out_path, const std::string& err_path) {
   std::vector<std::string> argv_strings = {CliPath()};
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_strings) argv.push_back(&a[0]);
-  argv.push_back(nullptr);
+  std::vector<char*> argv = Pointers(&argv_strings);
   std::vector<std::string> env_strings = Environment(extra_env);
-  std::vector<char*> envp;
-  for (std::string& e : env_strings) envp.push_back(&e[0]);
-  envp.push_back(nullptr);
+  std::vector<char*> envp = Pointers(&env_strings);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
@@ -578,19 +582,15 @@ TEST(CliRunTest, ProgressBarFitsANarrowTerminal) {
   const std::string dir = Scratch("narrow_terminal");
   std::vector<std::string> argv_strings = {
       CliPath(), "run", SmallStudy(), "--out", dir, "--threads", "1"};
-  std::vector<char*> argv;
-  for (std::string& a : argv_strings) argv.push_back(&a[0]);
-  argv.push_back(nullptr);
+  std::vector<char*> argv = Pointers(&argv_strings);
   std::vector<std::string> env_strings = Environment({});
-  std::vector<char*> envp;
-  for (std::string& e : env_strings) envp.push_back(&e[0]);
-  envp.push_back(nullptr);
+  std::vector<char*> envp = Pointers(&env_strings);
   winsize size{};
   size.ws_row = 24;
   size.ws_col = 50;
   int terminal = -1;
   const pid_t pid = forkpty(&terminal, nullptr, nullptr, &size);
-  if (pid < 0) GTEST_SKIP() << "no pseudo-terminal: " << std::strerror(errno);
+  ASSERT_GE(pid, 0) << "forkpty: " << std::strerror(errno);
   if (pid == 0) {
     execve(argv[0], argv.data(), envp.data());
     _exit(127);
