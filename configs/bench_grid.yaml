@@ -34,6 +34,11 @@ contact:
 solver:
   max_iterations: 100
 
+# Every grid from the automatic initial guess, its own continuation: no grid
+# sequencing (configs/grid_sequencing.yaml has it).
+continuation:
+  coarse_num_nodes: 0
+
 cases:
   - id: N19
     task: {num_nodes: 19, num_control_points: 9}

@@ -22,6 +22,11 @@ contact:
   mu_static: 0.8
   mu_dynamic: 0.6
 
+# Every grid from the automatic initial guess: no grid sequencing (its
+# default starts each grid from the 19-node solution).
+continuation:
+  coarse_num_nodes: 0
+
 cases:
   - id: N19
     task: {num_nodes: 19, num_control_points: 9}

@@ -162,8 +162,8 @@ std::vector<OptionKey> MakeOptionKeys() {
               [](O& o) -> int& { return o.continuation.restarts; }));
   keys.push_back(Integer(
       "continuation", "coarse_num_nodes", Between(0, 100000),
-      "grid sequencing: nodes of the grid the continuation runs on first; "
-      "0 = off",
+      "grid sequencing: nodes of the grid the continuation runs on first "
+      "(none for a task of at most as many nodes); 0 = off",
       [](O& o) -> int& { return o.continuation.coarse_num_nodes; }));
   keys.push_back(Integer(
       "continuation", "coarse_num_control_points", Between(4, 10000),

@@ -138,9 +138,10 @@ ContinuationStage NewStage(const WalkingStepOptions& options, double a,
   return stage;
 }
 
-bool Fits(const WarmStart* start, WalkingStepProblem& problem) {
-  return start != nullptr &&
-         static_cast<int>(start->x.size()) == problem.nlp().num_variables();
+// Whether `start` has the size of options' decision vector.
+bool Fits(const WarmStart* start, const WalkingStepOptions& options) {
+  return start != nullptr && static_cast<int>(start->x.size()) ==
+                                 WalkingStepProblem::NumVariables(options);
 }
 
 // The warm start for `problem`, whose size it fits: its multipliers only
@@ -209,7 +210,7 @@ void Continue(const WalkingStepOptions& options, const WarmStart* warm_start,
     problem = std::make_unique<WalkingStepProblem>(options, a, b);
     if (stage == 0) {
       result->sl_lower = problem->sl_lower();
-      if (Fits(warm_start, *problem)) {
+      if (Fits(warm_start, options)) {
         start = Fitted(*warm_start, *problem);
         result->warm_started = true;
       }
@@ -304,8 +305,7 @@ void ContinueFromCoarseGrid(const WalkingStepOptions& options,
   const double b = options.contact.sliding_sharpness;
   const WalkingStepOptions task_grid = OnGrid(options, levels - 1);
   const WalkingStepOptions coarse = OnGrid(options, 0);
-  WalkingStepProblem problem(task_grid, a, b);
-  if (Fits(warm_start, problem) || !HasCoarseGrid(options)) {
+  if (Fits(warm_start, task_grid) || !HasCoarseGrid(options)) {
     Continue(task_grid, warm_start, result);
     return;
   }
@@ -320,6 +320,7 @@ void ContinueFromCoarseGrid(const WalkingStepOptions& options,
     Refine(*source, finer.get(), ++stage, stages, result);
     source = std::move(finer);
   }
+  WalkingStepProblem problem(task_grid, a, b);
   Refine(*source, &problem, stages, stages, result);
 }
 

@@ -981,21 +981,33 @@ TEST(ConfigLoaderTest, ACaseThatSwitchesPresetKeepsTheTopLevelsSettings) {
 }
 
 // A neighbour is a warm start only where its solution fits: of the case's
-// size, or of its coarse grid under grid sequencing.
+// size, or of its coarse grid under grid sequencing (on by default, from
+// Table 1's 19 nodes and 9 control points).
 TEST(ConfigLoaderTest, WarmStartsChainOnlyWhereTheSolutionFits) {
-  const Study nodes = LoadStudyFromString(
-      "warm_start: true\nsweep:\n  zip:\n    task.num_nodes: [19, 23, 23]\n",
-      "nodes.yaml", {});
+  const std::string zip = "sweep:\n  zip:\n    task.num_nodes: [19, 23, 23]\n";
+  const std::string off = "continuation: {coarse_num_nodes: 0}\n";
+  const Study nodes =
+      LoadStudyFromString("warm_start: true\n" + off + zip, "nodes.yaml", {});
   EXPECT_EQ(nodes.cases[1].warm_start_source, -1);
   EXPECT_EQ(nodes.cases[2].warm_start_source, 1);
-  const Study models = LoadStudyFromString(
-      "warm_start: true\ncases:\n  - id: A\n"
+  const Study sequenced =
+      LoadStudyFromString("warm_start: true\n" + zip, "sequenced.yaml", {});
+  EXPECT_EQ(sequenced.cases[1].warm_start_source, 0);
+  EXPECT_EQ(sequenced.cases[2].warm_start_source, 1);
+  const std::string cases =
+      "cases:\n  - id: A\n"
       "  - {id: B, model: {preset: five_link_biped}}\n"
       "  - {id: C, model: {preset: five_link_biped}, "
-      "task: {num_control_points: 10}}\n",
-      "models.yaml", {});
+      "task: {num_control_points: 10}}\n";
+  const Study models = LoadStudyFromString("warm_start: true\n" + off + cases,
+                                           "models.yaml", {});
   EXPECT_EQ(models.cases[1].warm_start_source, -1);
   EXPECT_EQ(models.cases[2].warm_start_source, -1);
+  // C's coarse grid is B's: 19 nodes and 9 control points, the same model.
+  const Study sequenced_models =
+      LoadStudyFromString("warm_start: true\n" + cases, "sequenced.yaml", {});
+  EXPECT_EQ(sequenced_models.cases[1].warm_start_source, -1);
+  EXPECT_EQ(sequenced_models.cases[2].warm_start_source, 1);
   // Another model of the same size (4 x 10 = 5 x 8 control points).
   const Study same_size = LoadStudyFromString(
       "warm_start: true\ncases:\n  - {id: A, task: {num_control_points: 10}}\n"

@@ -281,6 +281,43 @@ TEST(WalkingStepTest, TightTolerancesAddOnlyTheLastIterations) {
   EXPECT_LE(TotalIterations(tight), TotalIterations(standard) + 20);
 }
 
+// By default a grid finer than Table 1's is sequenced from it: the whole
+// continuation on 19 nodes and 9 control points, then one solve on the
+// task's grid. On Table 1's grid itself nothing changes.
+TEST(WalkingStepTest, FineGridsStartFromTableOnesGridByDefault) {
+  WalkingStepOptions options = TableOneCaseB();
+  ASSERT_EQ(options.continuation.coarse_num_nodes, 19);
+  ASSERT_EQ(options.continuation.coarse_num_control_points, 9);
+  WalkingStepResult table_one;
+  ASSERT_TRUE(SolveWalkingStep(options, nullptr, &table_one))
+      << table_one.message;
+  for (const ContinuationStage& stage : table_one.stages) {
+    EXPECT_EQ(stage.num_nodes, 19);
+    EXPECT_EQ(stage.num_control_points, 9);
+  }
+
+  options.task.num_nodes = 40;
+  options.task.num_control_points = 20;
+  WalkingStepResult fine;
+  ASSERT_TRUE(SolveWalkingStep(options, nullptr, &fine)) << fine.message;
+  EXPECT_FALSE(fine.warm_started);
+  // The stages on 19 nodes (the continuation, any restarts), then those on
+  // 40, and nothing between.
+  size_t coarse = 0;
+  while (coarse < fine.stages.size() && fine.stages[coarse].num_nodes == 19) {
+    EXPECT_EQ(fine.stages[coarse].num_control_points, 9);
+    ++coarse;
+  }
+  EXPECT_GE(coarse, static_cast<size_t>(options.continuation.stages));
+  ASSERT_LT(coarse, fine.stages.size());
+  for (size_t k = coarse; k < fine.stages.size(); ++k) {
+    EXPECT_EQ(fine.stages[k].num_nodes, 40);
+    EXPECT_EQ(fine.stages[k].num_control_points, 20);
+  }
+  EXPECT_EQ(fine.nodes.size(), 40u);
+  EXPECT_LT(fine.max_violation, 1e-6);
+}
+
 // Grid sequencing: the seed's step on one NLP (no continuation) on 30 nodes,
 // first solved on Table 1's 19, ends at a certified optimum of the 30-node
 // problem; its stages record both grids. A warm start of the fine grid's
@@ -368,7 +405,20 @@ TEST(WalkingStepTest, AWarmStartUsesWhatFitsOfIt) {
       << free.message;
   EXPECT_TRUE(free.warm_started);
 
+  // On 21 nodes the 19-node solution fits the coarse grid of the default
+  // grid sequencing, and without sequencing nothing.
   options.task.num_nodes = 21;
+  options.solver.max_iterations = 2;
+  WalkingStepResult coarse_grid;
+  SolveWalkingStep(options, &start, &coarse_grid);
+  EXPECT_NE(coarse_grid.termination_type, TerminationType::kInvalidInput)
+      << coarse_grid.message;
+  EXPECT_TRUE(coarse_grid.warm_started);
+  ASSERT_FALSE(coarse_grid.stages.empty());
+  EXPECT_EQ(coarse_grid.stages.front().num_nodes, 19);
+  EXPECT_EQ(coarse_grid.stages.back().num_nodes, 21);
+
+  options.continuation.coarse_num_nodes = 0;
   WalkingStepResult other_grid;
   SolveWalkingStep(options, &start, &other_grid);
   EXPECT_NE(other_grid.termination_type, TerminationType::kInvalidInput)

@@ -78,8 +78,12 @@ struct ContinuationOptions {
   // geometric in nodes and control points from the coarse grid to the
   // task's; a level that rounds to no more nodes than the one before, or to
   // the task's, is left out. A warm start of the task's own size skips the
-  // coarser grids. 0 (off) or >= 4.
-  int coarse_num_nodes = 0;
+  // coarser grids, and so does a coarse grid of the task's nodes and
+  // control points or of more nodes. 0 (off) or >= 4. The default is Table
+  // 1's grid: from the automatic initial guess the continuation rarely
+  // converges on grids of 50 nodes or more, from a solution on 19 nodes it
+  // mostly does (docs/formulation.md, "Grid sequencing").
+  int coarse_num_nodes = 19;
   int coarse_num_control_points = 9;  // 4 ... coarse_num_nodes
   int grid_levels = 2;  // >= 2, the coarse and task grids included
 };
