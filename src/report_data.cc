@@ -503,6 +503,7 @@ bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
     if (!ReadCaseReportData(dir, id, &data) && shard.IsSequence() &&
         in_shard.count(id) == 0 && !fs::exists(dir, code)) {
       data.problem = "in another shard of the study (walkopt merge)";
+      data.in_other_shard = true;
     }
     study->cases.push_back(std::move(data));
   }

@@ -79,9 +79,10 @@ struct ReportStage {
 
 struct CaseReportData {
   std::string id;
-  bool available = false;  // solution.json read, with a motion
-  bool drawable = false;   // and trajectory.csv and nodes.csv: the figures
-  std::string problem;     // why not available, or not drawable
+  bool available = false;       // solution.json read, with a motion
+  bool drawable = false;        // and trajectory.csv and nodes.csv: the figures
+  std::string problem;          // why not available, or not drawable
+  bool in_other_shard = false;  // no results here: run by another shard
 
   // solution.json
   std::string status;  // termination type

@@ -27,8 +27,8 @@ void AddSupportPhases(const CaseReportData& data, SvgPlot* plot) {
     plot->AddInterval({0.0, data.tc, kSingleSupportColour, "single support"});
     plot->AddInterval({data.tc, T, kDoubleSupportColour, "double support"});
     plot->AddMarker({data.tc,
-                     "t_{c} = " + FormatPrintf("%.3g", data.tc) + " s (" +
-                         FormatPrintf("%.3g", data.tc_percent) + " % T)",
+                     "t_{c} = " + FormatPrintf("%.3f", data.tc) + " s (" +
+                         FormatPrintf("%.1f", data.tc_percent) + " % T)",
                      kContactColour});
   } else {
     plot->AddInterval({0.0, T, kSingleSupportColour,

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "number_format.h"
+#include "option_keys.h"
 #include "report_data.h"
 #include "report_figures.h"
 #include "report_style.h"
@@ -116,7 +117,7 @@ h3{font-size:15px;margin:14px 0 6px}p{margin:4px 0 8px;line-height:1.4}
 .meta{color:#555;font-size:13px}
 table{border-collapse:collapse;font-size:13px;margin:6px 0 12px;display:block;max-width:100%;overflow-x:auto}
 th,td{border:1px solid #d0d0d0;padding:3px 8px;text-align:right;white-space:nowrap}
-th{background:#f0f0f0}td.id,th.id{text-align:left}
+th{background:#f0f0f0}td.id,th.id{text-align:left}th.swept{white-space:normal;min-width:4em}
 .ok{color:#1a7f37;font-weight:bold}.fail{color:#c62828;font-weight:bold}
 .outcome{padding:6px 10px;font-size:14px;border:1px solid #9fd3ad;background:#eef8f0}
 .outcome.warn{border-color:#e0a0a0;background:#fdecea}
@@ -128,7 +129,8 @@ td.unconverged{color:#999;font-style:italic}td.reason{white-space:normal;min-wid
 .violations dt{color:#444}.violations dd{margin:0 0 0 10px}
 .figures{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:14px 18px}
 .figures figure{margin:0}.figures figure.wide{grid-column:1/-1;overflow-x:auto}
-.figures figure.wide svg{min-width:980px}
+.figures figure.wide svg{min-width:900px}
+@media (max-width:1040px){main{padding-left:8px;padding-right:8px}}
 @media (max-width:900px){.figures{grid-template-columns:minmax(0,1fr)}main{padding:10px 8px 30px}.figures figure{overflow-x:auto}.figures svg{min-width:480px}}
 .figures svg{width:100%;height:auto;display:block;border:1px solid #eee;box-sizing:border-box}
 figcaption{font-size:12px;color:#555;margin-top:3px}
@@ -196,8 +198,11 @@ std::string StatusCell(const CaseReportData& c) {
 // result, not a missing value.
 std::string ContactCells(const CaseReportData& c, const std::string& td) {
   if (!std::isfinite(c.tc)) {
-    return "<td title=\"no contact predicted\">none</td>"
-           "<td title=\"no contact predicted\">none</td>";
+    const std::string none =
+        std::string("<td") + (c.converged ? "" : " class=\"unconverged\"") +
+        " title=\"no contact predicted" +
+        (c.converged ? "" : ", not converged") + "\">none</td>";
+    return none + none;
   }
   return td + Format("%.3f", c.tc) + "</td>" + td +
          Format("%.1f", c.tc_percent) + "</td>";
@@ -208,6 +213,28 @@ std::string ContactCells(const CaseReportData& c, const std::string& td) {
 std::string ResultTd(const CaseReportData& c) {
   return c.converged ? "<td>"
                      : "<td class=\"unconverged\" title=\"not converged\">";
+}
+
+// A swept value as a config writes it: a boolean key's 1 and 0 (the
+// summary files' numbers) as true and false.
+std::string SweptValueText(const std::string& key, double value) {
+  const OptionKey* option = FindOptionKey(key);
+  if (option != nullptr && option->type == OptionType::kBool &&
+      (value == 0.0 || value == 1.0)) {
+    return value == 1.0 ? "true" : "false";
+  }
+  return Format("%.4g", value);
+}
+
+// A swept key's column heading, free to wrap after each dot: a study of
+// many model keys would otherwise be wider than any window.
+std::string SweptKeyHeading(const std::string& key) {
+  std::string out = "<th class=\"swept\">";
+  for (char ch : XmlEscape(key)) {
+    out += ch;
+    if (ch == '.') out += "<wbr>";
+  }
+  return out + "</th>";
 }
 
 std::vector<std::string> SweptKeys(const StudyReportData& study) {
@@ -228,7 +255,7 @@ std::string SummaryTable(const StudyReportData& study,
                          const std::set<std::string>& inline_cases) {
   const std::vector<std::string> swept = SweptKeys(study);
   std::string out = "<table class=\"summary\">\n<tr><th class=\"id\">case</th>";
-  for (const std::string& key : swept) out += "<th>" + XmlEscape(key) + "</th>";
+  for (const std::string& key : swept) out += SweptKeyHeading(key);
   out +=
       "<th>T (s)</th><th>sl<sup>IG</sup> (m)</th><th>sl<sup>LB</sup> "
       "(m)</th><th>sl (m)</th><th>t<sub>c</sub> (s)</th><th>t<sub>c</sub> "
@@ -253,7 +280,7 @@ std::string SummaryTable(const StudyReportData& study,
         if (s.first == key) value = s.second;
       }
       // Without results a case's swept values are not known here.
-      out += c.available ? "<td>" + Format("%.4g", value) + "</td>"
+      out += c.available ? "<td>" + SweptValueText(key, value) + "</td>"
                          : "<td title=\"not known without results\">?</td>";
     }
     if (!c.available) {
@@ -511,8 +538,8 @@ std::string CaseHeading(const CaseReportData& c) {
     if (swept.first == "task.sl_guess") {
       out += ", sl<sup>IG</sup> = " + Format("%.4g", swept.second) + " m";
     } else {
-      out +=
-          ", " + XmlEscape(swept.first) + " = " + Format("%.4g", swept.second);
+      out += ", " + XmlEscape(swept.first) + " = " +
+             SweptValueText(swept.first, swept.second);
     }
   }
   return out + ", <span class=\"" + (c.converged ? "ok" : "fail") + "\">" +
@@ -579,12 +606,16 @@ std::string CaseSection(const CaseReportData& c,
 }
 
 // "k of n cases converged", at the top, in a warning style when a case
-// failed or has no results, naming those cases.
+// failed or has no results, naming the first of those cases. A shard's
+// report counts its own cases; the other shards' are no failure.
 std::string OutcomeLine(const StudyReportData& study) {
-  int converged = 0;
+  constexpr size_t kNamed = 5;
+  int converged = 0, other_shards = 0;
   std::vector<std::string> failed, missing;
   for (const CaseReportData& c : study.cases) {
-    if (!c.available) {
+    if (c.in_other_shard) {
+      ++other_shards;
+    } else if (!c.available) {
       missing.push_back(XmlEscape(c.id));
     } else if (c.converged) {
       ++converged;
@@ -592,13 +623,22 @@ std::string OutcomeLine(const StudyReportData& study) {
       failed.push_back(XmlEscape(c.id) + " (" + XmlEscape(c.status) + ")");
     }
   }
-  const int n = static_cast<int>(study.cases.size());
+  const int n = static_cast<int>(study.cases.size()) - other_shards;
   std::string out = std::string("<p class=\"outcome") +
-                    (converged < n ? " warn" : "") + "\"><b>" +
-                    std::to_string(converged) + " of " + Counted(n, "case") +
-                    " converged.</b>";
-  if (!failed.empty()) out += " Not converged: " + Joined(failed) + ".";
-  if (!missing.empty()) out += " Without results: " + Joined(missing) + ".";
+                    (converged < n ? " warn" : "") + "\"><b>";
+  out += n > 0 ? std::to_string(converged) + " of " + Counted(n, "case") +
+                     (other_shards > 0 ? " in this shard" : "") + " converged."
+               : std::string("No case in this shard.");
+  out += "</b>";
+  if (!failed.empty())
+    out += " Not converged: " + NamedList(failed, kNamed) + ".";
+  if (!missing.empty()) {
+    out += " Without results: " + NamedList(missing, kNamed) + ".";
+  }
+  if (other_shards > 0) {
+    out += " " + Counted(other_shards, "case") +
+           " in other shards of the study (walkopt merge).";
+  }
   return out + "</p>\n";
 }
 
@@ -743,8 +783,9 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
     }
     ++result.num_cases_drawn;
     if (!inline_cases.count(c.id)) continue;
-    nav +=
-        "<a href=\"#case-" + XmlEscape(c.id) + "\">" + XmlEscape(c.id) + "</a>";
+    // The space between the links lets a long list wrap.
+    nav += "<a href=\"#case-" + XmlEscape(c.id) + "\">" + XmlEscape(c.id) +
+           "</a>\n";
     body += CaseSection(c, figures, notes, inline_cases);
     result.num_figures += static_cast<int>(figures.size());
     ++result.num_cases_inline;

@@ -12,6 +12,7 @@
 
 #include "gauss_newton_nlp.h"
 #include "nlp_structure.h"
+#include "number_format.h"
 #include "sqp_convergence.h"
 #include "sqp_filter.h"
 #include "sqp_hessian.h"
@@ -390,7 +391,9 @@ bool Minimizer::CheckTermination(const KktErrors& e) {
     return true;
   }
   if (Seconds(start_time_) > options_.max_seconds) {
-    Finish(TerminationType::kTimeLimit, "wall-time limit reached");
+    Finish(TerminationType::kTimeLimit, "wall-time limit (" +
+                                            FormatDouble(options_.max_seconds) +
+                                            " s) reached");
     return true;
   }
   return false;

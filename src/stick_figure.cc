@@ -239,9 +239,11 @@ std::string AnimationFigure(const CaseReportData& data, const std::string& id,
                 "T = " + FormatPrintf("%.3g", data.period) + " s", "start"});
   if (std::isfinite(data.tc)) {
     const double x = lo + (hi - lo) * data.tc / data.period;
+    // The tick ends above the label's cap height at the five-link biped's
+    // scale (its trunk makes the figure's metres the shortest).
     plot.AddSeries(
-        {"", kContactColour, {x, x}, {bar_y - 0.02, bar_y + 0.02}, 2.0});
-    plot.AddText({x, bar_y - 0.045, "t_{c}", "middle", kContactColour});
+        {"", kContactColour, {x, x}, {bar_y - 0.015, bar_y + 0.02}, 2.0});
+    plot.AddText({x, bar_y - 0.05, "t_{c}", "middle", kContactColour});
   }
   return plot.Render();
 }

@@ -448,6 +448,20 @@ TEST(IpoptSolverTest, IterationLimit) {
   EXPECT_EQ(summary.x.size(), 4u);
 }
 
+// The time limit's outcome names the limit, whichever of IPOPT's own CPU
+// time test or walkopt's wall-time test stops it first.
+TEST(IpoptSolverTest, TimeLimitIsReportedWithTheLimit) {
+  std::unique_ptr<AutoDiffNlp> nlp = hs::ProblemNamed("hs071").make();
+  IpoptSolver::Options options;
+  options.max_seconds = 1e-12;
+  SolverSummary summary;
+  EXPECT_FALSE(IpoptSolver(options).Solve(nlp.get(), WarmStart(), &summary));
+  EXPECT_EQ(summary.termination_type, TerminationType::kTimeLimit)
+      << summary.message;
+  EXPECT_NE(summary.message.find("exceeded (limit 1e-12 s)"), std::string::npos)
+      << summary.message;
+}
+
 // +inf is no time limit (IPOPT is given its own "no limit", a finite
 // value); NaN, 0 and negatives are refused.
 TEST(IpoptSolverTest, InfiniteMaxSecondsIsNoTimeLimit) {

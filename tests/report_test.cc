@@ -849,6 +849,44 @@ TEST(ReportTest, CasesWithoutResultsForOneReasonAreOneWarning) {
   const std::string html = ReadText(dir + "/report.html");
   EXPECT_EQ(Count(html, "<td class=\"id fail reason\">in another shard"), 4);
   EXPECT_EQ(Count(html, "<li>4 cases (C, D, E and 1 more)"), 1);
+  // The outcome counts this shard's cases; the others' are no failure.
+  EXPECT_NE(html.find("<b>1 of 2 cases in this shard converged.</b> Not "
+                      "converged: B (iteration_limit). 4 cases in other "
+                      "shards of the study (walkopt merge).</p>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("Without results"), std::string::npos);
+
+  // A shard that ran nothing (its cases' warm-start chain went to another
+  // shard) failed nothing.
+  ReplaceInFile(dir + "/study.json",
+                "\"shard_cases\": [\n    \"A\",\n    \"B\"\n  ]",
+                "\"shard_cases\": []");
+  fs::remove_all(dir + "/cases");
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  EXPECT_NE(
+      ReadText(dir + "/report.html")
+          .find("<p class=\"outcome\"><b>No case in this shard.</b> 6 "
+                "cases in other shards of the study (walkopt merge).</p>"),
+      std::string::npos);
+}
+
+// A long list of failed cases names the first five at the top of the page.
+TEST(ReportTest, TheOutcomeLineNamesTheFirstFiveCases) {
+  const std::string dir = FixtureCopy("many_missing");
+  ReplaceInFile(dir + "/study.json",
+                "\"A\",\n    \"B\"\n  ],\n  \"shard_cases\"",
+                "\"A\",\n    \"B\",\n    \"C\",\n    \"D\",\n    \"E\",\n"
+                "    \"F\",\n    \"G\",\n    \"H\"\n  ],\n  \"shard_cases\"");
+  ReplaceInFile(dir + "/study.json",
+                "\"shard_cases\": [\n    \"A\",\n    \"B\"\n  ]",
+                "\"shard_cases\": null");
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  EXPECT_NE(ReadText(dir + "/report.html")
+                .find("<b>1 of 8 cases converged.</b> Not converged: B "
+                      "(iteration_limit). Without results: C, D, E, F, G and "
+                      "1 more.</p>"),
+            std::string::npos);
 }
 
 TEST(ReportTest, MissingAndBrokenCasesAreListedNotFatal) {
@@ -1048,7 +1086,7 @@ TEST(ReportTest, ContactAtTheEndHasNoDoubleSupportAndLabelsStayOffTheData) {
     EXPECT_FALSE(HasText(svg, "double support")) << name;
     const std::vector<Label> labels = Labels(svg, "marker-label");
     ASSERT_EQ(labels.size(), 1u) << name;
-    EXPECT_EQ(labels[0].text, "tc = 0.4 s (100 % T)");
+    EXPECT_EQ(labels[0].text, "tc = 0.400 s (100.0 % T)");
     EXPECT_LT(labels[0].y, ClipBox(svg)[1]) << name;
   }
   // Case B, contact before T: both phases, and its label above the box too.
@@ -1089,10 +1127,21 @@ TEST(ReportTest, FailedCasesAreFlaggedEverywhere) {
     EXPECT_EQ(Figure(dir, "A", name).find("not converged"), std::string::npos)
         << name;
   }
+  // Without a predicted contact, its "none" is greyed as well.
+  ReplaceInFile(dir + "/cases/B/solution.json",
+                "\"tc\": 0.416667,\n  \"tc_percent\": 83.3333,",
+                "\"tc\": null,\n  \"tc_percent\": null,");
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  html = ReadText(dir + "/report.html");
+  EXPECT_EQ(Count(html,
+                  "<td class=\"unconverged\" title=\"no contact "
+                  "predicted, not converged\">none</td>"),
+            2);
   ReplaceAllInFile(dir + "/cases/B/solution.json", "\"converged\": false",
                    "\"converged\": true");
   ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
   html = ReadText(dir + "/report.html");
+  EXPECT_EQ(Count(html, "<td title=\"no contact predicted\">none</td>"), 2);
   EXPECT_NE(
       html.find("<p class=\"outcome\"><b>2 of 2 cases converged.</b></p>"),
       std::string::npos);
@@ -1145,10 +1194,28 @@ TEST(ReportTest, CaseHeadingsNameSweptValuesAndWarmStarts) {
   EXPECT_NE(html.find("<h2>Case B: T = 0.5 s, sl<sup>IG</sup> = 0.4 m, "
                       "contact.mu_static = 0.65, <span"),
             std::string::npos);
+  // The list of cases wraps between its links, as their headings wrap.
+  EXPECT_NE(html.find("<nav>Cases: <a href=\"#case-A\">A</a>\n<a "
+                      "href=\"#case-B\">B</a>\n</nav>"),
+            std::string::npos);
+  // Its column heading may wrap at the dots.
+  EXPECT_NE(html.find("<th class=\"swept\">contact.<wbr>mu_static</th>"),
+            std::string::npos);
   EXPECT_NE(html.find("<p class=\"meta\">Warm-started from <a "
                       "href=\"#case-A\">A</a>. Model seed_biped"),
             std::string::npos);
   EXPECT_EQ(Count(html, "Warm-started from"), 1);
+
+  // A boolean key's values are written as 1 and 0 in the summaries, and
+  // shown as the config writes them.
+  ReplaceInFile(solution, "\"contact.mu_static\": 0.65\n",
+                "\"task.soft_landing\": 1\n");
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  const std::string boolean = ReadText(dir + "/report.html");
+  EXPECT_NE(boolean.find("sl<sup>IG</sup> = 0.4 m, task.soft_landing = true, "
+                         "<span"),
+            std::string::npos);
+  EXPECT_EQ(boolean.find("task.soft_landing = 1"), std::string::npos);
 
   // Without results, a case's swept values are not known: "?", not the
   // "–" of a key it does not set.

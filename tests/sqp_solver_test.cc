@@ -264,6 +264,7 @@ TEST(SqpSolver, TimeLimitIsReported) {
   const SolverSummary summary = SolveNamed("hs100", options);
   EXPECT_EQ(summary.termination_type, TerminationType::kTimeLimit)
       << Describe(summary);
+  EXPECT_EQ(summary.message, "wall-time limit (1e-12 s) reached");
 }
 
 TEST(SqpSolver, RerunGivesBitwiseTheSameIterates) {

@@ -23,6 +23,7 @@
 
 #include "gauss_newton_nlp.h"
 #include "nlp_structure.h"
+#include "number_format.h"
 
 namespace walkopt {
 namespace {
@@ -89,6 +90,7 @@ class TnlpAdapter : public Ipopt::TNLP {
   }
 
   bool time_limit_reached() const { return time_limit_reached_; }
+  double max_seconds() const { return max_seconds_; }
   const std::string& exception_message() const { return exception_message_; }
   bool finalized() const { return finalized_; }
   // finalize_solution could evaluate f and c at the returned point.
@@ -375,6 +377,10 @@ void MapStatus(Ipopt::ApplicationReturnStatus status,
              adapter.time_limit_reached()) {
     summary->termination_type = TerminationType::kTimeLimit;
     summary->message = "IPOPT: maximum wall time exceeded";
+  }
+  if (summary->termination_type == TerminationType::kTimeLimit) {
+    summary->message +=
+        " (limit " + FormatDouble(adapter.max_seconds()) + " s)";
   }
 }
 
