@@ -29,6 +29,10 @@ namespace {
 // motion.
 constexpr double kTipTolerance = 1e-3;
 
+// Below this depth (m) a dip of the swing foot under its clearance between
+// the nodes is noted: the rows hold at the nodes only.
+constexpr double kClearanceDipNoted = 1e-4;
+
 bool Fail(std::string* error, const std::string& message) {
   if (error != nullptr) *error = message;
   return false;
@@ -105,6 +109,36 @@ const SeedRow* SeedRowFor(const CaseReportData& c) {
   const bool same_case = std::abs(c.period - row.period) < 1e-9 &&
                          std::abs(c.configured_sl_guess - row.sl_guess) < 1e-9;
   return same_case ? &row : nullptr;
+}
+
+// The deepest dip of the swing foot under its clearance profile over the
+// samples of trajectory.csv, and when: NaN depth where it never dips.
+struct ClearanceDip {
+  double depth = std::nan("");  // m, > 0
+  double t = std::nan("");
+};
+
+ClearanceDip DeepestClearanceDip(const CaseReportData& c) {
+  const std::vector<double> t = c.trajectory.Column("t");
+  const std::vector<double> y = c.trajectory.Column("foot_y");
+  const std::vector<double> eps = c.trajectory.Column("clearance");
+  ClearanceDip dip;
+  for (size_t k = 0; k < t.size() && k < y.size() && k < eps.size(); ++k) {
+    const double depth = eps[k] - y[k];
+    if (depth > 0.0 && !(depth <= dip.depth)) dip = {depth, t[k]};
+  }
+  return dip;
+}
+
+std::string ClearanceDipNote(const CaseReportData& c) {
+  const ClearanceDip dip = DeepestClearanceDip(c);
+  if (!(dip.depth > kClearanceDipNoted)) return "";
+  return "Between the nodes the swing foot dips up to " +
+         Format("%.2g", 1e3 * dip.depth) +
+         " mm below its clearance (at t = " + Format("%.3g", dip.t) +
+         " s in trajectory.csv): the clearance row, like every row, holds at "
+         "the nodes only (docs/formulation.md, \"Clearance\"); a finer grid "
+         "(task.num_nodes) narrows the gaps.";
 }
 
 // --- Page parts.
@@ -760,6 +794,8 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
           "attach_to_parent_proximal), or the files disagree.");
       result.warnings.push_back("case " + c.id + ": " + notes.back());
     }
+    const std::string dip = ClearanceDipNote(c);
+    if (!dip.empty()) notes.push_back(dip);
     if (!options.write_figure_files && !inline_cases.count(c.id)) continue;
     const std::vector<ReportFigure> figures =
         CaseFigures(c, options.num_snapshots, options.animation_seconds);

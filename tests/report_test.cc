@@ -870,6 +870,56 @@ TEST(ReportTest, CasesWithoutResultsForOneReasonAreOneWarning) {
       std::string::npos);
 }
 
+// Sets one field of a CSV file: `column` of data row `row` (0-based).
+void SetCsvField(const std::string& path, const std::string& column, int row,
+                 const std::string& value) {
+  std::istringstream in(ReadText(path));
+  std::vector<std::vector<std::string>> lines;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::istringstream parts(line);
+    for (std::string field; std::getline(parts, field, ',');) {
+      fields.push_back(field);
+    }
+    lines.push_back(fields);
+  }
+  ASSERT_GT(lines.size(), static_cast<size_t>(row + 1)) << path;
+  const auto at = std::find(lines[0].begin(), lines[0].end(), column);
+  ASSERT_NE(at, lines[0].end()) << column << " not in " << path;
+  lines[row + 1][at - lines[0].begin()] = value;
+  std::string text;
+  for (const auto& fields : lines) {
+    for (size_t k = 0; k < fields.size(); ++k) {
+      text += (k ? "," : "") + fields[k];
+    }
+    text += "\n";
+  }
+  WriteText(path, text);
+}
+
+// A swing foot that dips under its clearance between the nodes (the rows
+// hold at the nodes only) is noted in its case's section, with the depth
+// and the time of the deepest sample; a dip of 0.1 mm or less is not.
+TEST(ReportTest, AClearanceDipBetweenTheNodesIsNoted) {
+  const std::string dir = FixtureCopy("dip");
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  EXPECT_EQ(ReadText(dir + "/report.html").find("dips"), std::string::npos);
+  const std::string trajectory = dir + "/cases/A/trajectory.csv";
+  SetCsvField(trajectory, "foot_y", 10, "-0.00004");
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  EXPECT_EQ(ReadText(dir + "/report.html").find("dips"), std::string::npos);
+  SetCsvField(trajectory, "foot_y", 12, "-0.0023");
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_EQ(Count(html, "swing foot dips"), 1);
+  EXPECT_NE(html.find("<p class=\"note\">Between the nodes the swing foot "
+                      "dips up to 2.3 mm below its clearance (at t = 0.12 s "
+                      "in trajectory.csv)"),
+            std::string::npos);
+  EXPECT_LT(html.find("swing foot dips"), html.find("id=\"case-B\""));
+}
+
 // A long list of failed cases names the first five at the top of the page.
 TEST(ReportTest, TheOutcomeLineNamesTheFirstFiveCases) {
   const std::string dir = FixtureCopy("many_missing");
