@@ -398,32 +398,28 @@ TEST(WalkingStepTest, AWarmStartUsesWhatFitsOfIt) {
   const WarmStart start{limited.x, last.constraint_multipliers,
                         last.bound_multipliers};
 
+  const auto solve_from_start = [&start](const WalkingStepOptions& o) {
+    WalkingStepResult result;
+    SolveWalkingStep(o, &start, &result);
+    EXPECT_NE(result.termination_type, TerminationType::kInvalidInput)
+        << result.message;
+    return result;
+  };
   options.task.joint_limits = false;
-  WalkingStepResult free;
-  SolveWalkingStep(options, &start, &free);
-  EXPECT_NE(free.termination_type, TerminationType::kInvalidInput)
-      << free.message;
-  EXPECT_TRUE(free.warm_started);
+  EXPECT_TRUE(solve_from_start(options).warm_started);
 
   // On 21 nodes the 19-node solution fits the coarse grid of the default
   // grid sequencing, and without sequencing nothing.
   options.task.num_nodes = 21;
   options.solver.max_iterations = 2;
-  WalkingStepResult coarse_grid;
-  SolveWalkingStep(options, &start, &coarse_grid);
-  EXPECT_NE(coarse_grid.termination_type, TerminationType::kInvalidInput)
-      << coarse_grid.message;
+  const WalkingStepResult coarse_grid = solve_from_start(options);
   EXPECT_TRUE(coarse_grid.warm_started);
   ASSERT_FALSE(coarse_grid.stages.empty());
   EXPECT_EQ(coarse_grid.stages.front().num_nodes, 19);
   EXPECT_EQ(coarse_grid.stages.back().num_nodes, 21);
 
   options.continuation.coarse_num_nodes = 0;
-  WalkingStepResult other_grid;
-  SolveWalkingStep(options, &start, &other_grid);
-  EXPECT_NE(other_grid.termination_type, TerminationType::kInvalidInput)
-      << other_grid.message;
-  EXPECT_FALSE(other_grid.warm_started);
+  EXPECT_FALSE(solve_from_start(options).warm_started);
 }
 
 // With more levels than the grids can differ by, neighbouring levels round
