@@ -233,9 +233,10 @@ std::string StatusCell(const CaseReportData& c) {
 std::string ContactCells(const CaseReportData& c, const std::string& td) {
   if (!std::isfinite(c.tc)) {
     const std::string none =
-        std::string("<td") + (c.converged ? "" : " class=\"unconverged\"") +
-        " title=\"no contact predicted" +
-        (c.converged ? "" : ", not converged") + "\">none</td>";
+        std::string(c.converged ? "<td title=\"no contact predicted\">"
+                                : "<td class=\"unconverged\" title=\"no "
+                                  "contact predicted, not converged\">") +
+        "none</td>";
     return none + none;
   }
   return td + Format("%.3f", c.tc) + "</td>" + td +
