@@ -380,8 +380,12 @@ bool Minimizer::CheckTermination(const KktErrors& e) {
   if (infeasible_stall_ >= kInfeasibleStallIterations) {
     Finish(TerminationType::kLocallyInfeasible,
            "locally infeasible: the linearized constraints admit no "
-           "reduction of the violation, at the maximal penalty or at any "
-           "larger one");
+           "reduction of the violation (max violation " +
+               FormatNumber(e.max_violation) +
+               (penalty_ >= options_.max_penalty
+                    ? std::string(") at the maximal penalty")
+                    : ") at penalty " + FormatNumber(penalty_) +
+                          " nor at a tenfold one"));
     return true;
   }
   if (iteration_ >= options_.max_iterations) {
@@ -925,9 +929,10 @@ void AddFirstAttempt(const SolverSummary& first, SolverSummary* restart) {
   restart->iterations.insert(restart->iterations.begin(),
                              first.iterations.begin(), first.iterations.end());
   restart->message +=
-      " (after a restart from the starting point at the "
-      "maximal penalty; the first attempt: " +
-      first.message + ")";
+      " (after a restart from the starting point at the maximal penalty; " +
+      (first.message == restart->message
+           ? std::string("the first attempt ended the same way)")
+           : "the first attempt: " + first.message + ")");
 }
 
 }  // namespace

@@ -175,12 +175,24 @@ TEST(SqpSolver, ContradictoryRowsAreLocallyInfeasibleBelowTheMaximalPenalty) {
       << Describe(summary);
   EXPECT_LE(summary.num_iterations, 20);
   EXPECT_NEAR(summary.max_constraint_violation, 1.0, 1e-3);  // 1 - x, x near 0
+  // The verdict names the penalty it was reached at, not the maximal one.
+  EXPECT_NE(summary.message.find(" (max violation 1) at penalty "),
+            std::string::npos)
+      << summary.message;
+  EXPECT_NE(summary.message.find(" nor at a tenfold one"), std::string::npos)
+      << summary.message;
 
   SolverSummary restarted;
   SqpSolver(SqpSolver::Options()).Solve(&nlp, WarmStart{}, &restarted);
   EXPECT_EQ(restarted.termination_type, TerminationType::kLocallyInfeasible)
       << Describe(restarted);
   EXPECT_LE(restarted.num_iterations, 40);
+  EXPECT_NE(restarted.message.find("the first attempt: locally infeasible: "
+                                   "the linearized constraints admit no "
+                                   "reduction of the violation (max "
+                                   "violation 1) at penalty "),
+            std::string::npos)
+      << restarted.message;
   // At the maximal penalty the objective hardly counts: x anywhere in
   // [0, 1], violating one row by max(x, 1 - x).
   EXPECT_GE(restarted.max_constraint_violation, 0.5 - 1e-6);
@@ -637,6 +649,8 @@ TEST(SqpSolver, Hs106ReachesItsOptimumByTheRestartAtTheMaximalPenalty) {
   const SolverSummary first = SolveLogged(problem, options);
   ASSERT_EQ(first.termination_type, TerminationType::kLocallyInfeasible)
       << Describe(first);
+  EXPECT_NE(first.message.find("(max violation "), std::string::npos)
+      << first.message;
 
   const SolverSummary restarted =
       SolveLogged(problem, OptionsWith(HessianApproximation::kExact));

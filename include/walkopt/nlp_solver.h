@@ -63,6 +63,11 @@ struct CommonSolverOptions {
   std::ostream* log = nullptr;  // not owned
 };
 
+// The options SolveNlp passes on. A backend's other options are set on its
+// own Options (SqpSolver::Options, IpoptSolver::Options), which derive from
+// CommonSolverOptions: `SqpSolver::Options o;
+// static_cast<CommonSolverOptions&>(o) = common;` takes these over, then
+// `SqpSolver(o).Solve(...)`.
 struct NlpSolverOptions : CommonSolverOptions {
   SolverBackend backend = SolverBackend::kSqp;
   // SQP backend only (IPOPT ignores it): its inexact QPs far from a
