@@ -98,6 +98,26 @@ bool ReadNlpStructure(const Nlp& nlp, NlpStructure* s, std::string* error) {
                       error);
 }
 
+bool PushOffBounds(const std::vector<double>& x_lower,
+                   const std::vector<double>& x_upper, std::vector<double>* x) {
+  constexpr double kPush = 1e-2;
+  bool moved = false;
+  for (size_t j = 0; j < x->size(); ++j) {
+    const double lo = x_lower[j], hi = x_upper[j];
+    if (!(lo < hi)) continue;
+    const double width = hi - lo;  // may be +inf
+    double& v = (*x)[j];
+    if (std::isfinite(lo) && v <= lo) {
+      v = lo + std::min(kPush * std::max(1.0, std::abs(lo)), kPush * width);
+      moved = true;
+    } else if (std::isfinite(hi) && v >= hi) {
+      v = hi - std::min(kPush * std::max(1.0, std::abs(hi)), kPush * width);
+      moved = true;
+    }
+  }
+  return moved;
+}
+
 bool ReadStart(const Nlp& nlp, const std::vector<double>& x_lower,
                const std::vector<double>& x_upper, int m,
                const WarmStart& start, std::vector<double>* x,

@@ -37,6 +37,13 @@ bool ReadStart(const Nlp& nlp, const std::vector<double>& x_lower,
                const WarmStart& start, std::vector<double>* x,
                std::string* error);
 
+// Moves the entries of x that lie on a finite bound of [x_lower, x_upper]
+// inside it, by IPOPT's bound_push rule: min(1e-2 max(1, |bound|), 1e-2
+// (upper - lower)), fixed variables excepted. False when none is on a
+// bound.
+bool PushOffBounds(const std::vector<double>& x_lower,
+                   const std::vector<double>& x_upper, std::vector<double>* x);
+
 // The summary of a solve whose point x could not be evaluated (the start,
 // or IPOPT's returned point): x, zero multipliers for m constraints, the
 // objective, stationarity and complementarity NaN, the violation +inf.

@@ -231,13 +231,26 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
       return false;
     }
   }
-  if (!problem_.ComputeScaling(point_.x.data(), options_.scaling,
-                               options_.scaling_max_gradient) ||
-      !problem_.EvalPoint(&point_)) {
-    Finish(TerminationType::kEvaluationError,
-           "the objective, constraints or their derivatives are not finite "
-           "at the starting point");
-    return false;
+  const auto evaluate_start = [this] {
+    return problem_.ComputeScaling(point_.x.data(), options_.scaling,
+                                   options_.scaling_max_gradient) &&
+           problem_.EvalPoint(&point_);
+  };
+  // The start is used as given, on its bounds too; only where its values
+  // are not finite there (a derivative of sqrt(x) at x = 0) is it pushed
+  // inside them, as IPOPT starts. An evaluation that threw stops the solve,
+  // and a failure reports the start as given.
+  if (!evaluate_start()) {
+    const std::vector<double> given = point_.x;
+    if (!(problem_.exception_message().empty() &&
+          PushOffBounds(problem_.x_lower(), problem_.x_upper(), &point_.x) &&
+          evaluate_start())) {
+      point_.x = given;
+      Finish(TerminationType::kEvaluationError,
+             "the objective, constraints or their derivatives are not finite "
+             "at the starting point");
+      return false;
+    }
   }
   start_evaluated_ = true;
   theta0_ = L1Violation(point_.c, problem_.c_lower(), problem_.c_upper());

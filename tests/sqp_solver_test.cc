@@ -145,6 +145,36 @@ TEST(SqpSolver, InfeasibleProblemIsReportedLocallyInfeasible) {
   }
 }
 
+// A start on a bound where the gradient is infinite (sqrt(x1) at x1 = 0,
+// also after the projection of a start outside the bound) is pushed inside
+// the bounds instead of ending the solve; the minimizer is where
+// 2 (x1 - 2) = 0.05 / sqrt(x1), x2 = 1.
+TEST(SqpSolver, AStartWhereTheGradientIsInfiniteIsPushedOffItsBound) {
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double x1 : {0.0, -1.0, 1e-3}) {
+    SCOPED_TRACE(x1);
+    AutoDiffNlp nlp;
+    const int x = nlp.AddVariables({0.0, -inf}, {inf, inf}, {x1, 0.0});
+    nlp.AddObjectiveTerm<2>(
+        [](const auto* u, auto* f) {
+          using std::sqrt;
+          using T = std::remove_const_t<std::remove_pointer_t<decltype(u)>>;
+          const T a = u[0] - Constant<T>(2.0), b = u[1] - Constant<T>(1.0);
+          f[0] = a * a + b * b - Scale(0.1, sqrt(u[0]));
+          return true;
+        },
+        {x, x + 1});
+    nlp.Finalize();
+    SolverSummary summary;
+    ASSERT_TRUE(
+        SqpSolver(SqpSolver::Options()).Solve(&nlp, WarmStart{}, &summary))
+        << Describe(summary);
+    const double x1_star = summary.x[0];
+    EXPECT_NEAR(2.0 * (x1_star - 2.0) * std::sqrt(x1_star), 0.05, 1e-8);
+    EXPECT_NEAR(summary.x[1], 1.0, 1e-8);
+  }
+}
+
 // x >= 1 and x <= 0 as two rows: every x in [0, 1] violates them by 1, so
 // no penalty makes the linearization any less violated, and the penalty
 // stays below its maximum. Reported as locally infeasible, not run into
