@@ -9,10 +9,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "hock_schittkowski.h"
@@ -142,6 +144,106 @@ TEST(SqpSolver, InfeasibleProblemIsReportedLocallyInfeasible) {
     EXPECT_NEAR(summary.x[0], problem.x_star[0], 1e-4);
     EXPECT_NEAR(summary.x[1], problem.x_star[1], 1e-4);
     EXPECT_GT(summary.max_constraint_violation, 0.1);
+  }
+}
+
+// The regular 200-gon of circumradius 1 with a vertex at angle 0, as 200
+// linear rows n_k . (x, y) <= cos(pi / 200), n_k at the edges' midpoints.
+std::unique_ptr<AutoDiffNlp> PolygonRegion(double x0, double y0) {
+  constexpr int kEdges = 200;
+  const double pi = std::acos(-1.0);
+  auto nlp = std::make_unique<AutoDiffNlp>();
+  const double inf = std::numeric_limits<double>::infinity();
+  const int x = nlp->AddVariables({-inf, -inf}, {inf, inf}, {x0, y0});
+  for (int k = 0; k < kEdges; ++k) {
+    const double angle = (2 * k + 1) * pi / kEdges;
+    const double a = std::cos(angle), b = std::sin(angle);
+    nlp->AddLinearConstraintBlock<2, 1>(
+        "edge",
+        [a, b](const auto* u, auto* c) {
+          c[0] = Scale(a, u[0]) + Scale(b, u[1]);
+          return true;
+        },
+        {x, x + 1}, {-inf}, {std::cos(pi / kEdges)});
+  }
+  return nlp;
+}
+
+// Problems off the Hock-Schittkowski set whose optima follow from geometry:
+// on the 200-gon the nearest point to (3, 3) is its vertex at 45 degrees,
+// and the least -x - 2 y its best vertex; the complementarity constraint
+// x y <= 0, x, y >= 0 (MacMPEC's simplest) leaves the axes, on which the
+// nearest points to (1, 1) are (1, 0) and (0, 1), f = 1.
+TEST(SqpSolver, ProblemsWithGeometricOptimaReachThem) {
+  const double pi = std::acos(-1.0);
+  {
+    auto nlp = PolygonRegion(0.0, 0.0);
+    nlp->AddObjectiveTerm<2>(
+        [](const auto* u, auto* f) {
+          using T = std::remove_cv_t<std::remove_pointer_t<decltype(u)>>;
+          const T a = u[0] - Constant<T>(3.0), b = u[1] - Constant<T>(3.0);
+          f[0] = a * a + b * b;
+          return true;
+        },
+        {0, 1});
+    nlp->Finalize();
+    SolverSummary summary;
+    ASSERT_TRUE(
+        SqpSolver(SqpSolver::Options()).Solve(nlp.get(), WarmStart{}, &summary))
+        << Describe(summary);
+    const double v = std::sqrt(0.5);
+    EXPECT_NEAR(summary.x[0], v, 1e-9);
+    EXPECT_NEAR(summary.x[1], v, 1e-9);
+    EXPECT_NEAR(summary.objective, 2.0 * (3.0 - v) * (3.0 - v), 1e-9);
+  }
+  {
+    auto nlp = PolygonRegion(0.0, 0.0);
+    nlp->AddLinearObjectiveTerm<2>(
+        [](const auto* u, auto* f) {
+          f[0] = -u[0] - Scale(2.0, u[1]);
+          return true;
+        },
+        {0, 1});
+    nlp->Finalize();
+    double best = 0.0;  // the least -x - 2 y over the vertices
+    for (int k = 0; k < 200; ++k) {
+      const double angle = 2 * k * pi / 200;
+      best = std::min(best, -std::cos(angle) - 2.0 * std::sin(angle));
+    }
+    SolverSummary summary;
+    ASSERT_TRUE(
+        SqpSolver(SqpSolver::Options()).Solve(nlp.get(), WarmStart{}, &summary))
+        << Describe(summary);
+    EXPECT_NEAR(summary.objective, best, 1e-9);
+  }
+  for (const auto& [x0, y0] :
+       std::vector<std::pair<double, double>>{{1.0, 1.0}, {2.0, 0.5}}) {
+    SCOPED_TRACE(std::to_string(x0) + ", " + std::to_string(y0));
+    const double inf = std::numeric_limits<double>::infinity();
+    AutoDiffNlp nlp;
+    const int x = nlp.AddVariables({0.0, 0.0}, {inf, inf}, {x0, y0});
+    nlp.AddObjectiveTerm<2>(
+        [](const auto* u, auto* f) {
+          using T = std::remove_cv_t<std::remove_pointer_t<decltype(u)>>;
+          const T a = u[0] - Constant<T>(1.0), b = u[1] - Constant<T>(1.0);
+          f[0] = a * a + b * b;
+          return true;
+        },
+        {x, x + 1});
+    nlp.AddConstraintBlock<2, 1>("complementarity",
+                                 [](const auto* u, auto* c) {
+                                   c[0] = u[0] * u[1];
+                                   return true;
+                                 },
+                                 {x, x + 1}, {-inf}, {0.0});
+    nlp.Finalize();
+    SolverSummary summary;
+    ASSERT_TRUE(
+        SqpSolver(SqpSolver::Options()).Solve(&nlp, WarmStart{}, &summary))
+        << Describe(summary);
+    EXPECT_NEAR(summary.objective, 1.0, 1e-8);
+    EXPECT_NEAR(std::min(summary.x[0], summary.x[1]), 0.0, 1e-8);
+    EXPECT_NEAR(std::max(summary.x[0], summary.x[1]), 1.0, 1e-8);
   }
 }
 
