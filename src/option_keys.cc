@@ -163,7 +163,8 @@ std::vector<OptionKey> MakeOptionKeys() {
   keys.push_back(Integer(
       "continuation", "coarse_num_nodes", Between(0, 100000),
       "grid sequencing: nodes of the grid the continuation runs on first "
-      "(none for a task of at most as many nodes); 0 = off",
+      "(not for a task grid of fewer nodes, or of these and its control "
+      "points); 0 = off",
       [](O& o) -> int& { return o.continuation.coarse_num_nodes; }));
   keys.push_back(Integer(
       "continuation", "coarse_num_control_points", Between(4, 10000),
