@@ -52,6 +52,8 @@ bool RunBackend(Nlp* nlp, const NlpSolverOptions& options,
       sqp.qp_tolerance_forcing = options.qp_tolerance_forcing;
       sqp.qp_shortcut_stall_repairs = options.qp_shortcut_stall_repairs;
       sqp.qp_shortcut_block_solves = options.qp_shortcut_block_solves;
+      sqp.qp_shortcut_block_min_variables =
+          options.qp_shortcut_block_min_variables;
       sqp.hessian_regularization_decreases =
           options.hessian_regularization_decreases;
       sqp.restart_when_infeasible = options.restart_when_infeasible;
@@ -197,6 +199,11 @@ bool NlpSolverOptions::IsValid(std::string* error) const {
   if (qp_shortcut_block_solves < 0) {
     return Fail("solver.qp_shortcut_block_solves must be >= 0, got " +
                     std::to_string(qp_shortcut_block_solves),
+                error);
+  }
+  if (qp_shortcut_block_min_variables < 0) {
+    return Fail("solver.qp_shortcut_block_min_variables must be >= 0, got " +
+                    std::to_string(qp_shortcut_block_min_variables),
                 error);
   }
   if (!std::isfinite(ipopt_bound_relax_factor) ||

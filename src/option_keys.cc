@@ -219,6 +219,11 @@ std::vector<OptionKey> MakeOptionKeys() {
               "SQP only: when the shortcut's repairs cycle, solve the rows "
               "they changed as one block up to this many times (0: off)",
               [](O& o) -> int& { return o.solver.qp_shortcut_block_solves; }));
+  keys.push_back(Integer(
+      "solver", "qp_shortcut_block_min_variables", Between(0, 100000000),
+      "SQP only: the block solves only on problems of at least this many "
+      "variables",
+      [](O& o) -> int& { return o.solver.qp_shortcut_block_min_variables; }));
   keys.push_back(Number(
       "solver", "ipopt_bound_relax_factor", "", Between(0, 1e-4),
       "IPOPT only: its relaxation of every bound, relative (0: exact bounds)",

@@ -298,7 +298,10 @@ bool Minimizer::Setup(Nlp* nlp, const WarmStart& start) {
   qp_options.active_set_shortcut = options_.qp_active_set_shortcut;
   qp_options.max_shortcut_repairs = options_.qp_shortcut_repairs;
   qp_options.shortcut_stall_repairs = options_.qp_shortcut_stall_repairs;
-  qp_options.shortcut_block_solves = options_.qp_shortcut_block_solves;
+  qp_options.shortcut_block_solves =
+      n >= options_.qp_shortcut_block_min_variables
+          ? options_.qp_shortcut_block_solves
+          : 0;
   qp_solver_.Initialize(qp_options, &kkt_);
   d_lower_.resize(n);
   d_upper_.resize(n);
@@ -996,6 +999,9 @@ bool SqpSolver::Options::IsValid(std::string* error) const {
   }
   if (qp_shortcut_block_solves < 0) {
     return fail("qp_shortcut_block_solves must be >= 0");
+  }
+  if (qp_shortcut_block_min_variables < 0) {
+    return fail("qp_shortcut_block_min_variables must be >= 0");
   }
   if (!Positive(qp_tolerance) || !Positive(qp_primal_tolerance)) {
     return fail("qp_tolerance and qp_primal_tolerance must be positive");

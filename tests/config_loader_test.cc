@@ -98,6 +98,9 @@ const BadConfig kBadConfigs[] = {
     {"negative block solves", "solver:\n  qp_shortcut_block_solves: -1\n",
      "test.yaml:2:29: solver.qp_shortcut_block_solves: value out of range: "
      "found -1; allowed: an integer in [0, 100]"},
+    {"negative block size", "solver:\n  qp_shortcut_block_min_variables: -1\n",
+     "test.yaml:2:36: solver.qp_shortcut_block_min_variables: value out of "
+     "range: found -1; allowed: an integer in [0, 100000000]"},
     {"negative decreases", "solver:\n  hessian_regularization_decreases: -1\n",
      "test.yaml:2:37: solver.hessian_regularization_decreases: value out of "
      "range: found -1; allowed: an integer in [0, 100]"},

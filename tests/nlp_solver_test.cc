@@ -139,6 +139,10 @@ TEST(NlpSolverOptionsTest, EachBadFieldIsNamed) {
        [](NlpSolverOptions* o, double, double) {
          o->qp_shortcut_block_solves = -1;
        }},
+      {"qp_shortcut_block_min_variables",
+       [](NlpSolverOptions* o, double, double) {
+         o->qp_shortcut_block_min_variables = -1;
+       }},
       {"ipopt_bound_relax_factor",
        [](NlpSolverOptions* o, double, double) {
          o->ipopt_bound_relax_factor = -1;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cycling_qp.h"
 #include "sqp_kkt_system.h"
 
 namespace walkopt {
@@ -391,21 +392,13 @@ class RepairsQp : public DenseQpTest {
 // the interior point starts from the same prediction to the same solution.
 // A block solve of the rows changed instead ends the shortcut there.
 TEST_F(RepairsQp, ShortcutGivesUpRepairsThatCycle) {
-  g_ = {0.89204184551127952, -0.63724146259789305, -0.84828191706994005};
-  c_ = {0.042205462427271787,  -0.26613951099895122, -0.16565181337658502,
-        -0.013471939515032528, 0.26890558570884443,  0.12523952331397906};
-  hessian_ = {0.92028336327160498, 0.88959653946288264, 0.97572508357326648};
-  jacobian_ = {
-      0.69338492269301,     0.47273841685099649,  0.26086817656423933,
-      -0.20837710034716883, -0.20873768779876944, 0.25564902728040928,
-      0.13388992665717558,  -0.62116925541156465, 0.27377696997942302,
-      -0.84528263832174633, -0.51813251624928336, -0.193427701821412,
-      -0.79745730222387479, 0.48604281996113818,  0.59279308240913053,
-      -0.4347856564842284,  -0.79698583980508686, -0.54128630165431368};
-  c_lower_ = {-0.53017132387486954, -0.69493698027508843, -0.69404944821125891,
-              -0.36744953601389013, -0.48753146501616001, -0.33888998194804038};
-  c_upper_ = {0.26227160588849052, 0.34434514603148753, 0.47806855339386273,
-              0.50299934973211191, 0.43779130633761915, 0.41296343451679235};
+  using namespace cycling_qp;
+  g_.assign(kG, kG + kN);
+  c_.assign(kC, kC + kM);
+  hessian_.assign(kH, kH + kN);
+  jacobian_.assign(&kJ[0][0], &kJ[0][0] + kM * kN);
+  c_lower_.assign(kCLower, kCLower + kM);
+  c_upper_.assign(kCUpper, kCUpper + kM);
   d_lower_.assign(3, -kInf);
   d_upper_.assign(3, kInf);
 

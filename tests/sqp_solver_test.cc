@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "cycling_qp.h"
 #include "hock_schittkowski.h"
 #include "walkopt/autodiff_nlp.h"
 
@@ -527,6 +528,10 @@ TEST(SqpSolver, InvalidOptionsAreReported) {
   negative_blocks.qp_shortcut_block_solves = -1;
   EXPECT_FALSE(negative_blocks.IsValid(&error));
   EXPECT_NE(error.find("qp_shortcut_block_solves"), std::string::npos);
+  SqpSolver::Options negative_block_size;
+  negative_block_size.qp_shortcut_block_min_variables = -1;
+  EXPECT_FALSE(negative_block_size.IsValid(&error));
+  EXPECT_NE(error.find("qp_shortcut_block_min_variables"), std::string::npos);
   SqpSolver::Options negative_decreases;
   negative_decreases.hessian_regularization_decreases = -1;
   EXPECT_FALSE(negative_decreases.IsValid(&error));
@@ -557,6 +562,64 @@ TEST(SqpSolver, ShortcutRepairsFindTheActiveSetOfConvexQps) {
     EXPECT_EQ(unrepaired.iterations[1].note.find("eqp"), std::string::npos);
     EXPECT_LT(first.factorizations, unrepaired.iterations[1].factorizations);
   }
+}
+
+// The QP of cycling_qp.h, whose shortcut repairs cycle from the first
+// prediction (nothing active), as an NLP: its first QP is the problem
+// itself. A block solve settles that QP, and the block solves run only on
+// problems of at least qp_shortcut_block_min_variables variables.
+TEST(SqpSolver, BlockSolvesRunOnlyOnProblemsOfTheirMinimumSize) {
+  using namespace cycling_qp;
+  const double inf = std::numeric_limits<double>::infinity();
+  AutoDiffNlp nlp;
+  const int x = nlp.AddVariables(kN, -inf, inf, 0.0);
+  nlp.AddObjectiveTerm<kN>(
+      [](const auto* u, auto* f) {
+        f[0] = Scale(kG[0], u[0]) + Scale(kG[1], u[1]) + Scale(kG[2], u[2]);
+        for (int j = 0; j < kN; ++j) f[0] += Scale(0.5 * kH[j], u[j] * u[j]);
+        return true;
+      },
+      {x, x + 1, x + 2});
+  // The rows c + J d within their bounds: J d within the bounds less c.
+  std::vector<double> lower(kM), upper(kM);
+  for (int i = 0; i < kM; ++i) {
+    lower[i] = kCLower[i] - kC[i];
+    upper[i] = kCUpper[i] - kC[i];
+  }
+  nlp.AddLinearConstraintBlock<kN, kM>(
+      "rows",
+      [](const auto* u, auto* c) {
+        for (int i = 0; i < kM; ++i) {
+          c[i] = Scale(kJ[i][0], u[0]) + Scale(kJ[i][1], u[1]) +
+                 Scale(kJ[i][2], u[2]);
+        }
+        return true;
+      },
+      {x, x + 1, x + 2}, lower, upper);
+  nlp.Finalize();
+  auto solve = [&](int block_solves, int min_variables) {
+    SqpSolver::Options options;
+    options.qp_shortcut_block_solves = block_solves;
+    options.qp_shortcut_block_min_variables = min_variables;
+    SolverSummary summary;
+    EXPECT_TRUE(SqpSolver(options).Solve(&nlp, WarmStart{}, &summary))
+        << summary.message;
+    return summary;
+  };
+  const SolverSummary off = solve(0, 0);
+  const SolverSummary too_small = solve(4, 4);
+  const SolverSummary on = solve(4, 3);
+  ASSERT_GE(on.iterations.size(), 2u);
+  ASSERT_GE(off.iterations.size(), 2u);
+  // Below the size the solve is the one without block solves, to the bit.
+  EXPECT_EQ(too_small.x, off.x);
+  EXPECT_EQ(too_small.num_factorizations, off.num_factorizations);
+  // At it the first QP ends in the shortcut, with fewer factorizations
+  // than the interior point takes, at the same solution.
+  EXPECT_EQ(off.iterations[1].note.find("eqp"), std::string::npos);
+  EXPECT_NE(on.iterations[1].note.find("eqp"), std::string::npos);
+  EXPECT_LT(on.iterations[1].factorizations, off.iterations[1].factorizations);
+  for (int j = 0; j < kN; ++j) EXPECT_NEAR(on.x[j], off.x[j], 1e-8);
 }
 
 TEST(SqpSolver, WrongWarmStartSizeIsInvalidInput) {

@@ -75,8 +75,10 @@ struct NlpSolverOptions : CommonSolverOptions {
   double qp_tolerance_forcing = 0.0;
   // SQP backend only: SqpSolver::Options::qp_shortcut_stall_repairs.
   int qp_shortcut_stall_repairs = 4;
-  // SQP backend only: SqpSolver::Options::qp_shortcut_block_solves.
-  int qp_shortcut_block_solves = 0;
+  // SQP backend only: SqpSolver::Options::qp_shortcut_block_solves and
+  // qp_shortcut_block_min_variables.
+  int qp_shortcut_block_solves = 4;
+  int qp_shortcut_block_min_variables = 300;
   // SQP backend only: SqpSolver::Options::hessian_regularization_decreases.
   int hessian_regularization_decreases = 8;
   // SQP backend only: SqpSolver::Options::restart_when_infeasible.

@@ -109,11 +109,14 @@ class SqpSolver {
     // When the repairs stall, solve the rows they changed (at most 400) as
     // one block this many times in a row before giving up: one
     // factorization, the Schur complement of the block's rows and a dense
-    // QP of their multipliers each. 0: off. On the fine grids 4 raise the
-    // shortcut's share of the QPs from 38-57 % to about 70 %; on 19 nodes
-    // they change which optimum a solve reaches (docs/performance.md,
-    // "The finest grids' QPs").
-    int qp_shortcut_block_solves = 0;
+    // QP of their multipliers each. 0: off. Only on problems of at least
+    // qp_shortcut_block_min_variables variables: on the walking step's
+    // grids of 100 to 2000 nodes (400 to 8000 variables) they cut the
+    // factorizations by a quarter, at the same optima; on 19 nodes they
+    // change which optimum a solve reaches (docs/performance.md, "Block
+    // solves on the fine grids").
+    int qp_shortcut_block_solves = 4;
+    int qp_shortcut_block_min_variables = 300;
 
     // --- Globalization -----------------------------------------------------
     // Accept steps by a filter (Waechter & Biegler 2006) rather than by the
