@@ -148,6 +148,31 @@ TEST(SqpSolver, InfeasibleProblemIsReportedLocallyInfeasible) {
   }
 }
 
+template <class Pointer>
+using ScalarOf = std::remove_cv_t<std::remove_pointer_t<Pointer>>;
+
+// Adds (x - a)^2 + (y - b)^2 of the variables x, x + 1 to the objective.
+void AddSquaredDistance(AutoDiffNlp* nlp, int x, double a, double b) {
+  nlp->AddObjectiveTerm<2>(
+      [a, b](const auto* u, auto* f) {
+        using T = ScalarOf<decltype(u)>;
+        const T du = u[0] - Constant<T>(a), dv = u[1] - Constant<T>(b);
+        f[0] = du * du + dv * dv;
+        return true;
+      },
+      {x, x + 1});
+}
+
+// Adds the row lower <= x y <= 0 of the variables x, x + 1.
+void AddComplementarity(AutoDiffNlp* nlp, int x, double lower) {
+  nlp->AddConstraintBlock<2, 1>("complementarity",
+                                [](const auto* u, auto* c) {
+                                  c[0] = u[0] * u[1];
+                                  return true;
+                                },
+                                {x, x + 1}, {lower}, {0.0});
+}
+
 // The regular 200-gon of circumradius 1 with a vertex at angle 0, as 200
 // linear rows n_k . (x, y) <= cos(pi / 200), n_k at the edges' midpoints.
 std::unique_ptr<AutoDiffNlp> PolygonRegion(double x0, double y0) {
@@ -179,14 +204,7 @@ TEST(SqpSolver, ProblemsWithGeometricOptimaReachThem) {
   const double pi = std::acos(-1.0);
   {
     auto nlp = PolygonRegion(0.0, 0.0);
-    nlp->AddObjectiveTerm<2>(
-        [](const auto* u, auto* f) {
-          using T = std::remove_cv_t<std::remove_pointer_t<decltype(u)>>;
-          const T a = u[0] - Constant<T>(3.0), b = u[1] - Constant<T>(3.0);
-          f[0] = a * a + b * b;
-          return true;
-        },
-        {0, 1});
+    AddSquaredDistance(nlp.get(), 0, 3.0, 3.0);
     nlp->Finalize();
     SolverSummary summary;
     ASSERT_TRUE(
@@ -223,20 +241,8 @@ TEST(SqpSolver, ProblemsWithGeometricOptimaReachThem) {
     const double inf = std::numeric_limits<double>::infinity();
     AutoDiffNlp nlp;
     const int x = nlp.AddVariables({0.0, 0.0}, {inf, inf}, {x0, y0});
-    nlp.AddObjectiveTerm<2>(
-        [](const auto* u, auto* f) {
-          using T = std::remove_cv_t<std::remove_pointer_t<decltype(u)>>;
-          const T a = u[0] - Constant<T>(1.0), b = u[1] - Constant<T>(1.0);
-          f[0] = a * a + b * b;
-          return true;
-        },
-        {x, x + 1});
-    nlp.AddConstraintBlock<2, 1>("complementarity",
-                                 [](const auto* u, auto* c) {
-                                   c[0] = u[0] * u[1];
-                                   return true;
-                                 },
-                                 {x, x + 1}, {-inf}, {0.0});
+    AddSquaredDistance(&nlp, x, 1.0, 1.0);
+    AddComplementarity(&nlp, x, -inf);
     nlp.Finalize();
     SolverSummary summary;
     ASSERT_TRUE(
@@ -938,9 +944,6 @@ TEST(SqpSolver, LogReprintsTheHeaderEveryTenIterations) {
   EXPECT_EQ(headers, (summary.iterations.size() + 9) / 10);
 }
 
-template <class Pointer>
-using ScalarOf = std::remove_cv_t<std::remove_pointer_t<Pointer>>;
-
 // A large, sparse, degenerate problem shaped like the walking transcription:
 // P independent pairs, each min (x - a)^2 + (y - b)^2 s.t. x + y = 1 stated
 // three times (s - 1 = 0, 2 s - 2 = 0, s^2 - 1 = 0: 3P equality rows of
@@ -1034,21 +1037,8 @@ TEST(SqpSolver, ManyComplementarityPairsReachLocalOptima) {
     a[k] = 1.2 * std::sin(0.9 * k + 0.3);
     b[k] = 1.1 * std::cos(0.4 * k);
     const int v = nlp.AddVariables(2, 0.0, hs::kInf, 0.7);
-    const double ak = a[k], bk = b[k];
-    nlp.AddObjectiveTerm<2>(
-        [ak, bk](const auto* x, auto* f) {
-          using T = ScalarOf<decltype(x)>;
-          const T dx = x[0] - Constant<T>(ak), dy = x[1] - Constant<T>(bk);
-          f[0] = dx * dx + dy * dy;
-          return true;
-        },
-        {v, v + 1});
-    nlp.AddConstraintBlock<2, 1>("complementarity",
-                                 [](const auto* x, auto* c) {
-                                   c[0] = x[0] * x[1];
-                                   return true;
-                                 },
-                                 {v, v + 1}, {0.0}, {0.0});
+    AddSquaredDistance(&nlp, v, a[k], b[k]);
+    AddComplementarity(&nlp, v, 0.0);
   }
   nlp.Finalize();
   for (HessianApproximation h :
