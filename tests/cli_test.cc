@@ -172,10 +172,10 @@ TEST(CliTest, VersionAndHelp) {
   EXPECT_EQ(version.out, "walkopt " WALKOPT_VERSION_STRING "\n");
   const Outcome help = Walkopt({"--help"});
   EXPECT_EQ(help.exit_code, 0);
-  for (const char* text :
-       {"run", "validate", "merge", "Exit codes:", "0  every case converged",
-        "1  some case did not converge", "2  bad usage or bad config",
-        "3  an I/O failure"}) {
+  for (const char* text : {"run", "validate", "keys", "merge",
+                           "Exit codes:", "0  every case converged",
+                           "1  some case did not converge",
+                           "2  bad usage or bad config", "3  an I/O failure"}) {
     EXPECT_NE(help.out.find(text), std::string::npos) << text;
   }
   const Outcome run_help = Walkopt({"run", "--help"});
@@ -253,8 +253,8 @@ TEST(CliTest, BadUsageExitsWithTwo) {
   }
   EXPECT_EQ(Walkopt({"frobnicate"}).err,
             "walkopt: error: unknown command 'frobnicate'; allowed: run, "
-            "validate, merge, report, check-gradients, bench (see `walkopt "
-            "--help`)\n");
+            "validate, keys, merge, report, check-gradients, bench (see "
+            "`walkopt --help`)\n");
   const std::string out = Scratch("bad_shard");
   const Outcome shard =
       Walkopt({"run", Table1(), "--shard", "4/3", "--out", out});
@@ -352,6 +352,85 @@ TEST(CliTest, ValidateEveryShippedConfig) {
                 "  A  task.period=0.4  task.sl_guess=0.3\n"
                 "  B  task.period=0.5  task.sl_guess=0.4\n"
                 "  C  task.period=0.6  task.sl_guess=0.5\n");
+}
+
+// `key = default` lines of `walkopt keys`, and `  key: value` lines of a
+// resolved config's scalar sections, both as "section.key".
+std::map<std::string, std::string> ListedDefaults(const std::string& keys) {
+  std::map<std::string, std::string> defaults;
+  std::istringstream in(keys);
+  for (std::string line; std::getline(in, line);) {
+    const size_t equals = line.find(" = ");
+    if (line.empty() || line[0] == ' ' || equals == std::string::npos) {
+      continue;
+    }
+    defaults[line.substr(0, equals)] = line.substr(equals + 3);
+  }
+  return defaults;
+}
+std::map<std::string, std::string> ResolvedValues(const std::string& config) {
+  std::map<std::string, std::string> values;
+  std::istringstream in(config);
+  std::string section;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != ' ' && line.back() == ':') {
+      section = line.substr(0, line.size() - 1);
+    } else if (line.rfind("  ", 0) == 0 && line[2] != ' ' &&
+               section != "model" && section != "cases") {
+      const size_t colon = line.find(": ");
+      if (colon != std::string::npos) {
+        values[section + "." + line.substr(2, colon - 2)] =
+            line.substr(colon + 2);
+      }
+    }
+  }
+  return values;
+}
+
+// The listing's defaults are what a config that sets nothing resolves to,
+// key for key, as the config writer spells them.
+TEST(CliTest, KeysListsWhatAnEmptyConfigResolvesTo) {
+  const std::string dir = Scratch("keys");
+  fs::create_directories(dir);
+  WriteFile(dir + "/empty.yaml", "name: empty\n");
+  const Outcome keys = Walkopt({"keys"});
+  ASSERT_EQ(keys.exit_code, 0) << keys.err;
+  const Outcome resolved =
+      Walkopt({"validate", dir + "/empty.yaml", "--print-config"});
+  ASSERT_EQ(resolved.exit_code, 0) << resolved.err;
+  std::map<std::string, std::string> expected = ResolvedValues(resolved.out);
+  EXPECT_GE(expected.size(), 30u);
+  EXPECT_EQ(ListedDefaults(keys.out), expected);
+  EXPECT_NE(keys.out.find("solver.tolerance = 1e-08\n    scaled KKT "
+                          "tolerance\n    allowed: a number > 0\n"),
+            std::string::npos)
+      << keys.out;
+}
+
+TEST(CliTest, KeysOfASectionOrOneKey) {
+  const Outcome solver = Walkopt({"keys", "solver"});
+  EXPECT_EQ(solver.exit_code, 0) << solver.err;
+  const std::map<std::string, std::string> listed = ListedDefaults(solver.out);
+  EXPECT_GE(listed.size(), 10u);
+  for (const auto& entry : listed) {
+    EXPECT_EQ(entry.first.rfind("solver.", 0), 0u) << entry.first;
+  }
+  const Outcome one = Walkopt({"keys", "task.period"});
+  EXPECT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out,
+            "task.period = 0.5\n    step period T\n"
+            "    allowed: a number >= 0.001 (s)\n");
+  const Outcome model = Walkopt({"keys", "model"});
+  EXPECT_EQ(model.exit_code, 0) << model.err;
+  EXPECT_NE(model.out.find("model.links.<link>.<field>"), std::string::npos);
+  const Outcome typo = Walkopt({"keys", "solver.tolernce"});
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_TRUE(typo.out.empty()) << typo.out;
+  EXPECT_EQ(typo.err,
+            "walkopt: error: unknown key or section 'solver.tolernce'; "
+            "allowed: a section (task, contact, continuation, solver, "
+            "output) or a key of docs/config.md (did you mean "
+            "'solver.tolerance'?)\n");
 }
 
 // A study whose legs differ is valid, and says why it may not mean it.

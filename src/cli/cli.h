@@ -43,6 +43,10 @@ int ReportCommand(const std::string& folder);
 int MergeCommand(const std::vector<std::string>& inputs,
                  const std::string& output_dir, bool quiet);
 
+// `walkopt keys [PREFIX]`: every config key, or a section's or one key,
+// with its default, meaning and allowed values.
+int KeysCommand(const std::string& prefix);
+
 struct GradientArguments {
   std::string config;
   std::vector<std::string> overrides;

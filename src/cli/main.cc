@@ -178,6 +178,20 @@ int main(int argc, char** argv) {
   validate_command->footer(
       "Exit codes:\n  0  the config is valid\n  2  bad usage or bad config\n");
 
+  std::string keys_prefix;
+  CLI::App* keys_command = app.add_subcommand(
+      "keys",
+      "List the config keys with their defaults, meanings and allowed "
+      "values (every key, a section's, or one key)");
+  keys_command
+      ->add_option("prefix", keys_prefix,
+                   "A section (task, contact, continuation, solver, output, "
+                   "model) or a key such as solver.tolerance")
+      ->type_name("SECTION|KEY");
+  keys_command->footer(
+      "Exit codes:\n  0  listed\n"
+      "  2  bad usage, or no such section or key\n");
+
   std::vector<std::string> merge_inputs;
   std::string merge_output;
   bool merge_quiet = false;
@@ -310,6 +324,7 @@ int main(int argc, char** argv) {
                                 print_config);
   }
   if (report_command->parsed()) return cli::ReportCommand(report_folder);
+  if (keys_command->parsed()) return cli::KeysCommand(keys_prefix);
   if (bench_command->parsed()) {
     g_interrupt_message =
         "walkopt: interrupted; bench writes its tables only after every "
