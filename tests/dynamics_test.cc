@@ -370,6 +370,40 @@ TEST(InverseDynamicsTest, InvalidModelGivesNaNNotACrash) {
   for (double t : tau5) EXPECT_TRUE(std::isnan(t));
 }
 
+// The contact terms read the tip's point: of an invalid model, or of data
+// of another model, they are NaN, not a read past the points.
+TEST(ContactTermsTest, InvalidModelGivesNaNNotACrash) {
+  const PlanarModel seed = PlanarModel::SeedBiped();
+  const PlanarModel pendulum = PlanarModel::DoublePendulum();
+  double q7[7] = {0, 0, 0, 1.0, 0.2, -3.0, -0.1}, tau[3 + 8] = {};
+  const double lambda[2] = {1.0, 2.0};
+  KinematicsData<double> data;
+  for (const int tip : {17, -5, 1000}) {
+    const PlanarModel bad_tip("bad_tip", seed.links(), tip);
+    ASSERT_FALSE(bad_tip.is_valid()) << tip;
+    ComputeKinematics<double>(bad_tip, q7, nullptr, nullptr, &data);
+    ContactTerms<double> terms;
+    EvaluateContactTerms<double>(bad_tip, ContactCoefficients(), data, tau,
+                                 lambda, 0.3, &terms);
+    for (double term :
+         {terms.normal_force, terms.friction, terms.sliding_avoidance,
+          terms.stance_normal, terms.swing_normal, terms.stance_cone,
+          terms.swing_cone}) {
+      EXPECT_TRUE(std::isnan(term)) << tip;
+    }
+    EXPECT_TRUE(std::isnan(
+        NormalForceResidual<double>(bad_tip, data, 0.0, lambda, 1e5)));
+  }
+  ComputeKinematics<double>(seed, q7, nullptr, nullptr, &data);
+  ContactTerms<double> terms;
+  EvaluateContactTerms<double>(pendulum, ContactCoefficients(), data, tau,
+                               lambda, 0.3, &terms);
+  EXPECT_TRUE(std::isnan(terms.normal_force));
+  EvaluateContactTerms<double>(seed, ContactCoefficients(), data, tau, lambda,
+                               0.3, &terms);
+  EXPECT_FALSE(std::isnan(terms.normal_force));
+}
+
 // ---------------------------------------------------------- kinematics --
 
 // Rates and accelerations are time derivatives along q(t) = q + qd t +

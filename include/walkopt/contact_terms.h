@@ -11,6 +11,9 @@
 //   // inequalities (>= 0): terms.stance_normal, terms.swing_normal (4),
 //   //             terms.stance_cone, terms.swing_cone (5)
 //
+// As in kinematics.h, data of an invalid model (or of another model) gives
+// NaN terms, never a read past the data's points.
+//
 // Positions are taken relative to the stance ankle P0 (the seed holds P0 at
 // the origin, so this is the same there): x4, y4 below mean P4 - P0, and the
 // ground is the horizontal line through P0. Velocities are absolute (the
@@ -86,6 +89,16 @@ T SlidingDirection(const T& xd, double b) {
   return -tanh(Scale(b, xd));
 }
 
+namespace contact_terms_internal {
+
+// Whether `data` holds this model's points, the tip's among them.
+template <typename T>
+bool HasTip(const PlanarModel& model, const KinematicsData<T>& data) {
+  return model.is_valid() && data.num_links == model.num_links();
+}
+
+}  // namespace contact_terms_internal
+
 // Hd_G + x_G M (ydd_G + g) - y_G M xdd_G - tau_3F, positions relative to P0:
 // the moment about P0 that the tip force must supply, i.e. x4 lambda_y -
 // y4 lambda_x when tau_3F comes from the same inverse dynamics.
@@ -103,6 +116,9 @@ T MomentBalanceBracket(const PlanarModel& model, const KinematicsData<T>& data,
 template <typename T>
 T NormalForceResidual(const PlanarModel& model, const KinematicsData<T>& data,
                       const T& tau_3F, const T* lambda, double a) {
+  if (!contact_terms_internal::HasTip(model, data)) {
+    return Constant<T>(std::nan(""));
+  }
   const Point2<T> tip = Difference(data.P[model.tip_link() + 1], data.P[0]);
   return tip.x * lambda[1] -
          ContactGate(tip.y, a) * MomentBalanceBracket(model, data, tau_3F);
@@ -149,6 +165,11 @@ void EvaluateContactTerms(const PlanarModel& model,
                           const KinematicsData<T>& data, const T* tau,
                           const T* lambda, const T& sl,
                           ContactTerms<T>* terms) {
+  if (!contact_terms_internal::HasTip(model, data)) {
+    const T nan = Constant<T>(std::nan(""));
+    *terms = {nan, nan, nan, nan, nan, nan, nan};
+    return;
+  }
   const int tip = model.tip_link();
   const T x4 = data.P[tip + 1].x - data.P[0].x;
   terms->normal_force = NormalForceResidual(model, data, tau[2], lambda,
