@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "number_format.h"
+
 namespace walkopt {
 namespace {
 
@@ -20,7 +22,7 @@ void CheckBounds(const std::string& what, int index, double lower,
       lower == kInf || upper == -kInf) {
     throw std::invalid_argument(
         what + ": bounds of entry " + std::to_string(index) + " are [" +
-        std::to_string(lower) + ", " + std::to_string(upper) +
+        FormatDouble(lower) + ", " + FormatDouble(upper) +
         "]; they must satisfy lower <= upper, lower < +inf, upper > -inf");
   }
 }

@@ -1,10 +1,10 @@
 #include "walkopt/nlp_solver.h"
 
-#include <algorithm>
 #include <cmath>
-#include <exception>
 #include <string>
 
+#include "number_format.h"
+#include "solve_exception.h"
 #include "walkopt/sqp_solver.h"
 #ifdef WALKOPT_WITH_IPOPT
 #include "walkopt/ipopt_solver.h"
@@ -45,10 +45,6 @@ bool RunBackend(Nlp* nlp, const NlpSolverOptions& options,
   switch (options.backend) {
     case SolverBackend::kSqp: {
       SqpSolver::Options sqp = MapCommonOptions<SqpSolver::Options>(options);
-      // Its own default (1e-6) unless the requested tolerance is looser,
-      // as the IPOPT adapter sets acceptable_constr_viol_tol.
-      sqp.acceptable_constraint_tolerance = std::max(
-          sqp.acceptable_constraint_tolerance, sqp.constraint_tolerance);
       sqp.qp_tolerance_forcing = options.qp_tolerance_forcing;
       sqp.qp_shortcut_stall_repairs = options.qp_shortcut_stall_repairs;
       sqp.qp_shortcut_block_solves = options.qp_shortcut_block_solves;
@@ -159,12 +155,12 @@ bool NlpSolverOptions::IsValid(std::string* error) const {
   }
   if (!IsPositiveFinite(tolerance)) {
     return Fail("solver.tolerance must be finite and > 0, got " +
-                    std::to_string(tolerance),
+                    FormatDouble(tolerance),
                 error);
   }
   if (!IsPositiveFinite(constraint_tolerance)) {
     return Fail("solver.constraint_tolerance must be finite and > 0, got " +
-                    std::to_string(constraint_tolerance),
+                    FormatDouble(constraint_tolerance),
                 error);
   }
   if (!std::isfinite(acceptable_tolerance) ||
@@ -172,7 +168,7 @@ bool NlpSolverOptions::IsValid(std::string* error) const {
     return Fail(
         "solver.acceptable_tolerance must be finite and >= "
         "solver.tolerance, got " +
-            std::to_string(acceptable_tolerance),
+            FormatDouble(acceptable_tolerance),
         error);
   }
   if (max_iterations < 0) {
@@ -183,12 +179,12 @@ bool NlpSolverOptions::IsValid(std::string* error) const {
   // +inf is what "no time limit" is; NaN compares false.
   if (!(max_seconds > 0.0)) {
     return Fail("solver.max_seconds must be > 0 (+inf: no limit), got " +
-                    std::to_string(max_seconds),
+                    FormatDouble(max_seconds),
                 error);
   }
   if (!std::isfinite(qp_tolerance_forcing) || qp_tolerance_forcing < 0.0) {
     return Fail("solver.qp_tolerance_forcing must be finite and >= 0, got " +
-                    std::to_string(qp_tolerance_forcing),
+                    FormatDouble(qp_tolerance_forcing),
                 error);
   }
   if (qp_shortcut_stall_repairs < 0) {
@@ -210,7 +206,7 @@ bool NlpSolverOptions::IsValid(std::string* error) const {
       ipopt_bound_relax_factor < 0.0) {
     return Fail(
         "solver.ipopt_bound_relax_factor must be finite and >= 0, got " +
-            std::to_string(ipopt_bound_relax_factor),
+            FormatDouble(ipopt_bound_relax_factor),
         error);
   }
   if (hessian_regularization_decreases < 0) {
@@ -239,16 +235,11 @@ bool SolveNlp(Nlp* nlp, const NlpSolverOptions& options, const WarmStart& start,
   // SolveNlp promises never to throw.
   try {
     return RunBackend(nlp, options, start, summary);
-  } catch (const std::exception& e) {
-    *summary = SolverSummary();
-    summary->backend = SolverBackendToString(options.backend);
-    summary->termination_type = TerminationType::kEvaluationError;
-    summary->message = std::string("exception during the solve: ") + e.what();
   } catch (...) {
     *summary = SolverSummary();
     summary->backend = SolverBackendToString(options.backend);
-    summary->termination_type = TerminationType::kEvaluationError;
-    summary->message = "unknown exception during the solve";
+    ReportSolveException(TerminationType::kEvaluationError,
+                         "exception during the solve", summary);
   }
   return false;
 }

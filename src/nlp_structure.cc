@@ -18,8 +18,8 @@ bool CheckBounds(const std::vector<double>& lower,
     if (std::isnan(lower[i]) || std::isnan(upper[i]) || lower[i] > upper[i] ||
         lower[i] == kInf || upper[i] == -kInf) {
       *error = std::string("inconsistent ") + what + " bounds at index " +
-               std::to_string(i) + ": [" + std::to_string(lower[i]) + ", " +
-               std::to_string(upper[i]) + "]";
+               std::to_string(i) + ": [" + FormatDouble(lower[i]) + ", " +
+               FormatDouble(upper[i]) + "]";
       return false;
     }
   }

@@ -13,6 +13,7 @@
 #include "gauss_newton_nlp.h"
 #include "nlp_structure.h"
 #include "number_format.h"
+#include "solve_exception.h"
 #include "sqp_convergence.h"
 #include "sqp_filter.h"
 #include "sqp_hessian.h"
@@ -951,6 +952,27 @@ void AddFirstAttempt(const SolverSummary& first, SolverSummary* restart) {
            : "the first attempt: " + first.message + ")");
 }
 
+// The solve, and once more from the start at the maximal penalty when
+// the options ask for it (ShouldRestart).
+void SolveWithRestart(const SqpSolver::Options& requested, Nlp* nlp,
+                      const WarmStart& start, Clock::time_point start_time,
+                      SqpLog* log, SolverSummary* summary) {
+  SqpSolver::Options options = requested;
+  options.acceptable_constraint_tolerance = std::max(
+      options.acceptable_constraint_tolerance, options.constraint_tolerance);
+  Minimizer(options, summary, start_time, 0).Run(nlp, start);
+  if (!ShouldRestart(options, *summary, start_time)) return;
+  log->Text("RESTART: " + summary->message +
+            "; again from the starting point at the maximal penalty\n");
+  SqpSolver::Options at_maximum = options;
+  at_maximum.initial_penalty = options.max_penalty;
+  SolverSummary restart;
+  Minimizer(at_maximum, &restart, start_time, summary->num_iterations)
+      .Run(nlp, start);
+  AddFirstAttempt(*summary, &restart);
+  *summary = std::move(restart);
+}
+
 }  // namespace
 
 bool SqpSolver::Options::IsValid(std::string* error) const {
@@ -970,11 +992,8 @@ bool SqpSolver::Options::IsValid(std::string* error) const {
   if (!Positive(acceptable_tolerance) || acceptable_tolerance < tolerance) {
     return fail("acceptable_tolerance must be positive and >= tolerance");
   }
-  if (!Positive(acceptable_constraint_tolerance) ||
-      acceptable_constraint_tolerance < constraint_tolerance) {
-    return fail(
-        "acceptable_constraint_tolerance must be positive and >= "
-        "constraint_tolerance");
+  if (!Positive(acceptable_constraint_tolerance)) {
+    return fail("acceptable_constraint_tolerance must be positive");
   }
   if (!(acceptable_objective_change >= 0.0)) {
     return fail("acceptable_objective_change must be >= 0");
@@ -1053,18 +1072,15 @@ bool SqpSolver::Solve(Nlp* nlp, const WarmStart& start,
   if (summary == nullptr) return false;
   *summary = SolverSummary();
   const Clock::time_point start_time = Clock::now();
-  Minimizer(options_, summary, start_time, 0).Run(nlp, start);
   SqpLog log(options_.log, options_.verbose);
-  if (ShouldRestart(options_, *summary, start_time)) {
-    log.Text("RESTART: " + summary->message +
-             "; again from the starting point at the maximal penalty\n");
-    Options at_maximum = options_;
-    at_maximum.initial_penalty = options_.max_penalty;
-    SolverSummary restart;
-    Minimizer(at_maximum, &restart, start_time, summary->num_iterations)
-        .Run(nlp, start);
-    AddFirstAttempt(*summary, &restart);
-    *summary = std::move(restart);
+  // The evaluations' exceptions are the Minimizer's outcomes already; what
+  // can still escape is an allocation too large for the machine.
+  try {
+    SolveWithRestart(options_, nlp, start, start_time, &log, summary);
+  } catch (...) {
+    ReportSolveException(TerminationType::kNumericalFailure,
+                         "exception during the solve", summary);
+    summary->total_seconds = Seconds(start_time);
   }
   log.Text(std::string("EXIT: ") +
            TerminationTypeToString(summary->termination_type) + ": " +

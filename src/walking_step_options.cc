@@ -111,6 +111,16 @@ bool WalkingStepOptions::IsValid(std::string* error) const {
                   continuation.coarse_num_control_points <=
                       continuation.coarse_num_nodes,
               "an integer <= continuation.coarse_num_nodes");
+  check.Check("solver.acceptable_tolerance", solver.acceptable_tolerance,
+              solver.acceptable_tolerance >= solver.tolerance,
+              "a value >= solver.tolerance");
+  // As the loader refuses it: the torque cost is no declared least-squares
+  // objective, so every stage would end as invalid input.
+  check.Check("solver.hessian",
+              FindOptionKey("solver.hessian")->ValueText(*this),
+              solver.hessian != HessianApproximation::kGaussNewton,
+              "exact | quasi_newton (the walking-step objective is not "
+              "declared as least-squares residuals)");
   if (!check.Report(error)) return false;
   std::string solver_error;
   if (!solver.IsValid(&solver_error)) {

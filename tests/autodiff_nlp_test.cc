@@ -697,6 +697,18 @@ TEST(AutoDiffNlpTest, LinearBlocksGiveTheDerivativesOfOrdinaryBlocks) {
   }
 }
 
+TEST(AutoDiffNlpTest, CrossedBoundsAreReportedWithTheirValues) {
+  AutoDiffNlp nlp;
+  try {
+    nlp.AddVariables(1, 2e-9, 1e-9, 0.0);
+    ADD_FAILURE() << "no exception for crossed bounds";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("are [2e-09, 1e-09]"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(AutoDiffNlpTest, NonlinearFunctorsDeclaredLinearThrow) {
   AutoDiffNlp nlp;
   nlp.AddVariables(2, -kInfinity(), kInfinity(), 0.0);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <new>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,7 @@
 #include "hock_schittkowski.h"
 #include "walkopt/autodiff_nlp.h"
 #include "walkopt/solver_summary.h"
+#include "walkopt/sqp_solver.h"
 #include "walkopt/walking_step_options.h"
 
 namespace walkopt {
@@ -251,6 +253,7 @@ class MalformedNlp : public Nlp {
     kNanGradient,  // derivatives that report success with a NaN
     kNanJacobian,
     kNanHessian,
+    kOutOfMemory,  // an allocation fails where the pattern is read
   };
   explicit MalformedNlp(Fault fault) : fault_(fault) {}
 
@@ -262,7 +265,8 @@ class MalformedNlp : public Nlp {
     xl[0] = xl[1] = -inf;
     xu[0] = xu[1] = inf;
     cl[0] = cu[0] = 1.0;
-    if (fault_ == Fault::kCrossedVariableBounds) xl[0] = 1.0, xu[0] = 0.0;
+    // Crossed by less than "%f" prints: the message must show it.
+    if (fault_ == Fault::kCrossedVariableBounds) xl[0] = 2e-9, xu[0] = 1e-9;
     if (fault_ == Fault::kNanVariableBound) xl[1] = std::nan("");
     if (fault_ == Fault::kCrossedConstraintBounds) cl[0] = 2.0;
   }
@@ -282,6 +286,7 @@ class MalformedNlp : public Nlp {
   }
   int num_jacobian_nonzeros() const override { return 2; }
   void GetJacobianStructure(int* rows, int* cols) const override {
+    if (fault_ == Fault::kOutOfMemory) throw std::bad_alloc();
     rows[0] = rows[1] = 0;
     cols[0] = 0;
     cols[1] = 1;
@@ -364,7 +369,7 @@ TEST(SolveNlpTest, MalformedNlpsAreInvalidInputOnEveryBackend) {
       {Fault::kHessianAboveDiagonal, "Hessian structure entry 1 (0, 1)"},
       {Fault::kHessianOutOfRange, "Hessian structure entry 1 (5, 5)"},
       {Fault::kCrossedVariableBounds,
-       "inconsistent variable bounds at index 0"},
+       "inconsistent variable bounds at index 0: [2e-09, 1e-09]"},
       {Fault::kNanVariableBound, "inconsistent variable bounds at index 1"},
       {Fault::kCrossedConstraintBounds,
        "inconsistent constraint bounds at index 0"},
@@ -387,6 +392,35 @@ TEST(SolveNlpTest, MalformedNlpsAreInvalidInputOnEveryBackend) {
           << summary.message;
     }
   }
+}
+
+// Memory that runs out while the solve sets up (the allocation is the
+// NLP's own here; a problem too large for the machine fails alike in the
+// solvers' allocations) is a reported numerical failure, not an exception,
+// on every backend and from SqpSolver itself.
+TEST(SolveNlpTest, RunningOutOfMemoryIsReportedOnEveryBackend) {
+  MalformedNlp nlp(MalformedNlp::Fault::kOutOfMemory);
+  const std::string memory =
+      "out of memory: the problem's data, derivatives "
+      "or KKT factorization need more memory than is "
+      "available";
+  for (SolverBackend backend : AvailableBackends()) {
+    NlpSolverOptions options;
+    options.backend = backend;
+    SolverSummary summary;
+    bool success = true;
+    EXPECT_NO_THROW(success = SolveNlp(&nlp, options, WarmStart(), &summary));
+    EXPECT_FALSE(success);
+    EXPECT_EQ(summary.termination_type, TerminationType::kNumericalFailure)
+        << SolverBackendToString(backend);
+    EXPECT_EQ(summary.message, memory) << SolverBackendToString(backend);
+  }
+  SolverSummary summary;
+  bool success = true;
+  EXPECT_NO_THROW(success = SqpSolver().Solve(&nlp, WarmStart(), &summary));
+  EXPECT_FALSE(success);
+  EXPECT_EQ(summary.termination_type, TerminationType::kNumericalFailure);
+  EXPECT_EQ(summary.message, memory);
 }
 
 TEST(SolveNlpTest, DefaultBackendSolvesHs071) {

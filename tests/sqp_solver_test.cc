@@ -501,6 +501,22 @@ TEST(SqpSolver, SummaryIsFilled) {
   EXPECT_NE(log.str().find("EXIT: converged"), std::string::npos);
 }
 
+// The recipe of nlp_solver.h: the common options copied over. A constraint
+// tolerance looser than the acceptable one (1e-6) is valid; the acceptable
+// test then uses it, and HS071 converges.
+TEST(SqpSolver, LooseConstraintToleranceAloneIsValid) {
+  CommonSolverOptions common;
+  common.constraint_tolerance = 1e-4;
+  SqpSolver::Options options;
+  static_cast<CommonSolverOptions&>(options) = common;
+  std::string error;
+  EXPECT_TRUE(options.IsValid(&error)) << error;
+  const SolverSummary summary = SolveNamed("hs071", options);
+  EXPECT_EQ(summary.termination_type, TerminationType::kConverged)
+      << Describe(summary);
+  EXPECT_NEAR(summary.objective, 17.0140173, 1e-6);
+}
+
 TEST(SqpSolver, InvalidOptionsAreReported) {
   SqpSolver::Options options;
   options.tolerance = -1.0;

@@ -498,6 +498,14 @@ TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
        }},
       {"solver.ipopt_bound_relax_factor",
        [](WalkingStepOptions* o) { o->solver.ipopt_bound_relax_factor = 1; }},
+      // the relations a config's loader checks, in the same words
+      {"solver.acceptable_tolerance: found 1e-10, allowed a value >= "
+       "solver.tolerance",
+       [](WalkingStepOptions* o) { o->solver.acceptable_tolerance = 1e-10; }},
+      {"solver.hessian: found gauss_newton, allowed exact | quasi_newton",
+       [](WalkingStepOptions* o) {
+         o->solver.hessian = HessianApproximation::kGaussNewton;
+       }},
       {"name already used",
        [](WalkingStepOptions* o) {
          std::vector<Link> links = o->model.links();

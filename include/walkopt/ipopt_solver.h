@@ -57,7 +57,8 @@
 //   unscaled point (one more evaluation of each, counted), so they show
 //   this; IPOPT's own values are those of its last iterate.
 // - Exceptions thrown by the NLP's callbacks are caught and reported as
-//   kEvaluationError; Solve itself never throws.
+//   kEvaluationError, memory that runs out as kNumericalFailure ("out of
+//   memory"); Solve itself never throws.
 #ifndef WALKOPT_IPOPT_SOLVER_H_
 #define WALKOPT_IPOPT_SOLVER_H_
 

@@ -52,6 +52,9 @@ class SqpSolver {
     // and acceptable_constraint_tolerance (violation) to hold for this many
     // consecutive iterations, or at a point where the line search fails.
     int acceptable_iterations = 15;
+    // Never tighter than constraint_tolerance: below it, it acts as that
+    // (as IPOPT's acceptable_constr_viol_tol), so that a looser
+    // constraint_tolerance alone is valid.
     double acceptable_constraint_tolerance = 1e-6;
     // ... and the objective to change by at most this, relative to
     // max(1, |f|), from one iterate to the next (IPOPT's
@@ -173,8 +176,9 @@ class SqpSolver {
 
   // Returns IsSuccess(summary->termination_type); never throws for a failed
   // optimization. An exception from the NLP's evaluations ends the solve as
-  // kEvaluationError with its message, at the point reached. A null summary
-  // returns false and solves nothing.
+  // kEvaluationError with its message, at the point reached; memory that
+  // runs out (a problem too large for the machine) as kNumericalFailure,
+  // "out of memory". A null summary returns false and solves nothing.
   bool Solve(Nlp* nlp, const WarmStart& start, SolverSummary* summary) const;
 
  private:

@@ -24,6 +24,7 @@
 #include "gauss_newton_nlp.h"
 #include "nlp_structure.h"
 #include "number_format.h"
+#include "solve_exception.h"
 
 namespace walkopt {
 namespace {
@@ -567,9 +568,9 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
         !gauss_newton->CheckResiduals(x0.data(), &error)) {
       return Reject(error, summary);
     }
-  } catch (const std::exception& e) {
-    summary->termination_type = TerminationType::kEvaluationError;
-    summary->message = std::string("an evaluation threw: ") + e.what();
+  } catch (...) {
+    ReportSolveException(TerminationType::kEvaluationError,
+                         "an evaluation threw", summary);
     if (!x0.empty()) ReportUnevaluated(x0, structure.m, summary);
     summary->total_seconds = SecondsSince(start_time);
     return false;
@@ -657,13 +658,9 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
     }
     ReadTimes(*app, SecondsSince(solve_start), adapter->evaluation_seconds(),
               summary);
-  } catch (const std::exception& e) {
-    summary->termination_type = TerminationType::kNumericalFailure;
-    summary->message = std::string("IPOPT threw an exception: ") + e.what();
-    summary->total_seconds = SecondsSince(start_time);
   } catch (...) {
-    summary->termination_type = TerminationType::kNumericalFailure;
-    summary->message = "IPOPT threw an unknown exception";
+    ReportSolveException(TerminationType::kNumericalFailure,
+                         "IPOPT threw an exception", summary);
     summary->total_seconds = SecondsSince(start_time);
   }
   return IsSuccess(summary->termination_type);
