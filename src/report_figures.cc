@@ -359,11 +359,14 @@ std::string ConvergenceFigure(const CaseReportData& data,
   return plot.Render();
 }
 
-std::vector<ReportFigure> CaseFigures(const CaseReportData& data,
-                                      int num_snapshots,
-                                      double animation_seconds) {
+namespace {
+
+// The figures drawn from trajectory.csv and nodes.csv.
+void AddMotionFigures(const CaseReportData& data, int num_snapshots,
+                      double animation_seconds,
+                      std::vector<ReportFigure>* out) {
   const std::string p = data.id + "-";
-  std::vector<ReportFigure> figures;
+  std::vector<ReportFigure>& figures = *out;
   figures.push_back({"snapshots",
                      "The step at evenly spaced times with the swing-foot path "
                      "(Figure 3, top, of the seed).",
@@ -406,6 +409,18 @@ std::vector<ReportFigure> CaseFigures(const CaseReportData& data,
          "charges; none when the swing foot lands at rest "
          "(task.soft_landing).",
          EnergyFigure(data, p + "energy")});
+  }
+}
+
+}  // namespace
+
+std::vector<ReportFigure> CaseFigures(const CaseReportData& data,
+                                      int num_snapshots,
+                                      double animation_seconds) {
+  const std::string p = data.id + "-";
+  std::vector<ReportFigure> figures;
+  if (data.drawable) {
+    AddMotionFigures(data, num_snapshots, animation_seconds, &figures);
   }
   figures.push_back({"convergence",
                      "Solver history; each vertical line starts a solve: a "

@@ -77,7 +77,8 @@ std::string ConvergenceFigure(const CaseReportData& data,
 
 // Every figure of a case, in report order: snapshots, animation, forces,
 // angles, torques, clearance, energy (when the CSVs have the column),
-// convergence. Ids are "<case>-<name>".
+// convergence; only the convergence, from solution.json, when the CSVs
+// could not be read (!data.drawable). Ids are "<case>-<name>".
 std::vector<ReportFigure> CaseFigures(const CaseReportData& data,
                                       int num_snapshots,
                                       double animation_seconds);

@@ -141,6 +141,33 @@ std::string ClearanceDipNote(const CaseReportData& c) {
          "(task.num_nodes) narrows the gaps.";
 }
 
+// The notes on a case's motion: a stick figure that misses the written
+// foot (also a warning), a dip between the nodes; without readable CSVs,
+// why its motion is not drawn.
+std::vector<std::string> MotionNotes(const CaseReportData& c,
+                                     std::vector<std::string>* warnings) {
+  if (!c.drawable) {
+    return {"The motion is not drawn: " + c.problem +
+            ". The outcome and the solver history come from solution.json."};
+  }
+  std::vector<std::string> notes;
+  const double mismatch = TipMismatch(c);
+  if (mismatch > kTipTolerance) {
+    notes.push_back(
+        "The stick figure, recomputed from q and the link data of "
+        "solution.json, misses the written swing-foot position (foot_x, "
+        "foot_y) by up to " +
+        Format("%.3g", mismatch) +
+        " m: the link data do not describe the model that produced q (a "
+        "link hanging from its parent's proximal joint needs "
+        "attach_to_parent_proximal), or the files disagree.");
+    warnings->push_back("case " + c.id + ": " + notes.back());
+  }
+  const std::string dip = ClearanceDipNote(c);
+  if (!dip.empty()) notes.push_back(dip);
+  return notes;
+}
+
 // --- Page parts.
 
 const char kStyle[] = R"(<style>
@@ -299,7 +326,7 @@ std::string SummaryTable(const StudyReportData& study,
       "violation</th></tr>\n";
   for (const CaseReportData& c : study.cases) {
     out += "<tr><td class=\"id\">";
-    if (!c.drawable) {
+    if (!c.available) {
       out += XmlEscape(c.id);
     } else if (inline_cases.count(c.id)) {
       out += "<a href=\"#case-" + XmlEscape(c.id) + "\">" + XmlEscape(c.id) +
@@ -594,6 +621,23 @@ std::string MeritLine(const CaseReportData& c) {
          ", COT = " + Significant(c.cot) + ".</p>\n";
 }
 
+// Links to the case's files; the CSVs only where they could be read (a
+// link to a missing file would be broken).
+std::string CaseFileLinks(const CaseReportData& c) {
+  std::vector<std::string> files = {"solution.json"};
+  if (c.drawable) {
+    files.push_back("trajectory.csv");
+    files.push_back("nodes.csv");
+  }
+  files.push_back("solver.log");
+  std::string out;
+  for (const std::string& file : files) {
+    out += (out.empty() ? "" : ", ") + std::string("<a href=\"cases/") +
+           XmlEscape(c.id) + "/" + file + "\">" + file + "</a>";
+  }
+  return out;
+}
+
 std::string CaseSection(const CaseReportData& c,
                         const std::vector<ReportFigure>& figures,
                         const std::vector<std::string>& notes,
@@ -614,11 +658,8 @@ std::string CaseSection(const CaseReportData& c,
   out += "Model " + XmlEscape(c.model_name) + ", total mass " +
          Format("%.4g", c.total_mass) + " kg; " + SolveText(c) +
          "; max violation " + Format("%.1e", c.max_violation) +
-         ". Solver: " + XmlEscape(c.message) + ". Files: <a href=\"cases/" +
-         id + "/solution.json\">solution.json</a>, <a href=\"cases/" + id +
-         "/trajectory.csv\">trajectory.csv</a>, <a href=\"cases/" + id +
-         "/nodes.csv\">nodes.csv</a>, <a href=\"cases/" + id +
-         "/solver.log\">solver.log</a>.</p>\n";
+         ". Solver: " + XmlEscape(c.message) + ". Files: " + CaseFileLinks(c) +
+         ".</p>\n";
   out += ViolationList(c);
   for (const std::string& note : notes) {
     out += "<p class=\"note\">" + XmlEscape(note) + "</p>\n";
@@ -757,7 +798,7 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
   std::set<std::string> inline_cases;
   int not_inline = 0;
   for (const CaseReportData& c : study.cases) {
-    if (!c.drawable) continue;
+    if (!c.available) continue;
     if (static_cast<int>(inline_cases.size()) < options.max_inline_cases) {
       inline_cases.insert(c.id);
     } else {
@@ -781,22 +822,8 @@ bool WriteStudyReport(const std::string& run_dir, const ReportOptions& options,
   AddUnavailableWarnings(study, &result.warnings);
   std::string nav;
   for (const CaseReportData& c : study.cases) {
-    if (!c.drawable) continue;
-    std::vector<std::string> notes;
-    const double mismatch = TipMismatch(c);
-    if (mismatch > kTipTolerance) {
-      notes.push_back(
-          "The stick figure, recomputed from q and the link data of "
-          "solution.json, misses the written swing-foot position (foot_x, "
-          "foot_y) by up to " +
-          Format("%.3g", mismatch) +
-          " m: the link data do not describe the model that produced q (a "
-          "link hanging from its parent's proximal joint needs "
-          "attach_to_parent_proximal), or the files disagree.");
-      result.warnings.push_back("case " + c.id + ": " + notes.back());
-    }
-    const std::string dip = ClearanceDipNote(c);
-    if (!dip.empty()) notes.push_back(dip);
+    if (!c.available) continue;
+    std::vector<std::string> notes = MotionNotes(c, &result.warnings);
     if (!options.write_figure_files && !inline_cases.count(c.id)) continue;
     const std::vector<ReportFigure> figures =
         CaseFigures(c, options.num_snapshots, options.animation_seconds);

@@ -964,17 +964,30 @@ TEST(ReportTest, MissingAndBrokenCasesAreListedNotFatal) {
   EXPECT_EQ(outcome.warnings[0],
             "case B: trajectory.csv:3: 2 fields, the header has 38 (no "
             "figures drawn)");
-  // Its solution.json reads: its summary row and its outcome stand, as in
-  // summary.csv; only its figures are missing.
-  EXPECT_EQ(outcome.num_cases_drawn, 1);
+  // Its solution.json reads: its summary row, its outcome and its section
+  // stand, with the solver history; only the figures of its motion are
+  // missing, and the section says why.
+  EXPECT_EQ(outcome.num_cases_drawn, 2);
+  EXPECT_EQ(outcome.num_figures, 8);
   html = ReadText(dir + "/report.html");
   EXPECT_NE(html.find("<b>1 of 2 cases converged.</b> Not converged: B "
                       "(iteration_limit)."),
             std::string::npos);
   EXPECT_EQ(html.find("Without results"), std::string::npos);
-  EXPECT_NE(html.find("<tr><td class=\"id\">B</td><td>0.5</td><td>0.4</td>"),
+  EXPECT_NE(html.find("<tr><td class=\"id\"><a href=\"#case-B\">B</a></td>"
+                      "<td>0.5</td><td>0.4</td>"),
             std::string::npos);
-  EXPECT_EQ(html.find("id=\"case-B\""), std::string::npos);
+  const size_t section = html.find("id=\"case-B\"");
+  ASSERT_NE(section, std::string::npos);
+  const std::string b = html.substr(section);
+  EXPECT_NE(b.find("The motion is not drawn: trajectory.csv:3: 2 fields, the "
+                   "header has 38."),
+            std::string::npos);
+  EXPECT_NE(b.find("id=\"B-convergence\""), std::string::npos);
+  EXPECT_EQ(b.find("id=\"B-grf\""), std::string::npos);
+  EXPECT_EQ(b.find("cases/B/trajectory.csv"), std::string::npos);
+  EXPECT_NE(b.find("cases/B/solution.json"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir + "/cases/B/figures/convergence.svg"));
 
   // A file that cannot be read is named within its case, not by the path
   // the folder was given as: the page stays the same from anywhere.
