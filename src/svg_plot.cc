@@ -157,6 +157,12 @@ std::vector<double> LinearTicks(double lo, double hi, int target) {
   }
   const double first = std::floor(lo / step + 1e-9);
   const double last = std::ceil(hi / step - 1e-9);
+  // A step that underflowed (a span near the smallest doubles) gives no
+  // usable ticks, only the ends.
+  if (!(step > 0.0) || !std::isfinite(first) || !std::isfinite(last) ||
+      last - first > 1000.0) {
+    return {lo, hi};
+  }
   std::vector<double> ticks;
   for (double k = first; k <= last + 0.5; k += 1.0) {
     const double tick = k * step;
@@ -259,14 +265,22 @@ void SvgPlot::DataExtent(bool x, double* lo, double* hi) const {
     *lo = log ? 1.0 : 0.0;
     *hi = log ? 10.0 : 1.0;
   }
-  if (*lo == *hi) {
+  // A linear span at the rounding of its values, or so small that its
+  // tick step would underflow, draws as a constant.
+  const double span = *hi - *lo;
+  const bool flat =
+      log ? *lo == *hi
+          : span <= 1e-12 * std::max(std::fabs(*lo), std::fabs(*hi)) ||
+                span < 1e-280;
+  if (flat) {
     if (log) {
       *lo /= 10.0;
       *hi *= 10.0;
     } else {
-      const double pad = *lo == 0.0 ? 1.0 : 0.1 * std::fabs(*lo);
-      *lo -= pad;
-      *hi += pad;
+      const double mid = 0.5 * (*lo + *hi);
+      const double pad = std::fabs(mid) < 1e-280 ? 1.0 : 0.1 * std::fabs(mid);
+      *lo = mid - pad;
+      *hi = mid + pad;
     }
   }
 }

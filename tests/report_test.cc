@@ -389,6 +389,25 @@ TEST(SvgPlotTest, EmptyAndConstantDataGiveAValidAxis) {
   EXPECT_NE(constant.Render().find("<polyline"), std::string::npos);
 }
 
+// Spans near the smallest doubles, where a tick step underflows, draw as
+// constants: a valid axis, not an empty tick list or an endless one.
+TEST(SvgPlotTest, SpansOfTheSmallestDoublesGiveAValidAxis) {
+  const double tiny = 5e-324;
+  for (const std::vector<double>& values :
+       std::vector<std::vector<double>>{
+           {0.0, tiny}, {-tiny, 0.0}, {-tiny, tiny}, {1.0, 1.0 + 1e-15}}) {
+    SvgPlot plot(300, 200);
+    plot.AddSeries({"c", "#000", {1.0, 2.0}, values});
+    const AxisLayout y = plot.LayoutY();
+    EXPECT_LT(y.min, values[0]);
+    EXPECT_GT(y.max, values[1]);
+    EXPECT_FALSE(y.ticks.empty());
+    EXPECT_LE(y.ticks.size(), 20u);
+    EXPECT_NE(plot.Render().find("<polyline"), std::string::npos);
+  }
+  EXPECT_EQ(LinearTicks(0.0, tiny, 5).size(), 2u);
+}
+
 TEST(SvgPlotTest, LogScaleUsesDecadesAndSkipsNonPositiveValues) {
   SvgPlot plot(500, 300);
   plot.y_axis().log = true;
