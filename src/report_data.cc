@@ -211,14 +211,20 @@ bool ReadModel(const YAML::Node& model, CaseReportData* data,
   return true;
 }
 
-bool ReadSolution(const std::string& path, CaseReportData* data,
-                  std::string* error) {
-  std::string text, reason;
-  if (!ReadFile(path, "solution.json", &text, &reason)) {
-    return Fail(error, reason);
+// A node of an unexpected kind (a number where an object belongs) throws
+// in yaml-cpp's lookups: that is a file laid out otherwise, not a crash.
+template <typename Read>
+bool Guarded(const std::string& name, std::string* error, Read read) {
+  try {
+    return read();
+  } catch (const YAML::Exception& e) {
+    return Fail(error, name + ": not laid out as walkopt writes it "
+                              "(docs/results.md): " + e.msg);
   }
-  YAML::Node root;
-  if (!ParseJson(text, "solution.json", &root, error)) return false;
+}
+
+bool ReadSolutionFields(const YAML::Node& root, CaseReportData* data,
+                        std::string* error) {
   if (!root.IsMap()) return Fail(error, "solution.json: not a JSON object");
   const YAML::Node summary = root["summary"];
   if (!summary.IsMap()) return Fail(error, "solution.json: no summary");
@@ -252,6 +258,18 @@ bool ReadSolution(const std::string& path, CaseReportData* data,
     return Fail(error, "solution.json: summary.period is not a number > 0");
   }
   return ReadModel(config["model"], data, error);
+}
+
+bool ReadSolution(const std::string& path, CaseReportData* data,
+                  std::string* error) {
+  std::string text, reason;
+  if (!ReadFile(path, "solution.json", &text, &reason)) {
+    return Fail(error, reason);
+  }
+  YAML::Node root;
+  if (!ParseJson(text, "solution.json", &root, error)) return false;
+  return Guarded("solution.json", error,
+                 [&] { return ReadSolutionFields(root, data, error); });
 }
 
 bool ReadTable(const std::string& dir, const std::string& name,

@@ -835,6 +835,16 @@ Manifest ReadManifest(const std::string& folder) {
   const std::string text = ReadWholeFile(manifest.path);
   try {
     const YAML::Node root = YAML::Load(text);
+    const std::string not_ours = ": not a study.json written by walkopt run";
+    if (!root.IsMap()) {
+      throw IoError(manifest.path + not_ours + " (empty, or not an object)");
+    }
+    for (const char* key :
+         {"study", "source", "fingerprint", "cases", "case_fingerprints"}) {
+      if (!root[key].IsDefined()) {
+        throw IoError(manifest.path + not_ours + " (no '" + key + "' entry)");
+      }
+    }
     manifest.study = ReadJsonString(root["study"]);
     manifest.source = ReadJsonString(root["source"]);
     manifest.fingerprint = ReadJsonString(root["fingerprint"]);
@@ -859,6 +869,21 @@ Manifest ReadManifest(const std::string& folder) {
     }
   } catch (const YAML::Exception& e) {
     throw IoError(manifest.path + ": unreadable (" + e.msg + ")");
+  }
+  // Ids become folder names under the output: none may leave it.
+  std::set<std::string> seen;
+  for (const std::string& id : manifest.cases) {
+    if (!IsValidCaseId(id) || !seen.insert(id).second) {
+      throw IoError(manifest.path + ": bad or duplicate case id '" + id +
+                    "' (allowed: 1 to 64 letters, digits, '_', '-', '.', "
+                    "once each)");
+    }
+  }
+  for (const std::string& id : manifest.shard_cases) {
+    if (!seen.count(id)) {
+      throw IoError(manifest.path + ": shard case '" + id +
+                    "' is not a case of the study");
+    }
   }
   return manifest;
 }
@@ -925,11 +950,20 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
   for (size_t c = 0; c < manifests[0].cases.size(); ++c) {
     const std::string& id = manifests[0].cases[c];
     bool found = false;
-    std::string foreign;
+    std::string foreign, unreadable;
     for (size_t k = 0; k < inputs.size() && !found; ++k) {
       RunFolder folder(inputs[k]);
       StoredCase stored;
-      if (!folder.ReadCase(id, &stored, nullptr)) continue;
+      std::string why;
+      if (!folder.ReadCase(id, &stored, &why)) {
+        // A solution.json that is there but does not read, or whose case
+        // lacks a file, is a broken case, not a missing one.
+        std::error_code code;
+        if (unreadable.empty() && fs::exists(folder.SolutionPath(id), code)) {
+          unreadable = why;
+        }
+        continue;
+      }
       if (stored.fingerprint != manifests[0].case_fingerprints[c]) {
         if (foreign.empty()) foreign = folder.SolutionPath(id);
         continue;
@@ -944,6 +978,9 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
           "case '" + id + "' solved from a different config or warm start",
           "results of this study's config (rerun the case's "
           "shard, or run with --resume into that folder)");
+    }
+    if (!found && !unreadable.empty()) {
+      throw IoError("case '" + id + "' cannot be merged: " + unreadable);
     }
     if (!found) missing.push_back(id);
   }

@@ -505,6 +505,68 @@ TEST(MergeTest, RefusesIncompleteOrForeignFolders) {
   EXPECT_FALSE(fs::exists(base + "/out"));
 }
 
+std::string MergeError(const std::vector<std::string>& inputs,
+                       const std::string& output) {
+  try {
+    MergeRuns(inputs, output);
+  } catch (const IoError& error) {
+    return error.what();
+  }
+  return "no IoError";
+}
+
+// A case that is there but broken is named with its file; a study.json
+// that walkopt did not write is refused before anything is written, its
+// case ids above all, which become folder names under the output.
+TEST(MergeTest, NamesBrokenCasesAndRefusesForeignManifests) {
+  const Study study = LoadStudyFromString(
+      "name: three\nsweep:\n  grid:\n    task.period: [0.4, 0.5, 0.6]\n",
+      "three.yaml", {});
+  const std::string base = FreshDir("merge_broken");
+  WriteRun(study, base + "/a", {1, 1});
+  const std::string out = base + "/out";
+  const std::string nodes = base + "/a/cases/case-001/nodes.csv";
+  fs::remove(nodes);
+  EXPECT_EQ(MergeError({base + "/a"}, out),
+            "case 'case-001' cannot be merged: " + nodes +
+                " is missing or not a file");
+  WriteRun(study, base + "/a", {1, 1});
+  const std::string solution = base + "/a/cases/case-002/solution.json";
+  std::ofstream(solution) << "{\"summary\": [1,";
+  EXPECT_EQ(MergeError({base + "/a"}, out)
+                .rfind("case 'case-002' cannot be merged: " + solution +
+                           ": unreadable (",
+                       0),
+            0u)
+      << MergeError({base + "/a"}, out);
+  EXPECT_FALSE(fs::exists(out));
+
+  WriteRun(study, base + "/b", {1, 1});
+  const std::string manifest = base + "/b/study.json";
+  const std::string text = ReadWholeFile(manifest);
+  std::string traversal = text;
+  const size_t id = traversal.find("\"case-000\"");
+  ASSERT_NE(id, std::string::npos);
+  traversal.replace(id, 10, "\"../../X\"");
+  std::ofstream(manifest) << traversal;
+  EXPECT_EQ(MergeError({base + "/b"}, out),
+            manifest +
+                ": bad or duplicate case id '../../X' (allowed: 1 to 64 "
+                "letters, digits, '_', '-', '.', once each)");
+  std::ofstream(manifest) << "";
+  EXPECT_EQ(MergeError({base + "/b"}, out),
+            manifest +
+                ": not a study.json written by walkopt run (empty, or "
+                "not an object)");
+  std::ofstream(manifest) << "{\"study\": \"three\"}";
+  EXPECT_EQ(MergeError({base + "/b"}, out),
+            manifest +
+                ": not a study.json written by walkopt run (no "
+                "'source' entry)");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(base + "/X"));
+}
+
 TEST(MergeTest, RefusesACaseSolvedFromAnotherConfig) {
   const Study study = LoadStudyFromString(
       "name: two\nsweep:\n  grid:\n    task.period: [0.4, 0.5]\n", "two.yaml",
