@@ -1030,6 +1030,23 @@ TEST(ReportTest, MissingAndBrokenCasesAreListedNotFatal) {
                 "case B: solution.json:3:1: not valid JSON: ", 0),
             0u)
       << outcome.warnings[0];
+
+  // Valid JSON of another layout (a number where a stage belongs) is a
+  // broken case too, not an exception out of the report.
+  std::string solution = ReadText(FixtureDir() + "/cases/B/solution.json");
+  const size_t stages = solution.find("\"stages\": [");
+  ASSERT_NE(stages, std::string::npos);
+  solution.insert(stages + 11, "5, ");
+  WriteText(dir + "/cases/B/solution.json", solution);
+  ASSERT_TRUE(WriteStudyReport(dir, ReportOptions(), &outcome, &error))
+      << error;
+  ASSERT_EQ(outcome.warnings.size(), 1u);
+  EXPECT_EQ(outcome.warnings[0].rfind(
+                "case B: solution.json: not laid out as walkopt writes it "
+                "(docs/results.md): ",
+                0),
+            0u)
+      << outcome.warnings[0];
 }
 
 // output.trajectory_samples may reach 1e6: the figures draw at most 2001
