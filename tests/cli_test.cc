@@ -172,10 +172,11 @@ TEST(CliTest, VersionAndHelp) {
   EXPECT_EQ(version.out, "walkopt " WALKOPT_VERSION_STRING "\n");
   const Outcome help = Walkopt({"--help"});
   EXPECT_EQ(help.exit_code, 0);
-  for (const char* text : {"run", "validate", "keys", "merge",
-                           "Exit codes:", "0  every case converged",
-                           "1  some case did not converge",
-                           "2  bad usage or bad config", "3  an I/O failure"}) {
+  for (const char* text :
+       {"run", "validate", "keys", "merge",
+        "Exit codes:", "0  every case converged",
+        "1  some case did not converge", "2  bad usage or bad config",
+        "3  an I/O failure", "4  out of memory"}) {
     EXPECT_NE(help.out.find(text), std::string::npos) << text;
   }
   const Outcome run_help = Walkopt({"run", "--help"});
@@ -461,6 +462,46 @@ TEST(CliTest, ValidateWarnsOfLegsThatDiffer) {
   const Outcome report = Walkopt({"report", dir + "/out"});
   EXPECT_EQ(Count(report.err, "walkopt: warning: case case-000: links"), 1)
       << report.err;
+}
+
+// An output that cannot be written is an I/O failure, not a silent 0.
+TEST(CliTest, AFullStandardOutputExitsWithThree) {
+  const std::string dir = Scratch("full_stdout");
+  fs::create_directories(dir);
+  const std::string err = dir + "/err";
+  const int status = std::system(
+      ("'" + CliPath() + "' keys > /dev/full 2> '" + err + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  EXPECT_EQ(ReadFile(err),
+            "walkopt: error: cannot write to the standard output\n");
+}
+
+// Memory that runs out outside a solve (setting up the derivative check of
+// a huge grid here) is a message and exit 4, not an abort. Under
+// AddressSanitizer an address-space limit stops the program at its start.
+TEST(CliTest, OutOfMemoryExitsWithFour) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "an address-space limit and AddressSanitizer exclude "
+                  "each other";
+#endif
+  const std::string dir = Scratch("out_of_memory");
+  fs::create_directories(dir);
+  WriteFile(dir + "/one.yaml", "name: one\n");
+  const std::string err = dir + "/err";
+  const int status = std::system(
+      ("ulimit -v 400000; exec '" + CliPath() + "' check-gradients '" + dir +
+       "/one.yaml' --set task.num_nodes=20000 --set "
+       "task.num_control_points=2000 --points 0 > /dev/null 2> '" +
+       err + "'")
+          .c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 4);
+  EXPECT_EQ(ReadFile(err).rfind("walkopt: error: out of memory; every file "
+                                "written is complete",
+                                0),
+            0u)
+      << ReadFile(err);
 }
 
 TEST(CliTest, IoFailuresExitWithThree) {

@@ -17,6 +17,7 @@ enum ExitCode {
   kExitNotConverged = 1,  // some case did not converge; results written
   kExitUsage = 2,         // bad usage or bad config
   kExitIo = 3,            // an I/O failure
+  kExitInternal = 4,      // out of memory, or an internal error
 };
 
 // The "Exit codes" paragraph of every --help.

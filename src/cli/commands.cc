@@ -28,6 +28,8 @@ const char* ExitCodeHelp() {
          "  2  bad usage or bad config\n"
          "  3  an I/O failure (a results file could not be read or "
          "written)\n"
+         "  4  out of memory, or an internal error (the files written are "
+         "complete)\n"
          "  130, 143  interrupted (SIGINT, SIGTERM); the cases written are "
          "complete\n";
 }

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstring>
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "cli/cli.h"
@@ -313,26 +314,49 @@ int main(int argc, char** argv) {
     return cli::kExitUsage;
   }
 
-  if (run_command->parsed()) {
-    g_interrupt_message =
-        "walkopt: interrupted; the cases already written are complete "
-        "(`walkopt run --resume` solves the rest)\n";
-    return cli::RunCommand(run);
+  // What the commands do not catch themselves: memory that runs out (in
+  // a report of a huge grid, say) or a bug. Every file is written through a
+  // rename, so what is on disk is complete.
+  const auto command = [&]() -> int {
+    if (run_command->parsed()) {
+      g_interrupt_message =
+          "walkopt: interrupted; the cases already written are complete "
+          "(`walkopt run --resume` solves the rest)\n";
+      return cli::RunCommand(run);
+    }
+    if (validate_command->parsed()) {
+      return cli::ValidateCommand(validate_config, validate_overrides,
+                                  print_config);
+    }
+    if (report_command->parsed()) return cli::ReportCommand(report_folder);
+    if (keys_command->parsed()) return cli::KeysCommand(keys_prefix);
+    if (bench_command->parsed()) {
+      g_interrupt_message =
+          "walkopt: interrupted; bench writes its tables only after every "
+          "solve, so this run's are not written\n";
+      return cli::BenchCommand(bench);
+    }
+    if (merge_command->parsed()) {
+      return cli::MergeCommand(merge_inputs, merge_output, merge_quiet);
+    }
+    return cli::CheckGradientsCommand(gradients);
+  };
+  try {
+    const int code = command();
+    // A full disk or a closed file behind stdout: what was asked for is
+    // not all there.
+    if (!std::cout.flush()) {
+      cli::PrintError("cannot write to the standard output");
+      return cli::kExitIo;
+    }
+    return code;
+  } catch (const std::bad_alloc&) {
+    cli::PrintError(
+        "out of memory; every file written is complete (a smaller "
+        "task.num_nodes or fewer cases at once, -j, need less)");
+  } catch (const std::exception& e) {
+    cli::PrintError(std::string("internal error: ") + e.what() +
+                    "; every file written is complete");
   }
-  if (validate_command->parsed()) {
-    return cli::ValidateCommand(validate_config, validate_overrides,
-                                print_config);
-  }
-  if (report_command->parsed()) return cli::ReportCommand(report_folder);
-  if (keys_command->parsed()) return cli::KeysCommand(keys_prefix);
-  if (bench_command->parsed()) {
-    g_interrupt_message =
-        "walkopt: interrupted; bench writes its tables only after every "
-        "solve, so this run's are not written\n";
-    return cli::BenchCommand(bench);
-  }
-  if (merge_command->parsed()) {
-    return cli::MergeCommand(merge_inputs, merge_output, merge_quiet);
-  }
-  return cli::CheckGradientsCommand(gradients);
+  return cli::kExitInternal;
 }
