@@ -621,7 +621,13 @@ std::string RunFolder::SolutionPath(const std::string& case_id) const {
 
 void RunFolder::CheckOwner(const std::string& study_name) const {
   std::error_code code;
-  if (!fs::is_directory(root_, code)) return;  // Prepare reports a file
+  if (!fs::is_directory(root_, code)) {
+    if (!fs::exists(root_, code)) return;  // Prepare makes it
+    throw ConfigError({root_, 0, 0}, "", "not a results folder",
+                      "a file, not a folder",
+                      "a new or empty folder, or one that walkopt run or "
+                      "merge wrote (choose another --out)");
+  }
   const std::string stored = StoredStudyName();
   if (!stored.empty()) {
     if (stored == study_name) return;

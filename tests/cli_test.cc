@@ -525,6 +525,17 @@ TEST(CliTest, IoFailuresExitWithThree) {
   const Outcome not_run =
       Walkopt({"merge", dir + "/empty_folder", "--out", dir + "/m"});
   EXPECT_EQ(not_run.exit_code, 2) << not_run.err;
+  // So is an --out that is a file, as docs/cli.md has it (merge checks
+  // its --out as run does); nothing is solved first.
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"run", Table1(), "-o", dir + "/a_file"},
+        {"bench", Table1(), "-o", dir + "/a_file"}}) {
+    const Outcome outcome = Walkopt(args);
+    EXPECT_EQ(outcome.exit_code, 2) << args[0] << ": " << outcome.err;
+    EXPECT_NE(outcome.err.find(dir + "/a_file"), std::string::npos)
+        << outcome.err;
+  }
+  EXPECT_EQ(ReadFile(dir + "/a_file"), "not a folder\n");
 }
 
 // ---------------------------------------------------------------------------

@@ -63,6 +63,13 @@ void WriteInto(const std::string& folder, Write write) {
 // Whether bench can write into `folder`, by making it and writing a file
 // there; the file, and the folders made for it, go again.
 void CheckFolderIsWritable(const std::string& folder) {
+  std::error_code code;
+  if (fs::exists(folder, code) && !fs::is_directory(folder, code)) {
+    throw ConfigError({folder, 0, 0}, "", "not a folder",
+                      "a file, not a folder",
+                      "a folder for bench.csv and bench.md (choose another "
+                      "--out)");
+  }
   const std::vector<fs::path> made = MissingLevels(folder);
   const std::string probe = folder + "/bench.csv.probe";
   WriteInto(folder, [&] { WriteFileAtomically(probe, ""); });
