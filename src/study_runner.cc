@@ -86,6 +86,7 @@ class Runner {
     // The summaries go first: their removal refuses a folder in a file's
     // place before anything is changed.
     folder_.RemoveSummaries();
+    if (!options_.resume) RemoveEarlierSolutions();
     folder_.WriteManifest(study_, options_.shard, indices);
     if (observer_ != nullptr) {
       observer_->OnStart(static_cast<int>(slots_.size()), resumed);
@@ -116,6 +117,17 @@ class Runner {
       slot.source_slot = it == slot_of_case.end() ? -1 : it->second;
       slot_of_case[index] = static_cast<int>(slots_.size());
       slots_.push_back(slot);
+    }
+  }
+
+  // A run that solves every case afresh first unmarks the cases an earlier
+  // run of the folder finished (solution.json marks a case done): stopped
+  // part way, it leaves no case of another config that --resume or the
+  // report would take for one of this run's.
+  void RemoveEarlierSolutions() const {
+    for (const Slot& slot : slots_) {
+      RemoveFiles(folder_.CaseDir(study_.cases[slot.case_index].id),
+                  {"solution.json"});
     }
   }
 

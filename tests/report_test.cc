@@ -202,6 +202,45 @@ TEST(RunStudyTest, InvalidStudiesThrowBeforeWriting) {
   SolveStudyCase(loaded.cases[0], nullptr, false, nullptr, nullptr);
 }
 
+// Stops a run after its first case, as an interrupt would.
+class StopAfterOneCase : public RunObserver {
+ public:
+  void OnCaseFinished(const SummaryRow&, bool resumed) override {
+    if (!resumed) throw std::runtime_error("stopped");
+  }
+};
+
+// A run of a changed config into a folder stopped part way leaves no
+// case of the old config behind: --resume finishes it, and nothing in the
+// folder passes for a result of the new config.
+TEST(RunStudyTest, AStoppedRerunOfAnotherConfigCanBeResumed) {
+  const std::string config =
+      "name: rerun\ntask: {num_nodes: 7, num_control_points: 5}\n"
+      "continuation: {stages: 1, restarts: 0}\n"
+      "sweep:\n  grid:\n    task.period: [0.45, 0.5, 0.55]\n";
+  const Study old_study = LoadStudyFromString(
+      config + "solver: {max_iterations: 3}\n", "rerun.yaml", {});
+  const Study new_study = LoadStudyFromString(
+      config + "solver: {max_iterations: 4}\n", "rerun.yaml", {});
+  RunOptions options;
+  options.output_dir = ::testing::TempDir() + "/run_study_rerun";
+  options.threads = 1;
+  fs::remove_all(options.output_dir);
+  RunStudy(old_study, options, nullptr);
+  StopAfterOneCase stop;
+  EXPECT_THROW(RunStudy(new_study, options, &stop), std::runtime_error);
+  EXPECT_TRUE(fs::exists(options.output_dir + "/cases/case-000/solution.json"));
+  for (const char* id : {"case-001", "case-002"}) {
+    EXPECT_FALSE(
+        fs::exists(options.output_dir + "/cases/" + id + "/solution.json"))
+        << id;
+  }
+  options.resume = true;
+  const RunReport report = RunStudy(new_study, options, nullptr);
+  EXPECT_EQ(report.num_resumed, 1);
+  EXPECT_EQ(report.num_solved, 2);
+}
+
 // A case whose neighbour failed starts from the nearest converged case up
 // its chain, and solution.json names that case, not the neighbour.
 TEST(RunStudyTest, AWarmStartPassesOverAFailedCaseAndNamesItsSource) {
@@ -393,8 +432,7 @@ TEST(SvgPlotTest, EmptyAndConstantDataGiveAValidAxis) {
 // constants: a valid axis, not an empty tick list or an endless one.
 TEST(SvgPlotTest, SpansOfTheSmallestDoublesGiveAValidAxis) {
   const double tiny = 5e-324;
-  for (const std::vector<double>& values :
-       std::vector<std::vector<double>>{
+  for (const std::vector<double>& values : std::vector<std::vector<double>>{
            {0.0, tiny}, {-tiny, 0.0}, {-tiny, tiny}, {1.0, 1.0 + 1e-15}}) {
     SvgPlot plot(300, 200);
     plot.AddSeries({"c", "#000", {1.0, 2.0}, values});
