@@ -348,14 +348,17 @@ double& LinkNumericField(Link& link, const std::string& field) {
 OptionRange GravityRange() { return Between(1e-2, 1e3); }
 
 OptionRange LinkFieldRange(const std::string& field) {
-  if (field == "joint_min" || field == "joint_max") return OptionRange();
+  // Finite limits beyond this are no limits a joint meets, and make the
+  // KKT matrix's entries overflow (1e300 did); .inf says "no limit".
+  if (field == "joint_min" || field == "joint_max") return Between(-1e4, 1e4);
   if (field == "mass" || field == "inertia") return Between(0, 1e6);
   return Between(0, 100);  // length, mass_position
 }
 
 std::string LinkFieldAllowed(const std::string& field) {
   if (field == "joint_min" || field == "joint_max") {
-    return "a number or .inf/-.inf (rad)";
+    return "a number " + LinkFieldRange(field).ToString() +
+           " or .inf/-.inf (rad)";
   }
   const std::string unit = field == "inertia" ? "kg m^2"
                            : field == "mass"  ? "kg"

@@ -55,11 +55,12 @@ void CheckModelRanges(const PlanarModel& model, Checker* check) {
                GravityRange().Contains(model.gravity()),
                "a number " + GravityRange().ToString());
   for (Link link : model.links()) {
-    // The joint limits may be infinite: PlanarModel checks them.
-    for (const char* field : {"length", "mass", "mass_position", "inertia"}) {
+    for (const std::string& field : LinkNumericFields()) {
       const double value = LinkNumericField(link, field);
+      // A joint limit may be infinite: no limit on that side.
+      const bool no_limit = field.rfind("joint_", 0) == 0 && std::isinf(value);
       check->Check("model.links." + link.name + "." + field, value,
-                   LinkFieldRange(field).Contains(value),
+                   no_limit || LinkFieldRange(field).Contains(value),
                    LinkFieldAllowed(field));
     }
   }

@@ -461,6 +461,12 @@ const BadConfig kBadConfigs[] = {
      "mass: 1e300}\n",
      "test.yaml:4:33: model.links.right_shank.mass: value out of range: "
      "found 1e300; allowed: a number in [0, 1000000] (kg)"},
+    {"joint limit that overflows the KKT matrix",
+     "model:\n  preset: seed_biped\n  links:\n    - {name: right_shank, "
+     "joint_max: 1e300}\n",
+     "test.yaml:4:38: model.links.right_shank.joint_max: value out of range: "
+     "found 1e300; allowed: a number in [-10000, 10000] or .inf/-.inf "
+     "(rad)"},
     {"total mass below f0's scale",
      "model:\n  preset: seed_biped\n  links:\n"
      "    - {name: right_shank, mass: 1e-300}\n"

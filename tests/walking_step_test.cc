@@ -490,6 +490,13 @@ TEST(WalkingStepTest, ReportsInvalidInputWithoutThrowing) {
          }
          o->model = PlanarModel("heavy", links, o->model.tip_link());
        }},
+      {"model.links.right_shank.joint_max: found 1e+300, allowed a number "
+       "in [-10000, 10000] or .inf/-.inf (rad)",
+       [](WalkingStepOptions* o) {
+         std::vector<Link> links = o->model.links();
+         links[0].joint_max = 1e300;
+         o->model = PlanarModel("loose", links, o->model.tip_link());
+       }},
       {"model total mass: found 4e-300, allowed at least 1e-06 kg",
        [](WalkingStepOptions* o) {
          std::vector<Link> links = o->model.links();
