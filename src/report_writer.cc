@@ -176,13 +176,14 @@ main{max-width:1220px;margin:0 auto;padding:16px 20px 40px;background:#fff}
 h1{font-size:24px;margin:8px 0 4px}h2{font-size:19px;margin:28px 0 6px;border-bottom:2px solid #ddd;padding-bottom:4px}
 h3{font-size:15px;margin:14px 0 6px}p{margin:4px 0 8px;line-height:1.4}
 .meta{color:#555;font-size:13px}
-table{border-collapse:collapse;font-size:13px;margin:6px 0 12px;display:block;max-width:100%;overflow-x:auto}
+.scroll{max-width:100%;overflow-x:auto;margin:6px 0 12px}table{border-collapse:collapse;font-size:13px}
 th,td{border:1px solid #d0d0d0;padding:3px 8px;text-align:right;white-space:nowrap}
 th{background:#f0f0f0}td.id,th.id{text-align:left}th.swept{white-space:normal;min-width:4em}
+table.summary tr>:first-child{position:sticky;left:0;background:#fff;z-index:1}table.summary th:first-child{background:#f0f0f0}
 .ok{color:#1a7f37;font-weight:bold}.fail{color:#c62828;font-weight:bold}
 .outcome{padding:6px 10px;font-size:14px;border:1px solid #9fd3ad;background:#eef8f0}
 .outcome.warn{border-color:#e0a0a0;background:#fdecea}
-td.unconverged{color:#999;font-style:italic}td.reason{white-space:normal;min-width:16em}th .fail{font-size:11px}
+td.unconverged{color:#767676;font-style:italic}td.other{color:#555}td.reason{white-space:normal;min-width:16em}th .fail{font-size:11px}
 .seed{color:#666}.note{background:#fff8e1;border:1px solid #f0d080;padding:6px 10px;font-size:13px}
 .key{font-size:13px}.swatch{display:inline-block;width:22px;height:4px;vertical-align:middle;margin:0 4px 0 10px}
 .violations{display:grid;grid-template-columns:repeat(auto-fill,minmax(230px,1fr));font-size:13px;margin:6px 0 12px}
@@ -192,7 +193,7 @@ td.unconverged{color:#999;font-style:italic}td.reason{white-space:normal;min-wid
 .figures figure{margin:0}.figures figure.wide{grid-column:1/-1;overflow-x:auto}
 .figures figure.wide svg{min-width:900px}
 @media (max-width:1040px){main{padding-left:8px;padding-right:8px}}
-@media (max-width:900px){.figures{grid-template-columns:minmax(0,1fr)}main{padding:10px 8px 30px}.figures figure{overflow-x:auto}.figures svg{min-width:480px}}
+@media (max-width:1000px){.figures{grid-template-columns:minmax(0,1fr)}main{padding:10px 8px 30px}.figures figure{overflow-x:auto}.figures svg{min-width:480px}}
 .figures svg{width:100%;height:auto;display:block;border:1px solid #eee;box-sizing:border-box}
 figcaption{font-size:12px;color:#555;margin-top:3px}
 button{font-size:13px;margin:4px 6px 0 0;padding:2px 10px}
@@ -218,8 +219,9 @@ const char kScript[] = R"(<script>
     b.addEventListener('click',function(){
       var svg=document.getElementById(b.getAttribute('data-target'));
       if(b.getAttribute('data-action')==='restart'){svg.setCurrentTime(0);return;}
-      if(svg.animationsPaused()){svg.unpauseAnimations();b.textContent='Pause';}
-      else{svg.pauseAnimations();b.textContent='Play';}
+      var label=function(word){b.textContent=word;b.setAttribute('aria-label',b.getAttribute('aria-label').replace(/^\w+/,word));};
+      if(svg.animationsPaused()){svg.unpauseAnimations();label('Pause');}
+      else{svg.pauseAnimations();label('Play');}
     });})(buttons[i]);}
   function meet(a,c){return a.x<c.x+c.width&&c.x<a.x+a.width&&a.y<c.y+c.height&&c.y<a.y+a.height;}
   function labelsApart(f){
@@ -249,8 +251,12 @@ const char kScript[] = R"(<script>
 )";
 
 std::string StatusCell(const CaseReportData& c) {
-  if (!c.available)
-    return "<td class=\"id fail reason\">" + XmlEscape(c.problem) + "</td>";
+  // Another shard's case is no failure: it is solved elsewhere.
+  if (!c.available) {
+    return std::string("<td class=\"id ") +
+           (c.in_other_shard ? "other" : "fail") + " reason\">" +
+           XmlEscape(c.problem) + "</td>";
+  }
   return std::string("<td class=\"id ") + (c.converged ? "ok" : "fail") +
          "\">" + XmlEscape(c.status) + "</td>";
 }
@@ -316,7 +322,9 @@ std::vector<std::string> SweptKeys(const StudyReportData& study) {
 std::string SummaryTable(const StudyReportData& study,
                          const std::set<std::string>& inline_cases) {
   const std::vector<std::string> swept = SweptKeys(study);
-  std::string out = "<table class=\"summary\">\n<tr><th class=\"id\">case</th>";
+  std::string out =
+      "<div class=\"scroll\"><table class=\"summary\">\n<tr><th "
+      "class=\"id\">case</th>";
   for (const std::string& key : swept) out += SweptKeyHeading(key);
   out +=
       "<th>T (s)</th><th>sl<sup>IG</sup> (m)</th><th>sl<sup>LB</sup> "
@@ -372,7 +380,7 @@ std::string SummaryTable(const StudyReportData& study,
              "</td><td class=\"id\">published</td><td></td><td></td></tr>\n";
     }
   }
-  return out + "</table>\n";
+  return out + "</table></div>\n";
 }
 
 // " T = 0.4 s", or nothing for a case whose period is not known (no
@@ -407,7 +415,8 @@ std::string Table1Comparison(const StudyReportData& study) {
       "<h3>Against the seed's Table 1</h3>\n<p class=\"meta\">The seed's "
       "biped parameters are not published, so absolute numbers are not "
       "expected to match; compare the trends (docs/formulation.md).</p>\n"
-      "<table class=\"table1\">\n<tr><th class=\"id\"></th>";
+      "<div class=\"scroll\"><table class=\"table1\">\n<tr><th "
+      "class=\"id\"></th>";
   for (const CaseReportData* c : cases) out += Table1Head(*c);
   out += "</tr>\n<tr><th class=\"id\"></th>";
   for (size_t k = 0; k < cases.size(); ++k) {
@@ -446,7 +455,7 @@ std::string Table1Comparison(const StudyReportData& study) {
     }
     out += "</tr>\n";
   }
-  return out + "</table>\n";
+  return out + "</table></div>\n";
 }
 
 // One warning per reason a case has no results or no figures, not one per
@@ -673,8 +682,11 @@ std::string CaseSection(const CaseReportData& c,
            f.name + ".svg</a>";
     if (f.name == "animation") {
       out += "<br><button data-target=\"" + id +
-             "-animation\">Pause</button><button data-target=\"" + id +
-             "-animation\" data-action=\"restart\">Restart</button>";
+             "-animation\" aria-label=\"Pause the animation of case " + id +
+             "\">Pause</button><button data-target=\"" + id +
+             "-animation\" data-action=\"restart\" aria-label=\"Restart "
+             "the animation of case " +
+             id + "\">Restart</button>";
     }
     out += "</figcaption>\n</figure>\n";
   }

@@ -769,9 +769,12 @@ std::string SvgPlot::Render() const {
          "\"" + Attribute("id", id_) + " width=\"" + std::to_string(width_) +
          "\" height=\"" + height + "\" viewBox=\"0 0 " +
          std::to_string(width_) + " " + height +
-         "\" font-family=\"Helvetica, Arial, sans-serif\">\n";
-  out += "<title>" + XmlEscape(title_.empty() ? id_ : PlainText(title_)) +
-         "</title>\n";
+         "\" font-family=\"Helvetica, Arial, sans-serif\" role=\"img\"" +
+         (id_.empty() ? "" : Attribute("aria-labelledby", id_ + "-title")) +
+         ">\n";
+  // One image to a screen reader, named by its title, not a list of ticks.
+  out += "<title" + (id_.empty() ? "" : Attribute("id", id_ + "-title")) + ">" +
+         XmlEscape(title_.empty() ? id_ : PlainText(title_)) + "</title>\n";
   out += "<defs><clipPath id=\"" + clip + "\"><rect x=\"" +
          SvgNumber(f.box.left) + "\" y=\"" + SvgNumber(f.box.top) +
          "\" width=\"" + SvgNumber(f.box.width) + "\" height=\"" +

@@ -313,7 +313,8 @@ std::string Texts(const std::string& svg) {
 }
 
 std::string WithoutTitles(std::string text) {
-  for (size_t at; (at = text.find("<title>")) != std::string::npos;) {
+  // "<title>" and "<title id=...>" alike, not "<titlefoo".
+  for (size_t at; (at = text.find("<title")) != std::string::npos;) {
     text.erase(at, text.find("</title>", at) + 8 - at);
   }
   return text;
@@ -515,7 +516,7 @@ TEST(SvgPlotTest, RichTextSetsSubscriptsAndSuperscripts) {
   plot.AddSeries({"\u03bb_{y}", "#000", {0, 1}, {0, 1}});
   plot.AddMarker({0.5, "t_{c}"});
   const std::string svg = plot.Render();
-  EXPECT_NE(svg.find("<title>Angles at P_k</title>"), std::string::npos);
+  EXPECT_NE(svg.find(">Angles at P_k</title>"), std::string::npos);
   for (const char* text : {"Angles at Pk", "tc (s)", "\u03bby", "tc"}) {
     EXPECT_TRUE(HasText(svg, text)) << text;
   }
@@ -834,8 +835,27 @@ TEST(ReportTest, WritesReportAndEveryFigureFile) {
           << path;
       EXPECT_NE(html.find("id=\"" + std::string(id) + "-" + name + "\""),
                 std::string::npos);
+      // One image to a screen reader, named by its title.
+      const std::string figure = std::string(id) + "-" + name;
+      EXPECT_NE(svg.find("role=\"img\" aria-labelledby=\"" + figure +
+                         "-title\">\n<title id=\"" + figure + "-title\">"),
+                std::string::npos)
+          << path;
     }
+    // Each animation's buttons say which figure they control.
+    EXPECT_NE(html.find("aria-label=\"Pause the animation of case " +
+                        std::string(id) + "\">Pause</button>"),
+              std::string::npos);
   }
+  // Tables scroll in a box of their own, keeping their table semantics,
+  // with the case column in view.
+  EXPECT_EQ(Count(html, "<div class=\"scroll\"><table"), Count(html, "<table"));
+  EXPECT_NE(html.find("table.summary tr>:first-child{position:sticky"),
+            std::string::npos);
+  // Two figures side by side only where each keeps its 480 px.
+  EXPECT_NE(html.find("@media (max-width:1000px){.figures{grid-template-"
+                      "columns:minmax(0,1fr)}"),
+            std::string::npos);
   // The seed's published Table 1 beside ours (cases A and B here).
   for (const char* seed : {"0.304", "0.355", "77.8", "72.2", "0.145", "0.0899",
                            "0.338", "0.246", "0.76", "0.71"}) {
@@ -904,7 +924,7 @@ TEST(ReportTest, CasesWithoutResultsForOneReasonAreOneWarning) {
             "4 cases (C, D, E and 1 more): in another shard of the study "
             "(walkopt merge)");
   const std::string html = ReadText(dir + "/report.html");
-  EXPECT_EQ(Count(html, "<td class=\"id fail reason\">in another shard"), 4);
+  EXPECT_EQ(Count(html, "<td class=\"id other reason\">in another shard"), 4);
   EXPECT_EQ(Count(html, "<li>4 cases (C, D, E and 1 more)"), 1);
   // The outcome counts this shard's cases; the others' are no failure.
   EXPECT_NE(html.find("<b>1 of 2 cases in this shard converged.</b> Not "
