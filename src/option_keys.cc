@@ -355,15 +355,34 @@ OptionRange LinkFieldRange(const std::string& field) {
   return Between(0, 100);  // length, mass_position
 }
 
+std::string LinkFieldUnit(const std::string& field) {
+  if (field == "joint_min" || field == "joint_max") return "rad";
+  if (field == "inertia") return "kg m^2";
+  return field == "mass" ? "kg" : "m";
+}
+
 std::string LinkFieldAllowed(const std::string& field) {
   if (field == "joint_min" || field == "joint_max") {
     return "a number " + LinkFieldRange(field).ToString() +
            " or .inf/-.inf (rad)";
   }
-  const std::string unit = field == "inertia" ? "kg m^2"
-                           : field == "mass"  ? "kg"
-                                              : "m";
-  return "a number " + LinkFieldRange(field).ToString() + " (" + unit + ")";
+  return "a number " + LinkFieldRange(field).ToString() + " (" +
+         LinkFieldUnit(field) + ")";
+}
+
+std::string KeyUnit(const std::string& path) {
+  if (const OptionKey* key = FindOptionKey(path)) return key->unit;
+  if (path == "model.gravity") return "m/s^2";
+  const std::string links = "model.links.";
+  const size_t dot = path.rfind('.');
+  if (path.rfind(links, 0) == 0 && dot > links.size()) {
+    const std::string field = path.substr(dot + 1);
+    const std::vector<std::string>& fields = LinkNumericFields();
+    if (std::find(fields.begin(), fields.end(), field) != fields.end()) {
+      return LinkFieldUnit(field);
+    }
+  }
+  return "";
 }
 
 int EditDistance(const std::string& a, const std::string& b) {

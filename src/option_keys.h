@@ -77,6 +77,12 @@ OptionRange GravityRange();                            // m/s^2
 OptionRange LinkFieldRange(const std::string& field);  // of LinkNumericFields
 // "a number in [0, 1e+06] (kg)", and so on.
 std::string LinkFieldAllowed(const std::string& field);
+// "kg", "m", "kg m^2", "rad".
+std::string LinkFieldUnit(const std::string& field);
+// The unit of a key that a sweep or --set may address: a table key's,
+// model.gravity's or a link field's ("model.links.left_shank.mass": kg);
+// "" for dimensionless or unknown keys.
+std::string KeyUnit(const std::string& path);
 constexpr double kMinTotalMass = 1e-6;  // kg
 
 // Edit distance, for "did you mean".

@@ -283,6 +283,14 @@ std::string ResultTd(const CaseReportData& c) {
                      : "<td class=\"unconverged\" title=\"not converged\">";
 }
 
+// "m/s^2" as m/s<sup>2</sup>.
+std::string HtmlUnit(const std::string& unit) {
+  const size_t caret = unit.find('^');
+  if (caret == std::string::npos) return XmlEscape(unit);
+  return XmlEscape(unit.substr(0, caret)) + "<sup>" +
+         XmlEscape(unit.substr(caret + 1)) + "</sup>";
+}
+
 // A swept value as a config writes it: a boolean key's 1 and 0 (the
 // summary files' numbers) as true and false.
 std::string SweptValueText(const std::string& key, double value) {
@@ -302,6 +310,8 @@ std::string SweptKeyHeading(const std::string& key) {
     out += ch;
     if (ch == '.') out += "<wbr>";
   }
+  const std::string unit = KeyUnit(key);
+  if (!unit.empty()) out += " (" + HtmlUnit(unit) + ")";
   return out + "</th>";
 }
 
@@ -609,8 +619,10 @@ std::string CaseHeading(const CaseReportData& c) {
     if (swept.first == "task.sl_guess") {
       out += ", sl<sup>IG</sup> = " + Format("%.4g", swept.second) + " m";
     } else {
+      const std::string unit = KeyUnit(swept.first);
       out += ", " + XmlEscape(swept.first) + " = " +
-             SweptValueText(swept.first, swept.second);
+             SweptValueText(swept.first, swept.second) +
+             (unit.empty() ? "" : " " + HtmlUnit(unit));
     }
   }
   return out + ", <span class=\"" + (c.converged ? "ok" : "fail") + "\">" +

@@ -1374,6 +1374,20 @@ TEST(ReportTest, CaseHeadingsNameSweptValuesAndWarmStarts) {
             std::string::npos);
   EXPECT_EQ(boolean.find("task.soft_landing = 1"), std::string::npos);
 
+  // Keys with units show them, in the column heading and the case's.
+  ReplaceInFile(solution, "\"task.soft_landing\": 1\n",
+                "\"model.links.left_shank.mass\": 4,\n   "
+                "\"model.gravity\": 9.7\n");
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  const std::string units = ReadText(dir + "/report.html");
+  EXPECT_NE(units.find("<th class=\"swept\">model.<wbr>links.<wbr>left_shank."
+                       "<wbr>mass (kg)</th><th class=\"swept\">model.<wbr>"
+                       "gravity (m/s<sup>2</sup>)</th>"),
+            std::string::npos);
+  EXPECT_NE(units.find("sl<sup>IG</sup> = 0.4 m, model.links.left_shank.mass = "
+                       "4 kg, model.gravity = 9.7 m/s<sup>2</sup>, <span"),
+            std::string::npos);
+
   // Without results, a case's swept values are not known: "?", not the
   // "–" of a key it does not set.
   fs::remove(dir + "/cases/A/solution.json");
