@@ -323,12 +323,25 @@ std::string ConvergenceFigure(const CaseReportData& data,
   const std::vector<SolveRole> roles = SolveRoles(data.stages);
   // A solve starts from where the one before ended: its iteration 0 is
   // the previous solve's last, so x counts iterations as the summary does.
+  int total = 0;
+  for (const ReportStage& stage : data.stages) {
+    total += std::max(stage.num_iterations,
+                      static_cast<int>(stage.iterations.size()) - 1);
+  }
+  if (total == 0 && !data.stages.empty()) {
+    // Every solve ended at its start (a time limit, say): one marker, not
+    // a stack of labels over one point.
+    plot.set_title(FigureTitle(
+        data, "Convergence over the continuation stages: no iterations"));
+  }
   int offset = 0;
   for (size_t s = 0; s < data.stages.size(); ++s) {
     const ReportStage& stage = data.stages[s];
-    plot.AddMarker({static_cast<double>(offset),
-                    SolveLabel(data.stages, roles, s, several_grids),
-                    "#666666"});
+    if (total > 0 || s == 0) {
+      plot.AddMarker({static_cast<double>(offset),
+                      SolveLabel(data.stages, roles, s, several_grids),
+                      "#666666"});
+    }
     for (size_t i = 0; i < stage.iterations.size(); ++i) {
       const ReportIteration& it = stage.iterations[i];
       k.push_back(static_cast<double>(offset + i));
@@ -340,7 +353,8 @@ std::string ConvergenceFigure(const CaseReportData& data,
     offset += std::max(stage.num_iterations,
                        static_cast<int>(stage.iterations.size()) - 1);
   }
-  plot.x_axis().min = 0.0;
+  // Without iterations the start's dots would sit on the frame.
+  plot.x_axis().min = total == 0 ? -0.5 : 0.0;
   // At least 10: ticks on whole iterations, also for a solve of a few.
   plot.x_axis().max = std::max(10, offset);
   auto add = [&](const std::string& label, const char* colour,

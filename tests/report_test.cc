@@ -1560,6 +1560,26 @@ TEST(ReportTest, ConvergenceMarkersNameGridsAndPenalties) {
                                       "stage 1, \u03c0 = 1e+04, restart 1"}));
 }
 
+// Solves that all ended at their start (a time limit): one marker and a
+// title that says so, not a stack of labels over one point.
+TEST(ReportTest, ConvergenceWithoutIterationsSaysSo) {
+  CaseReportData data;
+  data.stages.resize(3);
+  for (size_t s = 0; s < data.stages.size(); ++s) {
+    data.stages[s].contact_sharpness = 1e3 * (s + 1);
+    data.stages[s].sliding_sharpness = 20;
+    data.stages[s].iterations.push_back({0, 1.0, 1e-2, 1.0});
+  }
+  const std::string svg = ConvergenceFigure(data, "c");
+  EXPECT_EQ(MarkerTexts(svg),
+            (std::vector<std::string>{"stage 1: a = 1e+03, b = 20"}));
+  EXPECT_NE(svg.find("no iterations (not converged)"), std::string::npos);
+  data.stages[1].num_iterations = 2;
+  data.stages[1].iterations.push_back({1, 0.5, 1e-3, 1e-1});
+  data.stages[1].iterations.push_back({2, 0.4, 1e-4, 1e-2});
+  EXPECT_EQ(MarkerTexts(ConvergenceFigure(data, "c")).size(), 3u);
+}
+
 // The fixture's case B restarted its last stage twice: "stage 3, restart
 // k", three stages counted, and one x per iteration as the summary counts
 // them (a solve's iteration 0 where the solve before ended).
