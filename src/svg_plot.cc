@@ -384,14 +384,6 @@ AxisLayout LogLayout(double lo, double hi) {
   return layout;
 }
 
-AxisLayout SnappedLayout(double lo, double hi, int target) {
-  AxisLayout layout;
-  layout.ticks = LinearTicks(lo, hi, target);
-  layout.min = layout.ticks.front();
-  layout.max = layout.ticks.back();
-  return layout;
-}
-
 AxisLayout FreeLayout(double lo, double hi, int target) {
   AxisLayout layout;
   layout.min = lo;
@@ -402,6 +394,36 @@ AxisLayout FreeLayout(double lo, double hi, int target) {
     }
   }
   return layout;
+}
+
+// The data with a margin of kAxisMargin of its span, so that no curve runs
+// along the frame; each end goes out to the next tick only where that is
+// within a quarter step, so that a dip just past a tick (a swing foot 0.1
+// mm under its clearance) does not cost the plot a whole step.
+constexpr double kAxisMargin = 0.03;
+
+AxisLayout SnappedLayout(double lo, double hi, int target) {
+  const double pad = kAxisMargin * (hi - lo);
+  lo -= pad;
+  hi += pad;
+  const std::vector<double> ticks = LinearTicks(lo, hi, target);
+  AxisLayout layout;
+  if (ticks.size() < 2) {
+    layout.min = lo;
+    layout.max = hi;
+    layout.ticks = ticks;
+    return layout;
+  }
+  const double quarter = 0.25 * (ticks[1] - ticks[0]);
+  layout.min = lo - ticks.front() <= quarter ? ticks.front() : lo;
+  layout.max = ticks.back() - hi <= quarter ? ticks.back() : hi;
+  // An end that did not go out to its tick leaves fewer ticks inside:
+  // a finer step then, so that at least three label the axis.
+  AxisLayout inside = FreeLayout(layout.min, layout.max, target);
+  if (inside.ticks.size() < 3) {
+    inside = FreeLayout(layout.min, layout.max, 2 * target);
+  }
+  return inside;
 }
 
 }  // namespace

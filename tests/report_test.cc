@@ -404,8 +404,12 @@ TEST(SvgPlotTest, AxisRangesFollowDataAndFixedLimits) {
   EXPECT_GE(y.max, 7.9);
   EXPECT_GT(y.min, -10.0);
   EXPECT_LT(y.max, 20.0);
-  EXPECT_EQ(y.min, y.ticks.front());
-  EXPECT_EQ(y.max, y.ticks.back());
+  // A margin of the span on each side, out to the next tick only where
+  // that is within a quarter step (not here: -5 and 10 are 1.5 and 1.8
+  // beyond), and then a step that puts at least three ticks inside.
+  EXPECT_NEAR(y.min, -3.2 - 0.03 * 11.1, 1e-12);
+  EXPECT_NEAR(y.max, 7.9 + 0.03 * 11.1, 1e-12);
+  EXPECT_EQ(y.ticks, (std::vector<double>{-2.0, 0.0, 2.0, 4.0, 6.0, 8.0}));
   plot.x_axis().min = 0.0;
   plot.x_axis().max = 0.4;
   const AxisLayout x = plot.LayoutX();
