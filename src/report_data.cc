@@ -7,9 +7,11 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
+#include "option_keys.h"
 #include "walkopt/results.h"
 #include "walkopt/study.h"
 
@@ -218,9 +220,27 @@ bool Guarded(const std::string& name, std::string* error, Read read) {
   try {
     return read();
   } catch (const YAML::Exception& e) {
-    return Fail(error, name + ": not laid out as walkopt writes it "
-                              "(docs/results.md): " + e.msg);
+    return Fail(error, name +
+                           ": not laid out as walkopt writes it "
+                           "(docs/results.md): " +
+                           e.msg);
   }
+}
+
+// Every choice key of the config, and the model's name: what the report
+// compares between cases (KeepChoicesThatDiffer).
+std::vector<std::pair<std::string, std::string>> ConfiguredChoices(
+    const YAML::Node& config) {
+  std::vector<std::pair<std::string, std::string>> choices;
+  for (const OptionKey& key : OptionKeys()) {
+    if (key.type != OptionType::kEnum) continue;
+    const YAML::Node section = config[key.section];
+    if (section.IsMap())
+      choices.push_back({key.path(), Text(section[key.name])});
+  }
+  const YAML::Node model = config["model"];
+  if (model.IsMap()) choices.push_back({"model.name", Text(model["name"])});
+  return choices;
 }
 
 bool ReadSolutionFields(const YAML::Node& root, CaseReportData* data,
@@ -252,6 +272,7 @@ bool ReadSolutionFields(const YAML::Node& root, CaseReportData* data,
   data->stages = ReadStages(root["stages"]);
   const YAML::Node config = root["config"];
   if (!config.IsMap()) return Fail(error, "solution.json: no config");
+  data->choices = ConfiguredChoices(config);
   data->clearance_height = Number(config["task"]["clearance_height"]);
   data->contact_threshold = Number(config["contact"]["contact_threshold"]);
   if (!(data->period > 0.0)) {
@@ -478,6 +499,27 @@ bool ReadCaseReportData(const std::string& case_dir, const std::string& id,
   return true;
 }
 
+namespace {
+
+// Of each case's choices, those whose values are not the same in every
+// case with results.
+void KeepChoicesThatDiffer(std::vector<CaseReportData>* cases) {
+  std::map<std::string, std::set<std::string>> values;
+  for (const CaseReportData& c : *cases) {
+    for (const auto& choice : c.choices)
+      values[choice.first].insert(choice.second);
+  }
+  for (CaseReportData& c : *cases) {
+    std::vector<std::pair<std::string, std::string>> kept;
+    for (const auto& choice : c.choices) {
+      if (values[choice.first].size() > 1) kept.push_back(choice);
+    }
+    c.choices = std::move(kept);
+  }
+}
+
+}  // namespace
+
 bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
                          std::string* error) {
   *study = StudyReportData();
@@ -525,6 +567,7 @@ bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
     }
     study->cases.push_back(std::move(data));
   }
+  KeepChoicesThatDiffer(&study->cases);
   // A case without results keeps the period its config.yaml gives it, so
   // that the report can still say which step it was (NaN without one).
   for (CaseReportData& c : study->cases) {

@@ -104,6 +104,10 @@ struct CaseReportData {
   int iterations = 0;
   std::vector<std::pair<std::string, double>> violations;
   std::vector<std::pair<std::string, double>> swept;
+  // The choice keys (solver.backend, model.name, ...) whose values differ
+  // between the study's cases, as the case's config has them: swept too,
+  // though the summaries have no column for them.
+  std::vector<std::pair<std::string, std::string>> choices;
   std::vector<ReportStage> stages;
 
   // config: the model and the figures' parameters

@@ -315,18 +315,35 @@ std::string SweptKeyHeading(const std::string& key) {
   return out + "</th>";
 }
 
+// The swept keys of the summary's columns: the numbers (but T and sl_IG,
+// which have their own), then the choices.
 std::vector<std::string> SweptKeys(const StudyReportData& study) {
   std::vector<std::string> keys;
-  for (const CaseReportData& c : study.cases) {
-    for (const auto& swept : c.swept) {
-      if (swept.first == "task.period" || swept.first == "task.sl_guess")
-        continue;
-      bool known = false;
-      for (const std::string& k : keys) known = known || k == swept.first;
-      if (!known) keys.push_back(swept.first);
+  const auto add = [&keys](const std::string& key) {
+    if (key == "task.period" || key == "task.sl_guess") return;
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+      keys.push_back(key);
     }
+  };
+  for (const CaseReportData& c : study.cases) {
+    for (const auto& swept : c.swept) add(swept.first);
+  }
+  for (const CaseReportData& c : study.cases) {
+    for (const auto& choice : c.choices) add(choice.first);
   }
   return keys;
+}
+
+// A case's value of a swept key, number or choice, as a config writes it.
+std::string SweptText(const CaseReportData& c, const std::string& key) {
+  for (const auto& choice : c.choices) {
+    if (choice.first == key) return XmlEscape(choice.second);
+  }
+  double value = std::nan("");
+  for (const auto& s : c.swept) {
+    if (s.first == key) value = s.second;
+  }
+  return SweptValueText(key, value);
 }
 
 std::string SummaryTable(const StudyReportData& study,
@@ -355,12 +372,8 @@ std::string SummaryTable(const StudyReportData& study,
     }
     out += "</td>";
     for (const std::string& key : swept) {
-      double value = std::nan("");
-      for (const auto& s : c.swept) {
-        if (s.first == key) value = s.second;
-      }
       // Without results a case's swept values are not known here.
-      out += c.available ? "<td>" + SweptValueText(key, value) + "</td>"
+      out += c.available ? "<td>" + SweptText(c, key) + "</td>"
                          : "<td title=\"not known without results\">?</td>";
     }
     if (!c.available) {
@@ -624,6 +637,9 @@ std::string CaseHeading(const CaseReportData& c) {
              SweptValueText(swept.first, swept.second) +
              (unit.empty() ? "" : " " + HtmlUnit(unit));
     }
+  }
+  for (const auto& choice : c.choices) {
+    out += ", " + XmlEscape(choice.first) + " = " + XmlEscape(choice.second);
   }
   return out + ", <span class=\"" + (c.converged ? "ok" : "fail") + "\">" +
          XmlEscape(c.status) + "</span></h2>\n";

@@ -1402,6 +1402,28 @@ TEST(ReportTest, CaseHeadingsNameSweptValuesAndWarmStarts) {
             std::string::npos);
 }
 
+// A choice key whose value differs between the cases (set by a case entry,
+// without a column in the summaries) is swept too: a column and a heading
+// with the value each case's config has; one they share is not.
+TEST(ReportTest, ChoicesThatDifferBetweenCasesAreSwept) {
+  const std::string dir = FixtureCopy("choices");
+  ReplaceInFile(dir + "/cases/B/solution.json",
+                "\"solver\": {\n   \"backend\": \"sqp\"",
+                "\"solver\": {\n   \"backend\": \"ipopt\"");
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("<th class=\"swept\">solver.<wbr>backend</th>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("solver.<wbr>hessian"), std::string::npos);
+  EXPECT_NE(html.find("<td>sqp</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>ipopt</td>"), std::string::npos);
+  EXPECT_NE(html.find("sl<sup>IG</sup> = 0.4 m, solver.backend = ipopt, <span"),
+            std::string::npos);
+  EXPECT_NE(html.find("sl<sup>IG</sup> = 0.3 m, solver.backend = sqp, <span"),
+            std::string::npos);
+}
+
 // A case is compared with the seed's Table 1 only as the seed's biped at
 // the seed's period for its id, as its config.yaml says: a study's own A,
 // B and C are not the seed's, and neither is a case of another shard.
