@@ -430,8 +430,19 @@ TEST(CliTest, KeysOfASectionOrOneKey) {
   EXPECT_EQ(typo.err,
             "walkopt: error: unknown key or section 'solver.tolernce'; "
             "allowed: a section (task, contact, continuation, solver, "
-            "output) or a key of docs/config.md (did you mean "
+            "output, model) or a key of docs/config.md (did you mean "
             "'solver.tolerance'?)\n");
+  // The study's own keys are listed with what they are.
+  const Outcome name = Walkopt({"keys", "name"});
+  EXPECT_EQ(name.exit_code, 0) << name.err;
+  EXPECT_EQ(
+      name.out.rfind("Study keys (docs/config.md):\n  name: study name", 0), 0u)
+      << name.out;
+  EXPECT_NE(
+      Walkopt({"keys", "output"}).out.find("  output.dir: results folder"),
+      std::string::npos);
+  EXPECT_NE(Walkopt({"keys", "sweep.zip"}).out.find("  sweep: sweep.grid"),
+            std::string::npos);
 }
 
 // A study whose legs differ is valid, and says why it may not mean it.

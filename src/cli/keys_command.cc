@@ -13,6 +13,46 @@ namespace walkopt {
 namespace cli {
 namespace {
 
+// The study's own keys, which are no options of a case: what
+// docs/config.md, "Study keys", says of each.
+struct StudyKey {
+  const char* path;
+  const char* text;
+};
+constexpr StudyKey kStudyKeys[] = {
+    {"name",
+     "study name, 1 to 64 of [A-Za-z0-9_.-] (default: the file name without "
+     "extension): names the results folder and the summaries"},
+    {"description",
+     "free text (default: empty), copied into every case's resolved config"},
+    {"warm_start",
+     "true or false (default: false): warm-start each case from its solved "
+     "neighbour"},
+    {"output.dir",
+     "results folder (default: results/<name>); walkopt run --out overrides "
+     "it"},
+    {"cases", "a list of case entries (default: one case, the base config)"},
+    {"sweep",
+     "sweep.grid (cartesian product) or sweep.zip (lists taken together): "
+     "numeric key -> list of numbers"},
+};
+
+// "  name: what it is", for the study keys under `prefix` ("" for all).
+int PrintStudyKeys(const std::string& prefix) {
+  int printed = 0;
+  for (const StudyKey& key : kStudyKeys) {
+    const std::string path = key.path;
+    // "output" lists output.dir; "sweep.grid" finds sweep.
+    const bool related = prefix.empty() || path == prefix ||
+                         path.rfind(prefix + ".", 0) == 0 ||
+                         prefix.rfind(path + ".", 0) == 0;
+    if (!related) continue;
+    if (printed++ == 0) std::cout << "Study keys (docs/config.md):\n";
+    std::cout << "  " << path << ": " << key.text << "\n";
+  }
+  return printed;
+}
+
 bool Matches(const OptionKey& key, const std::string& prefix) {
   const std::string path = key.path();
   return prefix.empty() || path == prefix || key.section == prefix;
@@ -22,9 +62,10 @@ bool Matches(const OptionKey& key, const std::string& prefix) {
 std::string UnknownPrefixMessage(const std::string& prefix) {
   std::vector<std::string> candidates = OptionSections();
   for (const OptionKey& key : OptionKeys()) candidates.push_back(key.path());
+  for (const StudyKey& key : kStudyKeys) candidates.push_back(key.path);
   std::string message = "unknown key or section '" + prefix +
                         "'; allowed: a section (task, contact, "
-                        "continuation, solver, output) or a key of "
+                        "continuation, solver, output, model) or a key of "
                         "docs/config.md";
   const std::string closest = ClosestMatch(prefix, candidates);
   if (!closest.empty()) message += " (did you mean '" + closest + "'?)";
@@ -47,8 +88,9 @@ int KeysCommand(const std::string& prefix) {
                  "model.links.<link>.<field>.\n";
     return kExitSuccess;
   }
+  int printed = PrintStudyKeys(prefix);
+  if (printed > 0 && prefix.empty()) std::cout << "\n";
   const WalkingStepOptions defaults;
-  int printed = 0;
   for (const OptionKey& key : OptionKeys()) {
     if (!Matches(key, prefix)) continue;
     PrintKey(key, defaults);

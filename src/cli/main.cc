@@ -177,7 +177,8 @@ int main(int argc, char** argv) {
   validate_command->add_flag("--print-config", print_config,
                              "Also print every case's resolved config");
   validate_command->footer(
-      "Exit codes:\n  0  the config is valid\n  2  bad usage or bad config\n");
+      "Exit codes:\n  0  the config is valid\n  2  bad usage or bad config\n"
+      "  3  the output could not be written\n");
 
   std::string keys_prefix;
   CLI::App* keys_command = app.add_subcommand(
@@ -191,7 +192,8 @@ int main(int argc, char** argv) {
       ->type_name("SECTION|KEY");
   keys_command->footer(
       "Exit codes:\n  0  listed\n"
-      "  2  bad usage, or no such section or key\n");
+      "  2  bad usage, or no such section or key\n"
+      "  3  the output could not be written\n");
 
   std::vector<std::string> merge_inputs;
   std::string merge_output;
