@@ -248,6 +248,7 @@ bool ReadSolutionFields(const YAML::Node& root, CaseReportData* data,
   if (!root.IsMap()) return Fail(error, "solution.json: not a JSON object");
   const YAML::Node summary = root["summary"];
   if (!summary.IsMap()) return Fail(error, "solution.json: no summary");
+  data->fingerprint = Text(root["fingerprint"]);
   data->status = Text(root["termination_type"]);
   if (data->status.empty()) data->status = Text(summary["status"]);
   data->message = Text(root["message"]);
@@ -549,6 +550,14 @@ bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
   if (shard.IsSequence()) {
     for (const YAML::Node& id : shard) in_shard.insert(Text(id));
   }
+  // A case solved from another config than the study's (another shard's
+  // folder of an earlier run, say) is no result of this study.
+  std::vector<std::string> fingerprints;
+  if (root["case_fingerprints"].IsSequence()) {
+    for (const YAML::Node& f : root["case_fingerprints"]) {
+      fingerprints.push_back(Text(f));
+    }
+  }
   std::set<std::string> seen;
   for (const YAML::Node& node : root["cases"]) {
     const std::string id = Text(node);
@@ -560,8 +569,19 @@ bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
     }
     CaseReportData data;
     const std::string dir = (fs::path(run_dir) / "cases" / id).string();
-    if (!ReadCaseReportData(dir, id, &data) && shard.IsSequence() &&
-        in_shard.count(id) == 0 && !fs::exists(dir, code)) {
+    const bool read = ReadCaseReportData(dir, id, &data);
+    const size_t index = study->cases.size();
+    const bool foreign = data.available && index < fingerprints.size() &&
+                         data.fingerprint != fingerprints[index];
+    if (foreign) {
+      data = CaseReportData();
+      data.id = id;
+      data.problem =
+          "results of another config (solution.json's fingerprint is not "
+          "the one study.json lists): run the case again";
+    }
+    const bool other_shard = shard.IsSequence() && in_shard.count(id) == 0;
+    if (other_shard && (foreign || (!read && !fs::exists(dir, code)))) {
       data.problem = "in another shard of the study (walkopt merge)";
       data.in_other_shard = true;
     }

@@ -85,7 +85,8 @@ struct CaseReportData {
   bool in_other_shard = false;  // no results here: run by another shard
 
   // solution.json
-  std::string status;  // termination type
+  std::string fingerprint;  // of the config it was solved from
+  std::string status;       // termination type
   std::string message;
   std::string warm_start_from;  // the id of the case it started from, or ""
   // Its config.yaml poses the seed's problem but for the period and the

@@ -1402,6 +1402,36 @@ TEST(ReportTest, CaseHeadingsNameSweptValuesAndWarmStarts) {
             std::string::npos);
 }
 
+// A case whose solution.json was solved from another config than the one
+// study.json lists for it (a shard's folder that an earlier run of another
+// config left, say) is not shown as a result: in another shard when the
+// folder's run did not solve it, else a broken case.
+TEST(ReportTest, ResultsOfAnotherConfigAreNoResults) {
+  const std::string dir = FixtureCopy("foreign_config");
+  ReplaceInFile(dir + "/study.json", "  \"shard_cases\"",
+                "  \"case_fingerprints\": [\"0123456789abcdef\", "
+                "\"ffffffffffffffff\"],\n  \"shard_cases\"");
+  ReportOutcome outcome;
+  std::string error;
+  ASSERT_TRUE(WriteStudyReport(dir, ReportOptions(), &outcome, &error))
+      << error;
+  ASSERT_EQ(outcome.warnings.size(), 1u);
+  EXPECT_EQ(outcome.warnings[0].rfind("case B: results of another config", 0),
+            0u)
+      << outcome.warnings[0];
+  EXPECT_EQ(outcome.num_cases_drawn, 1);
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_EQ(html.find("id=\"case-B\""), std::string::npos);
+  ReplaceInFile(dir + "/study.json",
+                "\"shard_cases\": [\n    \"A\",\n    \"B\"",
+                "\"shard_cases\": [\n    \"A\"");
+  ASSERT_TRUE(WriteStudyReport(dir, ReportOptions(), &outcome, &error))
+      << error;
+  ASSERT_EQ(outcome.warnings.size(), 1u);
+  EXPECT_EQ(outcome.warnings[0],
+            "case B: in another shard of the study (walkopt merge)");
+}
+
 // A choice key whose value differs between the cases (set by a case entry,
 // without a column in the summaries) is swept too: a column and a heading
 // with the value each case's config has; one they share is not.
