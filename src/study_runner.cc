@@ -120,14 +120,19 @@ class Runner {
     }
   }
 
-  // A run that solves every case afresh first unmarks the cases an earlier
-  // run of the folder finished (solution.json marks a case done): stopped
-  // part way, it leaves no case of another config that --resume or the
-  // report would take for one of this run's.
+  // A run that solves every case afresh first removes what an earlier run
+  // of the folder wrote for them, solution.json (which marks a case done)
+  // first: stopped part way, it leaves no case, config or figure of
+  // another config that --resume or the report would take for this run's.
   void RemoveEarlierSolutions() const {
     for (const Slot& slot : slots_) {
-      RemoveFiles(folder_.CaseDir(study_.cases[slot.case_index].id),
-                  {"solution.json"});
+      const std::string dir = folder_.CaseDir(study_.cases[slot.case_index].id);
+      RemoveFiles(dir, {"solution.json"});
+      RemoveFiles(dir,
+                  {"config.yaml", "trajectory.csv", "nodes.csv", "solver.log"});
+      std::error_code ignored;
+      std::filesystem::remove_all(std::filesystem::path(dir) / "figures",
+                                  ignored);
     }
   }
 

@@ -230,10 +230,13 @@ TEST(RunStudyTest, AStoppedRerunOfAnotherConfigCanBeResumed) {
   StopAfterOneCase stop;
   EXPECT_THROW(RunStudy(new_study, options, &stop), std::runtime_error);
   EXPECT_TRUE(fs::exists(options.output_dir + "/cases/case-000/solution.json"));
+  // Nor its config, motion, log or figures, which the report would show.
   for (const char* id : {"case-001", "case-002"}) {
-    EXPECT_FALSE(
-        fs::exists(options.output_dir + "/cases/" + id + "/solution.json"))
-        << id;
+    for (const char* file : {"solution.json", "config.yaml", "trajectory.csv",
+                             "nodes.csv", "solver.log", "figures"}) {
+      EXPECT_FALSE(fs::exists(options.output_dir + "/cases/" + id + "/" + file))
+          << id << "/" << file;
+    }
   }
   options.resume = true;
   const RunReport report = RunStudy(new_study, options, nullptr);
