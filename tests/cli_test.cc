@@ -480,12 +480,19 @@ TEST(CliTest, AFullStandardOutputExitsWithThree) {
   const std::string dir = Scratch("full_stdout");
   fs::create_directories(dir);
   const std::string err = dir + "/err";
-  const int status = std::system(
-      ("'" + CliPath() + "' keys > /dev/full 2> '" + err + "'").c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 3);
-  EXPECT_EQ(ReadFile(err),
-            "walkopt: error: cannot write to the standard output\n");
+  // Through iostreams and through stdio (check-gradients' table), to a
+  // full disk and to a closed descriptor, help included.
+  for (const std::string& command :
+       {std::string("keys > /dev/full"), std::string("--help > /dev/full"),
+        "check-gradients '" + Table1() + "' --case A --points 0 >&-"}) {
+    const int status = std::system(
+        ("'" + CliPath() + "' " + command + " 2> '" + err + "'").c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << command;
+    EXPECT_EQ(WEXITSTATUS(status), 3) << command;
+    EXPECT_EQ(ReadFile(err),
+              "walkopt: error: cannot write to the standard output\n")
+        << command;
+  }
 }
 
 // Memory that runs out outside a solve (setting up the derivative check of

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <new>
@@ -58,6 +59,16 @@ extern "C" void OnInterrupt(int signal_number) {
   (void)ignored;
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
+}
+
+// `code`, unless what went to stdout (through iostreams or stdio) did not
+// all get there: a full disk, a closed file or pipe behind it.
+int OutputWritten(int code) {
+  const bool written = static_cast<bool>(std::cout.flush()) &&
+                       std::fflush(stdout) == 0 && !std::ferror(stdout);
+  if (written) return code;
+  walkopt::cli::PrintError("cannot write to the standard output");
+  return walkopt::cli::kExitIo;
 }
 
 void AddOverrides(CLI::App* command, std::vector<std::string>* overrides) {
@@ -117,6 +128,9 @@ int main(int argc, char** argv) {
   namespace cli = walkopt::cli;
   std::signal(SIGINT, OnInterrupt);
   std::signal(SIGTERM, OnInterrupt);
+  // A reader that goes away (`walkopt run -v | head`) must not stop a run
+  // half way: its writes fail instead, and the exit code says so.
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{
       "walkopt " WALKOPT_VERSION_STRING
       ": optimal motion planning of one walking step with the contact time "
@@ -306,11 +320,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return OutputWritten(app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return OutputWritten(app.exit(e));
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return OutputWritten(app.exit(e));
   } catch (const CLI::ParseError& e) {
     cli::PrintError(UsageError(app, e, argc, argv));
     return cli::kExitUsage;
@@ -344,14 +358,7 @@ int main(int argc, char** argv) {
     return cli::CheckGradientsCommand(gradients);
   };
   try {
-    const int code = command();
-    // A full disk or a closed file behind stdout: what was asked for is
-    // not all there.
-    if (!std::cout.flush()) {
-      cli::PrintError("cannot write to the standard output");
-      return cli::kExitIo;
-    }
-    return code;
+    return OutputWritten(command());
   } catch (const std::bad_alloc&) {
     cli::PrintError(
         "out of memory; every file written is complete (a smaller "
