@@ -757,6 +757,14 @@ bool RunFolder::ReadCase(const std::string& case_id, StoredCase* stored,
                          std::string* error) const {
   const std::string path = SolutionPath(case_id);
   std::error_code code;
+  // A file where a folder belongs hides the case (its path reads as
+  // missing): it is a broken folder, named.
+  for (const fs::path& folder :
+       {fs::path(root_) / "cases", fs::path(CaseDir(case_id))}) {
+    if (fs::exists(folder, code) && !fs::is_directory(folder, code)) {
+      throw IoError(folder.string() + " is a file, not a folder of cases");
+    }
+  }
   if (!fs::exists(path, code)) {
     // A folder that cannot be searched hides whether the case finished.
     if (code && code != std::errc::no_such_file_or_directory) {
@@ -849,6 +857,12 @@ Manifest ReadManifest(const std::string& folder) {
          {"study", "source", "fingerprint", "cases", "case_fingerprints"}) {
       if (!root[key].IsDefined()) {
         throw IoError(manifest.path + not_ours + " (no '" + key + "' entry)");
+      }
+    }
+    for (const char* key : {"cases", "case_fingerprints", "shard_cases"}) {
+      if (root[key].IsDefined() && !root[key].IsSequence()) {
+        throw IoError(manifest.path + not_ours + " ('" + key +
+                      "' is not a list)");
       }
     }
     manifest.study = ReadJsonString(root["study"]);

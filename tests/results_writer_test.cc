@@ -563,6 +563,25 @@ TEST(MergeTest, NamesBrokenCasesAndRefusesForeignManifests) {
             manifest +
                 ": not a study.json written by walkopt run (no "
                 "'source' entry)");
+  std::string not_a_list = text;
+  const size_t cases = not_a_list.find("\"cases\": [");
+  ASSERT_NE(cases, std::string::npos);
+  not_a_list.replace(cases, 10, "\"cases\": 5, \"unused\": [");
+  std::ofstream(manifest) << not_a_list;
+  EXPECT_EQ(MergeError({base + "/b"}, out),
+            manifest +
+                ": not a study.json written by walkopt run ('cases' "
+                "is not a list)");
+  // A file where a case folder, or the folder of the cases, belongs.
+  std::ofstream(manifest) << text;
+  fs::remove_all(base + "/b/cases/case-001");
+  std::ofstream(base + "/b/cases/case-001") << "a file\n";
+  EXPECT_EQ(MergeError({base + "/b"}, out),
+            base + "/b/cases/case-001 is a file, not a folder of cases");
+  fs::remove_all(base + "/b/cases");
+  std::ofstream(base + "/b/cases") << "a file\n";
+  EXPECT_EQ(MergeError({base + "/b"}, out),
+            base + "/b/cases is a file, not a folder of cases");
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(base + "/X"));
 }
