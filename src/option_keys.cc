@@ -310,9 +310,36 @@ std::string OptionKey::ValueText(const WalkingStepOptions& options) const {
   return "";
 }
 
+namespace {
+
+// The rules between keys, in WalkingStepOptions::IsValid's words.
+void AddRules(std::vector<OptionKey>* keys) {
+  const std::pair<const char*, const char*> rules[] = {
+      {"task.num_nodes", ">= task.num_control_points"},
+      {"task.num_control_points", "<= task.num_nodes"},
+      {"contact.mu_dynamic", "<= contact.mu_static"},
+      {"contact.max_complementarity_penalty",
+       ">= contact.complementarity_penalty"},
+      {"continuation.coarse_num_nodes", "0 (off) or >= 4"},
+      {"continuation.coarse_num_control_points",
+       "<= continuation.coarse_num_nodes"},
+      {"solver.acceptable_tolerance", ">= solver.tolerance"},
+  };
+  for (OptionKey& key : *keys) {
+    for (const auto& rule : rules) {
+      if (key.path() == rule.first) key.rule = rule.second;
+    }
+  }
+}
+
+}  // namespace
+
 const std::vector<OptionKey>& OptionKeys() {
-  static const std::vector<OptionKey>* keys =
-      new std::vector<OptionKey>(MakeOptionKeys());
+  static const std::vector<OptionKey>* keys = [] {
+    auto* made = new std::vector<OptionKey>(MakeOptionKeys());
+    AddRules(made);
+    return made;
+  }();
   return *keys;
 }
 

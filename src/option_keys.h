@@ -38,6 +38,9 @@ struct OptionKey {
   bool infinity_is_no_limit = false;
   std::vector<std::string> choices;  // enum keys
   std::string description;
+  // A rule against other keys, which the range cannot state: ">=
+  // task.num_control_points" (WalkingStepOptions::IsValid checks it).
+  std::string rule;
 
   // Exactly one accessor pair is set, by type.
   std::function<double&(WalkingStepOptions&)> number;

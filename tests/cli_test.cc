@@ -443,6 +443,23 @@ TEST(CliTest, KeysOfASectionOrOneKey) {
       std::string::npos);
   EXPECT_NE(Walkopt({"keys", "sweep.zip"}).out.find("  sweep: sweep.grid"),
             std::string::npos);
+  // Rules against other keys, the model's numeric keys, and suggestions
+  // for a key without its section or in capitals.
+  EXPECT_NE(Walkopt({"keys", "task.num_control_points"})
+                .out.find("allowed: an integer in [4, 10000], and <= "
+                          "task.num_nodes\n"),
+            std::string::npos);
+  EXPECT_EQ(Walkopt({"keys", "model.gravity"}).out,
+            "model.gravity = 9.81\n    gravity, acting along -y\n    "
+            "allowed: a number in [0.01, 1000] (m/s^2)\n");
+  EXPECT_NE(Walkopt({"keys", "model.links.left_shank.mass"})
+                .out.find("allowed: a number in [0, 1000000] (kg)"),
+            std::string::npos);
+  EXPECT_NE(Walkopt({"keys", "mu_static"})
+                .err.find("(did you mean 'contact.mu_static'?)"),
+            std::string::npos);
+  EXPECT_NE(Walkopt({"keys", "SOLVER"}).err.find("(did you mean 'solver'?)"),
+            std::string::npos);
 }
 
 // A study whose legs differ is valid, and says why it may not mean it.

@@ -1,11 +1,14 @@
 // `walkopt keys [PREFIX]`: the config keys, their defaults, what each
 // allows and what it means, from the table the loader checks against, so
 // that the listing cannot drift from what a config may say.
+#include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "cli/cli.h"
+#include "number_format.h"
 #include "option_keys.h"
 #include "walkopt/walking_step_options.h"
 
@@ -67,7 +70,14 @@ std::string UnknownPrefixMessage(const std::string& prefix) {
                         "'; allowed: a section (task, contact, "
                         "continuation, solver, output, model) or a key of "
                         "docs/config.md";
-  const std::string closest = ClosestMatch(prefix, candidates);
+  // "mu_static" for contact.mu_static, "SOLVER" for solver.
+  std::string closest;
+  for (const OptionKey& key : OptionKeys()) {
+    if (key.name == prefix) closest = key.path();
+  }
+  std::string lower = prefix;
+  for (char& ch : lower) ch = static_cast<char>(std::tolower(ch));
+  if (closest.empty()) closest = ClosestMatch(lower, candidates);
   if (!closest.empty()) message += " (did you mean '" + closest + "'?)";
   return message;
 }
@@ -75,12 +85,38 @@ std::string UnknownPrefixMessage(const std::string& prefix) {
 void PrintKey(const OptionKey& key, const WalkingStepOptions& defaults) {
   std::cout << key.path() << " = " << key.ValueText(defaults) << "\n"
             << "    " << key.description << "\n"
-            << "    allowed: " << key.AllowedText() << "\n";
+            << "    allowed: " << key.AllowedText()
+            << (key.rule.empty() ? "" : ", and " + key.rule) << "\n";
+}
+
+// model.gravity and model.links.<link>.<field>: the numeric model keys
+// that --set and sweeps address. False for other words.
+bool PrintModelKey(const std::string& prefix) {
+  if (prefix == "model.gravity") {
+    std::cout << "model.gravity = "
+              << FormatDouble(WalkingStepOptions().model.gravity())
+              << "\n    gravity, acting along -y\n    allowed: a number "
+              << GravityRange().ToString() << " (m/s^2)\n";
+    return true;
+  }
+  const std::string links = "model.links.";
+  const size_t dot = prefix.rfind('.');
+  if (prefix.rfind(links, 0) != 0 || dot <= links.size()) return false;
+  const std::string field = prefix.substr(dot + 1);
+  const std::vector<std::string>& fields = LinkNumericFields();
+  if (std::find(fields.begin(), fields.end(), field) == fields.end()) {
+    return false;
+  }
+  std::cout << prefix << "\n    the link's " << field
+            << " (default: the preset's; docs/config.md, \"model\")\n"
+            << "    allowed: " << LinkFieldAllowed(field) << "\n";
+  return true;
 }
 
 }  // namespace
 
 int KeysCommand(const std::string& prefix) {
+  if (PrintModelKey(prefix)) return kExitSuccess;
   if (prefix == "model") {
     std::cout << "model.preset, model.name, model.gravity, model.tip_link "
                  "and model.links are structured keys: docs/config.md, "
