@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "nlp_structure.h"
 #include "number_format.h"
 #include "solve_exception.h"
 #include "walkopt/sqp_solver.h"
@@ -240,6 +241,7 @@ bool SolveNlp(Nlp* nlp, const NlpSolverOptions& options, const WarmStart& start,
     summary->backend = SolverBackendToString(options.backend);
     ReportSolveException(TerminationType::kEvaluationError,
                          "exception during the solve", summary);
+    ReportUnevaluated({}, 0, summary);
   }
   return false;
 }

@@ -1080,6 +1080,12 @@ bool SqpSolver::Solve(Nlp* nlp, const WarmStart& start,
   } catch (...) {
     ReportSolveException(TerminationType::kNumericalFailure,
                          "exception during the solve", summary);
+    // Not 0 and 0 for a point that was never evaluated.
+    if (summary->iterations.empty()) {
+      ReportUnevaluated(
+          summary->x, static_cast<int>(summary->constraint_multipliers.size()),
+          summary);
+    }
     summary->total_seconds = Seconds(start_time);
   }
   log.Text(std::string("EXIT: ") +

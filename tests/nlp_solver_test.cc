@@ -414,6 +414,10 @@ TEST(SolveNlpTest, RunningOutOfMemoryIsReportedOnEveryBackend) {
     EXPECT_EQ(summary.termination_type, TerminationType::kNumericalFailure)
         << SolverBackendToString(backend);
     EXPECT_EQ(summary.message, memory) << SolverBackendToString(backend);
+    // Nothing was evaluated: no objective, no violation of 0.
+    EXPECT_TRUE(std::isnan(summary.objective));
+    EXPECT_EQ(summary.max_constraint_violation,
+              std::numeric_limits<double>::infinity());
   }
   SolverSummary summary;
   bool success = true;
@@ -421,6 +425,7 @@ TEST(SolveNlpTest, RunningOutOfMemoryIsReportedOnEveryBackend) {
   EXPECT_FALSE(success);
   EXPECT_EQ(summary.termination_type, TerminationType::kNumericalFailure);
   EXPECT_EQ(summary.message, memory);
+  EXPECT_TRUE(std::isnan(summary.objective));
 }
 
 TEST(SolveNlpTest, DefaultBackendSolvesHs071) {

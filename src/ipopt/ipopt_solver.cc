@@ -571,7 +571,7 @@ bool IpoptSolver::Solve(Nlp* nlp, const WarmStart& start,
   } catch (...) {
     ReportSolveException(TerminationType::kEvaluationError,
                          "an evaluation threw", summary);
-    if (!x0.empty()) ReportUnevaluated(x0, structure.m, summary);
+    ReportUnevaluated(x0, structure.m, summary);
     summary->total_seconds = SecondsSince(start_time);
     return false;
   }
