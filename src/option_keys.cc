@@ -397,19 +397,21 @@ std::string LinkFieldAllowed(const std::string& field) {
          LinkFieldUnit(field) + ")";
 }
 
+std::string LinkNumericFieldOf(const std::string& path) {
+  const std::string links = "model.links.";
+  const size_t dot = path.rfind('.');
+  if (path.rfind(links, 0) != 0 || dot <= links.size()) return "";
+  const std::string field = path.substr(dot + 1);
+  const std::vector<std::string>& fields = LinkNumericFields();
+  return std::find(fields.begin(), fields.end(), field) != fields.end() ? field
+                                                                        : "";
+}
+
 std::string KeyUnit(const std::string& path) {
   if (const OptionKey* key = FindOptionKey(path)) return key->unit;
   if (path == "model.gravity") return "m/s^2";
-  const std::string links = "model.links.";
-  const size_t dot = path.rfind('.');
-  if (path.rfind(links, 0) == 0 && dot > links.size()) {
-    const std::string field = path.substr(dot + 1);
-    const std::vector<std::string>& fields = LinkNumericFields();
-    if (std::find(fields.begin(), fields.end(), field) != fields.end()) {
-      return LinkFieldUnit(field);
-    }
-  }
-  return "";
+  const std::string field = LinkNumericFieldOf(path);
+  return field.empty() ? "" : LinkFieldUnit(field);
 }
 
 int EditDistance(const std::string& a, const std::string& b) {

@@ -82,6 +82,9 @@ OptionRange LinkFieldRange(const std::string& field);  // of LinkNumericFields
 std::string LinkFieldAllowed(const std::string& field);
 // "kg", "m", "kg m^2", "rad".
 std::string LinkFieldUnit(const std::string& field);
+// The field of "model.links.<link>.<field>" when it is one of
+// LinkNumericFields(), else "".
+std::string LinkNumericFieldOf(const std::string& path);
 // The unit of a key that a sweep or --set may address: a table key's,
 // model.gravity's or a link field's ("model.links.left_shank.mass": kg);
 // "" for dimensionless or unknown keys.

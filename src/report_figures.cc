@@ -305,6 +305,17 @@ std::string EnergyFigure(const CaseReportData& data, const std::string& id) {
   return plot.Render();
 }
 
+namespace {
+
+// A solve's iterations as the summary counts them (its logged rows, the
+// start among them, may be fewer or one more).
+int IterationsOf(const ReportStage& stage) {
+  return std::max(stage.num_iterations,
+                  static_cast<int>(stage.iterations.size()) - 1);
+}
+
+}  // namespace
+
 std::string ConvergenceFigure(const CaseReportData& data,
                               const std::string& id) {
   SvgPlot plot(2 * kWidth + 20, kHeight);
@@ -324,10 +335,7 @@ std::string ConvergenceFigure(const CaseReportData& data,
   // A solve starts from where the one before ended: its iteration 0 is
   // the previous solve's last, so x counts iterations as the summary does.
   int total = 0;
-  for (const ReportStage& stage : data.stages) {
-    total += std::max(stage.num_iterations,
-                      static_cast<int>(stage.iterations.size()) - 1);
-  }
+  for (const ReportStage& stage : data.stages) total += IterationsOf(stage);
   if (total == 0 && !data.stages.empty()) {
     // Every solve ended at its start (a time limit, say): one marker, not
     // a stack of labels over one point.
@@ -350,8 +358,7 @@ std::string ConvergenceFigure(const CaseReportData& data,
       primal.push_back(it.primal_infeasibility);
       dual.push_back(it.dual_infeasibility);
     }
-    offset += std::max(stage.num_iterations,
-                       static_cast<int>(stage.iterations.size()) - 1);
+    offset += IterationsOf(stage);
   }
   // Without iterations the start's dots would sit on the frame.
   plot.x_axis().min = total == 0 ? -0.5 : 0.0;

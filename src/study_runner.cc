@@ -127,9 +127,8 @@ class Runner {
   void RemoveEarlierSolutions() const {
     for (const Slot& slot : slots_) {
       const std::string dir = folder_.CaseDir(study_.cases[slot.case_index].id);
-      RemoveFiles(dir, {"solution.json"});
-      RemoveFiles(dir,
-                  {"config.yaml", "trajectory.csv", "nodes.csv", "solver.log"});
+      RemoveFiles(dir, {"solution.json", "config.yaml", "trajectory.csv",
+                        "nodes.csv", "solver.log"});
       std::error_code ignored;
       std::filesystem::remove_all(std::filesystem::path(dir) / "figures",
                                   ignored);

@@ -1,7 +1,6 @@
 // `walkopt keys [PREFIX]`: the config keys, their defaults, what each
 // allows and what it means, from the table the loader checks against, so
 // that the listing cannot drift from what a config may say.
-#include <algorithm>
 #include <cctype>
 #include <iostream>
 #include <string>
@@ -96,17 +95,11 @@ bool PrintModelKey(const std::string& prefix) {
     std::cout << "model.gravity = "
               << FormatDouble(WalkingStepOptions().model.gravity())
               << "\n    gravity, acting along -y\n    allowed: a number "
-              << GravityRange().ToString() << " (m/s^2)\n";
+              << GravityRange().ToString() << " (" << KeyUnit(prefix) << ")\n";
     return true;
   }
-  const std::string links = "model.links.";
-  const size_t dot = prefix.rfind('.');
-  if (prefix.rfind(links, 0) != 0 || dot <= links.size()) return false;
-  const std::string field = prefix.substr(dot + 1);
-  const std::vector<std::string>& fields = LinkNumericFields();
-  if (std::find(fields.begin(), fields.end(), field) == fields.end()) {
-    return false;
-  }
+  const std::string field = LinkNumericFieldOf(prefix);
+  if (field.empty()) return false;
   std::cout << prefix << "\n    the link's " << field
             << " (default: the preset's; docs/config.md, \"model\")\n"
             << "    allowed: " << LinkFieldAllowed(field) << "\n";
