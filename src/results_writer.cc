@@ -50,6 +50,22 @@ bool IsTemporaryName(const std::string& name) {
          name.find(".tmp.") != std::string::npos;
 }
 
+// What is wrong with a JSON file walkopt wrote: where its syntax breaks
+// ("path:line:column: not valid JSON: what"), or that its values are not
+// of the kinds walkopt writes.
+std::string JsonFileError(const std::string& path, const YAML::Exception& e) {
+  if (dynamic_cast<const YAML::ParserException*>(&e) == nullptr) {
+    return path + ": not laid out as walkopt writes it (docs/results.md): " +
+           e.msg;
+  }
+  std::string where = path;
+  if (!e.mark.is_null()) {
+    where += ":" + std::to_string(e.mark.line + 1) + ":" +
+             std::to_string(e.mark.column + 1);
+  }
+  return where + ": not valid JSON: " + e.msg;
+}
+
 void SyncDirectory(const std::string& path) {
   const std::string dir = fs::path(path).parent_path().string();
   const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY);
@@ -807,7 +823,7 @@ bool RunFolder::ReadCase(const std::string& case_id, StoredCase* stored,
       return false;
     }
   } catch (const YAML::Exception& e) {
-    if (error != nullptr) *error = path + ": unreadable (" + e.msg + ")";
+    if (error != nullptr) *error = JsonFileError(path, e);
     return false;
   }
   return true;
@@ -888,7 +904,7 @@ Manifest ReadManifest(const std::string& folder) {
       manifest.warnings.push_back(ReadJsonString(warning));
     }
   } catch (const YAML::Exception& e) {
-    throw IoError(manifest.path + ": unreadable (" + e.msg + ")");
+    throw IoError(JsonFileError(manifest.path, e));
   }
   // Ids become folder names under the output: none may leave it.
   std::set<std::string> seen;

@@ -535,9 +535,17 @@ TEST(MergeTest, NamesBrokenCasesAndRefusesForeignManifests) {
   std::ofstream(solution) << "{\"summary\": [1,";
   EXPECT_EQ(MergeError({base + "/a"}, out)
                 .rfind("case 'case-002' cannot be merged: " + solution +
-                           ": unreadable (",
+                           ":1:",
                        0),
             0u)
+      << MergeError({base + "/a"}, out);
+  EXPECT_NE(MergeError({base + "/a"}, out).find(": not valid JSON: "),
+            std::string::npos);
+  // Valid JSON of another layout: a summary that is no object.
+  std::ofstream(solution) << "{\"case\": \"case-002\", \"summary\": [1]}";
+  EXPECT_NE(MergeError({base + "/a"}, out)
+                .find(solution + ": not laid out as walkopt writes it"),
+            std::string::npos)
       << MergeError({base + "/a"}, out);
   EXPECT_FALSE(fs::exists(out));
 
