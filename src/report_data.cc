@@ -227,8 +227,19 @@ bool Guarded(const std::string& name, std::string* error, Read read) {
   }
 }
 
-// Every choice key of the config, and the model's name: what the report
-// compares between cases (KeepChoicesThatDiffer).
+// The model's links by name, stance ankle first: what tells two models of
+// one name apart (another preset, or a definition).
+std::string LinkNames(const YAML::Node& links) {
+  std::string names;
+  if (!links.IsSequence()) return names;
+  for (const YAML::Node& link : links) {
+    names += (names.empty() ? "" : ", ") + Text(link["name"]);
+  }
+  return names;
+}
+
+// Every choice key of the config, and the model's name and links: what the
+// report compares between cases (KeepChoicesThatDiffer).
 std::vector<std::pair<std::string, std::string>> ConfiguredChoices(
     const YAML::Node& config) {
   std::vector<std::pair<std::string, std::string>> choices;
@@ -239,7 +250,10 @@ std::vector<std::pair<std::string, std::string>> ConfiguredChoices(
       choices.push_back({key.path(), Text(section[key.name])});
   }
   const YAML::Node model = config["model"];
-  if (model.IsMap()) choices.push_back({"model.name", Text(model["name"])});
+  if (model.IsMap()) {
+    choices.push_back({"model.name", Text(model["name"])});
+    choices.push_back({"model.links", LinkNames(model["links"])});
+  }
   return choices;
 }
 

@@ -1455,6 +1455,19 @@ TEST(ReportTest, ChoicesThatDifferBetweenCasesAreSwept) {
             std::string::npos);
   EXPECT_NE(html.find("sl<sup>IG</sup> = 0.3 m, solver.backend = sqp, <span"),
             std::string::npos);
+  // Two models of one name: their links tell them apart.
+  EXPECT_EQ(html.find("model.<wbr>links"), std::string::npos);
+  ReplaceAllInFile(dir + "/cases/B/solution.json", "\"left_shank\"",
+                   "\"left_foot\"");
+  for (const char* csv : {"/cases/B/trajectory.csv", "/cases/B/nodes.csv"})
+    ReplaceAllInFile(dir + csv, "_left_shank", "_left_foot");
+  ASSERT_TRUE(WriteStudyReport(dir, &error)) << error;
+  const std::string renamed = ReadText(dir + "/report.html");
+  EXPECT_NE(renamed.find("<th class=\"swept\">model.<wbr>links</th>"),
+            std::string::npos);
+  EXPECT_NE(renamed.find("model.links = right_shank, right_thigh, "
+                         "left_thigh, left_foot, <span"),
+            std::string::npos);
 }
 
 // A case is compared with the seed's Table 1 only as the seed's biped at
