@@ -460,6 +460,22 @@ TEST(CliTest, KeysOfASectionOrOneKey) {
             std::string::npos);
   EXPECT_NE(Walkopt({"keys", "SOLVER"}).err.find("(did you mean 'solver'?)"),
             std::string::npos);
+  // The model's keys: the structured ones are described, and misspelt
+  // ones get the nearest, a link field's with its link.
+  for (const char* key :
+       {"model.preset", "model.name", "model.tip_link", "model.links"}) {
+    const Outcome described = Walkopt({"keys", key});
+    EXPECT_EQ(described.exit_code, 0) << key << ": " << described.err;
+    EXPECT_NE(described.out.find(std::string("  ") + key + ": "),
+              std::string::npos)
+        << described.out;
+  }
+  EXPECT_NE(Walkopt({"keys", "model.gravty"})
+                .err.find("(did you mean 'model.gravity'?)"),
+            std::string::npos);
+  EXPECT_NE(Walkopt({"keys", "model.links.left_shank.mas"})
+                .err.find("(did you mean 'model.links.left_shank.mass'?)"),
+            std::string::npos);
 }
 
 // A study whose legs differ is valid, and says why it may not mean it.

@@ -39,6 +39,23 @@ constexpr StudyKey kStudyKeys[] = {
      "numeric key -> list of numbers"},
 };
 
+// The model's structured keys, which a config sets but --set does not:
+// what docs/config.md, "model", says of each.
+constexpr StudyKey kModelKeys[] = {
+    {"model.preset",
+     "seed_biped or five_link_biped (default: seed_biped): a built-in model "
+     "(docs/model.md)"},
+    {"model.name",
+     "a label in the results (default: the preset's name, custom for a "
+     "definition)"},
+    {"model.tip_link",
+     "the link whose distal end is the swing foot (default: the preset's "
+     "swing shank; required when model.links defines the model)"},
+    {"model.links",
+     "a list of links: with a preset, overrides of the named links; without "
+     "one, the full definition, stance ankle first (fields: docs/config.md)"},
+};
+
 // "  name: what it is", for the study keys under `prefix` ("" for all).
 int PrintStudyKeys(const std::string& prefix) {
   int printed = 0;
@@ -60,11 +77,20 @@ bool Matches(const OptionKey& key, const std::string& prefix) {
   return prefix.empty() || path == prefix || key.section == prefix;
 }
 
-// "did you mean" over sections and keys alike.
+// "did you mean" over sections and keys alike, the model's included: a
+// link field's path keeps its link ("model.links.left_shank.mas").
 std::string UnknownPrefixMessage(const std::string& prefix) {
   std::vector<std::string> candidates = OptionSections();
   for (const OptionKey& key : OptionKeys()) candidates.push_back(key.path());
   for (const StudyKey& key : kStudyKeys) candidates.push_back(key.path);
+  for (const StudyKey& key : kModelKeys) candidates.push_back(key.path);
+  candidates.push_back("model.gravity");
+  const std::string links = "model.links.";
+  const size_t dot = prefix.rfind('.');
+  if (prefix.rfind(links, 0) == 0 && dot > links.size()) {
+    for (const std::string& field : LinkNumericFields())
+      candidates.push_back(prefix.substr(0, dot + 1) + field);
+  }
   std::string message = "unknown key or section '" + prefix +
                         "'; allowed: a section (task, contact, "
                         "continuation, solver, output, model) or a key of "
@@ -108,15 +134,25 @@ bool PrintModelKey(const std::string& prefix) {
 
 }  // namespace
 
-int KeysCommand(const std::string& prefix) {
-  if (PrintModelKey(prefix)) return kExitSuccess;
-  if (prefix == "model") {
-    std::cout << "model.preset, model.name, model.gravity, model.tip_link "
-                 "and model.links are structured keys: docs/config.md, "
-                 "\"model\". --set takes model.gravity and "
-                 "model.links.<link>.<field>.\n";
-    return kExitSuccess;
+// The model's structured keys under `prefix`, and what --set takes.
+bool PrintModelKeys(const std::string& prefix) {
+  bool printed = false;
+  for (const StudyKey& key : kModelKeys) {
+    if (prefix != "model" && prefix != key.path) continue;
+    if (!printed) std::cout << "Model keys (docs/config.md, \"model\"):\n";
+    std::cout << "  " << key.path << ": " << key.text << "\n";
+    printed = true;
   }
+  if (printed) {
+    std::cout << "--set and sweeps take model.gravity and "
+                 "model.links.<link>.<field> (`walkopt keys "
+                 "model.links.<link>.<field>`).\n";
+  }
+  return printed;
+}
+
+int KeysCommand(const std::string& prefix) {
+  if (PrintModelKey(prefix) || PrintModelKeys(prefix)) return kExitSuccess;
   int printed = PrintStudyKeys(prefix);
   if (printed > 0 && prefix.empty()) std::cout << "\n";
   const WalkingStepOptions defaults;
