@@ -1682,7 +1682,8 @@ class StudyLoader {
 
   static std::string ReadName(const YAML::Node& value, const YAML::Node& where,
                               const std::string& path, const Context& context) {
-    const char allowed[] = "1 to 64 of letters, digits, '_', '-', '.'";
+    const char allowed[] =
+        "1 to 64 of letters, digits, '_', '-', '.', other than '.' and '..'";
     const std::string name = ReadString(context, value, where, path, allowed);
     if (!IsValidCaseId(name)) {
       throw ConfigError(context.At(where), path, "value not allowed",
@@ -1889,6 +1890,15 @@ class StudyLoader {
     std::vector<Override> remaining;
     for (const Override& override : overrides_) {
       const YAML::Node& v = override.value;
+      const std::string& path = override.path;
+      if (path == "cases" || path == "sweep" || path.rfind("sweep.", 0) == 0) {
+        throw ConfigError(override.context.At(v), path,
+                          "a key only the config file sets", "'" + path + "'",
+                          "a case's key (task.period, solver.backend, ...) "
+                          "or the study's name, description, warm_start or "
+                          "output.dir; cases and sweeps are written in the "
+                          "config file");
+      }
       if (override.path == "name") {
         study->name = ReadName(v, v, "name", override.context);
       } else if (override.path == "description") {

@@ -912,7 +912,7 @@ Manifest ReadManifest(const std::string& folder) {
     if (!IsValidCaseId(id) || !seen.insert(id).second) {
       throw IoError(manifest.path + ": bad or duplicate case id '" + id +
                     "' (allowed: 1 to 64 letters, digits, '_', '-', '.', "
-                    "once each)");
+                    "other than '.' and '..', once each)");
     }
   }
   for (const std::string& id : manifest.shard_cases) {

@@ -595,7 +595,10 @@ const BadConfig kBadConfigs[] = {
      "of at most 60 characters in a study with a sweep"},
     {"case id with a slash", "cases:\n  - id: a/b\n",
      "test.yaml:2:9: cases[0].id: value not allowed: found 'a/b'; allowed: 1 "
-     "to 64 of letters, digits, '_', '-', '.'"},
+     "to 64 of letters, digits, '_', '-', '.', other than '.' and '..'"},
+    {"case id '..'", "cases:\n  - id: ..\n",
+     "test.yaml:2:9: cases[0].id: value not allowed: found '..'; allowed: 1 "
+     "to 64 of letters, digits, '_', '-', '.', other than '.' and '..'"},
     {"empty cases list", "cases: []\n",
      "test.yaml:1:8: cases: wrong type: found an empty list; allowed: a "
      "non-empty list of case overrides"},
@@ -686,6 +689,15 @@ TEST(ConfigLoaderTest, BadOverridesGiveTheirExactMessage) {
             "structure (preset, name, tip_link, the links and their parent "
             "and mirror) in the model section; --set and sweeps change "
             "numbers and options");
+  for (const char* key : {"cases", "sweep", "sweep.grid.task.period"}) {
+    EXPECT_EQ(LoadError("{}", {std::string(key) + "=[0.4]"}),
+              "--set " + std::string(key) + "=[0.4]: " + key +
+                  ": a key only the config file sets: found '" + key +
+                  "'; allowed: a case's key (task.period, solver.backend, "
+                  "...) or the study's name, description, warm_start or "
+                  "output.dir; cases and sweeps are written in the config "
+                  "file");
+  }
   // A rule between keys that an override breaks points at the override.
   EXPECT_EQ(LoadError("task:\n  min_speed: 0.5\n", {"task.period=10"})
                 .rfind("--set task.period=10: ", 0),

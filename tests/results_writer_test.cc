@@ -560,7 +560,8 @@ TEST(MergeTest, NamesBrokenCasesAndRefusesForeignManifests) {
   EXPECT_EQ(MergeError({base + "/b"}, out),
             manifest +
                 ": bad or duplicate case id '../../X' (allowed: 1 to 64 "
-                "letters, digits, '_', '-', '.', once each)");
+                "letters, digits, '_', '-', '.', other than '.' and '..', "
+                "once each)");
   std::ofstream(manifest) << "";
   EXPECT_EQ(MergeError({base + "/b"}, out),
             manifest +
