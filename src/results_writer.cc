@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "config_loader.h"
+#include "folder_lock.h"
 #include "json_writer.h"
 #include "number_format.h"
 #include "walkopt/results.h"
@@ -1034,6 +1035,7 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
         "the folders of every shard of the study (finish "
         "missing shards with `walkopt run --resume`)");
   }
+  const FolderLock lock(output_dir);
   RunFolder out(output_dir);
   out.CheckOwner(manifests[0].study);
   out.Prepare();

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "folder_lock.h"
+
 namespace walkopt {
 
 bool RunOptions::IsValid(std::string* error) const {
@@ -76,6 +78,7 @@ class Runner {
     if (!options_.IsValid(&error) || !study_.IsValid(&error)) {
       throw std::invalid_argument(error);
     }
+    const FolderLock lock(options_.output_dir);
     folder_.CheckOwner(study_.name);
     folder_.Prepare();
     const std::vector<int> indices = ShardCaseIndices(study_, options_.shard);

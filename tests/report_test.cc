@@ -21,12 +21,14 @@
 #include <string>
 #include <vector>
 
+#include "folder_lock.h"
 #include "png_reader.h"
 #include "report_data.h"
 #include "report_figures.h"
 #include "report_style.h"
 #include "stick_figure.h"
 #include "svg_plot.h"
+#include "walkopt/config_error.h"
 #include "walkopt/study.h"
 #include "walkopt/study_runner.h"
 
@@ -155,6 +157,24 @@ TEST(RunStudyTest, InvalidOptionsThrowBeforeWriting) {
     EXPECT_THROW(RunStudy(study, options, nullptr), std::invalid_argument);
   }
   EXPECT_FALSE(fs::exists(dir));
+}
+
+// A folder that another writer holds is refused before any case is solved
+// or any file changes.
+TEST(RunStudyTest, AFolderInUseIsRefused) {
+  const Study study = LoadStudy(SourceDir() + "/configs/table1.yaml", {});
+  const std::string dir = ::testing::TempDir() + "/run_study_in_use";
+  fs::remove_all(dir);
+  RunOptions options;
+  options.output_dir = dir;
+  const FolderLock other(dir);
+  try {
+    RunStudy(study, options, nullptr);
+    ADD_FAILURE() << "a locked folder was written";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.problem(), "folder in use");
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
 }
 
 // A study built in code is checked before the folder is touched: an id

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "folder_lock.h"
 #include "json_writer.h"
 #include "number_format.h"
 #include "walkopt/config_error.h"
@@ -435,6 +436,42 @@ std::vector<SummaryRow> WriteRun(const Study& study, const std::string& dir,
   }
   folder.WriteSummaries(study.name, rows);
   return rows;
+}
+
+// The problem of the ConfigError that `write` throws, "" when none.
+template <class Write>
+std::string ConfigProblem(Write write) {
+  try {
+    write();
+  } catch (const ConfigError& error) {
+    return error.problem();
+  }
+  return "";
+}
+
+// A folder that one writer holds is refused to every other, run and merge
+// alike, before anything in it changes; once the first is done it is free.
+// (flock conflicts between two opens of a folder in one process as between
+// two processes.)
+TEST(FolderLockTest, ASecondWriterIsRefusedUntilTheFirstIsDone) {
+  const Study study = LoadStudyFromString(
+      "name: locked\nsweep:\n  grid:\n    task.period: [0.4, 0.5]\n",
+      "locked.yaml", {});
+  const std::string base = FreshDir("folder_lock");
+  WriteRun(study, base + "/a", {1, 1});
+  const std::string out = base + "/out";
+  {
+    const FolderLock first(out);
+    EXPECT_TRUE(fs::is_directory(out));
+    EXPECT_EQ(ConfigProblem([&] { FolderLock second(out); }), "folder in use");
+    EXPECT_EQ(ConfigProblem([&] { MergeRuns({base + "/a"}, out); }),
+              "folder in use");
+    EXPECT_TRUE(fs::is_empty(out));
+  }
+  EXPECT_EQ(MergeRuns({base + "/a"}, out).size(), 2u);
+  // A file where the folder belongs is left to CheckOwner to refuse.
+  std::ofstream(base + "/file") << "x";
+  EXPECT_NO_THROW(FolderLock(base + "/file"));
 }
 
 TEST(MergeTest, ShardsMergeToTheSingleRun) {
