@@ -541,11 +541,19 @@ bool ReadStudyReportData(const std::string& run_dir, StudyReportData* study,
   const std::string path = (fs::path(run_dir) / "study.json").string();
   std::error_code code;
   if (!fs::is_directory(run_dir, code)) {
-    return Fail(error, "'" + run_dir + "' is not a folder");
+    // exists() tells a missing folder (no error) from one it cannot see.
+    const bool there = fs::exists(run_dir, code);
+    return Fail(error, code ? "cannot read '" + run_dir + "': " + code.message()
+                            : "'" + run_dir + "' is not a folder" +
+                                  (there ? "" : " (no such folder)"));
   }
   std::string text, reason;
   if (!ReadFile(path, path, &text, &reason)) {
-    return Fail(error, "'" + run_dir + "' is not a results folder: " + reason);
+    // A study.json that is there but does not read is no missing one.
+    const bool present = fs::exists(path, code) || code;
+    return Fail(error, present ? reason
+                               : "'" + run_dir +
+                                     "' is not a results folder: " + reason);
   }
   YAML::Node root;
   if (!ParseJson(text, path, &root, error)) return false;

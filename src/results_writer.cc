@@ -46,9 +46,34 @@ std::string TemporaryPath(const std::string& path) {
   return (target.parent_path() / name).string();
 }
 
+// TemporaryPath's names, ".<name>.tmp.<pid>.<count>", and no others: a
+// user's hidden file that merely contains ".tmp." is no file of walkopt's.
 bool IsTemporaryName(const std::string& name) {
-  return name.size() > 1 && name[0] == '.' &&
-         name.find(".tmp.") != std::string::npos;
+  const auto digits = [&](size_t from, size_t to) {
+    return to > from && std::all_of(name.begin() + from, name.begin() + to,
+                                    [](char c) { return c >= '0' && c <= '9'; });
+  };
+  const size_t last = name.rfind('.');
+  if (name.size() < 2 || name[0] != '.' || last == std::string::npos ||
+      last == 0) {
+    return false;
+  }
+  const size_t pid = name.rfind('.', last - 1);
+  const std::string tag = ".tmp";
+  return pid != std::string::npos && pid >= tag.size() + 1 &&
+         name.compare(pid - tag.size(), tag.size(), tag) == 0 &&
+         digits(pid + 1, last) && digits(last + 1, name.size());
+}
+
+// Whether `path` exists; IoError when that cannot be told (a folder on its
+// way that cannot be searched), which is no missing file.
+bool Exists(const fs::path& path) {
+  std::error_code code;
+  const bool exists = fs::exists(path, code);
+  if (code) {
+    throw IoError("cannot read '" + path.string() + "': " + code.message());
+  }
+  return exists;
 }
 
 // What is wrong with a JSON file walkopt wrote: where its syntax breaks
@@ -639,7 +664,7 @@ std::string RunFolder::SolutionPath(const std::string& case_id) const {
 void RunFolder::CheckOwner(const std::string& study_name) const {
   std::error_code code;
   if (!fs::is_directory(root_, code)) {
-    if (!fs::exists(root_, code)) return;  // Prepare makes it
+    if (!Exists(root_)) return;  // Prepare makes it
     throw ConfigError({root_, 0, 0}, "", "not a results folder",
                       "a file, not a folder",
                       "a new or empty folder, or one that walkopt run or "
@@ -658,8 +683,11 @@ void RunFolder::CheckOwner(const std::string& study_name) const {
   std::string other;
   for (fs::directory_iterator it(root_, code), end; !code && it != end;
        it.increment(code)) {
-    if (it->path().filename() != "cases") {
-      other = it->path().filename().string();
+    // A run killed as it wrote study.json leaves the temporary, which
+    // Prepare removes.
+    const std::string name = it->path().filename().string();
+    if (name != "cases" && !IsTemporaryName(name)) {
+      other = name;
       break;
     }
   }
@@ -856,10 +884,10 @@ Manifest ReadManifest(const std::string& folder) {
   std::error_code code;
   if (!fs::is_directory(folder, code)) {
     throw ConfigError({folder, 0, 0}, "", "not a run folder",
-                      fs::exists(folder, code) ? "a file" : "no such folder",
+                      Exists(folder) ? "a file" : "no such folder",
                       "a folder written by walkopt run");
   }
-  if (!fs::exists(manifest.path, code)) {
+  if (!Exists(manifest.path)) {
     throw ConfigError({manifest.path, 0, 0}, "", "not a run folder",
                       "no study.json", "a folder written by walkopt run");
   }
@@ -1065,8 +1093,7 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
 }
 
 std::string RunFolder::StoredStudyName() const {
-  std::error_code code;
-  if (!fs::exists(fs::path(root_) / "study.json", code)) return "";
+  if (!Exists(fs::path(root_) / "study.json")) return "";
   return ReadManifest(root_).study;
 }
 

@@ -4,8 +4,11 @@
 // and the page in headless Chromium.
 #include "walkopt/report.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -21,7 +24,6 @@
 #include <string>
 #include <vector>
 
-#include "folder_lock.h"
 #include "png_reader.h"
 #include "report_data.h"
 #include "report_figures.h"
@@ -167,13 +169,17 @@ TEST(RunStudyTest, AFolderInUseIsRefused) {
   fs::remove_all(dir);
   RunOptions options;
   options.output_dir = dir;
-  const FolderLock other(dir);
+  fs::create_directories(dir);
+  // Another process's lock: a flock through a descriptor of its own.
+  const int other = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  ASSERT_EQ(::flock(other, LOCK_EX | LOCK_NB), 0);
   try {
     RunStudy(study, options, nullptr);
     ADD_FAILURE() << "a locked folder was written";
   } catch (const ConfigError& error) {
     EXPECT_EQ(error.problem(), "folder in use");
   }
+  ::close(other);
   EXPECT_TRUE(fs::is_empty(dir));
 }
 

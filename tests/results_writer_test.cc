@@ -1,7 +1,10 @@
 // The results layer: atomic files, exact number round trips, solution.json
 // written and read back, and merge equal to a single write.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -449,29 +452,97 @@ std::string ConfigProblem(Write write) {
   return "";
 }
 
-// A folder that one writer holds is refused to every other, run and merge
-// alike, before anything in it changes; once the first is done it is free.
-// (flock conflicts between two opens of a folder in one process as between
-// two processes.)
-TEST(FolderLockTest, ASecondWriterIsRefusedUntilTheFirstIsDone) {
+// Another process's lock on a folder: a flock through a descriptor of its
+// own, which conflicts with FolderLock's as another process's would.
+class ForeignLock {
+ public:
+  explicit ForeignLock(const std::string& folder)
+      : fd_(::open(folder.c_str(), O_RDONLY | O_DIRECTORY)) {
+    EXPECT_GE(fd_, 0);
+    EXPECT_EQ(::flock(fd_, LOCK_EX | LOCK_NB), 0);
+  }
+  ~ForeignLock() { ::close(fd_); }
+  // Whether a foreign process could take the lock now.
+  static bool Free(const std::string& folder) {
+    const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
+    const bool free = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+    ::close(fd);
+    return free;
+  }
+
+ private:
+  int fd_;
+};
+
+// A folder another process holds is refused to merge before anything in it
+// changes; once that process is done it is free.
+TEST(FolderLockTest, AFolderAnotherProcessHoldsIsRefused) {
   const Study study = LoadStudyFromString(
       "name: locked\nsweep:\n  grid:\n    task.period: [0.4, 0.5]\n",
       "locked.yaml", {});
   const std::string base = FreshDir("folder_lock");
   WriteRun(study, base + "/a", {1, 1});
   const std::string out = base + "/out";
+  fs::create_directories(out);
   {
-    const FolderLock first(out);
-    EXPECT_TRUE(fs::is_directory(out));
-    EXPECT_EQ(ConfigProblem([&] { FolderLock second(out); }), "folder in use");
+    const ForeignLock other(out);
+    EXPECT_EQ(ConfigProblem([&] { FolderLock mine(out); }), "folder in use");
     EXPECT_EQ(ConfigProblem([&] { MergeRuns({base + "/a"}, out); }),
               "folder in use");
     EXPECT_TRUE(fs::is_empty(out));
   }
   EXPECT_EQ(MergeRuns({base + "/a"}, out).size(), 2u);
+  EXPECT_TRUE(ForeignLock::Free(out));
   // A file where the folder belongs is left to CheckOwner to refuse.
   std::ofstream(base + "/file") << "x";
   EXPECT_NO_THROW(FolderLock(base + "/file"));
+}
+
+// Within one process the lock nests (the command line holds it over a run
+// and its report, RunStudy again), whatever path names the folder, and is
+// released with its last holder; folders it created go again on request.
+TEST(FolderLockTest, NestsWithinAProcessAndIsReleasedWithItsLastHolder) {
+  const std::string base = FreshDir("folder_lock_nested");
+  const std::string out = base + "/made/out";
+  {
+    FolderLock outer(out);
+    EXPECT_TRUE(fs::is_directory(out));
+    EXPECT_FALSE(ForeignLock::Free(out));
+    {
+      const FolderLock inner(base + "/made/../made/out/");
+      EXPECT_FALSE(ForeignLock::Free(out));
+    }
+    EXPECT_FALSE(ForeignLock::Free(out));
+    outer.RemoveCreatedFolders();
+    EXPECT_FALSE(fs::exists(base + "/made"));
+  }
+  fs::create_directories(out);
+  EXPECT_TRUE(ForeignLock::Free(out));
+  // Without `create` a missing folder is neither made nor locked.
+  EXPECT_NO_THROW(FolderLock(base + "/missing", /*create=*/false));
+  EXPECT_FALSE(fs::exists(base + "/missing"));
+}
+
+// Only walkopt's own temporaries are removed by a run's start: a user's
+// hidden file that contains ".tmp." stays, and a temporary that a run
+// killed as it wrote study.json left does not make the folder foreign.
+TEST(FolderLockTest, OnlyWalkoptsTemporariesAreRemoved) {
+  const Study study = LoadStudyFromString("name: temps\n", "temps.yaml", {});
+  const std::string dir = FreshDir("temporaries");
+  fs::create_directories(dir + "/cases/mine");
+  for (const char* name : {"/cases/.notes.tmp.txt", "/cases/mine/.backup.tmp.1",
+                           "/cases/.x.tmp.12a.3"}) {
+    std::ofstream(dir + name) << "mine";
+  }
+  std::ofstream(dir + "/.study.json.tmp.123.0") << "{";
+  RunFolder folder(dir);
+  EXPECT_NO_THROW(folder.CheckOwner(study.name));
+  folder.Prepare();
+  EXPECT_FALSE(fs::exists(dir + "/.study.json.tmp.123.0"));
+  for (const char* name : {"/cases/.notes.tmp.txt", "/cases/mine/.backup.tmp.1",
+                           "/cases/.x.tmp.12a.3"}) {
+    EXPECT_TRUE(fs::exists(dir + name)) << name;
+  }
 }
 
 TEST(MergeTest, ShardsMergeToTheSingleRun) {

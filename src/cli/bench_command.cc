@@ -1,6 +1,7 @@
 // `walkopt bench`: solves every case of a study with each backend on the
 // identical NLP, several times, on one thread, and tabulates the median.
 #include <dlfcn.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -12,6 +13,7 @@
 #include "cli/bench_table.h"
 #include "cli/cli.h"
 #include "cli/heap_counter.h"
+#include "folder_lock.h"
 #include "number_format.h"
 #include "walkopt/config_error.h"
 #include "walkopt/nlp_solver.h"
@@ -60,6 +62,17 @@ void WriteInto(const std::string& folder, Write write) {
   }
 }
 
+// Removes what `folder` holds, keeping the folder (and its lock).
+void RemoveContents(const std::string& folder) {
+  std::error_code code;
+  std::vector<fs::path> entries;
+  for (fs::directory_iterator it(folder, code), end; !code && it != end;
+       it.increment(code)) {
+    entries.push_back(it->path());
+  }
+  for (const fs::path& entry : entries) fs::remove_all(entry, code);
+}
+
 // Whether bench can write into `folder`, by making it and writing a file
 // there; the file, and the folders made for it, go again.
 void CheckFolderIsWritable(const std::string& folder) {
@@ -71,7 +84,10 @@ void CheckFolderIsWritable(const std::string& folder) {
                       "--out)");
   }
   const std::vector<fs::path> made = MissingLevels(folder);
-  const std::string probe = folder + "/bench.csv.probe";
+  // Named as walkopt's temporaries are, so that an interrupted bench leaves
+  // nothing that a later run into the folder takes for a file of its own.
+  const std::string probe =
+      folder + "/.bench.csv.tmp." + std::to_string(::getpid()) + ".0";
   WriteInto(folder, [&] { WriteFileAtomically(probe, ""); });
   std::error_code ignored;
   fs::remove(probe, ignored);
@@ -266,10 +282,12 @@ ThroughputResult MeasureThroughput(const Study& study,
     options.output_dir = folder + "/throughput-" + std::to_string(threads);
     options.threads = threads;
     // An earlier bench's run of this or another study: bench's own
-    // scratch, which RunStudy would refuse to mix with this study's.
+    // scratch, which RunStudy would refuse to mix with this study's. It is
+    // emptied under the folder's lock, which RunStudy holds again, so that
+    // no other process's run there is removed or joined.
+    const FolderLock lock(options.output_dir);
     if (!RunFolder(options.output_dir).StoredStudyName().empty()) {
-      std::error_code ignored;
-      std::filesystem::remove_all(options.output_dir, ignored);
+      RemoveContents(options.output_dir);
     }
     const auto start = std::chrono::steady_clock::now();
     const RunReport report = RunStudy(study, options, nullptr);

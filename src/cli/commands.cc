@@ -9,6 +9,7 @@
 
 #include "cli/cli.h"
 #include "cli/progress.h"
+#include "folder_lock.h"
 #include "number_format.h"
 #include "report_data.h"
 #include "walkopt/config_error.h"
@@ -102,6 +103,21 @@ void PrintFinalLine(const RunReport& report, const std::string& folder) {
   std::cerr << "; results in " << folder << "\n";
 }
 
+// Runs `write` with `folder` locked from the start of the command to the
+// end of its report, so that no other walkopt process writes between the
+// results and their report; a folder the lock created is removed again,
+// while empty, when the command is refused.
+int WithFolderLocked(const std::string& folder,
+                     const std::function<int()>& write) {
+  FolderLock lock(folder);
+  try {
+    return write();
+  } catch (...) {
+    lock.RemoveCreatedFolders();
+    throw;
+  }
+}
+
 }  // namespace
 
 int ExitCodeOf(const std::function<int()>& command) {
@@ -128,18 +144,20 @@ int RunCommand(const RunArguments& arguments) {
     options.resume = arguments.resume;
     options.verbose = arguments.verbose;
     options.quiet = arguments.quiet;
-    ProgressDisplay progress(::isatty(STDERR_FILENO) != 0);
-    RunReport report =
-        RunStudy(study, options, arguments.quiet ? nullptr : &progress);
-    progress.Finish();
-    if (!arguments.quiet) {
-      std::cout << SummaryMarkdown(study.name, report.rows);
-      PrintFinalLine(report, options.output_dir);
-    }
-    if (!WriteReport(options.output_dir, arguments.quiet, study.warnings)) {
-      return kExitIo;
-    }
-    return report.num_failed == 0 ? kExitSuccess : kExitNotConverged;
+    return WithFolderLocked(options.output_dir, [&]() -> int {
+      ProgressDisplay progress(::isatty(STDERR_FILENO) != 0);
+      RunReport report =
+          RunStudy(study, options, arguments.quiet ? nullptr : &progress);
+      progress.Finish();
+      if (!arguments.quiet) {
+        std::cout << SummaryMarkdown(study.name, report.rows);
+        PrintFinalLine(report, options.output_dir);
+      }
+      if (!WriteReport(options.output_dir, arguments.quiet, study.warnings)) {
+        return kExitIo;
+      }
+      return report.num_failed == 0 ? kExitSuccess : kExitNotConverged;
+    });
   });
 }
 
@@ -178,17 +196,19 @@ int ValidateCommand(const std::string& config,
 int MergeCommand(const std::vector<std::string>& inputs,
                  const std::string& output_dir, bool quiet) {
   return ExitCodeOf([&]() -> int {
-    const std::vector<SummaryRow> rows = MergeRuns(inputs, output_dir);
-    int failed = 0;
-    for (const SummaryRow& row : rows) failed += !row.success;
-    if (!quiet) {
-      std::cerr << "walkopt: merged " << inputs.size() << " folders: "
-                << Counted(static_cast<long>(rows.size()), "case") << ", "
-                << failed << " not converged; results in " << output_dir
-                << "\n";
-    }
-    if (!WriteReport(output_dir, quiet)) return kExitIo;
-    return failed == 0 ? kExitSuccess : kExitNotConverged;
+    return WithFolderLocked(output_dir, [&]() -> int {
+      const std::vector<SummaryRow> rows = MergeRuns(inputs, output_dir);
+      int failed = 0;
+      for (const SummaryRow& row : rows) failed += !row.success;
+      if (!quiet) {
+        std::cerr << "walkopt: merged " << inputs.size() << " folders: "
+                  << Counted(static_cast<long>(rows.size()), "case") << ", "
+                  << failed << " not converged; results in " << output_dir
+                  << "\n";
+      }
+      if (!WriteReport(output_dir, quiet)) return kExitIo;
+      return failed == 0 ? kExitSuccess : kExitNotConverged;
+    });
   });
 }
 
@@ -196,16 +216,21 @@ int MergeCommand(const std::vector<std::string>& inputs,
 // merge). A study.json that cannot be read, or a report that cannot be
 // written, is an I/O failure (3).
 int ReportCommand(const std::string& folder) {
-  StudyReportData study;
-  std::string error;
-  if (!ReadStudyReportData(folder, &study, &error)) {
-    PrintError(error);
-    std::error_code ignored;
-    const bool results = std::filesystem::exists(
-        std::filesystem::path(folder) / "study.json", ignored);
-    return results ? kExitIo : kExitUsage;
-  }
-  return WriteReport(folder, /*quiet=*/false) ? kExitSuccess : kExitIo;
+  return ExitCodeOf([&]() -> int {
+    const FolderLock lock(folder, /*create=*/false);
+    StudyReportData study;
+    std::string error;
+    if (!ReadStudyReportData(folder, &study, &error)) {
+      PrintError(error);
+      // A study.json that is there, or whose presence cannot be told (a
+      // folder on its path that cannot be searched), does not read.
+      std::error_code code;
+      const bool results = std::filesystem::exists(
+          std::filesystem::path(folder) / "study.json", code);
+      return results || code ? kExitIo : kExitUsage;
+    }
+    return WriteReport(folder, /*quiet=*/false) ? kExitSuccess : kExitIo;
+  });
 }
 
 }  // namespace cli
