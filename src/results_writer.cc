@@ -1067,6 +1067,9 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
   RunFolder out(output_dir);
   out.CheckOwner(manifests[0].study);
   out.Prepare();
+  // As a run does: a merge stopped part way leaves no summaries of an
+  // earlier one beside the cases it copied.
+  out.RemoveSummaries();
   for (const auto& copy : copies) {
     std::error_code error;
     if (fs::exists(copy.second, error) &&

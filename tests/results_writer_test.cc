@@ -498,6 +498,25 @@ TEST(FolderLockTest, AFolderAnotherProcessHoldsIsRefused) {
   EXPECT_NO_THROW(FolderLock(base + "/file"));
 }
 
+// A merge that stops part way (here: a file where a case folder belongs)
+// leaves no summaries of an earlier merge beside the cases it copied.
+TEST(MergeTest, AStoppedMergeLeavesNoEarlierSummaries) {
+  const Study study = LoadStudyFromString(
+      "name: remerge\nsweep:\n  grid:\n    task.period: [0.4, 0.5]\n",
+      "remerge.yaml", {});
+  const std::string base = FreshDir("merge_stopped");
+  WriteRun(study, base + "/a", {1, 1});
+  const std::string out = base + "/out";
+  ASSERT_EQ(MergeRuns({base + "/a"}, out).size(), 2u);
+  ASSERT_TRUE(fs::exists(out + "/summary.csv"));
+  fs::remove_all(out + "/cases/case-001");
+  std::ofstream(out + "/cases/case-001") << "not a folder";
+  EXPECT_THROW(MergeRuns({base + "/a"}, out), IoError);
+  for (const char* name : {"/summary.csv", "/summary.md", "/summary.json"}) {
+    EXPECT_FALSE(fs::exists(out + name)) << name;
+  }
+}
+
 // Within one process the lock nests (the command line holds it over a run
 // and its report, RunStudy again), whatever path names the folder, and is
 // released with its last holder; folders it created go again on request.
