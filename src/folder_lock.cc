@@ -38,7 +38,11 @@ std::map<std::pair<dev_t, ino_t>, Held>& HeldFolders() {
 
 FolderLock::FolderLock(const std::string& folder, bool create) {
   std::error_code code;
-  if (create && !fs::exists(fs::symlink_status(folder, code))) {
+  const fs::file_status status = fs::symlink_status(folder, code);
+  if (!fs::status_known(status)) {  // a folder on the way cannot be searched
+    throw IoError("cannot read '" + folder + "': " + code.message());
+  }
+  if (create && !fs::exists(status)) {
     for (fs::path level(folder);
          !level.empty() && !fs::exists(fs::symlink_status(level, code));
          level = level.parent_path()) {
