@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <vector>
 
 #include "walkopt/config_error.h"
 #include "walkopt/results.h"
@@ -34,27 +35,31 @@ std::map<std::pair<dev_t, ino_t>, Held>& HeldFolders() {
   return held;
 }
 
-}  // namespace
-
-FolderLock::FolderLock(const std::string& folder, bool create) {
+// Creates `folder` when nothing is in its place; the levels it made,
+// deepest first.
+std::vector<fs::path> CreateMissing(const std::string& folder) {
   std::error_code code;
   const fs::file_status status = fs::symlink_status(folder, code);
   if (!fs::status_known(status)) {  // a folder on the way cannot be searched
     throw IoError("cannot read '" + folder + "': " + code.message());
   }
-  if (create && !fs::exists(status)) {
-    for (fs::path level(folder);
-         !level.empty() && !fs::exists(fs::symlink_status(level, code));
-         level = level.parent_path()) {
-      created_.push_back(level);
-      if (level == level.parent_path()) break;
-    }
-    fs::create_directories(folder, code);
-    if (code) {
-      throw IoError("cannot create folder '" + folder + "': " + code.message());
-    }
+  std::vector<fs::path> made;
+  if (fs::exists(status)) return made;
+  for (fs::path level(folder);
+       !level.empty() && !fs::exists(fs::symlink_status(level, code));
+       level = level.parent_path()) {
+    made.push_back(level);
+    if (level == level.parent_path()) break;
   }
-  if (!fs::is_directory(folder, code)) return;
+  fs::create_directories(folder, code);
+  if (code) {
+    throw IoError("cannot create folder '" + folder + "': " + code.message());
+  }
+  return made;
+}
+
+// A descriptor of the folder, and its identity, whatever path names it.
+int OpenFolder(const std::string& folder, std::pair<dev_t, ino_t>* key) {
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   struct stat info;
   if (fd < 0 || ::fstat(fd, &info) != 0) {
@@ -64,23 +69,29 @@ FolderLock::FolderLock(const std::string& folder, bool create) {
                   std::strerror(error) +
                   " (walkopt reads and writes its results folder)");
   }
-  key_ = {info.st_dev, info.st_ino};
+  *key = {info.st_dev, info.st_ino};
+  return fd;
+}
+
+// Takes the process's lock on the folder `fd` opens (and `fd` with it):
+// the flock, or one more share of the one this process holds. False on a
+// file system without flock.
+bool Acquire(int fd, const std::pair<dev_t, ino_t>& key,
+             const std::string& folder) {
   std::lock_guard<std::mutex> guard(HeldMutex());
-  Held& held = HeldFolders()[key_];
-  if (held.count > 0) {  // this process holds it already
+  Held& held = HeldFolders()[key];
+  if (held.count > 0) {
     ::close(fd);
     ++held.count;
-    held_ = true;
-    return;
+    return true;
   }
   if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
     held = {fd, 1};
-    held_ = true;
-    return;
+    return true;
   }
   const int error = errno;
   ::close(fd);
-  HeldFolders().erase(key_);
+  HeldFolders().erase(key);
   if (error == EWOULDBLOCK) {
     throw ConfigError({folder, 0, 0}, "", "folder in use",
                       "a lock held by another walkopt process (a run, merge "
@@ -88,7 +99,17 @@ FolderLock::FolderLock(const std::string& folder, bool create) {
                       "a folder no other walkopt process writes (wait for "
                       "that one to finish, or choose another --out)");
   }
-  // No flock on this file system (ENOLCK, EINVAL, ...): unlocked.
+  return false;  // ENOLCK, EINVAL, ...: unlocked
+}
+
+}  // namespace
+
+FolderLock::FolderLock(const std::string& folder, bool create) {
+  if (create) created_ = CreateMissing(folder);
+  std::error_code code;
+  if (!fs::is_directory(folder, code)) return;
+  const int fd = OpenFolder(folder, &key_);
+  held_ = Acquire(fd, key_, folder);
 }
 
 void FolderLock::RemoveCreatedFolders() {
