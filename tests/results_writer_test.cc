@@ -452,6 +452,14 @@ std::string ConfigProblem(Write write) {
   return "";
 }
 
+// A run of a study of two cases (two periods) into `dir`.
+void WriteTwoCaseRun(const std::string& dir) {
+  const Study study = LoadStudyFromString(
+      "name: two\nsweep:\n  grid:\n    task.period: [0.4, 0.5]\n",
+      "two.yaml", {});
+  WriteRun(study, dir, {1, 1});
+}
+
 // Another process's lock on a folder: a flock through a descriptor of its
 // own, which conflicts with FolderLock's as another process's would.
 class ForeignLock {
@@ -477,11 +485,8 @@ class ForeignLock {
 // A folder another process holds is refused to merge before anything in it
 // changes; once that process is done it is free.
 TEST(FolderLockTest, AFolderAnotherProcessHoldsIsRefused) {
-  const Study study = LoadStudyFromString(
-      "name: locked\nsweep:\n  grid:\n    task.period: [0.4, 0.5]\n",
-      "locked.yaml", {});
   const std::string base = FreshDir("folder_lock");
-  WriteRun(study, base + "/a", {1, 1});
+  WriteTwoCaseRun(base + "/a");
   const std::string out = base + "/out";
   fs::create_directories(out);
   {
@@ -501,11 +506,8 @@ TEST(FolderLockTest, AFolderAnotherProcessHoldsIsRefused) {
 // A merge that stops part way (here: a file where a case folder belongs)
 // leaves no summaries of an earlier merge beside the cases it copied.
 TEST(MergeTest, AStoppedMergeLeavesNoEarlierSummaries) {
-  const Study study = LoadStudyFromString(
-      "name: remerge\nsweep:\n  grid:\n    task.period: [0.4, 0.5]\n",
-      "remerge.yaml", {});
   const std::string base = FreshDir("merge_stopped");
-  WriteRun(study, base + "/a", {1, 1});
+  WriteTwoCaseRun(base + "/a");
   const std::string out = base + "/out";
   ASSERT_EQ(MergeRuns({base + "/a"}, out).size(), 2u);
   ASSERT_TRUE(fs::exists(out + "/summary.csv"));
