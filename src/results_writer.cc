@@ -1095,6 +1095,46 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
   return rows;
 }
 
+void RunFolder::RemoveCase(const std::string& case_id) const {
+  const std::string dir = CaseDir(case_id);
+  // solution.json first: stopped part way, no case looks finished.
+  RemoveFiles(dir, {"solution.json", "config.yaml", "trajectory.csv",
+                    "nodes.csv", "solver.log"});
+  std::error_code ignored;
+  fs::remove_all(fs::path(dir) / "figures", ignored);
+}
+
+void RunFolder::RemoveRun() const {
+  const Manifest manifest = ReadManifest(root_);
+  std::error_code code;
+  for (fs::directory_iterator it(root_, code), end; !code && it != end;
+       it.increment(code)) {
+    const std::string name = it->path().filename().string();
+    const bool ours = name == "cases" || name == "study.json" ||
+                      name == "summary.csv" || name == "summary.md" ||
+                      name == "summary.json" || name == "report.html" ||
+                      IsTemporaryName(name);
+    if (!ours) {
+      throw ConfigError({root_, 0, 0}, "", "not only walkopt's results",
+                        "'" + name + "' beside the results of study '" +
+                            manifest.study + "'",
+                        "a folder that holds only walkopt's results (move "
+                        "that file, or choose another --out)");
+    }
+  }
+  if (code) {
+    throw IoError("cannot read folder '" + root_ + "': " + code.message());
+  }
+  std::error_code ignored;
+  for (const std::string& id : manifest.cases) {
+    RemoveCase(id);
+    fs::remove(CaseDir(id), ignored);  // only when nothing else is in it
+  }
+  RemoveSummaries();
+  RemoveFiles(root_, {"study.json"});
+  fs::remove(fs::path(root_) / "cases", ignored);
+}
+
 std::string RunFolder::StoredStudyName() const {
   if (!Exists(fs::path(root_) / "study.json")) return "";
   return ReadManifest(root_).study;

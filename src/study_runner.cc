@@ -129,12 +129,7 @@ class Runner {
   // another config that --resume or the report would take for this run's.
   void RemoveEarlierSolutions() const {
     for (const Slot& slot : slots_) {
-      const std::string dir = folder_.CaseDir(study_.cases[slot.case_index].id);
-      RemoveFiles(dir, {"solution.json", "config.yaml", "trajectory.csv",
-                        "nodes.csv", "solver.log"});
-      std::error_code ignored;
-      std::filesystem::remove_all(std::filesystem::path(dir) / "figures",
-                                  ignored);
+      folder_.RemoveCase(study_.cases[slot.case_index].id);
     }
   }
 

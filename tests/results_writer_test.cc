@@ -519,6 +519,29 @@ TEST(MergeTest, AStoppedMergeLeavesNoEarlierSummaries) {
   }
 }
 
+// RemoveRun takes what a run wrote, and nothing of the user's: a file
+// beside the results refuses the removal before anything goes, and one in
+// cases/ stays.
+TEST(RunFolderTest, RemoveRunTakesOnlyTheRunsFiles) {
+  const std::string dir = FreshDir("remove_run");
+  WriteTwoCaseRun(dir);
+  std::ofstream(dir + "/notes.txt") << "mine";
+  const RunFolder folder(dir);
+  EXPECT_EQ(ConfigProblem([&] { folder.RemoveRun(); }),
+            "not only walkopt's results");
+  EXPECT_TRUE(fs::exists(dir + "/study.json"));
+  EXPECT_TRUE(fs::exists(folder.SolutionPath("case-000")));
+  fs::remove(dir + "/notes.txt");
+  std::ofstream(dir + "/cases/mine.txt") << "mine";
+  folder.RemoveRun();
+  std::vector<std::string> left;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    left.push_back(fs::relative(entry.path(), dir).string());
+  }
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"cases", "cases/mine.txt"}));
+}
+
 // Within one process the lock nests (the command line holds it over a run
 // and its report, RunStudy again), whatever path names the folder, and is
 // released with its last holder; folders it created go again on request.

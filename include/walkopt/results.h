@@ -155,6 +155,15 @@ class RunFolder {
   // Removes the summaries and report.html of an earlier run, so that a run
   // stopped before its end leaves none that look complete. Throws IoError.
   void RemoveSummaries() const;
+  // Removes the files a run writes for the case, solution.json first, and
+  // its figures; other files stay. Throws IoError.
+  void RemoveCase(const std::string& case_id) const;
+  // Removes what a run or merge wrote here: the files of every case
+  // study.json lists (their folders too, once empty), the summaries,
+  // report.html and study.json; files of the user's in cases/ stay. Throws
+  // ConfigError, before removing anything, when the folder holds other
+  // files beside them, IoError when it cannot be read or changed.
+  void RemoveRun() const;
   // summary.csv, summary.md and summary.json.
   void WriteSummaries(const std::string& study_name,
                       const std::vector<SummaryRow>& rows) const;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -60,17 +61,6 @@ void WriteInto(const std::string& folder, Write write) {
     RemoveEmpty(made);
     throw;
   }
-}
-
-// Removes what `folder` holds, keeping the folder (and its lock).
-void RemoveContents(const std::string& folder) {
-  std::error_code code;
-  std::vector<fs::path> entries;
-  for (fs::directory_iterator it(folder, code), end; !code && it != end;
-       it.increment(code)) {
-    entries.push_back(it->path());
-  }
-  for (const fs::path& entry : entries) fs::remove_all(entry, code);
 }
 
 // Whether bench can write into `folder`, by making it and writing a file
@@ -272,6 +262,10 @@ BenchRow BenchCase(const StudyCase& study_case, SolverBackend backend,
   return MakeRow(study_case, backend, result, std::move(samples));
 }
 
+std::string ThroughputFolder(const std::string& folder, int threads) {
+  return folder + "/throughput-" + std::to_string(threads);
+}
+
 // The whole study through the study runner with 1, then 2 threads.
 ThroughputResult MeasureThroughput(const Study& study,
                                    const std::string& folder) {
@@ -279,16 +273,8 @@ ThroughputResult MeasureThroughput(const Study& study,
   t.cases = static_cast<int>(study.cases.size());
   for (int threads : {1, 2}) {
     RunOptions options;
-    options.output_dir = folder + "/throughput-" + std::to_string(threads);
+    options.output_dir = ThroughputFolder(folder, threads);
     options.threads = threads;
-    // An earlier bench's run of this or another study: bench's own
-    // scratch, which RunStudy would refuse to mix with this study's. It is
-    // emptied under the folder's lock, which RunStudy holds again, so that
-    // no other process's run there is removed or joined.
-    const FolderLock lock(options.output_dir);
-    if (!RunFolder(options.output_dir).StoredStudyName().empty()) {
-      RemoveContents(options.output_dir);
-    }
     const auto start = std::chrono::steady_clock::now();
     const RunReport report = RunStudy(study, options, nullptr);
     const double seconds = SecondsSince(start);
@@ -347,6 +333,20 @@ int Bench(const BenchArguments& arguments) {
   // bench writes only at its end: a folder it cannot write into fails now,
   // before the solves, and is not left behind should bench not get there.
   CheckFolderIsWritable(folder);
+  // The throughput folders that exist are locked from the start, and an
+  // earlier bench's run of another study there, which RunStudy would refuse
+  // to mix with this one's, is removed: a bench refused there is refused
+  // before its solves.
+  std::vector<std::unique_ptr<FolderLock>> throughput_locks;
+  for (int threads : {1, 2}) {
+    if (!arguments.throughput) break;
+    const std::string dir = ThroughputFolder(folder, threads);
+    throughput_locks.push_back(
+        std::make_unique<FolderLock>(dir, /*create=*/false));
+    const RunFolder earlier(dir);
+    const std::string stored = earlier.StoredStudyName();
+    if (!stored.empty() && stored != study.name) earlier.RemoveRun();
+  }
   const std::string threads_note = UseOneOpenMpThread();
 
   std::vector<BenchRow> rows;
