@@ -60,7 +60,8 @@ bool IsTemporaryName(const std::string& name) {
   }
   const size_t pid = name.rfind('.', last - 1);
   const std::string tag = ".tmp";
-  return pid != std::string::npos && pid >= tag.size() + 1 &&
+  // At least one character of a name between the leading '.' and ".tmp".
+  return pid != std::string::npos && pid >= tag.size() + 2 &&
          name.compare(pid - tag.size(), tag.size(), tag) == 0 &&
          digits(pid + 1, last) && digits(last + 1, name.size());
 }
@@ -706,12 +707,21 @@ void RunFolder::CheckOwner(const std::string& study_name) const {
 void RunFolder::Prepare() const {
   MakeDirectories(root_);
   MakeDirectories((fs::path(root_) / "cases").string());
+  // Only where walkopt writes: the folder, each case folder and its
+  // figures, not in folders of the user's (a .git, a data folder).
+  const fs::path root(root_), cases = root / "cases";
+  const auto written_by_walkopt = [&](const fs::path& folder) {
+    return folder == root || folder.parent_path() == cases ||
+           (folder.filename() == "figures" &&
+            folder.parent_path().parent_path() == cases);
+  };
   std::error_code error;
   std::vector<fs::path> stale;
   for (fs::recursive_directory_iterator it(root_, error), end;
        !error && it != end; it.increment(error)) {
     if (it->is_regular_file(error) &&
-        IsTemporaryName(it->path().filename().string())) {
+        IsTemporaryName(it->path().filename().string()) &&
+        written_by_walkopt(it->path().parent_path())) {
       stale.push_back(it->path());
     }
   }

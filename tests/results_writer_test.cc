@@ -573,18 +573,23 @@ TEST(FolderLockTest, NestsWithinAProcessAndIsReleasedWithItsLastHolder) {
 TEST(FolderLockTest, OnlyWalkoptsTemporariesAreRemoved) {
   const Study study = LoadStudyFromString("name: temps\n", "temps.yaml", {});
   const std::string dir = FreshDir("temporaries");
-  fs::create_directories(dir + "/cases/mine");
+  fs::create_directories(dir + "/cases/mine/data");
   for (const char* name : {"/cases/.notes.tmp.txt", "/cases/mine/.backup.tmp.1",
-                           "/cases/.x.tmp.12a.3"}) {
+                           "/cases/.x.tmp.12a.3",
+                           "/cases/mine/data/.a.tmp.1.2", "/cases/..tmp.1.2"}) {
     std::ofstream(dir + name) << "mine";
   }
   std::ofstream(dir + "/.study.json.tmp.123.0") << "{";
+  std::ofstream(dir + "/cases/mine/.nodes.csv.tmp.123.1") << "a,b";
   RunFolder folder(dir);
   EXPECT_NO_THROW(folder.CheckOwner(study.name));
   folder.Prepare();
   EXPECT_FALSE(fs::exists(dir + "/.study.json.tmp.123.0"));
+  EXPECT_FALSE(fs::exists(dir + "/cases/mine/.nodes.csv.tmp.123.1"));
+  // Even walkopt's pattern stays in a folder walkopt never writes.
   for (const char* name : {"/cases/.notes.tmp.txt", "/cases/mine/.backup.tmp.1",
-                           "/cases/.x.tmp.12a.3"}) {
+                           "/cases/.x.tmp.12a.3",
+                           "/cases/mine/data/.a.tmp.1.2", "/cases/..tmp.1.2"}) {
     EXPECT_TRUE(fs::exists(dir + name)) << name;
   }
 }
