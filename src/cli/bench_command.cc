@@ -266,6 +266,23 @@ std::string ThroughputFolder(const std::string& folder, int threads) {
   return folder + "/throughput-" + std::to_string(threads);
 }
 
+// Locks the throughput folders that exist, for the whole bench, and
+// removes an earlier bench's run of another study there, which RunStudy
+// would refuse to mix with this one's: a bench refused there is refused
+// before its solves.
+std::vector<std::unique_ptr<FolderLock>> ClaimThroughputFolders(
+    const Study& study, const std::string& folder) {
+  std::vector<std::unique_ptr<FolderLock>> locks;
+  for (int threads : {1, 2}) {
+    const std::string dir = ThroughputFolder(folder, threads);
+    locks.push_back(std::make_unique<FolderLock>(dir, /*create=*/false));
+    const RunFolder earlier(dir);
+    const std::string stored = earlier.StoredStudyName();
+    if (!stored.empty() && stored != study.name) earlier.RemoveRun();
+  }
+  return locks;
+}
+
 // The whole study through the study runner with 1, then 2 threads.
 ThroughputResult MeasureThroughput(const Study& study,
                                    const std::string& folder) {
@@ -333,20 +350,9 @@ int Bench(const BenchArguments& arguments) {
   // bench writes only at its end: a folder it cannot write into fails now,
   // before the solves, and is not left behind should bench not get there.
   CheckFolderIsWritable(folder);
-  // The throughput folders that exist are locked from the start, and an
-  // earlier bench's run of another study there, which RunStudy would refuse
-  // to mix with this one's, is removed: a bench refused there is refused
-  // before its solves.
-  std::vector<std::unique_ptr<FolderLock>> throughput_locks;
-  for (int threads : {1, 2}) {
-    if (!arguments.throughput) break;
-    const std::string dir = ThroughputFolder(folder, threads);
-    throughput_locks.push_back(
-        std::make_unique<FolderLock>(dir, /*create=*/false));
-    const RunFolder earlier(dir);
-    const std::string stored = earlier.StoredStudyName();
-    if (!stored.empty() && stored != study.name) earlier.RemoveRun();
-  }
+  const std::vector<std::unique_ptr<FolderLock>> throughput_locks =
+      arguments.throughput ? ClaimThroughputFolders(study, folder)
+                           : std::vector<std::unique_ptr<FolderLock>>();
   const std::string threads_note = UseOneOpenMpThread();
 
   std::vector<BenchRow> rows;
