@@ -43,14 +43,8 @@ std::vector<fs::path> CreateMissing(const std::string& folder) {
   if (!fs::status_known(status)) {  // a folder on the way cannot be searched
     throw IoError("cannot read '" + folder + "': " + code.message());
   }
-  std::vector<fs::path> made;
-  if (fs::exists(status)) return made;
-  for (fs::path level(folder);
-       !level.empty() && !fs::exists(fs::symlink_status(level, code));
-       level = level.parent_path()) {
-    made.push_back(level);
-    if (level == level.parent_path()) break;
-  }
+  if (fs::exists(status)) return {};
+  const std::vector<fs::path> made = MissingLevels(folder);
   fs::create_directories(folder, code);
   if (code) {
     throw IoError("cannot create folder '" + folder + "': " + code.message());
@@ -112,9 +106,25 @@ FolderLock::FolderLock(const std::string& folder, bool create) {
   held_ = Acquire(fd, key_, folder);
 }
 
-void FolderLock::RemoveCreatedFolders() {
+std::vector<fs::path> MissingLevels(const std::string& folder) {
+  std::vector<fs::path> levels;
   std::error_code ignored;
-  for (const fs::path& level : created_) fs::remove(level, ignored);
+  for (fs::path level(folder);
+       !level.empty() && !fs::exists(fs::symlink_status(level, ignored));
+       level = level.parent_path()) {
+    levels.push_back(level);
+    if (level == level.parent_path()) break;
+  }
+  return levels;
+}
+
+void RemoveEmpty(const std::vector<fs::path>& levels) {
+  std::error_code ignored;
+  for (const fs::path& level : levels) fs::remove(level, ignored);
+}
+
+void FolderLock::RemoveCreatedFolders() {
+  RemoveEmpty(created_);
   created_.clear();
 }
 

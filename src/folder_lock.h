@@ -23,6 +23,12 @@
 
 namespace walkopt {
 
+// The levels of `folder` that do not exist yet, deepest first: what making
+// it creates.
+std::vector<std::filesystem::path> MissingLevels(const std::string& folder);
+// Removes those of `levels` that are still empty, deepest first.
+void RemoveEmpty(const std::vector<std::filesystem::path>& levels);
+
 class FolderLock {
  public:
   // Locks `folder`, first creating it when it does not exist and `create`

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -49,22 +50,16 @@ std::string TemporaryPath(const std::string& path) {
 // TemporaryPath's names, ".<name>.tmp.<pid>.<count>", and no others: a
 // user's hidden file that merely contains ".tmp." is no file of walkopt's.
 bool IsTemporaryName(const std::string& name) {
-  const auto digits = [&](size_t from, size_t to) {
-    return to > from && std::all_of(name.begin() + from, name.begin() + to,
-                                    [](char c) { return c >= '0' && c <= '9'; });
-  };
-  const size_t last = name.rfind('.');
-  if (name.size() < 2 || name[0] != '.' || last == std::string::npos ||
-      last == 0) {
-    return false;
-  }
-  const size_t pid = name.rfind('.', last - 1);
-  const std::string tag = ".tmp";
-  // At least one character of a name between the leading '.' and ".tmp".
-  return pid != std::string::npos && pid >= tag.size() + 2 &&
-         name.compare(pid - tag.size(), tag.size(), tag) == 0 &&
-         digits(pid + 1, last) && digits(last + 1, name.size());
+  static const std::regex temporary(R"(\..+\.tmp\.[0-9]+\.[0-9]+)");
+  return std::regex_match(name, temporary);
 }
+
+// What a run writes beside its cases, and into each case folder but for
+// solution.json, which it writes last.
+const std::vector<std::string> kSummaryFiles = {"summary.csv", "summary.md",
+                                                "summary.json", "report.html"};
+const std::vector<std::string> kCaseFiles = {"config.yaml", "trajectory.csv",
+                                             "nodes.csv", "solver.log"};
 
 // Whether `path` exists; IoError when that cannot be told (a folder on its
 // way that cannot be searched), which is no missing file.
@@ -820,18 +815,14 @@ bool RunFolder::ReadCase(const std::string& case_id, StoredCase* stored,
       throw IoError(folder.string() + " is a file, not a folder of cases");
     }
   }
-  if (!fs::exists(path, code)) {
-    // A folder that cannot be searched hides whether the case finished.
-    if (code && code != std::errc::no_such_file_or_directory) {
-      throw IoError("cannot read " + path + ": " + code.message());
-    }
+  // A folder that cannot be searched hides whether the case finished.
+  if (!Exists(path)) {
     if (error != nullptr) *error = "no " + path;
     return false;
   }
   // WriteCase writes solution.json last: without the others the case did
   // not finish here (they were removed or replaced since).
-  for (const char* name :
-       {"config.yaml", "trajectory.csv", "nodes.csv", "solver.log"}) {
+  for (const std::string& name : kCaseFiles) {
     const fs::path file = fs::path(CaseDir(case_id)) / name;
     if (!fs::is_regular_file(file, code)) {
       if (error != nullptr)
@@ -869,8 +860,7 @@ bool RunFolder::ReadCase(const std::string& case_id, StoredCase* stored,
 }
 
 void RunFolder::RemoveSummaries() const {
-  RemoveFiles(root_,
-              {"summary.csv", "summary.md", "summary.json", "report.html"});
+  RemoveFiles(root_, kSummaryFiles);
 }
 
 void RunFolder::WriteSummaries(const std::string& study_name,
@@ -1108,8 +1098,9 @@ std::vector<SummaryRow> MergeRuns(const std::vector<std::string>& inputs,
 void RunFolder::RemoveCase(const std::string& case_id) const {
   const std::string dir = CaseDir(case_id);
   // solution.json first: stopped part way, no case looks finished.
-  RemoveFiles(dir, {"solution.json", "config.yaml", "trajectory.csv",
-                    "nodes.csv", "solver.log"});
+  std::vector<std::string> files = {"solution.json"};
+  files.insert(files.end(), kCaseFiles.begin(), kCaseFiles.end());
+  RemoveFiles(dir, files);
   std::error_code ignored;
   fs::remove_all(fs::path(dir) / "figures", ignored);
 }
@@ -1121,8 +1112,8 @@ void RunFolder::RemoveRun() const {
        it.increment(code)) {
     const std::string name = it->path().filename().string();
     const bool ours = name == "cases" || name == "study.json" ||
-                      name == "summary.csv" || name == "summary.md" ||
-                      name == "summary.json" || name == "report.html" ||
+                      std::count(kSummaryFiles.begin(), kSummaryFiles.end(),
+                                 name) > 0 ||
                       IsTemporaryName(name);
     if (!ours) {
       throw ConfigError({root_, 0, 0}, "", "not only walkopt's results",

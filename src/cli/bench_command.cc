@@ -30,24 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The levels of `folder` that do not exist yet, deepest first.
-std::vector<fs::path> MissingLevels(const std::string& folder) {
-  std::vector<fs::path> levels;
-  std::error_code ignored;
-  for (fs::path level(folder);
-       !level.empty() && !fs::exists(fs::symlink_status(level, ignored));
-       level = level.parent_path()) {
-    levels.push_back(level);
-    if (level == level.parent_path()) break;
-  }
-  return levels;
-}
-
-// Removes those of `levels` that are still empty, deepest first.
-void RemoveEmpty(const std::vector<fs::path>& levels) {
-  std::error_code ignored;
-  for (const fs::path& level : levels) fs::remove(level, ignored);
-}
 
 // Makes `folder` and runs `write`; should either fail, the levels made here
 // are removed again while still empty.
